@@ -1,0 +1,129 @@
+"""The interface every brain backend keeps, and the registry that picks one by location."""
+
+from __future__ import annotations
+
+import importlib
+import itertools
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from typing import Protocol, runtime_checkable
+
+from pyoxigraph import Quad, RdfFormat
+
+from brain_store.errors import BrainError
+
+Term = object  # a pyoxigraph NamedNode, BlankNode or Literal
+Row = dict[str, object]
+
+
+@runtime_checkable
+class Backend(Protocol):
+    """A quad store the brain reads with SPARQL and writes in atomic batches.
+
+    Queries are fixed SPARQL text from this package; values from people only ever travel in
+    ``bindings`` (pyoxigraph terms), which each backend binds without pasting text into syntax.
+    """
+
+    name: str
+    location: str
+
+    def add(self, quads: Sequence[Quad]) -> None:
+        """Adds all the quads or, on any failure, none of them."""
+
+    def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
+        """Runs a SELECT; each row maps variable names to terms (unbound ones are absent)."""
+
+    def ask(self, query: str, bindings: Mapping[str, Term] | None = None) -> bool:
+        """Runs an ASK."""
+
+    def dump(self, fmt: RdfFormat, prefixes: dict[str, str] | None = None) -> bytes:
+        """Serialises the whole dataset (every graph) in a dataset format."""
+
+    def load(self, data: bytes, fmt: RdfFormat) -> int:
+        """Adds the parsed data atomically and returns how many quads it read."""
+
+    def clear(self) -> None:
+        """Removes every quad."""
+
+    def count(self) -> int:
+        """The number of quads held."""
+
+    def close(self) -> None:
+        """Releases the store (and its lock, for an on-disk one)."""
+
+
+BackendFactory = Callable[[str, bool], Backend]
+
+# scheme or kind -> "module:function"; imported lazily so the light backends stay light.
+_REGISTRY: dict[str, str] = {
+    "memory": "brain_store.backends.oxigraph_store:open_memory",
+    "oxigraph": "brain_store.backends.oxigraph_store:open_embedded",
+    "sparql": "brain_store.backends.sparql:open_sparql",
+    "rdflib": "brain_store.backends.rdflib_store:open_rdflib",
+}
+
+
+def register_backend(kind: str, target: str) -> None:
+    """Registers a backend factory ``"module:function"`` taking ``(location, create)``."""
+    _REGISTRY[kind] = target
+
+
+def backend_kind(location: str) -> str:
+    """Which backend a location names.
+
+    ``memory:`` is an in-memory Oxigraph store; ``rdflib:`` rdflib's Memory store; an ``http://`` or
+    ``https://`` URL a SPARQL 1.1 endpoint; anything else a path to an embedded Oxigraph brain.
+    """
+    lowered = location.lower()
+    if lowered in ("memory", "memory:", ":memory:"):
+        return "memory"
+    if lowered in ("rdflib", "rdflib:", "rdflib:memory"):
+        return "rdflib"
+    if lowered.startswith(("http://", "https://")):
+        return "sparql"
+    return "oxigraph"
+
+
+def open_backend(location: str, create: bool = True) -> Backend:
+    kind = backend_kind(location)
+    module_name, _, func_name = _REGISTRY[kind].partition(":")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as exc:
+        raise BrainError(f"the {kind} backend needs a package that is not installed: {exc.name}") from exc
+    factory: BackendFactory = getattr(module, func_name)
+    return factory(location, create)
+
+
+def bind_values(query: str, bindings: Mapping[str, Term | Sequence[Term]] | None) -> str:
+    """Appends a VALUES clause: how every backend binds values into the brain's fixed queries.
+
+    Terms are written by pyoxigraph's N-Triples serialisation (``str(term)``), which escapes every
+    character that could end a literal or an IRI: a label never becomes syntax. A list of terms for
+    one variable gives one row per term (and the product, for several lists).
+    """
+    if not bindings:
+        return query
+    names = list(bindings)
+    columns = [v if isinstance(v, (list, tuple)) else [v] for v in bindings.values()]
+    rows = [" ".join(str(t) for t in row) for row in itertools.product(*columns)]
+    head = " ".join(f"?{k}" for k in names)
+    body = " ".join(f"({r})" for r in rows)
+    return f"{query}\nVALUES ({head}) {{ {body} }}"
+
+
+def chunked(quads: Iterable[Quad], size: int) -> Iterable[list[Quad]]:
+    batch: list[Quad] = []
+    for q in quads:
+        batch.append(q)
+        if len(batch) >= size:
+            yield batch
+            batch = []
+    if batch:
+        yield batch
+
+
+def _prefix_arg(fmt: RdfFormat, prefixes: dict[str, str] | None) -> dict:
+    # Only the Turtle family writes prefixed names; the line formats have no prefixes.
+    if prefixes and fmt in (RdfFormat.TRIG, RdfFormat.TURTLE):
+        return {"prefixes": prefixes}
+    return {}

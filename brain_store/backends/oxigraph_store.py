@@ -1,0 +1,145 @@
+"""The default backends: Oxigraph embedded on disk, and Oxigraph in memory.
+
+An embedded brain is a directory holding a marker file (``leolani-brain.json``) and the Oxigraph
+store (``store/``). Only one process opens it at a time: Oxigraph's RocksDB takes an exclusive
+lock, and opening it read-only while another process writes is undefined behaviour in Oxigraph, so
+a second process waits up to `BUSY_WAIT` seconds for the lock and then fails with `BrainBusy`. To
+share one brain between processes, serve it (``oxigraph serve``) and open it by URL.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+from pyoxigraph import Quad, QueryBoolean, RdfFormat, Store
+
+from brain_store.backends.base import Row, Term, _prefix_arg, bind_values
+from brain_store.errors import BrainBusy, BrainCorrupt, BrainError, BrainNotFound, FormatError
+
+MARKER = "leolani-brain.json"
+STORE_DIR = "store"
+FORMAT_VERSION = 1
+BUSY_WAIT = 3.0
+
+
+class OxigraphBackend:
+    """A pyoxigraph `Store`, on disk or in memory."""
+
+    def __init__(self, store: Store, name: str, location: str):
+        self.store = store
+        self.name = name
+        self.location = location
+
+    def add(self, quads: Sequence[Quad]) -> None:
+        # Store.extend is one transaction: all the quads land or none do.
+        try:
+            self.store.extend(quads)
+        except OSError as exc:
+            raise BrainError(f"cannot write to brain {self.location}: {exc}") from exc
+
+    def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
+        solutions = self.store.query(bind_values(query, bindings))
+        names = [v.value for v in solutions.variables]
+        rows = []
+        for solution in solutions:
+            row = {}
+            for name in names:
+                value = solution[name]
+                if value is not None:
+                    row[name] = value
+            rows.append(row)
+        return rows
+
+    def ask(self, query: str, bindings: Mapping[str, Term] | None = None) -> bool:
+        result = self.store.query(bind_values(query, bindings))
+        assert isinstance(result, QueryBoolean)
+        return bool(result)
+
+    def dump(self, fmt: RdfFormat, prefixes: dict[str, str] | None = None) -> bytes:
+        return self.store.dump(format=fmt, **_prefix_arg(fmt, prefixes))
+
+    def load(self, data: bytes, fmt: RdfFormat) -> int:
+        from pyoxigraph import parse
+
+        try:
+            quads = list(parse(data, format=fmt))
+        except (SyntaxError, ValueError) as exc:
+            raise FormatError(f"cannot parse {fmt.name} data: {exc}") from exc
+        self.add(quads)
+        return len(quads)
+
+    def bulk_load(self, path: str, fmt: RdfFormat) -> None:
+        """Loads a large file fast, without one transaction (for building benchmark brains)."""
+        self.store.bulk_load(path=path, format=fmt)
+
+    def clear(self) -> None:
+        self.store.clear()
+
+    def count(self) -> int:
+        return len(self.store)
+
+    def close(self) -> None:
+        if hasattr(self.store, "flush"):
+            try:
+                self.store.flush()
+            except OSError:
+                pass
+        del self.store
+
+
+def open_memory(location: str, create: bool = True) -> OxigraphBackend:
+    return OxigraphBackend(Store(), "memory", "memory:")
+
+
+def open_embedded(location: str, create: bool = True) -> OxigraphBackend:
+    root = Path(location).expanduser()
+    shown = str(root)
+    if root.exists() and not root.is_dir():
+        raise BrainCorrupt(f"{shown} is a file, not a brain directory")
+    marker = root / MARKER
+    if not marker.exists():
+        if root.exists() and any(root.iterdir()):
+            raise BrainCorrupt(f"{shown} is not a Leolani brain (it has no {MARKER}); nothing was changed")
+        if not create:
+            raise BrainNotFound(f"no brain at {shown}")
+        try:
+            (root / STORE_DIR).mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise BrainError(f"cannot create brain {shown}: {exc.strerror}") from exc
+    else:
+        try:
+            meta = json.loads(marker.read_text())
+        except (OSError, ValueError) as exc:
+            raise BrainCorrupt(f"{shown} has an unreadable {MARKER}") from exc
+        if not isinstance(meta, dict) or meta.get("format") != FORMAT_VERSION:
+            raise BrainCorrupt(f"{shown} is a brain in a format this version cannot read")
+        if not (root / STORE_DIR).is_dir():
+            raise BrainCorrupt(f"{shown} has no {STORE_DIR}/ directory")
+    store = _open_store(root / STORE_DIR, shown)
+    if not marker.exists():
+        # Written last, so a directory without it was never a finished brain.
+        tmp = root / (MARKER + ".tmp")
+        tmp.write_text(json.dumps({"format": FORMAT_VERSION, "backend": "oxigraph"}) + "\n")
+        os.replace(tmp, marker)
+    return OxigraphBackend(store, "oxigraph", shown)
+
+
+def _open_store(path: Path, shown: str) -> Store:
+    deadline = time.monotonic() + BUSY_WAIT
+    while True:
+        try:
+            return Store(str(path))
+        except OSError as exc:
+            message = str(exc)
+            if "lock" not in message.lower():
+                raise BrainCorrupt(f"cannot open brain {shown}: {message.splitlines()[0]}") from exc
+            if time.monotonic() >= deadline:
+                raise BrainBusy(
+                    f"brain {shown} is busy: another Leolani process has it open "
+                    "(serve it with 'oxigraph serve' and use its URL to share it)"
+                ) from exc
+            time.sleep(0.05)

@@ -1,0 +1,137 @@
+"""A remote brain: any SPARQL 1.1 endpoint (Oxigraph server, GraphDB, Fuseki, Virtuoso).
+
+The location is the query URL; the update URL is derived from it (``…/query`` → ``…/update``,
+GraphDB's ``…/repositories/NAME`` → ``…/repositories/NAME/statements``, otherwise the same URL),
+or given explicitly as ``QUERY_URL|UPDATE_URL``. Each capture is one SPARQL update request, which
+SPARQL 1.1 servers apply atomically.
+"""
+
+from __future__ import annotations
+
+import urllib.error
+import urllib.request
+from collections.abc import Mapping, Sequence
+from urllib.parse import urlparse
+
+from pyoxigraph import DefaultGraph, Quad, QueryResultsFormat, RdfFormat, Store, parse, parse_query_results
+
+from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, chunked
+from brain_store.errors import EndpointError, FormatError
+
+TIMEOUT = 30.0
+ATOMIC_LOAD_LIMIT = 200_000  # quads sent in one update when importing; larger imports are chunked
+
+
+def update_url_for(query_url: str) -> str:
+    path = urlparse(query_url).path.rstrip("/")
+    if path.endswith("/query"):
+        return query_url.rstrip("/")[: -len("query")] + "update"
+    parts = path.split("/")
+    if len(parts) >= 2 and parts[-2] == "repositories":
+        return query_url.rstrip("/") + "/statements"
+    return query_url
+
+
+def insert_data(quads: Sequence[Quad]) -> str:
+    """The INSERT DATA update for these quads, written with N-Triples term syntax (escaped)."""
+    by_graph: dict[str, list[str]] = {}
+    for q in quads:
+        key = "" if isinstance(q.graph_name, DefaultGraph) else str(q.graph_name)
+        by_graph.setdefault(key, []).append(f"{q.subject} {q.predicate} {q.object} .")
+    blocks = []
+    for graph, triples in by_graph.items():
+        body = "\n".join(triples)
+        blocks.append(f"GRAPH {graph} {{\n{body}\n}}" if graph else body)
+    return "INSERT DATA {\n" + "\n".join(blocks) + "\n}"
+
+
+class SparqlBackend:
+    def __init__(self, query_url: str, update_url: str):
+        self.query_url = query_url
+        self.update_url = update_url
+        self.name = "sparql"
+        self.location = query_url
+
+    def _post(self, url: str, body: str, content_type: str, accept: str | None = None) -> bytes:
+        headers = {"Content-Type": f"{content_type}; charset=utf-8"}
+        if accept:
+            headers["Accept"] = accept
+        request = urllib.request.Request(url, data=body.encode("utf-8"), headers=headers, method="POST")
+        try:
+            with urllib.request.urlopen(request, timeout=TIMEOUT) as response:
+                return response.read()
+        except urllib.error.HTTPError as exc:
+            detail = exc.read(300).decode("utf-8", "replace").strip().splitlines()
+            reason = detail[0] if detail else exc.reason
+            raise EndpointError(f"{url} answered HTTP {exc.code}: {reason}") from exc
+        except urllib.error.URLError as exc:
+            raise EndpointError(f"cannot reach SPARQL endpoint {url}: {exc.reason}") from exc
+        except (TimeoutError, OSError) as exc:
+            raise EndpointError(f"cannot reach SPARQL endpoint {url}: {exc}") from exc
+
+    def _query(self, query: str) -> object:
+        data = self._post(
+            self.query_url, query, "application/sparql-query", "application/sparql-results+json"
+        )
+        try:
+            return parse_query_results(data, format=QueryResultsFormat.JSON)
+        except (SyntaxError, ValueError) as exc:
+            raise EndpointError(f"{self.query_url} answered with unreadable results: {exc}") from exc
+
+    def update(self, update: str) -> None:
+        self._post(self.update_url, update, "application/sparql-update")
+
+    def add(self, quads: Sequence[Quad]) -> None:
+        if quads:
+            self.update(insert_data(quads))
+
+    def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
+        solutions = self._query(bind_values(query, bindings))
+        names = [v.value for v in solutions.variables]
+        rows = []
+        for solution in solutions:
+            rows.append({n: solution[n] for n in names if solution[n] is not None})
+        return rows
+
+    def ask(self, query: str, bindings: Mapping[str, Term] | None = None) -> bool:
+        return bool(self._query(bind_values(query, bindings)))
+
+    def _all_quads(self) -> list[Quad]:
+        rows = self.select(
+            "SELECT ?g ?s ?p ?o WHERE { { GRAPH ?g { ?s ?p ?o } } UNION { ?s ?p ?o } }"
+        )
+        return [Quad(r["s"], r["p"], r["o"], r.get("g", DefaultGraph())) for r in rows]
+
+    def dump(self, fmt: RdfFormat, prefixes: dict[str, str] | None = None) -> bytes:
+        local = Store()
+        local.extend(self._all_quads())
+        return local.dump(format=fmt, **_prefix_arg(fmt, prefixes))
+
+    def load(self, data: bytes, fmt: RdfFormat) -> int:
+        try:
+            quads = list(parse(data, format=fmt))
+        except (SyntaxError, ValueError) as exc:
+            raise FormatError(f"cannot parse {fmt.name} data: {exc}") from exc
+        for batch in chunked(quads, ATOMIC_LOAD_LIMIT):
+            self.add(batch)
+        return len(quads)
+
+    def clear(self) -> None:
+        self.update("CLEAR ALL")
+
+    def count(self) -> int:
+        rows = self.select(
+            "SELECT (COUNT(*) AS ?n) WHERE { { GRAPH ?g { ?s ?p ?o } } UNION { ?s ?p ?o } }"
+        )
+        return int(rows[0]["n"].value) if rows else 0
+
+    def close(self) -> None:
+        pass
+
+
+def open_sparql(location: str, create: bool = True) -> SparqlBackend:
+    query_url, sep, update_url = location.partition("|")
+    backend = SparqlBackend(query_url, update_url if sep else update_url_for(query_url))
+    # Fail now, with the URL, rather than at the first capture.
+    backend.ask("ASK { ?s ?p ?o }")
+    return backend

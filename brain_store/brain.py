@@ -1,0 +1,678 @@
+"""The brain: captures statements and observations as GRaSP, answers questions, and thinks.
+
+`Brain` knows nothing of language or devices: it takes values (`brain_store.model`) and gives
+values back. Each capture is one atomic write of all its quads, so a crash never leaves half a
+claim behind.
+"""
+
+from __future__ import annotations
+
+import os
+from collections import defaultdict
+from collections.abc import Iterable, Sequence
+from datetime import datetime
+from pathlib import Path
+
+from pyoxigraph import NamedNode, Quad, RdfFormat
+
+from brain_store import grasp, queries
+from brain_store.backends import Backend, open_backend
+from brain_store.errors import BrainError, FormatError
+from brain_store.model import (
+    BrainStats,
+    Certainty,
+    ClaimAnswer,
+    Emotion,
+    EntityNovelty,
+    Gap,
+    MentionInfo,
+    Observation,
+    ObservedObject,
+    Overlap,
+    Perspective,
+    Polarity,
+    Relabelling,
+    Sentiment,
+    Statement,
+    Thoughts,
+    Triple,
+    Entity,
+    Trust,
+    ValueSources,
+)
+from brain_store.namespaces import (
+    GRASPE,
+    GRASPF,
+    GRASPS,
+    LF,
+    LI,
+    LW,
+    N2MU,
+    ONTOLOGY_GRAPH,
+    PREFIXES,
+    local_name,
+    unslug,
+)
+from brain_store.ontology import Ontology, load_ontology
+
+FORMATS = {
+    "trig": RdfFormat.TRIG,
+    "nquads": RdfFormat.N_QUADS,
+    "turtle": RdfFormat.TURTLE,
+    "jsonld": RdfFormat.JSON_LD,
+}
+FACE_SENSOR = "face-recognizer"
+CAMERA = "front-camera"
+
+
+def default_location() -> str:
+    """The brain used when none is named: ``LEOLANI_BRAIN``, else one in the user data dir."""
+    env = os.environ.get("LEOLANI_BRAIN")
+    if env:
+        return env
+    from platformdirs import user_data_dir
+
+    return str(Path(user_data_dir("leolani", appauthor=False)) / "brain")
+
+
+def open_brain(location: str | None = None, *, create: bool = True, ontology: Ontology | None = None) -> "Brain":
+    """Opens (and if needed creates) a brain.
+
+    Args:
+        location: a directory for the embedded Oxigraph brain, ``memory:``, ``rdflib:``, or the URL
+            of a SPARQL 1.1 endpoint (``QUERY_URL`` or ``QUERY_URL|UPDATE_URL``). None: the default.
+        create: create an embedded brain that does not exist yet; otherwise raise BrainNotFound.
+        ontology: the ontology to reason with (the packaged one by default).
+
+    Raises:
+        BrainError: the location cannot be opened (missing, busy, corrupt, unreachable).
+    """
+    backend = open_backend(location or default_location(), create)
+    return Brain(backend, ontology or load_ontology())
+
+
+def _fold_perspective(values: Iterable[str]) -> Perspective:
+    certainty, polarity, sentiment, emotion = Certainty.CERTAIN, Polarity.POSITIVE, Sentiment.NEUTRAL, None
+    for v in values:
+        if v.startswith(GRASPF):
+            local = v[len(GRASPF):]
+            if local in Certainty.__members__:
+                certainty = Certainty[local]
+            elif local in Polarity.__members__:
+                polarity = Polarity[local]
+        elif v.startswith(GRASPS) and v[len(GRASPS):] in Sentiment.__members__:
+            sentiment = Sentiment[v[len(GRASPS):]]
+        elif v.startswith(GRASPE) and v[len(GRASPE):] in Emotion.__members__:
+            emotion = Emotion[v[len(GRASPE):]]
+    return Perspective(certainty, polarity, sentiment, emotion)
+
+
+def _time(term) -> datetime | None:
+    if term is None:
+        return None
+    try:
+        return datetime.fromisoformat(term.value)
+    except ValueError:
+        return None
+
+
+def _source_name(src: NamedNode, label) -> str:
+    if label is not None:
+        return label.value
+    return unslug(local_name(src.value))
+
+
+def _fold_mentions(rows: Iterable[dict]) -> list[MentionInfo]:
+    """Rows of MENTION_FIELDS (one per attribution value) into one MentionInfo per mention."""
+    grouped: dict[str, dict] = {}
+    for row in rows:
+        m = row["m"].value
+        entry = grouped.setdefault(m, {"row": row, "values": set()})
+        entry["values"].add(row["val"].value)
+    mentions = []
+    for m, entry in grouped.items():
+        row = entry["row"]
+        src = row["src"]
+        chat = row.get("chat")
+        chat_no = None
+        if chat is not None and "chat" in chat.value:
+            tail = chat.value.rsplit("chat", 1)[-1]
+            chat_no = int(tail) if tail.isdigit() else None
+        mentions.append(
+            MentionInfo(
+                mention=m,
+                source=_source_name(src, row.get("srcl")),
+                source_kind="sensor" if src.value.startswith(LI) else "person",
+                time=_time(row.get("time")),
+                perspective=_fold_perspective(entry["values"]),
+                utterance=row["text"].value if "text" in row else None,
+                confidence=float(row["conf"].value) if "conf" in row else None,
+                chat=chat_no,
+            )
+        )
+    mentions.sort(key=lambda mi: (mi.time or datetime.min, mi.mention))
+    return mentions
+
+
+class Brain:
+    """A GRaSP brain over one backend."""
+
+    def __init__(self, backend: Backend, ontology: Ontology):
+        self.backend = backend
+        self.ontology = ontology
+        if not backend.ask(queries.HAS_ONTOLOGY):
+            self._install_ontology()
+
+    # --- housekeeping ------------------------------------------------------------------------
+
+    def _install_ontology(self) -> None:
+        quads = [Quad(q.subject, q.predicate, q.object, ONTOLOGY_GRAPH) for q in self.ontology.quads]
+        quads += grasp.robot_quads()
+        self.backend.add(quads)
+
+    @property
+    def location(self) -> str:
+        return self.backend.location
+
+    def close(self) -> None:
+        self.backend.close()
+
+    def __enter__(self) -> "Brain":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def reset(self) -> None:
+        """Forgets everything, keeping only the ontology."""
+        self.backend.clear()
+        self._install_ontology()
+
+    # --- writing -----------------------------------------------------------------------------
+
+    def start_chat(self, speaker: str, time: datetime) -> int:
+        """Records a new chat with a speaker and returns its number."""
+        rows = self.backend.select(queries.CHAT_COUNT)
+        number = int(rows[0]["n"].value) + 1 if rows else 1
+        self.backend.add(grasp.person_source_quads(speaker) + grasp.chat_quads(number, speaker, time))
+        return number
+
+    def add_friend(self, name: str) -> None:
+        """Records that the robot has met this person and knows them as a friend."""
+        self.backend.add(grasp.person_source_quads(name, friend=True))
+
+    def _entity(self, entity: Entity, implied: str | None) -> tuple[NamedNode, list[Quad]]:
+        iri = grasp.entity_iri(entity.label)
+        classes = grasp.entity_classes(entity, implied, self.ontology.is_class)
+        return iri, grasp.instance_quads(iri, entity.label, classes)
+
+    def _statement_quads(self, st: Statement, index: int, with_utterance: bool) -> tuple[NamedNode, NamedNode, list[Quad]]:
+        triple = st.triple
+        info = self.ontology.predicate(local_name(grasp.predicate_iri(triple.predicate).value))
+        s, s_quads = self._entity(triple.subject, info.domain if info else None)
+        o, o_quads = self._entity(triple.object, info.range if info else None)
+        p = grasp.predicate_iri(triple.predicate)
+        claim = grasp.claim_iri(s, p, o)
+        utterance = grasp.utterance_iri(st.chat, st.turn)
+        span = st.span if st.span is not None else (0, len(st.utterance))
+        mention = grasp.mention_iri(utterance, span, index)
+        quads = s_quads + o_quads
+        quads += grasp.claim_quads(claim, s, p, o, mention)
+        if with_utterance:
+            quads += grasp.person_source_quads(st.source)
+            quads += grasp.utterance_quads(st.chat, st.turn, st.source, st.time, st.utterance, st.confidence)
+        quads += grasp.mention_quads(
+            mention, claim, utterance, grasp.friend_iri(st.source), (s, o), st.perspective, span,
+            st.confidence if st.confidence < 1.0 else None,
+        )
+        return claim, mention, quads
+
+    def capture_statement(self, statement: Statement) -> Thoughts:
+        """Stores what someone said, with its source and perspective, and returns the thoughts."""
+        return self.capture_statements([statement])[0]
+
+    def capture_statements(self, statements: Sequence[Statement]) -> list[Thoughts]:
+        """Stores several claims from one utterance (or turn) in one atomic write."""
+        if not statements:
+            return []
+        novelty = [
+            EntityNovelty(
+                not self._is_instance(grasp.entity_iri(st.triple.subject.label)),
+                not self._is_instance(grasp.entity_iri(st.triple.object.label)),
+            )
+            for st in statements
+        ]
+        quads: list[Quad] = []
+        made = []
+        seen_utterances = set()
+        for index, st in enumerate(statements):
+            key = (st.chat, st.turn)
+            claim, mention, q = self._statement_quads(st, index, key not in seen_utterances)
+            seen_utterances.add(key)
+            quads += q
+            made.append((st, claim, mention))
+        self.backend.add(quads)
+        return [
+            self._think(st.triple, claim, mention, st.source, st.perspective, nov)
+            for (st, claim, mention), nov in zip(made, novelty)
+        ]
+
+    def _is_instance(self, iri: NamedNode) -> bool:
+        return self.backend.ask(queries.IS_INSTANCE, {"e": iri})
+
+    def _new_signal(self, sensor: str, time: datetime, label: str) -> NamedNode:
+        base = f"{LI}{grasp.slug(sensor)}_signal{time.strftime('%Y%m%dT%H%M%S%f')}"
+        candidate, n = NamedNode(base), 1
+        while self.backend.ask(queries.EXISTS_NODE, {"x": candidate}):
+            n += 1
+            candidate = NamedNode(f"{base}-{n}")
+        return candidate
+
+    def capture_observation(self, observation: Observation) -> ObservedObject:
+        """Stores what a sensor perceived and returns the perceived thing as the brain now sees it.
+
+        A face is stored as the claim ``leolani see PERSON`` attributed to the face recogniser and
+        links the person's instance to their friend; an object as ``object-ID be LABEL``
+        attributed to the camera, with the detector's confidence.
+        """
+        obs = observation
+        if not 0.0 <= obs.confidence <= 1.0:
+            raise BrainError(f"confidence must be between 0 and 1, not {obs.confidence}")
+        signal = self._new_signal(obs.sensor, obs.time, obs.label)
+        perspective = Perspective(certainty=Certainty.from_score(obs.confidence))
+        quads = grasp.sensor_quads(obs.sensor) + grasp.signal_quads(signal, obs.sensor, obs.time)
+        if obs.face:
+            subject, subject_quads = self._entity(Entity("Leolani", ("robot",)), None)
+            thing, thing_quads = grasp.entity_iri(obs.label), grasp.person_source_quads(obs.label)
+            predicate = grasp.SEE
+            object_id = obs.label
+            quads += subject_quads + thing_quads
+        else:
+            object_id = obs.object_id or obs.time.strftime("%Y%m%dT%H%M%S%f")
+            subject = grasp.object_iri(object_id)
+            quads += grasp.instance_quads(subject, f"#{object_id}", ["physical-object"])
+            thing, thing_quads = self._entity(Entity(obs.label), None)
+            quads += thing_quads
+            predicate = grasp.BE
+        claim = grasp.claim_iri(subject, predicate, thing)
+        mention = NamedNode(f"{signal.value}_{local_name(subject.value)}")
+        quads += grasp.claim_quads(claim, subject, predicate, thing, mention)
+        quads += grasp.mention_quads(
+            mention, claim, signal, grasp.sensor_iri(obs.sensor), (subject, thing), perspective, None, obs.confidence
+        )
+        self.backend.add(quads)
+        if obs.face:
+            return ObservedObject(object_id, obs.label, obs.sensor, obs.confidence, obs.time, obs.time)
+        return self.observed_object(object_id)
+
+    def relabel(self, relabelling: Relabelling) -> ObservedObject:
+        """A person says an observed object is not what it was taken for but something else.
+
+        Stored as two statements of the person's: a denial of the old label and an assertion of
+        the new one. A person's correction wins over any sensor's label (see `observed_object`).
+        """
+        r = relabelling
+        old = r.old_label
+        if old is None:
+            current = self.observed_object(r.object_id)
+            old = current.label
+        subject = Entity(f"object-{r.object_id}")
+        statements = [
+            Statement(Triple(subject, "be", Entity(old)), r.source, r.chat, r.turn, r.time, r.utterance,
+                      perspective=Perspective(polarity=Polarity.NEGATIVE)),
+            Statement(Triple(subject, "be", Entity(r.new_label)), r.source, r.chat, r.turn, r.time, r.utterance),
+        ]
+        # The object keeps its identity IRI (object-ID), so the claims join the sensor's ones.
+        quads: list[Quad] = []
+        for index, st in enumerate(statements):
+            _, _, q = self._statement_quads(st, index, index == 0)
+            quads += q
+        quads = [self._as_object(q, r.object_id) for q in quads]
+        self.backend.add(quads)
+        return self.observed_object(r.object_id)
+
+    @staticmethod
+    def _as_object(quad: Quad, object_id: str) -> Quad:
+        # _statement_quads names the subject by label; the observed object's IRI is object-ID.
+        wrong = grasp.entity_iri(f"object-{object_id}")
+        right = grasp.object_iri(object_id)
+        if quad.subject == wrong:
+            return Quad(right, quad.predicate, quad.object, quad.graph_name)
+        if quad.object == wrong:
+            return Quad(quad.subject, quad.predicate, right, quad.graph_name)
+        return quad
+
+    # --- reading -----------------------------------------------------------------------------
+
+    def mentions_of(self, claim: str) -> list[MentionInfo]:
+        return _fold_mentions(self.backend.select(queries.MENTIONS_OF_CLAIM, {"claim": NamedNode(claim)}))
+
+    def _claims_from_rows(self, rows: list[dict]) -> list[ClaimAnswer]:
+        by_claim: dict[str, list[dict]] = defaultdict(list)
+        heads: dict[str, dict] = {}
+        for row in rows:
+            c = row["claim"].value
+            by_claim[c].append(row)
+            heads.setdefault(c, row)
+        answers = []
+        for c, claim_rows in by_claim.items():
+            head = heads[c]
+            answers.append(
+                ClaimAnswer(
+                    claim=c,
+                    subject=self._label(head["s"], head.get("sl")),
+                    predicate=local_name(head["p"].value),
+                    object=self._label(head["o"], head.get("ol")),
+                    mentions=tuple(_fold_mentions(claim_rows)),
+                )
+            )
+        answers.sort(key=lambda a: (min((m.time or datetime.min) for m in a.mentions) if a.mentions else datetime.min, a.claim))
+        return answers
+
+    @staticmethod
+    def _label(term, label) -> str:
+        if label is not None:
+            return label.value
+        return unslug(local_name(term.value)) if isinstance(term, NamedNode) else term.value
+
+    def answer(self, subject: str | None = None, predicate: str | None = None, obj: str | None = None) -> list[ClaimAnswer]:
+        """Every claim matching the pattern (None is unknown), each with every mention of it."""
+        bindings = {}
+        if subject is not None:
+            bindings["s"] = grasp.entity_iri(subject)
+        if predicate is not None:
+            bindings["p"] = grasp.predicate_iri(predicate)
+        if obj is not None:
+            bindings["o"] = grasp.entity_iri(obj)
+        return self._claims_from_rows(self.backend.select(queries.ANSWER, bindings))
+
+    def told_by(self, source: str) -> list[ClaimAnswer]:
+        """Everything one person told the robot (each claim with all its mentions, by anyone)."""
+        rows = self.backend.select(queries.TOLD_BY, {"src": grasp.friend_iri(source)})
+        answers = self._claims_from_rows(rows)
+        # TOLD_BY reaches the claims through the source's mentions, then lists all mentions.
+        return answers
+
+    def knows(self, name: str) -> bool:
+        return self._is_instance(grasp.entity_iri(name))
+
+    def is_friend(self, name: str) -> bool:
+        return name.casefold() in {f.casefold() for f in self.friends()}
+
+    def friends(self) -> list[str]:
+        rows = self.backend.select(queries.FRIENDS)
+        return sorted({self._label(r["f"], r.get("l")) for r in rows}, key=str.casefold)
+
+    def subjects_with(self, predicate: str, obj: str) -> list[str]:
+        """Who (or what) is said, positively, to have this predicate and object ("people from X")."""
+        names = []
+        for answer in self.answer(None, predicate, obj):
+            if answer.polarity is Polarity.POSITIVE:
+                names.append(answer.subject)
+        return sorted(set(names), key=str.casefold)
+
+    def people_from(self, place: str) -> list[str]:
+        return self.subjects_with("be-from", place)
+
+    def entity_label(self, label: str) -> str:
+        rows = self.backend.select(queries.ENTITY_LABEL, {"e": grasp.entity_iri(label)})
+        return rows[0]["l"].value if rows else label
+
+    def entity_classes(self, label: str) -> frozenset[str]:
+        """The entity's n2mu classes with all their ancestors."""
+        return self._classes_of(grasp.entity_iri(label))
+
+    def _classes_of(self, iri: NamedNode) -> frozenset[str]:
+        rows = self.backend.select(queries.ENTITY_CLASSES, {"e": iri})
+        classes: set[str] = set()
+        for r in rows:
+            t = r["t"].value
+            if t.startswith(N2MU):
+                classes |= self.ontology.ancestors(t[len(N2MU):])
+        return frozenset(classes)
+
+    # --- perception --------------------------------------------------------------------------
+
+    def _objects(self, object_iri: NamedNode | None = None) -> list[ObservedObject]:
+        bindings = {"x": object_iri} if object_iri is not None else None
+        rows = self.backend.select(queries.OBSERVED_OBJECTS, bindings)
+        per_object: dict[str, list[dict]] = defaultdict(list)
+        for row in rows:
+            per_object[row["x"].value].append(row)
+        found = []
+        for x, object_rows in per_object.items():
+            found.append(self._resolve_object(x, object_rows))
+        found.sort(key=lambda o: (o.first_seen or datetime.min, o.object_id))
+        return found
+
+    def _resolve_object(self, x: str, rows: list[dict]) -> ObservedObject:
+        """Which label wins for one object: a person's latest word, else the best sensor score.
+
+        People outrank sensors: once someone said what the object is, a later, higher-scored
+        detection of another label does not change it (the paper's rabbit and cat).
+        """
+        mentions: dict[str, dict] = {}
+        for row in rows:
+            m = row["m"].value
+            entry = mentions.setdefault(m, {"row": row, "values": set()})
+            entry["values"].add(row["val"].value)
+        people: list[tuple[datetime, str, str, Polarity]] = []
+        sensors: dict[str, tuple[float, str]] = {}
+        labels: dict[str, str] = {}
+        times = []
+        for entry in mentions.values():
+            row = entry["row"]
+            label_iri = row["l"].value
+            labels[label_iri] = self._label(row["l"], row.get("ll"))
+            when = _time(row.get("time")) or datetime.min
+            times.append(when)
+            polarity = _fold_perspective(entry["values"]).polarity
+            src = row["src"].value
+            who = _source_name(row["src"], row.get("srcl"))
+            if src.startswith(LI):
+                conf = float(row["conf"].value) if "conf" in row else 1.0
+                if polarity is Polarity.POSITIVE and conf >= sensors.get(label_iri, (-1.0, ""))[0]:
+                    sensors[label_iri] = (conf, who)
+            else:
+                people.append((when, label_iri, who, polarity))
+        people.sort()
+        denied = {label for _, label, _, pol in people if pol is Polarity.NEGATIVE}
+        winner, source, confidence = None, "", None
+        for when, label, who, pol in reversed(people):
+            if pol is Polarity.POSITIVE:
+                winner, source = label, who
+                break
+        if winner is None:
+            candidates = [(conf, label, sensor) for label, (conf, sensor) in sensors.items() if label not in denied]
+            if candidates:
+                confidence, winner, source = max(candidates)
+        real_times = [t for t in times if t != datetime.min]
+        return ObservedObject(
+            object_id=local_name(x)[len("object-"):],
+            label=labels[winner] if winner else "",
+            label_source=source,
+            confidence=confidence,
+            first_seen=min(real_times) if real_times else None,
+            last_seen=max(real_times) if real_times else None,
+        )
+
+    def observed_object(self, object_id: str) -> ObservedObject:
+        found = self._objects(grasp.object_iri(object_id))
+        if not found:
+            raise BrainError(f"no observed object #{object_id}")
+        return found[0]
+
+    def seen(self, cls: str | None = None) -> list[ObservedObject]:
+        """The objects the camera saw, each with its winning label; only those of class ``cls``
+        (or a subclass of it), when given."""
+        objects = [o for o in self._objects() if o.label]
+        if cls is None:
+            return objects
+        target = self.ontology.class_for_label(cls) or grasp.slug(cls)
+        keep = []
+        for o in objects:
+            classes = self.entity_classes(o.label) | self.ontology.ancestors(grasp.slug(o.label))
+            if target in classes:
+                keep.append(o)
+        return keep
+
+    # --- thinking ----------------------------------------------------------------------------
+
+    def _think(
+        self, triple: Triple, claim: NamedNode, mention: NamedNode, source: str, perspective: Perspective,
+        novelty: EntityNovelty,
+    ) -> Thoughts:
+        mentions = self.mentions_of(claim.value)
+        earlier = tuple(m for m in mentions if m.mention != mention.value)
+        negations = tuple(m for m in earlier if m.perspective.polarity is not perspective.polarity)
+        s = grasp.entity_iri(triple.subject.label)
+        o = grasp.entity_iri(triple.object.label)
+        p = grasp.predicate_iri(triple.predicate)
+        p_local = local_name(p.value)
+        cardinality: tuple[ValueSources, ...] = ()
+        if self.ontology.is_functional(p_local):
+            values = self._values(s, p)
+            if len(values) > 1:
+                cardinality = tuple(values)
+        return Thoughts(
+            claim=claim.value,
+            statement_novelty=earlier,
+            entity_novelty=novelty,
+            negation_conflicts=negations,
+            cardinality_conflicts=cardinality,
+            subject_gaps=tuple(self.gaps(triple.subject.label)),
+            object_gaps=tuple(self.gaps(triple.object.label)),
+            overlaps=tuple(self._overlaps(s, p, o)),
+            trust=self.trust(source),
+        )
+
+    def _values(self, s: NamedNode, p: NamedNode) -> list[ValueSources]:
+        """The values claimed for a subject's predicate, each with the sources asserting it."""
+        rows = self.backend.select(queries.VALUES_OF, {"s": s, "p": p})
+        per_mention: dict[tuple[str, str], dict] = {}
+        for row in rows:
+            key = (row["claim"].value, row["src"].value)
+            entry = per_mention.setdefault(key, {"row": row, "values": set()})
+            entry["values"].add(row["val"].value)
+        per_claim: dict[str, dict] = {}
+        for (claim, src), entry in per_mention.items():
+            if _fold_perspective(entry["values"]).polarity is not Polarity.POSITIVE:
+                continue
+            row = entry["row"]
+            item = per_claim.setdefault(claim, {"value": self._label(row["o"], row.get("ol")), "sources": []})
+            item["sources"].append(_source_name(row["src"], row.get("srcl")))
+        return [
+            ValueSources(v["value"], tuple(sorted(set(v["sources"]))), c) for c, v in sorted(per_claim.items())
+        ]
+
+    def _overlaps(self, s: NamedNode, p: NamedNode, o: NamedNode) -> list[Overlap]:
+        rows = self.backend.select(queries.SAME_PREDICATE_OBJECT, {"p": p, "o": o})
+        per_entity: dict[str, dict] = {}
+        for row in rows:
+            x = row["x"]
+            if x == s:
+                continue
+            item = per_entity.setdefault(x.value, {"label": self._label(x, row.get("xl")), "sources": set()})
+            item["sources"].add(_source_name(row["src"], row.get("srcl")))
+        return [Overlap(v["label"], "subject", tuple(sorted(v["sources"]))) for v in per_entity.values()]
+
+    def gaps(self, label: str) -> list[Gap]:
+        """What the ontology says this entity can have that the brain does not know yet."""
+        iri = grasp.entity_iri(label)
+        classes = self._classes_of(iri)
+        if not classes:
+            return []
+        known = {local_name(r["p"].value) for r in self.backend.select(queries.SUBJECT_PREDICATES, {"e": iri})}
+        gaps = []
+        for info in self.ontology.predicates_for(classes, "subject"):
+            if info.name not in known:
+                gaps.append(Gap(entity=label, predicate=info.name, role="subject", expected=info.range or "thing"))
+        return gaps
+
+    def trust(self, source: str) -> Trust:
+        """How much the brain trusts a person, from what they said and what others said of it.
+
+        See docs/BRAIN.md for the formula. Moves it down: a claim of theirs that another source
+        denies, a different value another source gives for a one-valued predicate, and their own
+        uncertainty; up: a claim another source confirms.
+        """
+        src = grasp.friend_iri(source)
+        own: dict[str, dict[str, set[str]]] = defaultdict(lambda: defaultdict(set))
+        for row in self.backend.select(queries.SOURCE_MENTIONS, {"src": src}):
+            own[row["claim"].value][row["m"].value].add(row["val"].value)
+        own_polarity: dict[str, Polarity] = {}
+        uncertain = 0
+        for claim, by_mention in own.items():
+            for values in by_mention.values():
+                p = _fold_perspective(values)
+                if p.certainty is not Certainty.CERTAIN:
+                    uncertain += 1
+                own_polarity[claim] = p.polarity
+        others: dict[str, set[Polarity]] = defaultdict(set)
+        for row in self.backend.select(queries.OTHERS_ON_SOURCE_CLAIMS, {"src": src}):
+            value = row["val2"].value
+            if value == GRASPF + "POSITIVE":
+                others[row["claim"].value].add(Polarity.POSITIVE)
+            elif value == GRASPF + "NEGATIVE":
+                others[row["claim"].value].add(Polarity.NEGATIVE)
+        denied = sum(1 for c, pol in own_polarity.items() if pol.opposite() in others.get(c, ()))
+        corroborated = sum(1 for c, pol in own_polarity.items() if pol in others.get(c, ()))
+        functional = [grasp.predicate_iri(name) for name, info in self.ontology.predicates.items() if info.functional]
+        conflicts = 0
+        if functional and own_polarity:
+            rows = self.backend.select(queries.CARDINALITY_CONFLICTS_OF_SOURCE, {"src": src, "functional": functional})
+            conflicts = len({r["claim"].value for r in rows if own_polarity.get(r["claim"].value) is Polarity.POSITIVE})
+        claims = len(own_polarity)
+        support = max(0.0, claims - denied - conflicts - 0.5 * uncertain) + corroborated
+        doubt = denied + conflicts + 0.5 * uncertain
+        value = (support + 1.0) / (support + doubt + 2.0)
+        return Trust(source, round(value, 4), claims, conflicts, denied, uncertain, corroborated)
+
+    # --- whole brain -------------------------------------------------------------------------
+
+    def stats(self) -> BrainStats:
+        counts = {r["kind"].value: int(r["n"].value) for r in self.backend.select(queries.STATS)}
+        return BrainStats(
+            triples=self.backend.count(),
+            claims=counts.get("claims", 0),
+            mentions=counts.get("mentions", 0),
+            people=counts.get("people", 0),
+            friends=counts.get("friends", 0),
+            chats=counts.get("chats", 0),
+            observations=counts.get("observations", 0),
+            sources=counts.get("sources", 0),
+            location=self.backend.location,
+            backend=self.backend.name,
+        )
+
+    def export(self, fmt: str = "trig") -> bytes:
+        """The whole brain in an RDF format: trig, nquads, jsonld, or turtle (graphs merged)."""
+        rdf_format = _format(fmt)
+        if rdf_format.supports_datasets:
+            return self.backend.dump(rdf_format, PREFIXES)
+        # Turtle has no graphs: the triples of every graph, merged.
+        from pyoxigraph import DefaultGraph, Store, parse
+
+        merged = Store()
+        merged.extend(
+            Quad(q.subject, q.predicate, q.object, DefaultGraph())
+            for q in parse(self.backend.dump(RdfFormat.N_QUADS), format=RdfFormat.N_QUADS)
+        )
+        return merged.dump(format=rdf_format, from_graph=DefaultGraph(), prefixes=PREFIXES)
+
+    def import_data(self, data: bytes, fmt: str = "trig") -> int:
+        """Adds RDF data to the brain in one write; returns the number of quads read."""
+        return self.backend.load(data, _format(fmt))
+
+
+def _format(name: str) -> RdfFormat:
+    try:
+        return FORMATS[name.lower()]
+    except KeyError:
+        raise FormatError(f"unknown RDF format {name!r}: use one of {', '.join(FORMATS)}") from None
+
+
+def format_for_path(path: str) -> str | None:
+    """The format a file name implies (``.trig``, ``.nq``, ``.ttl``, ``.jsonld``), or None."""
+    suffix = Path(path).suffix.lower()
+    return {".trig": "trig", ".nq": "nquads", ".nquads": "nquads", ".ttl": "turtle", ".jsonld": "jsonld", ".json": "jsonld"}.get(suffix)

@@ -1,0 +1,182 @@
+"""The brain's SPARQL, as fixed text.
+
+Nothing from a person is ever formatted into these strings: values reach them only as bindings
+(``?claim``, ``?s``, …) that the backend attaches with a VALUES clause of escaped terms.
+"""
+
+from brain_store.namespaces import SPARQL_PREFIXES
+
+P = SPARQL_PREFIXES
+
+# One row per (mention, attribution value); the brain folds them into MentionInfo.
+MENTION_FIELDS = """
+    GRAPH leolaniTalk:Perspectives {
+        ?m gaf:denotes ?claim ; grasp:wasAttributedTo ?src ; grasp:hasAttribution ?a ;
+           prov:wasDerivedFrom ?sig .
+        ?a rdf:value ?val .
+        OPTIONAL { ?m itsrdf:taConfidence ?conf }
+    }
+    OPTIONAL { GRAPH leolaniTalk:Interactions {
+        ?sig sem:hasTimeStamp ?time .
+        OPTIONAL { ?sig rdf:value ?text }
+        OPTIONAL { ?sig sem:subEventOf ?chat }
+    } }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?src rdfs:label ?srcl } }
+"""
+
+MENTIONS_OF_CLAIM = P + "SELECT ?m ?src ?srcl ?val ?conf ?time ?text ?chat WHERE {" + MENTION_FIELDS + "}"
+
+ANSWER = (
+    P
+    + """SELECT ?claim ?s ?p ?o ?sl ?ol ?m ?src ?srcl ?val ?conf ?time ?text ?chat WHERE {
+    GRAPH ?claim { ?s ?p ?o }
+    GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion }
+"""
+    + MENTION_FIELDS
+    + """
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?s rdfs:label ?sl } }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?o rdfs:label ?ol } }
+}"""
+)
+
+# Everything one source said: the claims are reached from the source's own mentions.
+TOLD_BY = (
+    P
+    + """SELECT ?claim ?s ?p ?o ?sl ?ol ?m ?src ?srcl ?val ?conf ?time ?text ?chat WHERE {
+    GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo ?src ; gaf:denotes ?claim }
+    GRAPH ?claim { ?s ?p ?o }
+"""
+    + MENTION_FIELDS
+    + """
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?s rdfs:label ?sl } }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?o rdfs:label ?ol } }
+}"""
+)
+
+IS_INSTANCE = P + "ASK { GRAPH leolaniWorld:Instances { ?e a gaf:Instance } }"
+
+HAS_ONTOLOGY = P + "ASK { GRAPH leolaniWorld:Ontology { ?s ?p ?o } }"
+
+ENTITY_CLASSES = P + "SELECT ?t WHERE { GRAPH leolaniWorld:Instances { ?e a ?t } }"
+
+ENTITY_LABEL = P + "SELECT ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } } LIMIT 1"
+
+SUBJECT_PREDICATES = (
+    P
+    + """SELECT DISTINCT ?p WHERE {
+    GRAPH ?claim { ?e ?p ?o }
+    GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion }
+}"""
+)
+
+VALUES_OF = (
+    P
+    + """SELECT ?claim ?o ?ol ?src ?val WHERE {
+    GRAPH ?claim { ?s ?p ?o }
+    GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion }
+    GRAPH leolaniTalk:Perspectives {
+        ?m gaf:denotes ?claim ; grasp:wasAttributedTo ?src ; grasp:hasAttribution ?a .
+        ?a rdf:value ?val .
+    }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?o rdfs:label ?ol } }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?src rdfs:label ?srcl } }
+}"""
+)
+
+SAME_PREDICATE_OBJECT = (
+    P
+    + """SELECT ?x ?xl ?src ?srcl WHERE {
+    GRAPH ?claim { ?x ?p ?o }
+    GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim ; grasp:wasAttributedTo ?src }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?x rdfs:label ?xl } }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?src rdfs:label ?srcl } }
+} LIMIT 200"""
+)
+
+SOURCE_MENTIONS = (
+    P
+    + """SELECT ?m ?claim ?val WHERE {
+    GRAPH leolaniTalk:Perspectives {
+        ?m grasp:wasAttributedTo ?src ; gaf:denotes ?claim ; grasp:hasAttribution ?a .
+        ?a rdf:value ?val .
+    }
+}"""
+)
+
+# Other sources' stances on the claims this source made.
+OTHERS_ON_SOURCE_CLAIMS = (
+    P
+    + """SELECT ?claim ?src2 ?val2 WHERE {
+    GRAPH leolaniTalk:Perspectives {
+        ?m grasp:wasAttributedTo ?src ; gaf:denotes ?claim .
+        ?m2 gaf:denotes ?claim ; grasp:wasAttributedTo ?src2 ; grasp:hasAttribution ?a2 .
+        ?a2 rdf:value ?val2 .
+    }
+    FILTER(?src2 != ?src)
+}"""
+)
+
+# Other values, from other sources, of this source's claims on one-valued predicates.
+# ?functional is bound to each one-valued predicate in turn.
+CARDINALITY_CONFLICTS_OF_SOURCE = (
+    P
+    + """SELECT DISTINCT ?claim ?claim2 WHERE {
+    GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo ?src ; gaf:denotes ?claim }
+    GRAPH ?claim { ?s ?functional ?o }
+    GRAPH ?claim2 { ?s ?functional ?o2 }
+    FILTER(?o2 != ?o)
+    GRAPH leolaniTalk:Perspectives { ?m2 gaf:denotes ?claim2 ; grasp:wasAttributedTo ?src2 }
+    FILTER(?src2 != ?src)
+}"""
+)
+
+FRIENDS = (
+    P
+    + """SELECT ?f ?l WHERE {
+    GRAPH leolaniWorld:Instances { ?f a n2mu:friend . OPTIONAL { ?f rdfs:label ?l } }
+}"""
+)
+
+# Perceived objects with every mention of every label claimed for them.
+OBSERVED_OBJECTS = (
+    P
+    + """SELECT ?x ?l ?ll ?m ?src ?srcl ?val ?conf ?time WHERE {
+    GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object }
+    GRAPH ?claim { ?x n2mu:be ?l }
+    GRAPH leolaniTalk:Perspectives {
+        ?m gaf:denotes ?claim ; grasp:wasAttributedTo ?src ; grasp:hasAttribution ?a ;
+           prov:wasDerivedFrom ?sig .
+        ?a rdf:value ?val .
+        OPTIONAL { ?m itsrdf:taConfidence ?conf }
+    }
+    OPTIONAL { GRAPH leolaniTalk:Interactions { ?sig sem:hasTimeStamp ?time } }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?l rdfs:label ?ll } }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?src rdfs:label ?srcl } }
+}"""
+)
+
+CHAT_COUNT = P + "SELECT (COUNT(?c) AS ?n) WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat } }"
+
+EXISTS_NODE = P + "ASK { GRAPH leolaniTalk:Interactions { ?x a ?t } }"
+
+STATS = (
+    P
+    + """SELECT ?kind (COUNT(DISTINCT ?x) AS ?n) WHERE {
+    {
+        GRAPH leolaniWorld:Claims { ?x a gaf:Assertion } BIND("claims" AS ?kind)
+    } UNION {
+        GRAPH leolaniTalk:Perspectives { ?x a gaf:Mention } BIND("mentions" AS ?kind)
+    } UNION {
+        GRAPH leolaniWorld:Instances { ?x a n2mu:person } FILTER(STRSTARTS(STR(?x), STR(leolaniWorld:)))
+        BIND("people" AS ?kind)
+    } UNION {
+        GRAPH leolaniWorld:Instances { ?x a n2mu:friend } BIND("friends" AS ?kind)
+    } UNION {
+        GRAPH leolaniTalk:Interactions { ?x a grasp:Chat } BIND("chats" AS ?kind)
+    } UNION {
+        GRAPH leolaniTalk:Interactions { ?x a grasp:Signal } BIND("observations" AS ?kind)
+    } UNION {
+        GRAPH leolaniWorld:Instances { ?x a grasp:Source } BIND("sources" AS ?kind)
+    }
+} GROUP BY ?kind"""
+)

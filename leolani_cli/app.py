@@ -1,0 +1,77 @@
+"""The `leolani` command: one Typer app; each command lives in `leolani_cli/commands/`.
+
+Exceptions from the core are mapped to one-line errors and exit codes here, and only here.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import click
+import typer
+
+from leolani_cli.exit_status import ExitStatus
+
+app = typer.Typer(
+    name="leolani",
+    help="Leolani: a social-robot brain with a theory of mind.",
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    add_completion=False,
+)
+
+
+class InputError(Exception):
+    """An input file or text given on the command line is missing or malformed."""
+
+
+def _register() -> None:
+    # Each command module adds itself to the app; importing them is cheap (heavy imports are lazy).
+    from leolani_cli.commands import brain_cmd
+
+    brain_cmd.register(app)
+    for name in ("parse_cmd", "eval_cmd", "chat_cmd", "query_cmd", "dump_cmd", "replay_cmd"):
+        try:
+            module = __import__(f"leolani_cli.commands.{name}", fromlist=["register"])
+        except ModuleNotFoundError as exc:
+            if exc.name != f"leolani_cli.commands.{name}":
+                raise
+            continue
+        module.register(app)
+
+
+def _fail(message: str, status: ExitStatus) -> int:
+    first_line = " ".join(str(message).split()) or "unknown error"
+    print(f"leolani: error: {first_line}", file=sys.stderr)
+    return int(status)
+
+
+def run(argv: list[str] | None = None) -> int:
+    """Runs the CLI and returns its exit code; every error becomes one line on standard error."""
+    from brain_store.errors import BrainError, FormatError
+
+    _register()
+    try:
+        code = app(args=argv, prog_name="leolani", standalone_mode=False)
+    except click.exceptions.Exit as exc:
+        return exc.exit_code
+    except click.exceptions.Abort:
+        return _fail("aborted", ExitStatus.INTERRUPTED)
+    except click.ClickException as exc:
+        exc.show()
+        return exc.exit_code
+    except KeyboardInterrupt:
+        return _fail("interrupted", ExitStatus.INTERRUPTED)
+    except FormatError as exc:
+        return _fail(str(exc), ExitStatus.INPUT)
+    except BrainError as exc:
+        return _fail(str(exc), ExitStatus.BRAIN)
+    except InputError as exc:
+        return _fail(str(exc), ExitStatus.INPUT)
+    except BrokenPipeError:
+        return int(ExitStatus.OK)
+    return code if isinstance(code, int) else int(ExitStatus.OK)
+
+
+def main() -> None:
+    sys.exit(run())

@@ -1,0 +1,1 @@
+"""One thin module per command: parse arguments, call the core, render the result."""
