@@ -71,7 +71,7 @@ SUBJECT_PREDICATES = (
 
 VALUES_OF = (
     P
-    + """SELECT ?claim ?o ?ol ?src ?val WHERE {
+    + """SELECT ?claim ?o ?ol ?src ?srcl ?val WHERE {
     GRAPH ?claim { ?s ?p ?o }
     GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion }
     GRAPH leolaniTalk:Perspectives {
