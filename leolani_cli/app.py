@@ -5,9 +5,9 @@ Exceptions from the core are mapped to one-line errors and exit codes here, and 
 
 from __future__ import annotations
 
+import os
 import sys
 
-import click
 import typer
 
 from leolani_cli.exit_status import ExitStatus
@@ -53,14 +53,9 @@ def run(argv: list[str] | None = None) -> int:
     _register()
     try:
         code = app(args=argv, prog_name="leolani", standalone_mode=False)
-    except click.exceptions.Exit as exc:
+    except typer.Exit as exc:
         return exc.exit_code
-    except click.exceptions.Abort:
-        return _fail("aborted", ExitStatus.INTERRUPTED)
-    except click.ClickException as exc:
-        exc.show()
-        return exc.exit_code
-    except KeyboardInterrupt:
+    except (typer.Abort, KeyboardInterrupt, EOFError):
         return _fail("interrupted", ExitStatus.INTERRUPTED)
     except FormatError as exc:
         return _fail(str(exc), ExitStatus.INPUT)
@@ -70,7 +65,19 @@ def run(argv: list[str] | None = None) -> int:
         return _fail(str(exc), ExitStatus.INPUT)
     except BrokenPipeError:
         return int(ExitStatus.OK)
+    except Exception as exc:  # noqa: BLE001 - the one place that turns any failure into one line
+        if _is_usage_error(exc):
+            exc.show()
+            return int(getattr(exc, "exit_code", ExitStatus.USAGE))
+        if os.environ.get("LEOLANI_DEBUG"):
+            raise
+        return _fail(f"internal error: {type(exc).__name__}: {exc} (set LEOLANI_DEBUG=1 for details)", ExitStatus.INTERNAL)
     return code if isinstance(code, int) else int(ExitStatus.OK)
+
+
+def _is_usage_error(exc: Exception) -> bool:
+    # Typer vendors click from 0.29 on, so its exceptions are not click's: recognise them by shape.
+    return hasattr(exc, "show") and hasattr(exc, "exit_code")
 
 
 def main() -> None:
