@@ -54,7 +54,7 @@ class RdflibBackend:
 
     def _graph(self, graph_name):
         if isinstance(graph_name, DefaultGraph):
-            return self.dataset.default_context
+            return self.dataset.default_graph
         return self.dataset.graph(_to_rdflib(graph_name))
 
     def add(self, quads: Sequence[Quad]) -> None:
@@ -101,9 +101,9 @@ class RdflibBackend:
         return len(quads)
 
     def clear(self) -> None:
-        for context in list(self.dataset.contexts()):
+        for context in list(self.dataset.graphs()):
             self.dataset.remove_graph(context)
-        self.dataset.default_context.remove((None, None, None))
+        self.dataset.default_graph.remove((None, None, None))
 
     def count(self) -> int:
         return sum(1 for _ in self.dataset.quads((None, None, None, None)))
