@@ -1,0 +1,389 @@
+"""The clause grammar: subject, verb group and complement, in declarative order.
+
+Questions are brought into declarative order by `understanding` and parsed here with the asked
+slot as the placeholder ``?``. The rules read their word classes from `grammars/en/lexicon.toml`.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+
+from leolani_cli.language import morphology as morph
+from leolani_cli.language.analysis import ASKED, Context
+from leolani_cli.language.grammar import Grammar
+from leolani_cli.language.perspective import Stance
+from leolani_cli.language.phrases import NounPhrase, noun_phrase
+from leolani_cli.language.tokens import POSSESSIVE
+
+
+class Mode(enum.Enum):
+    """How a clause is read: as a statement, or as a question of some kind."""
+
+    STATEMENT = "statement"
+    YES_NO = "yes-no"  # copular yes/no questions put the possessed attribute first
+    WH = "wh"
+    WH_PLACE = "wh-place"  # "where": the attribute stays with its owner ("lenka-friend be ?")
+
+
+@dataclass
+class RawTriple:
+    subject: NounPhrase
+    predicate: str
+    object: NounPhrase
+
+
+@dataclass
+class _VerbGroup:
+    lemma: str
+    copular: bool
+    passive: bool
+    end: int  # index after the verb group
+    past: bool
+
+
+class ClauseParser:
+    """Parses one clause into raw triples, collecting perspective cues into a `Stance`."""
+
+    def __init__(self, grammar: Grammar, context: Context, stance: Stance) -> None:
+        self.g = grammar
+        self.w = grammar.words
+        self.context = context
+        self.stance = stance
+
+    # -- word classes -------------------------------------------------------------------------
+    def is_aux(self, word: str) -> bool:
+        return word in self.w["auxiliaries"] or word in self.g.modals
+
+    def is_pronoun(self, word: str) -> bool:
+        kind = self.g.pronoun_kind(word)
+        return kind is not None and kind not in ("demonstrative", "place")
+
+    def is_determiner(self, word: str) -> bool:
+        return word in self.w["determiners"] or (
+            self.g.possessive_kind(word) is not None and word not in ("mine", "yours", "hers", "ours", "theirs"))
+
+    def _noun_like(self, word: str) -> bool:
+        return (word == ASKED or self.is_pronoun(word) or morph.can_be_noun(word)
+                or morph.is_gerund(word) or word in self.w["relational_nouns"])
+
+    def _plural_subject(self, tokens: list[str]) -> bool:
+        if any(t in self.w["conjunctions"] for t in tokens):
+            return True
+        head = tokens[-1]
+        if head in ("i", "you", "we", "they", "these", "those"):
+            return True
+        return morph.is_plural_noun(head)
+
+    # -- subject ------------------------------------------------------------------------------
+    def find_verb(self, tokens: list[str]) -> int | None:
+        """The index where the verb group starts (the subject is everything before it)."""
+        n = len(tokens)
+        if n < 2:
+            return None
+        first, second = tokens[0], tokens[1]
+        demonstrative = first in self.g.pronouns.get("demonstrative", ())
+        if first == ASKED or self.is_pronoun(first) or (
+                demonstrative and (self.is_aux(second) or second in self.w["negations"]
+                                   or morph.verb_form(second) in ("third", "past") and morph.can_be_verb(second)
+                                   and not morph.can_be_noun(second))):
+            return 1
+        candidates: list[int] = []
+        for k in range(1, n):
+            word, previous = tokens[k], tokens[k - 1]
+            if self.is_aux(word):
+                agreeing = [c for c in candidates if self._agrees(tokens, c)]
+                return agreeing[0] if agreeing else k
+            if word in self.w["negations"] or word in self.w["fillers"]:
+                continue
+            if (word in self.w["prepositions"] or word in self.w["conjunctions"] or self.is_determiner(word)
+                    or word == POSSESSIVE or self.is_pronoun(word) or word in self.w["wh_words"]):
+                continue
+            if (previous in self.w["conjunctions"] or self.is_determiner(previous) or previous == POSSESSIVE
+                    or previous in self.w["attribute_adjectives"] or previous in self.w["prepositions"]):
+                continue
+            if not morph.can_be_verb(word) or not morph.is_known(word):
+                continue
+            subject = [t for t in tokens[:k] if t not in self.w["fillers"] and t not in self.w["negations"]]
+            if not subject or not self._noun_like(subject[-1]):
+                continue
+            candidates.append(k)
+        if not candidates:
+            return None
+        for k in candidates:
+            if self._agrees(tokens, k):
+                return k
+        return candidates[0]
+
+    def _agrees(self, tokens: list[str], k: int) -> bool:
+        subject = [t for t in tokens[:k] if t not in self.w["fillers"] and t not in self.w["negations"]]
+        form = morph.verb_form(tokens[k])
+        plural = self._plural_subject(subject)
+        return form == "past" or (form == "third" and not plural) or (form == "base" and plural)
+
+    def copular_subject_end(self, tokens: list[str]) -> int | None:
+        """After a fronted copula: where the subject ends, or None when the rest is all subject."""
+        for k in range(1, len(tokens)):
+            word = tokens[k]
+            if tokens[k - 1] == POSSESSIVE:
+                continue
+            if (word in self.w["prepositions"] or morph.is_gerund(word) or word in self.w["keep_forms"]
+                    or (morph.is_participle(word) and not morph.is_adjective(word))):
+                return k
+        return None
+
+    # -- verb group ---------------------------------------------------------------------------
+    def _next_content(self, tokens: list[str], i: int) -> int:
+        while i < len(tokens) and (tokens[i] in self.w["negations"] or tokens[i] in self.w["fillers"]
+                                   or tokens[i] in self.g.certainty_adverbs):
+            i += 1
+        return i
+
+    def verb_group(self, tokens: list[str]) -> _VerbGroup | None:
+        i, past, copula = 0, False, False
+        n = len(tokens)
+        while i < n:
+            word = tokens[i]
+            if word in self.g.modals:
+                cue, certainty = self.g.modals[word]
+                self.stance.doubt(certainty, cue)
+                i += 1
+            elif word == "no" and i + 1 < n and tokens[i + 1] == "longer":
+                self.stance.negate()
+                i += 2
+            elif word in self.w["negations"]:
+                self.stance.negate()
+                i += 1
+            elif word in self.g.certainty_adverbs:
+                self.stance.doubt(self.g.certainty_adverbs[word], word)
+                i += 1
+            elif word in self.w["fillers"]:
+                i += 1
+            elif word in self.w["do_support"]:
+                j = self._next_content(tokens, i + 1)
+                if j < n and morph.can_be_verb(tokens[j]) and morph.verb_lemma(tokens[j]) == tokens[j]:
+                    past = past or word == "did"
+                    i += 1
+                else:
+                    return _VerbGroup("do", False, False, i + 1, word == "did")
+            elif word in self.w["perfect"]:
+                j = self._next_content(tokens, i + 1)
+                if j < n and tokens[j] == "to" and j + 1 < n and morph.can_be_verb(tokens[j + 1]):
+                    self._semi_modal(word)
+                    i = j + 1
+                elif j < n and (tokens[j] == "been" or morph.is_participle(tokens[j])):
+                    past = True
+                    i += 1
+                elif j < n and tokens[j] == "got" and j + 1 < n and tokens[j + 1] == "to":
+                    self._semi_modal("got")
+                    i = j + 2
+                else:
+                    return _VerbGroup("have", False, False, i + 1, word == "had")
+            elif word in self.w["copulas"]:
+                copula = True
+                past = past or word in ("was", "were")
+                i += 1
+            elif copula:
+                if word == "going" and i + 2 < n and tokens[i + 1] == "to" and morph.can_be_verb(tokens[i + 2]) \
+                        and morph.verb_form(tokens[i + 2]) == "base" and not self.is_determiner(tokens[i + 2]) \
+                        and tokens[i + 2] not in self.w["bare_place_nouns"] and morph.is_known(tokens[i + 2]) \
+                        and "NOUN" not in morph.lemmas(tokens[i + 2]):
+                    self.stance.doubt(1.0)
+                    i += 2
+                    copula = False
+                    continue
+                if morph.is_gerund(word):
+                    return self._main(tokens, i, past)
+                if word in self.w["keep_forms"]:
+                    return _VerbGroup(word, False, True, i + 1, past)
+                if morph.is_participle(word) and not (morph.is_adjective(word) and word in self.g.emotions):
+                    return _VerbGroup(morph.verb_lemma(word), False, True, i + 1, past)
+                return _VerbGroup("be", True, False, i, past)
+            else:
+                return self._main(tokens, i, past)
+        if copula:
+            return _VerbGroup("be", True, False, n, past)
+        return None
+
+    def _semi_modal(self, word: str) -> None:
+        cue = self.g.modal_verbs.get(word)
+        if cue:
+            certainty = self.g.modals.get(cue, (cue, 1.0))[1]
+            self.stance.doubt(certainty, cue)
+
+    def _main(self, tokens: list[str], i: int, past: bool) -> _VerbGroup:
+        word = tokens[i]
+        if word in self.w["keep_forms"]:
+            return _VerbGroup(word, False, False, i + 1, past)
+        lemma = morph.verb_lemma(word)
+        past = past or morph.verb_form(word) == "past" and word != lemma
+        # "I want to go home": the wanting is a cue, going is the content
+        if lemma in self.g.modal_verbs and i + 2 < len(tokens) and tokens[i + 1] == "to" \
+                and morph.can_be_verb(tokens[i + 2]) and not self.is_determiner(tokens[i + 2]):
+            self._semi_modal(lemma)
+            inner = self.verb_group(tokens[i + 2:])
+            if inner is not None:
+                inner.end += i + 2
+                inner.past = inner.past or past
+                return inner
+        return _VerbGroup(lemma, False, False, i + 1, past)
+
+    # -- clauses ------------------------------------------------------------------------------
+    def parse(self, tokens: list[str], mode: Mode = Mode.STATEMENT, place_wh: bool = False) -> list[RawTriple] | None:
+        """Parses a declarative-order clause; None when it has no verb."""
+        k = self.find_verb(tokens)
+        if k is None:
+            if tokens and tokens[-1] in self.w["copulas"]:
+                k = len(tokens) - 1
+            else:
+                return None
+        subject_tokens, rest = tokens[:k], tokens[k:]
+        group = self.verb_group(rest)
+        if group is None:
+            return None
+        complement = rest[group.end:]
+        subjects = self._coordinated(subject_tokens)
+        if group.copular:
+            return self._copular(subjects, complement, mode)
+        return self._verbal(subjects, group, complement, mode, place_wh)
+
+    def _coordinated(self, tokens: list[str]) -> list[NounPhrase]:
+        tokens = [t for t in tokens if t not in self.w["fillers"] and t not in self.w["either"]]
+        parts: list[list[str]] = [[]]
+        for token in tokens:
+            if token in self.w["conjunctions"] and parts[-1]:
+                parts.append([])
+            else:
+                parts[-1].append(token)
+        parts = [p for p in parts if p]
+        if len(parts) > 1 and all(len(p) <= 3 for p in parts):
+            return [noun_phrase(p, self.context, self.g) for p in parts]
+        return [noun_phrase(tokens, self.context, self.g)]
+
+    def _objects(self, tokens: list[str]) -> list[NounPhrase]:
+        if any(t in self.w["either"] for t in tokens) and "or" in tokens:
+            self.stance.doubt(0.5, "either")
+        if tokens and (morph.is_gerund(tokens[0]) or tokens[0] == "to"):
+            return [noun_phrase(tokens, self.context, self.g)]
+        return self._coordinated(tokens)
+
+    def _feel(self, lemma: str) -> None:
+        if lemma in self.g.sentiment:
+            self.stance.feel(self.g.sentiment[lemma])
+
+    def _is_attribute(self, phrase: NounPhrase) -> bool:
+        words = phrase.words
+        if not words:
+            return False
+        return words[0] in self.w["attribute_adjectives"] or words[-1] in self.w["relational_nouns"] \
+            or "-".join(words) in self.w["relational_nouns"]
+
+    def _copular(self, subjects: list[NounPhrase], complement: list[str], mode: Mode) -> list[RawTriple] | None:
+        complement = [t for t in complement if t not in self.w["fillers"]]
+        if complement and (complement[0] in self.g.emotions or complement[0] in self.g.certainty_adjectives) \
+                and len(complement) > 1 and complement[1] not in self.w["prepositions"]:
+            word = complement[0]
+            if word in self.g.emotions:
+                self.stance.emotion = self.g.emotions[word]
+            else:
+                self.stance.doubt(self.g.certainty_adjectives[word], word)
+            inner = complement[2:] if complement[1] in self.w["complementisers"] else complement[1:]
+            embedded = self.parse(inner, mode)
+            if embedded:
+                return embedded
+        predicate = "be"
+        if complement and complement[0] in self.w["prepositions"]:
+            predicate, complement = f"be-{complement[0]}", complement[1:]
+        for word in complement:
+            self._feel(word)
+        objects = self._objects(complement) if complement else [NounPhrase([ASKED] if mode is not Mode.STATEMENT else [])]
+        triples = []
+        for subject in subjects:
+            for obj in objects:
+                triples.append(self._copular_triple(subject, predicate, obj, mode))
+        return triples
+
+    def _copular_triple(self, subject: NounPhrase, predicate: str, obj: NounPhrase, mode: Mode) -> RawTriple:
+        if predicate != "be":
+            return RawTriple(subject, predicate, obj)
+        if mode is Mode.YES_NO:
+            if obj.owner and not subject.owner and not obj.possessed_pronoun:
+                return RawTriple(obj, "be", subject)
+            return RawTriple(subject, "be", obj)
+        if mode is Mode.WH_PLACE:
+            return RawTriple(subject, "be", obj)
+        # "my best friend is john": lenka best-friend john
+        if subject.owner and self._is_attribute(subject):
+            for word in subject.words:
+                self._feel(word)
+            return RawTriple(NounPhrase([subject.owner]), "-".join(subject.words), obj)
+        if obj.possessed_pronoun:
+            return RawTriple(NounPhrase([obj.owner or ""]), "own", subject)
+        if obj.owner and not subject.owner:
+            if self._is_attribute(obj):
+                return RawTriple(NounPhrase([obj.owner]), "-".join(obj.words), subject)
+            demonstrative = subject.words and subject.words[0] in self.g.pronouns.get("demonstrative", ())
+            owned = NounPhrase(list(obj.words)) if demonstrative and len(subject.words) == 1 else subject
+            return RawTriple(NounPhrase([obj.owner]), "own", owned)
+        # "that is a lovely shirt": the shirt is lovely
+        if (len(subject.words) == 1 and subject.words[0] in self.g.pronouns.get("demonstrative", ())
+                and len(obj.words) == 2 and self.g.sentiment.get(obj.words[0], 0) != 0):
+            return RawTriple(NounPhrase([obj.words[1]]), "be", NounPhrase([obj.words[0]]))
+        return RawTriple(subject, "be", obj)
+
+    def _verbal(self, subjects: list[NounPhrase], group: _VerbGroup, complement: list[str], mode: Mode,
+                place_wh: bool) -> list[RawTriple] | None:
+        lemma = group.lemma
+        self._feel(lemma)
+        complement = [t for t in complement if t not in self.w["fillers"]]
+        # "I think (that) selene likes cheese": the embedded clause is the content
+        if lemma in self.g.cognition or lemma in self.g.saying:
+            embedded = self._embedded(complement, mode)
+            if embedded:
+                if lemma in self.g.cognition:
+                    self.stance.doubt(self.g.cognition[lemma], lemma)
+                return embedded
+        if place_wh:
+            complement = [t for t in complement if t not in self.w["time_adverbs"]]
+        predicate = lemma
+        if complement and complement[0] == "from" and lemma in self.g.verb_classes["origin"] and not group.past:
+            predicate, complement = "be-from", complement[1:]
+        elif (complement and complement[0] == "to" and len(complement) > 1 and lemma not in self.g.verb_classes["to_noun_phrase"]
+              and morph.can_be_verb(complement[1]) and not self.is_determiner(complement[1])
+              and not self.is_pronoun(complement[1])):
+            pass  # "like to talk": the infinitive is the object
+        elif complement and complement[0] in self.w["prepositions"] and not (len(complement) > 1 and morph.is_gerund(complement[0])):
+            predicate, complement = f"{lemma}-{complement[0]}", complement[1:]
+        if not complement:
+            if mode is not Mode.STATEMENT:
+                filler = [ASKED]
+            elif lemma in self.g.verb_classes["implicit_thing"] and "-" not in predicate:
+                filler = ["something"]
+            elif lemma in self.g.verb_classes["implicit_place"] and "-" not in predicate:
+                filler = ["somewhere"]
+            else:
+                filler = []
+            objects = [NounPhrase(filler)]
+        else:
+            objects = self._objects(complement)
+        for obj in objects:
+            for word in obj.words:
+                if word in ("favorite", "favourite"):
+                    self._feel(word)
+        return [RawTriple(s, predicate, o) for s in subjects for o in objects]
+
+    def _embedded(self, complement: list[str], mode: Mode) -> list[RawTriple] | None:
+        if not complement:
+            return None
+        inner = complement
+        if inner[0] in ("me", "us", "him", "her", "them") and len(inner) > 1:
+            inner = inner[1:]
+        if inner[0] in self.w["complementisers"] and len(inner) > 1:
+            return self.parse(inner[1:], mode)
+        if inner[0] in self.w["wh_words"]:
+            from leolani_cli.language.questions import embedded_wh
+
+            return embedded_wh(self, inner)
+        if self.find_verb(inner) is not None and not (len(inner) <= 2 and not morph.can_be_verb(inner[-1])):
+            return self.parse(inner, mode)
+        return None

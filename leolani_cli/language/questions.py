@@ -1,0 +1,102 @@
+"""Questions: bringing wh- and yes/no questions into declarative order for the clause grammar."""
+
+from __future__ import annotations
+
+from leolani_cli.language import morphology as morph
+from leolani_cli.language.analysis import ASKED
+from leolani_cli.language.clauses import ClauseParser, Mode, RawTriple
+from leolani_cli.language.tokens import POSSESSIVE
+
+_PLACE_WH = ("where", "when")
+
+
+def wh_question(parser: ClauseParser, tokens: list[str]) -> list[RawTriple] | None:
+    """Parses "what do I like", "who likes me", "where is selene from"... (``?`` for the asked slot)."""
+    w = parser.w
+    wh = tokens[0]
+    rest = tokens[1:]
+    # "what day is ...", "which colour do you like": the wh phrase takes its noun
+    if wh in ("what", "which", "whose") and rest and not parser.is_aux(rest[0]) and not morph.can_be_verb(rest[0]):
+        rest = rest[1:]
+    if not rest:
+        return None
+    mode = Mode.WH_PLACE if wh == "where" else Mode.WH
+    place = wh in _PLACE_WH
+    first = rest[0]
+    if not parser.is_aux(first):
+        return parser.parse([ASKED] + rest, mode)  # "who likes me": the wh word is the subject
+    inverted = rest[1:]
+    if inverted and inverted[0] == "not":
+        parser.stance.negate()
+        inverted = inverted[1:]
+    if first in w["copulas"]:
+        if not inverted or inverted[0] in w["prepositions"] or morph.is_gerund(inverted[0]):
+            return parser.parse([ASKED] + rest, mode)  # "who is from mexico", "who is reading"
+        end = 1 if parser.is_pronoun(inverted[0]) and len(inverted) > 1 else parser.copular_subject_end(inverted)
+        if end is None:
+            # "what is a cat", "what is my favorite food": identity or attribute
+            return parser.parse(inverted + [first, ASKED], mode)
+        return parser.parse(inverted[:end] + [first] + inverted[end:], mode, place_wh=place)
+    if inverted and morph.can_be_verb(inverted[0]) and not parser.is_pronoun(inverted[0]) \
+            and not parser.is_determiner(inverted[0]) and morph.is_known(inverted[0]) \
+            and morph.verb_form(inverted[0]) in ("base", "past") and first in parser.g.modals:
+        return parser.parse([ASKED] + rest, mode)  # "who can sing"
+    end = parser.find_verb(inverted)
+    if end is None:
+        if first in w["perfect"] or first in w["do_support"]:
+            return parser.parse([ASKED] + rest, mode)  # "who has a cat": have is the main verb
+        return None
+    return parser.parse(inverted[:end] + [first] + inverted[end:], mode, place_wh=place)
+
+
+def embedded_wh(parser: ClauseParser, tokens: list[str]) -> list[RawTriple] | None:
+    """An embedded question: "(do you know) what a dog is", "(tell me) what is a dog"."""
+    if len(tokens) > 1 and parser.is_aux(tokens[1]):
+        return wh_question(parser, tokens)
+    rest = tokens[1:]
+    if not rest:
+        return None
+    if rest[-1] in parser.w["copulas"]:
+        mode = Mode.WH_PLACE if tokens[0] == "where" else Mode.WH
+        return parser.parse(rest + [ASKED], mode)
+    return parser.parse(rest, Mode.WH)
+
+
+def _possessed_end(parser: ClauseParser, tokens: list[str]) -> int:
+    """The end of a possessed noun phrase: "your best friend | selene"."""
+    i = 1
+    while i < len(tokens) and (tokens[i] in parser.w["attribute_adjectives"]
+                               or (morph.is_adjective(tokens[i]) and not morph.can_be_noun(tokens[i]))):
+        i += 1
+    i += 1
+    while i + 1 < len(tokens) and tokens[i] == POSSESSIVE:
+        i += 2
+    return min(i, len(tokens))
+
+
+def yes_no_question(parser: ClauseParser, tokens: list[str]) -> list[RawTriple] | None:
+    """Parses "do you like cats", "is your best friend Selene", "can a bird sing a song"."""
+    w = parser.w
+    first, inverted = tokens[0], tokens[1:]
+    if inverted and inverted[0] == "not":
+        parser.stance.negate()
+        inverted = inverted[1:]
+    if not inverted:
+        return None
+    if first in w["copulas"]:
+        if parser.is_pronoun(inverted[0]):
+            end = 1
+        else:
+            end = parser.copular_subject_end(inverted)
+            if end is None:
+                if parser.g.possessive_kind(inverted[0]) and inverted[0] not in ("mine", "yours"):
+                    end = _possessed_end(parser, inverted)
+                else:
+                    later = [i for i, t in enumerate(inverted) if i > 0 and (
+                        parser.g.possessive_kind(t) or t in w["determiners"])]
+                    end = later[0] if later else 1
+        return parser.parse(inverted[:end] + [first] + inverted[end:], Mode.YES_NO)
+    end = parser.find_verb(inverted)
+    if end is None:
+        return None
+    return parser.parse(inverted[:end] + [first] + inverted[end:], Mode.YES_NO)
