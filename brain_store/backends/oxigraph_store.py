@@ -133,6 +133,8 @@ def _open_store(path: Path, shown: str) -> Store:
     while True:
         try:
             return Store(str(path))
+        except RuntimeError as exc:  # RocksDB reports corruption this way
+            raise BrainCorrupt(f"cannot open brain {shown}: {str(exc).splitlines()[0]}") from exc
         except OSError as exc:
             message = str(exc)
             if "lock" not in message.lower():
