@@ -94,7 +94,7 @@ class ClauseParser:
             if self.is_aux(word):
                 agreeing = [c for c in candidates if self._agrees(tokens, c)]
                 return agreeing[0] if agreeing else k
-            if word in self.w["negations"] or word in self.w["fillers"]:
+            if word in self.w["negations"] or word in self.w["fillers"] or word in self.w["either"]:
                 continue
             if (word in self.w["prepositions"] or word in self.w["conjunctions"] or self.is_determiner(word)
                     or word == POSSESSIVE or self.is_pronoun(word) or word in self.w["wh_words"]):
@@ -104,7 +104,8 @@ class ClauseParser:
                 continue
             if not morph.can_be_verb(word) or not morph.is_known(word):
                 continue
-            subject = [t for t in tokens[:k] if t not in self.w["fillers"] and t not in self.w["negations"]]
+            subject = [t for t in tokens[:k] if t not in self.w["fillers"] and t not in self.w["negations"]
+                       and t not in self.w["either"]]
             if not subject or not self._noun_like(subject[-1]):
                 continue
             candidates.append(k)
@@ -159,6 +160,9 @@ class ClauseParser:
                 i += 1
             elif word in self.w["fillers"]:
                 i += 1
+            elif word in self.w["either"]:
+                self.stance.doubt(0.5, "either")
+                i += 1
             elif word in self.w["do_support"]:
                 j = self._next_content(tokens, i + 1)
                 if j < n and morph.can_be_verb(tokens[j]) and morph.verb_lemma(tokens[j]) == tokens[j]:
@@ -196,7 +200,7 @@ class ClauseParser:
                     return self._main(tokens, i, past)
                 if word in self.w["keep_forms"]:
                     return _VerbGroup(word, False, True, i + 1, past)
-                if morph.is_participle(word) and not (morph.is_adjective(word) and word in self.g.emotions):
+                if morph.is_participle(word) and word not in self.g.emotions and word not in self.g.certainty_adjectives:
                     return _VerbGroup(morph.verb_lemma(word), False, True, i + 1, past)
                 return _VerbGroup("be", True, False, i, past)
             else:
@@ -237,6 +241,9 @@ class ClauseParser:
                 k = len(tokens) - 1
             else:
                 return None
+        while k > 1 and (tokens[k - 1] in self.w["negations"] or tokens[k - 1] in self.w["fillers"]
+                         or tokens[k - 1] in self.w["either"] or tokens[k - 1] in self.g.certainty_adverbs):
+            k -= 1  # "bram never eats": the adverbs belong to the verb group
         subject_tokens, rest = tokens[:k], tokens[k:]
         group = self.verb_group(rest)
         if group is None:

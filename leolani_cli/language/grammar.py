@@ -73,6 +73,7 @@ class Grammar:
     templates: dict[str, Template]
     gap_questions: dict[str, dict[str, str]]
     predicates_out: dict[str, str]
+    noise_symbols: frozenset[str] = frozenset()
 
     def pronoun_kind(self, word: str) -> str | None:
         """The kind (``speaker``, ``robot``, ``male``...) of a personal pronoun, or None."""
@@ -294,4 +295,5 @@ def load_grammar(directory: Path | None = None) -> Grammar:
         templates=templates,
         gap_questions=gaps,
         predicates_out=predicates_out,
+        noise_symbols=_strings(path, text, lex.get("noise", {"symbols": []}), "symbols", "noise"),
     )

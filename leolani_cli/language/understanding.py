@@ -66,10 +66,13 @@ def _strip_openers(tokens: list[str], grammar: Grammar, context: Context, stance
     words = grammar.words
     while len(tokens) > 1 and (tokens[0] in words["interjections"] or tokens[0] in grammar.emotions
                                and tokens[0] not in grammar.pronouns.get("speaker", ())):
-        if tokens[0] in grammar.emotions and not morph.can_be_verb(tokens[0]):
+        if tokens[0] in grammar.emotions:
             stance.emotion = grammar.emotions[tokens[0]]
         if tokens[0] == "no" and tokens[1] == "longer":
             break
+        tokens = tokens[1:]
+    while len(tokens) > 1 and tokens[0] in grammar.certainty_adverbs:
+        stance.doubt(grammar.certainty_adverbs[tokens[0]], tokens[0])
         tokens = tokens[1:]
     robot = context.robot.lower()
     if len(tokens) > 2 and tokens[0] == robot and (
@@ -85,7 +88,12 @@ def _strip_openers(tokens: list[str], grammar: Grammar, context: Context, stance
 def _repair(tokens: list[str], grammar: Grammar) -> list[str]:
     # "are your from ...": a typed "your" that cannot be a determiner is "you"
     robot_possessives = grammar.possessives.get("robot", frozenset())
-    out = list(tokens)
+    out: list[str] = []
+    for token in tokens:
+        if token == "longer" and out and out[-1] == "no":
+            out[-1] = "not"  # "no longer": a negation
+        else:
+            out.append(token)
     for i, token in enumerate(out):
         if token == "your" and (i + 1 == len(out) or out[i + 1] in grammar.words["prepositions"]
                                 or out[i + 1] in grammar.words["auxiliaries"]) and "you" not in robot_possessives:
@@ -105,6 +113,8 @@ def analyse(text: str, context: Context) -> Analysis:
     grammar = load_grammar()
     if not isinstance(text, str):
         return Analysis("", Act.OTHER, rule="not-text")
+    if any(symbol in text for symbol in grammar.noise_symbols):
+        return Analysis(text, Act.OTHER, rule="noise")
     tokens, capitalised = tokenize(text, grammar)
     if not tokens:
         return Analysis(text, Act.OTHER, rule="empty")
@@ -134,7 +144,10 @@ def analyse(text: str, context: Context) -> Analysis:
     parser = ClauseParser(grammar, context, stance)
     first = tokens[0]
     wh = None
-    if first in grammar.words["wh_words"]:
+    if first == "how" and not (len(tokens) > 2 and tokens[1] in ("many", "much")):
+        raw = None  # "how old are you", "how are you": no triple in the lab's convention
+        parsed_act = Act.WH_QUESTION
+    elif first in grammar.words["wh_words"]:
         wh = first
         raw = wh_question(parser, tokens)
         parsed_act = Act.WH_QUESTION
