@@ -67,6 +67,7 @@ def test_malformed_import_changes_nothing(tmp_path):
 
 def test_import_of_a_missing_file_and_an_unknown_format(tmp_path):
     location = str(tmp_path / "brain")
+    _filled(location)
     assert run(["brain", "import", str(tmp_path / "none.trig"), "--brain", location]) == 4
     odd = tmp_path / "data.xyz"
     odd.write_text("x")
