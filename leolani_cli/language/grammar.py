@@ -16,6 +16,7 @@ ACTS = {
     "greeting", "farewell", "introduction", "confirmation", "denial", "correction",
     "knowledge-question", "statement", "wh-question", "verb-question", "other",
 }
+GAP_SLOTS = {"subject", "be", "be_past", "do", "possessive", "object"}
 EMOTIONS = {"ANGER", "DISGUST", "FEAR", "HAPPINESS", "SADNESS", "SURPRISE"}
 
 
@@ -230,6 +231,11 @@ def _load_replies(path: Path) -> tuple[dict[str, Template], dict[str, dict[str, 
         line = _line_of(text, predicate)
         if not isinstance(roles, dict) or not set(roles) <= {"subject", "object"}:
             raise GrammarError(path, line, f"gaps.{predicate}", "expected subject and/or object questions")
+        for question in roles.values():
+            slots = {f for _, f, _, _ in formatter.parse(str(question)) if f is not None}
+            if not slots <= GAP_SLOTS:
+                raise GrammarError(path, _line_of(text, str(question)) or line, f"gaps.{predicate}",
+                                   f"placeholder(s) {sorted(slots - GAP_SLOTS)} not in {sorted(GAP_SLOTS)}")
         gaps[predicate] = {k: str(v) for k, v in roles.items()}
     predicates = {str(k): str(v) for k, v in data.get("predicates", {}).items()}
     return templates, gaps, predicates
