@@ -1,0 +1,264 @@
+"""Answering questions from the brain, with sources (paper §4.IV: a question is a query)."""
+
+from __future__ import annotations
+
+from datetime import datetime
+
+from brain_store.model import Polarity
+
+from leolani_cli.dialogue.language import NO_OBJECT, join_names
+from leolani_cli.dialogue.memory import chats_per_partner
+from leolani_cli.dialogue.reactions import _latest_by_source
+
+ROBOT = "leolani"
+WH_BY_PREDICATE = {"be-from": "where", "live-in": "where", "born-in": "where", "work-at": "where"}
+PRONOUNS = {"female": ("she", "her"), "male": ("he", "him")}
+
+
+def _newest(answer) -> datetime:
+    return max((m.time or datetime.min) for m in answer.mentions) if answer.mentions else datetime.min
+
+
+class Answerer:
+    """Turns questions into brain queries and the results into lines."""
+
+    def __init__(self, controller) -> None:
+        self.ctl = controller
+
+    @property
+    def brain(self):
+        return self.ctl.brain
+
+    def say(self, template: str, /, **slots) -> str:
+        return self.ctl.speech.say(template, **slots)
+
+    def reply(self, analysis, speaker: str) -> list[str]:
+        """The lines answering a question; empty when it cannot be answered at all."""
+        self.ctl.beliefs.last_answer = []
+        act = analysis.act.value
+        if act == "knowledge-question" and analysis.topic:
+            handler = getattr(self, "_topic_" + analysis.topic.replace("-", "_"), None)
+            if handler is not None:
+                return handler(analysis, speaker)
+        triple = analysis.triple
+        if triple is None:
+            return []
+        s, p, o = triple.subject, triple.predicate, triple.object
+        if not s.asked and s.label == ROBOT and p == "see":
+            return self._seen(analysis, o)
+        if not s.asked and s.label == ROBOT and p == "know" and not o.asked:
+            return self._know_person(self.ctl.entity(o).label)
+        if s.asked or o.asked:
+            return self._wh(analysis, speaker)
+        return self._yes_no(analysis, speaker)
+
+    # --- claims ------------------------------------------------------------------------------
+
+    def _person_claims(self, subject, predicate, obj):
+        found = []
+        for answer in self.brain.answer(subject, predicate, obj):
+            if answer.object == NO_OBJECT and obj is not None:
+                continue
+            if any(m.source_kind == "person" for m in answer.mentions):
+                found.append(answer)
+        found.sort(key=_newest, reverse=True)
+        self.ctl.beliefs.last_answer = found
+        return found
+
+    def claim_lines(self, answer, speaker: str, prefix: str = "") -> list[str]:
+        """One claim with its sources: a fact when several agree, else who said it."""
+        latest = _latest_by_source(answer.mentions)
+        by_polarity: dict[Polarity, list[str]] = {}
+        for m in latest.values():
+            by_polarity.setdefault(m.perspective.polarity, []).append(m.source)
+        claim = lambda negative: self.ctl.claim_text(answer.subject, answer.predicate, answer.object,
+                                                     negative=negative, listener=speaker)
+        if len(by_polarity) > 1:
+            lines = []
+            for m in sorted(latest.values(), key=lambda m: m.time or datetime.min):
+                neg = m.perspective.polarity is Polarity.NEGATIVE
+                lines.append(self.say("value_says", claim=self._relative(claim(neg)), source=self._who(m.source, speaker, answer.subject)))
+            return lines
+        polarity, sources = next(iter(by_polarity.items()))
+        text = prefix + self._lower_first(claim(polarity is Polarity.NEGATIVE)) if prefix else claim(polarity is Polarity.NEGATIVE)
+        if len(sources) > 1:
+            return [self.say("answer_fact", claim=text)]
+        return [self.say("answer_said", claim=text, source=self._who(sources[0], speaker, answer.subject))]
+
+    @staticmethod
+    def _relative(text: str) -> str:
+        return text
+
+    @staticmethod
+    def _lower_first(text: str) -> str:
+        if text.startswith(("You ", "Rabbits")) or text[:1].islower():
+            return text[:1].lower() + text[1:]
+        first = text.split(" ", 1)[0]
+        return text[:1].lower() + text[1:] if first in ("You",) else text
+
+    @staticmethod
+    def _who(source: str, speaker: str, subject: str | None = None) -> str:
+        """The source as the listener hears it: "you" only when they spoke about themselves."""
+        own = source.casefold() == speaker.casefold()
+        return "you" if own and (subject is None or subject.casefold() == speaker.casefold()) else source
+
+    def _label(self, element) -> str | None:
+        return None if element.asked else self.ctl.entity(element).label
+
+    def _wh(self, analysis, speaker: str) -> list[str]:
+        t = analysis.triple
+        predicate = None if t.predicate in ("do", "") else t.predicate
+        subject, obj = self._label(t.subject), self._label(t.object)
+        found = self._person_claims(subject, predicate, obj)
+        if not found:
+            return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
+        lines = []
+        for answer in found:
+            lines += self.claim_lines(answer, speaker)
+        return lines
+
+    def _embedded(self, analysis, speaker: str) -> str:
+        t = analysis.triple
+        if t.subject.asked:
+            clause = self.ctl.claim_text("somebody", t.predicate, self._label(t.object) or NO_OBJECT, listener=speaker)
+            return "who" + clause[len("Somebody"):]
+        wh = analysis.wh or WH_BY_PREDICATE.get(t.predicate, "what")
+        clause = self.ctl.claim_text(self._label(t.subject), t.predicate if t.predicate != "do" else "do", NO_OBJECT,
+                                     listener=speaker)
+        return f"{wh} {self._lower_first(clause)}"
+
+    def _yes_no(self, analysis, speaker: str) -> list[str]:
+        t = analysis.triple
+        found = self._person_claims(self._label(t.subject), t.predicate, self._label(t.object))
+        if not found:
+            clause = self.ctl.claim_text(self._label(t.subject), t.predicate, self._label(t.object), listener=speaker)
+            return [self.say("answer_unknown", question="whether " + self._lower_first(clause))]
+        answer = found[0]
+        yes = answer.polarity is Polarity.POSITIVE
+        return self.claim_lines(answer, speaker, prefix="Yes, " if yes else "No, ")
+
+    # --- perception --------------------------------------------------------------------------
+
+    def _seen(self, analysis, obj) -> list[str]:
+        from leolani_cli.dialogue.language import asked_kind, with_article
+
+        if not obj.asked:
+            label = obj.label
+            found = self.brain.seen(label)
+            return [self.say("have_seen" if found else "never_seen", label=label)]
+        kind = asked_kind(analysis.utterance, self.brain.ontology)
+        objects = self.brain.seen(kind) if kind else self.brain.seen()
+        objects.sort(key=lambda o: o.last_seen or datetime.min, reverse=True)
+        labels: list[str] = []
+        for o in objects:
+            if o.label.casefold() not in {l.casefold() for l in labels}:
+                labels.append(o.label)
+        if not labels:
+            return [self.say("saw_nothing", kind=kind or "thing")]
+        return [self.say("saw_list", things=join_names([with_article(l) for l in labels]))]
+
+    # --- knowledge questions -----------------------------------------------------------------
+
+    def _pronouns(self, name: str) -> tuple[str, str]:
+        from leolani_cli.dialogue.controller import guess_gender
+
+        gender = self.ctl.beliefs.genders.get(name) or guess_gender(name)
+        return PRONOUNS.get(gender or "", (name, name))
+
+    def _know_person(self, name: str) -> list[str]:
+        subject, obj = self._pronouns(name)
+        self.ctl.beliefs.mention(name, person=True)
+        if self.brain.is_friend(name):
+            return [self.say("know_friend", object=obj, subject=subject)]
+        if self.brain.knows(name):
+            return [self.say("know_heard_of", name=name, object=obj)]
+        return [self.say("know_not", name=name)]
+
+    def _topic_person(self, analysis, speaker: str) -> list[str]:
+        return self._know_person(self._person(analysis))
+
+    def _person(self, analysis) -> str:
+        name = analysis.person or (analysis.triple.object.label if analysis.triple else "")
+        known = self.ctl.beliefs.faces.get(name.casefold())
+        return known or " ".join(w[:1].upper() + w[1:] for w in name.split())
+
+    def _topic_trust(self, analysis, speaker: str) -> list[str]:
+        name = self._person(analysis)
+        self.ctl.beliefs.mention(name, person=True)
+        trust = self.brain.trust(name)
+        _, obj = self._pronouns(name)
+        if trust.claims == 0:
+            return [self.say("no_word_from", name=name)]
+        if trust.value > 0.5 and not (trust.conflicts or trust.denied_by_others):
+            return [self.say("believe", object=obj)]
+        reasons = []
+        if trust.denied_by_others:
+            reasons.append(f"others denied {self.ctl.speech.count(trust.denied_by_others, 'thing')} {obj if obj != name else name} said")
+        if trust.conflicts:
+            reasons.append(f"{self.ctl.speech.count(trust.conflicts, 'claim')} conflict with what others said")
+        if trust.uncertain:
+            reasons.append(f"{obj if obj != name else name} was not sure {trust.uncertain} times")
+        return [self.say("doubt", object=obj, reason=join_names(reasons) or "I do not know enough")]
+
+    def _topic_count_people(self, analysis, speaker: str) -> list[str]:
+        return [self.say("count_people", count=self.ctl.speech.count(len(self.brain.friends()), "person"))]
+
+    def _topic_count_from(self, analysis, speaker: str) -> list[str]:
+        place = analysis.place or ""
+        people = set(self.brain.people_from(place)) | set(self.brain.people_from("the " + place))
+        label = self.brain.entity_label(place) if self.brain.knows(place) else " ".join(w[:1].upper() + w[1:] for w in place.split())
+        if not people:
+            return [self.say("count_from_none", place=label)]
+        return [self.say("count_from", count=self.ctl.speech.count(len(people), "person"), place=label)]
+
+    def _topic_friends(self, analysis, speaker: str) -> list[str]:
+        friends = [("you" if f.casefold() == speaker.casefold() else f) for f in self.brain.friends()]
+        friends.sort(key=lambda f: (f == "you", f.casefold()))
+        if not friends:
+            return [self.say("friends_none")]
+        return [self.say("friends_list", names=join_names(friends))]
+
+    def _topic_about(self, analysis, speaker: str) -> list[str]:
+        name = self._person(analysis)
+        found = self._person_claims(name, None, None)
+        if not found:
+            return [self.say("about_nothing", name=name)]
+        lines = []
+        for answer in found:
+            lines += self.claim_lines(answer, speaker)
+        return lines
+
+    def _topic_told_me(self, analysis, speaker: str) -> list[str]:
+        lines = []
+        told = self.brain.told_by(speaker)
+        self.ctl.beliefs.last_answer = told
+        for answer in told:
+            if answer.subject.startswith("#") or answer.subject.startswith("object-"):
+                continue
+            own = [m for m in answer.mentions if m.source.casefold() == speaker.casefold()]
+            if not own:
+                continue
+            latest = max(own, key=lambda m: m.time or datetime.min)
+            negative = latest.perspective.polarity is Polarity.NEGATIVE
+            text = self.ctl.claim_text(answer.subject, answer.predicate, answer.object, negative=negative, listener=speaker)
+            lines.append(self.say("told_about_other", claim=self._lower_first(text)))
+        return lines or [self.say("told_me_nothing")]
+
+    def _topic_count_things(self, analysis, speaker: str) -> list[str]:
+        return [self.say("count_things", count=self.ctl.speech.count(self.brain.stats().claims, "thing"))]
+
+    def _topic_talked_to(self, analysis, speaker: str) -> list[str]:
+        names = [("you" if n.casefold() == speaker.casefold() else n) for n in chats_per_partner(self.brain)]
+        names.sort(key=lambda n: (n == "you", n.casefold()))
+        if not names:
+            return [self.say("talked_to_nobody")]
+        return [self.say("talked_to", names=join_names(names))]
+
+    def _topic_likes(self, analysis, speaker: str) -> list[str]:
+        found = self._person_claims(ROBOT, "like", None)
+        if not found:
+            return [self.say("likes_nothing")]
+        lines = []
+        for answer in found:
+            lines += self.claim_lines(answer, speaker)
+        return lines

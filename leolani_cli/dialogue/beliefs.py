@@ -1,0 +1,102 @@
+"""The controller's beliefs (what is sensed, understood and remembered) and its plan library."""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+
+class Intention(str, enum.Enum):
+    """The plan library (paper §4.II): what the robot can set out to do next."""
+
+    LOOK_FOR_PERSON = "look for a person to talk to"
+    MEET_NEW_PERSON = "meet a new person"
+    GREET_KNOWN_PERSON = "greet a known person"
+    DETECT_OBJECTS = "detect objects"
+    ASK = "converse: ask a question"
+    STATE = "converse: state a fact"
+    LISTEN = "converse: listen to the talker"
+    REPLY = "converse: reply to a question"
+
+
+class Desire(str, enum.Enum):
+    """What the robot wants: it is hungry for social knowledge."""
+
+    LEARN_ABOUT_PEOPLE = "learn about the people she meets (name, origin, profession, interests)"
+    RESOLVE_CONFLICTS = "resolve conflicts and uncertainty in what she was told"
+    SHARE_PERCEPTIONS = "share what she perceived"
+    ANSWER = "answer what she is asked, with her sources"
+
+
+@dataclass
+class Face:
+    """A face in view: who it really is (the transcript's NAME) and whom the robot takes it for."""
+
+    face: str
+    identity: str | None
+    chat: int | None = None
+
+
+@dataclass
+class PendingName:
+    """A name heard with low confidence, waiting for the person to confirm it."""
+
+    face: str
+    name: str
+
+
+@dataclass
+class ActiveIntention:
+    """The intention now active, with the desire it serves and the belief that triggered it."""
+
+    intention: Intention
+    desire: Desire | None = None
+    reason: str = ""
+
+
+@dataclass
+class Beliefs:
+    """What the robot holds true right now, besides what is in the brain.
+
+    Args:
+        in_view: faces in the camera's view, by the transcript's NAME, in order of arrival.
+        faces: the face recogniser's memory: face NAME to the person's name it knows it by.
+        sightings: objects seen in this session (object id to label), most recent last.
+        pending_sightings: objects seen while nobody was there to tell.
+        shared: which objects were shared with whom (person name to object ids).
+        recent_people: people mentioned recently, most recent last (for he and she).
+        recent_entities: other things mentioned recently, most recent last (for it and that).
+        greeted: the people greeted in this session.
+        last_analysis: the last utterance as understood.
+        last_answer: the claims behind the last answer (for /why).
+        last_statement: the last statement captured (for "yes, you are right").
+    """
+
+    in_view: dict[str, Face] = field(default_factory=dict)
+    faces: dict[str, str] = field(default_factory=dict)
+    sightings: dict[str, str] = field(default_factory=dict)
+    pending_sightings: list[str] = field(default_factory=list)
+    shared: dict[str, set[str]] = field(default_factory=dict)
+    recent_people: list[str] = field(default_factory=list)
+    recent_entities: list[str] = field(default_factory=list)
+    greeted: list[str] = field(default_factory=list)
+    session_chats: dict[str, list[int]] = field(default_factory=dict)
+    turns: dict[int, int] = field(default_factory=dict)
+    pending_name: PendingName | None = None
+    last_analysis: object | None = None
+    last_answer: list = field(default_factory=list)
+    last_statement: tuple | None = None
+    genders: dict[str, str] = field(default_factory=dict)
+    met: list[str] = field(default_factory=list)
+
+    def mention(self, label: str, person: bool) -> None:
+        target = self.recent_people if person else self.recent_entities
+        folded = label.casefold()
+        for existing in list(target):
+            if existing.casefold() == folded:
+                target.remove(existing)
+        target.append(label)
+        del target[:-8]
+
+    def people_in_view(self) -> list[str]:
+        return [f.identity for f in self.in_view.values() if f.identity]

@@ -1,0 +1,229 @@
+"""The one place the dialogue layer meets the language layer (understanding and phrasing).
+
+`understand` hands an utterance to the grammar (`leolani_cli.language`); `Speech` phrases the
+controller's replies from the templates in ``replies.toml`` beside this module and realises claims
+from the brain as English ("Bram likes romantic movies", "Rabbits bite", "You are from the
+Netherlands"). When the grammar's own Phraser offers these phrasings, this adapter is where they
+are wired in.
+"""
+
+from __future__ import annotations
+
+import random
+import string
+import tomllib
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+REPLIES_FILE = Path(__file__).with_name("replies.toml")
+# The object of a claim without one ("rabbits bite"): the brain needs an object entity.
+NO_OBJECT = "unspecified"
+_SMALL_WORDS = {"the", "of", "and", "de", "van", "der", "den", "la", "le", "von"}
+
+
+class RepliesError(ValueError):
+    """The replies file is malformed; the message names the file, line and template."""
+
+
+@dataclass(frozen=True)
+class ReplyTemplate:
+    name: str
+    alternatives: tuple[str, ...]
+    slots: frozenset[str]
+
+
+def _line_of(text: str, needle: str) -> int:
+    for number, line in enumerate(text.splitlines(), start=1):
+        if needle in line:
+            return number
+    return 0
+
+
+@lru_cache(maxsize=4)
+def load_replies(path: Path = REPLIES_FILE) -> dict[str, ReplyTemplate]:
+    """Reads and validates the reply templates.
+
+    Raises:
+        RepliesError: the file cannot be read or a template is malformed.
+    """
+    try:
+        text = path.read_text(encoding="utf-8")
+        data = tomllib.loads(text)
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise RepliesError(f"{path.name}: {exc}") from exc
+    formatter = string.Formatter()
+    templates = {}
+    for name, body in data.items():
+        line = _line_of(text, f"[{name}]")
+        alternatives = body.get("text") if isinstance(body, dict) else None
+        if isinstance(alternatives, str):
+            alternatives = [alternatives]
+        if not isinstance(alternatives, list) or not alternatives or not all(isinstance(a, str) for a in alternatives):
+            raise RepliesError(f"{path.name}:{line}: template {name!r}: text must be a string or a list of strings")
+        slots: set[str] = set()
+        for alternative in alternatives:
+            try:
+                slots |= {f for _, f, _, _ in formatter.parse(alternative) if f is not None}
+            except ValueError as exc:
+                raise RepliesError(f"{path.name}:{line}: template {name!r}: {exc}") from exc
+        templates[name] = ReplyTemplate(name, tuple(alternatives), frozenset(slots))
+    return templates
+
+
+def understand(text: str, context):
+    """The grammar's analysis of one utterance (`leolani_cli.language.understand`)."""
+    from leolani_cli.language import understand as grammar_understand
+
+    return grammar_understand(text, context)
+
+
+def make_context(**fields):
+    """The grammar's `Context` for the next utterance."""
+    from leolani_cli.language.analysis import Context
+
+    return Context(**fields)
+
+
+def _morph():
+    from leolani_cli.language import morphology
+
+    return morphology
+
+
+def display_label(label: str, proper: bool) -> str:
+    """A label as it is written in English: names and places capitalised ("the Netherlands")."""
+    label = label.replace("-", " ").strip()
+    if not proper:
+        return label
+    words = label.split()
+    return " ".join(w if (w in _SMALL_WORDS and i < len(words) - 1) else w[:1].upper() + w[1:] for i, w in enumerate(words))
+
+
+def join_names(names: Sequence[str]) -> str:
+    """``a``, ``a and b``, ``a, b and c``."""
+    names = list(names)
+    if len(names) <= 1:
+        return "".join(names)
+    return ", ".join(names[:-1]) + " and " + names[-1]
+
+
+class Speech:
+    """Phrases the controller's replies: named templates and claims as English.
+
+    Args:
+        seed: the seed for choosing among alternative phrasings.
+        templates: the reply templates (the packaged ``replies.toml`` by default).
+    """
+
+    def __init__(self, seed: int = 0, templates: dict[str, ReplyTemplate] | None = None) -> None:
+        self.rng = random.Random(seed)
+        self.templates = templates if templates is not None else load_replies()
+
+    def reseed(self, seed: int) -> None:
+        self.rng = random.Random(seed)
+
+    def say(self, template_name: str, /, **slots: object) -> str:
+        """The template ``name`` with its slots filled.
+
+        Raises:
+            KeyError: no such template, or a slot is missing.
+        """
+        name = template_name
+        template = self.templates[name]
+        missing = template.slots - set(slots)
+        if missing:
+            raise KeyError(f"template {name!r} needs {sorted(missing)}")
+        choice = template.alternatives[0] if len(template.alternatives) == 1 else self.rng.choice(template.alternatives)
+        return choice.format(**slots)
+
+    def has(self, name: str) -> bool:
+        return name in self.templates
+
+    # --- claims as English ---------------------------------------------------------------------
+
+    def count(self, n: int, noun: str) -> str:
+        """``1 person``, ``2 people``, ``3 things``."""
+        return f"{n} {noun if n == 1 else _morph().plural(noun)}"
+
+    def claim(
+        self,
+        subject: str,
+        predicate: str,
+        obj: str,
+        *,
+        negative: bool = False,
+        listener: str | None = None,
+        robot: str = "leolani",
+        kind: Callable[[str], bool] = lambda label: False,
+        proper: Callable[[str], bool] = lambda label: False,
+    ) -> str:
+        """A claim as an English clause, relative to who listens ("you") and the robot ("I").
+
+        Args:
+            subject: the subject's label.
+            predicate: the predicate in the lab's convention (``be-from``, ``like``).
+            obj: the object's label (`NO_OBJECT` for none).
+            negative: the claim is denied.
+            listener: the person spoken to.
+            robot: the robot's label.
+            kind: tells whether a label names a kind of thing ("rabbit"), said in the plural.
+            proper: tells whether a label is a name or a place, capitalised.
+        """
+        morph = _morph()
+        person, plural = 3, False
+        s = subject.casefold()
+        if listener and s == listener.casefold():
+            subject_text, person = "you", 2
+        elif s == robot.casefold():
+            subject_text, person = "I", 1
+        elif kind(subject):
+            subject_text, plural = morph.plural(display_label(subject, False)), True
+        else:
+            subject_text = display_label(subject, proper(subject))
+        verb, *particles = predicate.split("-") if predicate else ["be"]
+        verb_text = self._verb(verb, person, plural, negative)
+        if obj == NO_OBJECT or not obj:
+            object_text = ""
+        elif listener and obj.casefold() == listener.casefold():
+            object_text = "you"
+        elif obj.casefold() == robot.casefold():
+            object_text = "me"
+        elif kind(obj) and verb != "be":
+            object_text = morph.plural(display_label(obj, False))
+        else:
+            object_text = display_label(obj, proper(obj))
+        words = [subject_text, verb_text, *particles, object_text]
+        clause = " ".join(w for w in words if w)
+        return clause[:1].upper() + clause[1:]
+
+    def _verb(self, verb: str, person: int, plural: bool, negative: bool) -> str:
+        morph = _morph()
+        if verb == "be":
+            form = "am" if person == 1 else "are" if person == 2 or plural else "is"
+            return f"{form} not" if negative else form
+        third = person == 3 and not plural
+        if negative:
+            return f"{'does' if third else 'do'} not {verb}"
+        return morph.third_person(verb) if third else verb
+
+
+def with_article(noun: str) -> str:
+    """``a rabbit``, ``an elephant``."""
+    return _morph().with_article(noun.replace("-", " "))
+
+
+def asked_kind(utterance: str, ontology) -> str | None:
+    """The kind a which/what question asks about ("what animals did you see": animal), or None.
+
+    The grammar does not report the noun of a ``what NOUN`` question yet; until it does, the
+    noun right after the question word is looked up in the ontology.
+    """
+    words = [w.strip("?!.,").lower() for w in utterance.split()]
+    if len(words) >= 2 and words[0] in ("what", "which"):
+        singular = _morph().singular(words[1])
+        cls = ontology.class_for_label(singular)
+        if cls:
+            return cls
+    return None

@@ -1,0 +1,90 @@
+"""What Leolani says after she is told something: her thoughts (conflicts, novelty, overlaps) voiced.
+
+The brain computes the thoughts (`brain_store.Thoughts`); this module decides which are worth
+saying, in the order the paper's dialogues show: a conflict first ("I am surprised."), then what
+she already knew, then what the claim tells her about the people she knows.
+"""
+
+from __future__ import annotations
+
+from datetime import datetime
+
+from brain_store.model import Polarity
+
+from leolani_cli.dialogue.language import NO_OBJECT, join_names
+
+
+def _latest_by_source(mentions) -> dict[str, object]:
+    latest: dict[str, object] = {}
+    for m in sorted(mentions, key=lambda m: m.time or datetime.min):
+        if m.source_kind == "person":
+            latest[m.source.casefold()] = m
+    return latest
+
+
+def other_values(ctl, subject: str, predicate: str, obj: str, speaker: str) -> list[tuple[str, list[str], datetime]]:
+    """Other values of the subject's predicate that another source asserts, each with its sources.
+
+    For one-valued predicates these are the brain's cardinality conflicts; for others (the paper's
+    "Bram likes romantic movies, says Lenka") what another person said the subject has.
+    """
+    values = []
+    others = False
+    for answer in ctl.brain.answer(subject, predicate, None):
+        latest = _latest_by_source(answer.mentions)
+        sources = [m.source for m in latest.values() if m.perspective.polarity is Polarity.POSITIVE]
+        if not sources or answer.object == NO_OBJECT:
+            continue
+        first = min((m.time or datetime.min) for m in latest.values())
+        values.append((answer.object, sources, first))
+        if answer.object.casefold() != obj.casefold() and any(s.casefold() != speaker.casefold() for s in sources):
+            others = True
+    if not others:
+        return []
+    values.sort(key=lambda v: v[2])
+    return values
+
+
+def react_to_statement(ctl, statement, thoughts, speaker: str) -> list[str]:
+    """The lines Leolani says about one captured claim (often none: she listens)."""
+    say = ctl.speech.say
+    triple = statement.triple
+    s, p, o = triple.subject.label, triple.predicate, triple.object.label
+    negative = statement.perspective.polarity is Polarity.NEGATIVE
+    if not negative:
+        conflict = other_values(ctl, s, p, o, speaker)
+        if conflict:
+            lines = [say("surprised")]
+            for value, sources, _ in conflict:
+                for source in sources:
+                    lines.append(say("value_says", claim=ctl.claim_text(s, p, value), source=source))
+            return lines
+    denials = [m for m in thoughts.negation_conflicts if m.source_kind == "person"
+               and m.source.casefold() != speaker.casefold()]
+    if denials:
+        lines = [say("surprised")]
+        latest = _latest_by_source(list(thoughts.negation_conflicts) + list(thoughts.statement_novelty))
+        for m in sorted(latest.values(), key=lambda m: m.time or datetime.min):
+            if m.source.casefold() == speaker.casefold():
+                continue
+            neg = m.perspective.polarity is Polarity.NEGATIVE
+            lines.append(say("value_says", claim=ctl.claim_text(s, p, o, negative=neg), source=m.source))
+        lines.append(say("value_says", claim=ctl.claim_text(s, p, o, negative=negative), source=speaker))
+        return lines
+    same = [m for m in thoughts.statement_novelty if m.source_kind == "person"
+            and m.perspective.polarity is statement.perspective.polarity]
+    if same:
+        others = sorted({m.source for m in same if m.source.casefold() != speaker.casefold()}, key=str.casefold)
+        if others:
+            return [say("heard_before_from", sources=join_names(others))]
+        return [say("heard_before_self")]
+    if p == "be-from" and not negative and s.casefold() == speaker.casefold():
+        people = ctl.brain.people_from(o)
+        place = ctl.brain.entity_label(o)
+        if len(people) == 1 and speaker not in ctl.beliefs.met:
+            return [say("first_from_place", place=place)]
+        return [say("know_from_place", count=ctl.speech.count(len(people), "person"), place=place)]
+    subject_is_person = "person" in triple.subject.types or ctl.brain.is_friend(s)
+    if subject_is_person and s.casefold() not in (speaker.casefold(), "leolani"):
+        return [say("told_about_other", claim=ctl.claim_text(s, p, o, negative=negative, listener=speaker))]
+    return []

@@ -1,0 +1,148 @@
+"""Replaying a transcript on a fresh brain and comparing what the robot says (TRANSCRIPTS.md)."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from leolani_cli.dialogue.clock import TranscriptClock
+from leolani_cli.dialogue.events import INPUTS, Comment, Expect, Lenient, Says, SetDate
+from leolani_cli.dialogue.transcript import Transcript, read_transcript
+
+_QUOTES = str.maketrans({"\u2018": "'", "\u2019": "'", "\u201c": '"', "\u201d": '"', "\u00b4": "'", "\u0060": "'"})
+
+
+def normalise(text: str) -> str:
+    """Case folded, white space runs made one space, typographic quotes straight, final . ! ? dropped."""
+    text = " ".join(text.translate(_QUOTES).split()).casefold()
+    return re.sub(r"[.!?]+$", "", text).rstrip()
+
+
+def matches(expect: Expect, said: str) -> bool:
+    if expect.pattern:
+        return bool(re.fullmatch(expect.text, said.strip(), re.IGNORECASE)) or bool(
+            re.fullmatch(expect.text, normalise(said), re.IGNORECASE))
+    return normalise(expect.text) == normalise(said)
+
+
+@dataclass
+class Block:
+    """One input line (or the start of the file) with the robot lines expected and said after it."""
+
+    line: int  # the input's line number; 0 for lines before any input
+    input_text: str
+    expected: list[Expect] = field(default_factory=list)
+    said: list[str] = field(default_factory=list)
+    lenient: bool = False
+
+    def passes(self) -> bool:
+        if not self.lenient:
+            return len(self.expected) == len(self.said) and all(matches(e, s) for e, s in zip(self.expected, self.said))
+        position = 0
+        for expect in self.expected:
+            while position < len(self.said) and not matches(expect, self.said[position]):
+                position += 1
+            if position == len(self.said):
+                return False
+            position += 1
+        return True
+
+
+@dataclass
+class ReplayResult:
+    path: str
+    title: str
+    blocks: list[Block]
+
+    @property
+    def passed(self) -> bool:
+        return all(b.passes() for b in self.blocks)
+
+    def diff(self) -> list[str]:
+        """For each failing block: where it is, then ``-`` expected and ``+`` said lines."""
+        out = []
+        for block in self.blocks:
+            if block.passes():
+                continue
+            where = f"{self.path}:{block.line}" if block.line else f"{self.path}:1"
+            out.append(f"{where}: after {block.input_text!r}" if block.line else f"{where}: before any input")
+            for expect in block.expected:
+                mark = "L~" if expect.pattern else "L:"
+                out.append(f"  - {expect.line}: {mark} {expect.text}")
+            for said in block.said:
+                out.append(f"  + L: {said}")
+        return out
+
+
+def _input_text(text_lines: list[str], line: int) -> str:
+    return text_lines[line - 1].strip() if 0 < line <= len(text_lines) else ""
+
+
+def run_transcript(transcript: Transcript, brain=None, seed: int = 0) -> ReplayResult:
+    """Runs a transcript on a brain (a fresh memory brain by default) and collects every block."""
+    from brain_store import open_brain
+
+    from leolani_cli.dialogue.controller import Controller
+    from leolani_cli.dialogue.language import Speech
+
+    brain = brain or open_brain("memory:")
+    clock = TranscriptClock()
+    controller = Controller(brain, clock, Speech(seed))
+    lenient = False
+    blocks = [Block(0, "", lenient=False)]
+    for item in transcript.lines:
+        clock.tick()
+        if isinstance(item, Comment):
+            continue
+        if isinstance(item, SetDate):
+            clock.set(item.time)
+            continue
+        if isinstance(item, Lenient):
+            lenient = True
+            blocks[-1].lenient = True
+            continue
+        if isinstance(item, Expect):
+            blocks[-1].expected.append(item)
+            continue
+        if isinstance(item, INPUTS):
+            block = Block(item.line, _input_text(transcript.text_lines, item.line), lenient=lenient)
+            block.said = controller.handle(item)
+            blocks.append(block)
+            continue
+        controller.apply(item)
+    return ReplayResult(transcript.path, transcript.title, blocks)
+
+
+def replay_file(path: str) -> ReplayResult:
+    """Reads and replays one transcript file.
+
+    Raises:
+        TranscriptError: the file cannot be read or has a malformed line.
+    """
+    return run_transcript(read_transcript(path))
+
+
+def updated_text(transcript: Transcript, result: ReplayResult) -> str:
+    """The transcript's text with the robot lines of failing blocks replaced by what was said."""
+    drop: set[int] = set()
+    insert_at: dict[int, list[str]] = {}
+    for block in result.blocks:
+        if block.passes():
+            continue
+        old = [e.line for e in block.expected]
+        drop.update(old)
+        anchor = old[0] if old else block.line
+        new = [f"L: {s}" for s in block.said]
+        if old:
+            insert_at.setdefault(anchor, []).extend(new)
+        else:
+            insert_at.setdefault(-anchor, []).extend(new)  # after the input line
+    out: list[str] = []
+    for number, text in enumerate(transcript.text_lines, start=1):
+        if number in insert_at:
+            out.extend(insert_at[number])
+        if number not in drop:
+            out.append(text)
+        if -number in insert_at:
+            out.extend(insert_at[-number])
+    return "\n".join(out) + "\n"
