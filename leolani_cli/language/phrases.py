@@ -51,8 +51,8 @@ def resolve_pronoun(kind: str, word: str, context: Context) -> str | None:
         matching = [p for p in people if context.genders.get(p) in (None, kind)]
         return (matching or people or [None])[-1]
     if kind == "thing":
-        return (list(context.in_view) + list(context.recent_entities) or [None])[-1] if (
-            context.recent_entities or context.in_view) else None
+        things = list(context.in_view) + list(context.recent_entities)  # the last mentioned thing first
+        return things[-1] if things else None
     if kind == "demonstrative":
         things = list(context.recent_entities) + list(context.in_view)
         return things[-1] if things else None

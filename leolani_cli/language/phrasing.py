@@ -52,7 +52,7 @@ class Phraser:
         """The names of every template."""
         return sorted(self.grammar.templates)
 
-    def say(self, name: str, **params: Any) -> str:
+    def say(self, name: str, /, **params: Any) -> str:
         """Renders the template `name` with its parameters (one alternative, chosen by the rng).
 
         Raises:

@@ -10,6 +10,10 @@ _SENTIMENT_VERBS = ("like", "love", "hate", "enjoy", "prefer", "dislike", "adore
 _PLACE_PREDICATES = ("be-from", "live-in", "work-at", "work-in", "born-in", "be-in", "be-at", "come-from", "go-to")
 
 
+def _clean(label: str) -> str:
+    return " ".join(str(label).split())
+
+
 class Surface:
     """Builds English relative to one speaker (the speaker is "you", the robot "I")."""
 
@@ -75,7 +79,9 @@ class Surface:
 
     def noun_phrase(self, label: str, article: bool = False, plural: bool = False) -> str:
         """A label as a noun phrase: names capitalised, owners relative to the speaker."""
-        label = label.lower().strip()
+        label = _clean(label).lower()
+        if not label:
+            return "something"
         owner, rest = self._split_owner(label)
         if owner is not None:
             return f"{self.possessive(owner)} {rest.replace('-', ' ')}".strip()
@@ -138,7 +144,7 @@ class Surface:
 
     def subject_phrase(self, subject: str) -> tuple[str, bool]:
         """The subject and whether it is plural; a bare common noun is generic ("Rabbits bite")."""
-        subject = subject.lower()
+        subject = _clean(subject).lower() or "someone"
         if subject in (self.speaker, self.robot):
             return self.person(subject, "subject"), subject == self.speaker
         if " and " in subject:
@@ -154,6 +160,7 @@ class Surface:
     def clause(self, subject: str, predicate: str, obj: str, polarity: int = 1, certainty: float = 1.0,
                tense: str = "present", speaker_relative: bool = True) -> str:
         """A claim as a clause: "Bram likes rabbits", "you are from Serbia", "I saw a cat"."""
+        subject, obj, predicate = _clean(subject) or "someone", _clean(obj), _clean(predicate) or "be"
         if self._attribute(predicate) and predicate not in self.g.predicates_out:
             owner = self.possessive(subject)
             attribute = predicate.replace("-", " ")
@@ -197,7 +204,7 @@ class Surface:
     def denial(self, subject: str, predicate: str, obj: str) -> str:
         """The short denial "he is not" / "Bram does not"."""
         gender = self.genders.get(subject.lower())
-        pronoun = {"male": "he", "female": "she"}.get(gender or "")
+        pronoun = None if subject.lower() in (self.speaker, self.robot) else {"male": "he", "female": "she"}.get(gender or "")
         subject_text, plural = self.subject_phrase(subject)
         person = self._grammatical_person(subject.lower(), plural)
         verb, _ = self._verb_and_particle(predicate)
@@ -210,6 +217,7 @@ class Surface:
 
     def embedded_question(self, subject: str, predicate: str, obj: str, wh: str | None = None) -> str:
         """"where Bram is from", "what you like", "who lives in Paris"."""
+        subject, predicate, obj = _clean(subject) or "someone", _clean(predicate) or "be", _clean(obj)
         if subject == "?":
             wh = wh or "who"
             verb, particle = self._verb_and_particle(predicate)

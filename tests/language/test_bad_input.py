@@ -1,0 +1,48 @@
+"""Bad input never raises: the act is "other" and the reply is graceful."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from leolani_cli.language import Act, Context, Phraser
+from leolani_cli.language.understanding import analyse
+
+BAD = ["", "   \t\n", "?!...,;", "a" * 10_000, "🙂🙂🙂", "привет как дела", "你好吗",
+       "SELECT ?s WHERE { ?s ?p ?o }", "'; DROP TABLE claims; --", '"unbalanced', "'''", "\x00\x01"]
+
+
+@pytest.mark.parametrize("text", BAD)
+def test_bad_input_is_other_and_gets_a_graceful_reply(text):
+    analysis = analyse(text, Context())
+    assert analysis.act is Act.OTHER
+    assert Phraser(random.Random(0)).answer(analysis, [], speaker="lenka")
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.text(max_size=200))
+def test_random_text_never_breaks_the_parser_or_the_generator(text):
+    analysis = analyse(text, Context(speaker="lenka", recent_people=("bram",), in_view=("cat",)))
+    reply = Phraser(random.Random(0)).answer(analysis, [], speaker="lenka")
+    assert isinstance(reply, str) and reply
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.sampled_from(["I", "you", "my", "sister", "like", "cats", "and", "not", "is", "from",
+                                 "what", "who", "do", "the", "a", "'s", "to", "can", "Bram", "think", "that",
+                                 "where", "never", "been", "going"]), max_size=12))
+def test_random_word_salad_never_breaks_the_parser(words):
+    analysis = analyse(" ".join(words), Context())
+    for triple in analysis.triples:
+        assert isinstance(triple.predicate, str)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.text(min_size=0, max_size=30), st.sampled_from(["be-from", "like", "live-in", "name", "see", "bite"]),
+       st.text(max_size=30), st.integers(-1, 1))
+def test_random_labels_never_break_the_claim_phrasing(subject, predicate, obj, polarity):
+    text = Phraser(random.Random(0)).claim(subject or "x", predicate, obj, speaker="lenka", polarity=polarity or 1)
+    assert isinstance(text, str)
