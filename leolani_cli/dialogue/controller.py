@@ -152,7 +152,7 @@ class Controller:
             question = self._gap_question(name)
             if question:
                 self._intend(Intention.ASK, Desire.LEARN_ABOUT_PEOPLE, f"knows nothing about {name} yet")
-                lines.append(self.speech.say("ask_gap_vocative", person=name, question=question))
+                lines.append(self.speech.say("ask_gap_vocative", person=name, question=question[:1].lower() + question[1:]))
         return lines
 
     def _known_about(self, name: str) -> bool:
@@ -409,6 +409,19 @@ class Controller:
         """A claim as English, relative to the listener ("you") and the robot ("I")."""
         return self.speech.claim(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
                                  kind=self.is_kind, proper=self.is_proper)
+
+    def ask(self, question: str, speaker: str) -> tuple[list[str], object]:
+        """Answers one question without a conversation around it (``leolani query``).
+
+        Returns:
+            The reply lines and the analysis; no lines when the text is not a question.
+        """
+        analysis = self._analyse(question, speaker)
+        self.beliefs.last_analysis = analysis
+        if analysis.act.value not in ("wh-question", "verb-question", "knowledge-question"):
+            return [], analysis
+        self._intend(Intention.REPLY, Desire.ANSWER, f"{speaker} asked a question")
+        return self.answerer.reply(analysis, speaker), analysis
 
     # --- introspection ---------------------------------------------------------------------
 

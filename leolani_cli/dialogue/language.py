@@ -92,6 +92,21 @@ def _morph():
     return morphology
 
 
+def plural(noun: str) -> str:
+    """The plural of a noun phrase's head ("science fiction movies", "people").
+
+    lemminflect, not inflect: importing inflect costs seconds, too slow for ``leolani query``.
+    """
+    words = noun.split()
+    if not words:
+        return noun
+    import lemminflect
+
+    forms = lemminflect.getInflection(words[-1], "NNS")
+    head = forms[0] if forms else words[-1] + "s"
+    return " ".join(words[:-1] + [head])
+
+
 def display_label(label: str, proper: bool) -> str:
     """A label as it is written in English: names and places capitalised ("the Netherlands")."""
     label = label.replace("-", " ").strip()
@@ -145,7 +160,7 @@ class Speech:
 
     def count(self, n: int, noun: str) -> str:
         """``1 person``, ``2 people``, ``3 things``."""
-        return f"{n} {noun if n == 1 else _morph().plural(noun)}"
+        return f"{n} {noun if n == 1 else plural(noun)}"
 
     def claim(
         self,
@@ -171,19 +186,18 @@ class Speech:
             kind: tells whether a label names a kind of thing ("rabbit"), said in the plural.
             proper: tells whether a label is a name or a place, capitalised.
         """
-        morph = _morph()
-        person, plural = 3, False
+        person, is_plural = 3, False
         s = subject.casefold()
         if listener and s == listener.casefold():
             subject_text, person = "you", 2
         elif s == robot.casefold():
             subject_text, person = "I", 1
         elif kind(subject):
-            subject_text, plural = morph.plural(display_label(subject, False)), True
+            subject_text, is_plural = plural(display_label(subject, False)), True
         else:
             subject_text = display_label(subject, proper(subject))
         verb, *particles = predicate.split("-") if predicate else ["be"]
-        verb_text = self._verb(verb, person, plural, negative)
+        verb_text = self._verb(verb, person, is_plural, negative)
         if obj == NO_OBJECT or not obj:
             object_text = ""
         elif listener and obj.casefold() == listener.casefold():
@@ -191,27 +205,32 @@ class Speech:
         elif obj.casefold() == robot.casefold():
             object_text = "me"
         elif kind(obj) and verb != "be":
-            object_text = morph.plural(display_label(obj, False))
+            object_text = plural(display_label(obj, False))
         else:
             object_text = display_label(obj, proper(obj))
         words = [subject_text, verb_text, *particles, object_text]
         clause = " ".join(w for w in words if w)
         return clause[:1].upper() + clause[1:]
 
-    def _verb(self, verb: str, person: int, plural: bool, negative: bool) -> str:
-        morph = _morph()
+    def _verb(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
         if verb == "be":
-            form = "am" if person == 1 else "are" if person == 2 or plural else "is"
+            form = "am" if person == 1 else "are" if person == 2 or is_plural else "is"
             return f"{form} not" if negative else form
-        third = person == 3 and not plural
+        third = person == 3 and not is_plural
         if negative:
             return f"{'does' if third else 'do'} not {verb}"
-        return morph.third_person(verb) if third else verb
+        if not third:
+            return verb
+        import lemminflect
+
+        forms = lemminflect.getInflection(verb, "VBZ")
+        return forms[0] if forms else verb + "s"
 
 
 def with_article(noun: str) -> str:
     """``a rabbit``, ``an elephant``."""
-    return _morph().with_article(noun.replace("-", " "))
+    noun = noun.replace("-", " ")
+    return ("an " if noun[:1].lower() in "aeiou" else "a ") + noun
 
 
 def asked_kind(utterance: str, ontology) -> str | None:
