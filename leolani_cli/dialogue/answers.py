@@ -186,18 +186,18 @@ class Answerer:
         name = self._person(analysis)
         self.ctl.beliefs.mention(name, person=True)
         trust = self.brain.trust(name)
-        _, obj = self._pronouns(name)
+        subject, obj = self._pronouns(name)
         if trust.claims == 0:
             return [self.say("no_word_from", name=name)]
         if trust.value > 0.5 and not (trust.conflicts or trust.denied_by_others):
             return [self.say("believe", object=obj)]
         reasons = []
         if trust.denied_by_others:
-            reasons.append(f"others denied {self.ctl.speech.count(trust.denied_by_others, 'thing')} {obj if obj != name else name} said")
+            reasons.append(f"others denied {self.ctl.speech.count(trust.denied_by_others, 'thing')} {subject} said")
         if trust.conflicts:
             reasons.append(f"{self.ctl.speech.count(trust.conflicts, 'claim')} conflict with what others said")
         if trust.uncertain:
-            reasons.append(f"{obj if obj != name else name} was not sure {trust.uncertain} times")
+            reasons.append(f"{subject} was not sure {trust.uncertain} times")
         return [self.say("doubt", object=obj, reason=join_names(reasons) or "I do not know enough")]
 
     def _topic_count_people(self, analysis, speaker: str) -> list[str]:

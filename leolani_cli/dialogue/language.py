@@ -102,6 +102,8 @@ def plural(noun: str) -> str:
         return noun
     import lemminflect
 
+    if words[-1].lower() == "person":  # lemminflect says "persons"
+        return " ".join(words[:-1] + ["people"])
     forms = lemminflect.getInflection(words[-1], "NNS")
     head = forms[0] if forms else words[-1] + "s"
     return " ".join(words[:-1] + [head])

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from datetime import datetime
 
-from brain_store.model import Polarity
+from brain_store.model import Certainty, Polarity
 
 from leolani_cli.dialogue.language import NO_OBJECT, join_names
 
@@ -75,7 +75,7 @@ def react_to_statement(ctl, statement, thoughts, speaker: str) -> list[str]:
             and m.perspective.polarity is statement.perspective.polarity]
     if same:
         others = sorted({m.source for m in same if m.source.casefold() != speaker.casefold()}, key=str.casefold)
-        if others:
+        if others and len(others) == len({m.source.casefold() for m in same}):
             return [say("heard_before_from", sources=join_names(others))]
         return [say("heard_before_self")]
     if p == "be-from" and not negative and s.casefold() == speaker.casefold():
@@ -86,5 +86,7 @@ def react_to_statement(ctl, statement, thoughts, speaker: str) -> list[str]:
         return [say("know_from_place", count=ctl.speech.count(len(people), "person"), place=place)]
     subject_is_person = "person" in triple.subject.types or ctl.brain.is_friend(s)
     if subject_is_person and s.casefold() not in (speaker.casefold(), "leolani"):
+        if statement.perspective.certainty is not Certainty.CERTAIN:
+            return [say("thinks_about_other", claim=ctl.claim_text(s, p, o, negative=negative, listener=speaker))]
         return [say("told_about_other", claim=ctl.claim_text(s, p, o, negative=negative, listener=speaker))]
     return []

@@ -31,7 +31,7 @@ ROBOT = "L"
 _NAME = r"[^\W\d_](?:\w*[^\W_])?"
 _PERSON_LINE = re.compile(rf"^(?P<name>{_NAME})\s*(?:\((?P<conf>[^)]*)\))?\s*:\s*(?P<text>.*)$")
 _EVENT = re.compile(rf"^\[\s*(?P<name>{_NAME})\s+(?P<verb>arrives|leaves)\s*\]$", re.IGNORECASE)
-_SEES = re.compile(r"^\[\s*sees\s+(?P<rest>[^\]]*)\]$", re.IGNORECASE)
+_SEES = re.compile(r"^\[\s*sees(?:\s+(?P<rest>[^\]]*))?\]$", re.IGNORECASE)
 _DIRECTIVE = re.compile(r"^@(?P<name>\w+)(?:\s+(?P<args>.*))?$")
 _OBJECT_ID = re.compile(r"^#(?P<id>\w+)$")
 _LABEL_WORD = re.compile(r"^[^\W\d_][\w'-]*$")
@@ -151,7 +151,7 @@ def parse_line(text: str, source: str = "<input>", line: int = 1) -> Line | None
             name = person_name(m.group("name"))
             return Arrives(name, line) if m.group("verb").lower() == "arrives" else Leaves(name, line)
         if m := _SEES.match(text):
-            label, confidence, object_id = _sighting(m.group("rest"), source, line)
+            label, confidence, object_id = _sighting(m.group("rest") or "", source, line)
             return Sees(label, confidence, object_id, line)
         raise TranscriptError(source, line, f"unknown event {text!r}: use [NAME arrives], [NAME leaves] or [sees LABEL [CONF] [#ID]]")
     if text.startswith("L~"):

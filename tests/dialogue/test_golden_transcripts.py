@@ -1,0 +1,54 @@
+"""Every transcript in transcripts/ replays on a fresh brain exactly as written (compared whole)."""
+
+from pathlib import Path
+
+import pytest
+
+from leolani_cli.dialogue.replay import normalise, replay_file, updated_text
+from leolani_cli.dialogue.transcript import read_transcript
+
+TRANSCRIPTS = sorted((Path(__file__).resolve().parents[2] / "transcripts").glob("*.txt"))
+
+
+def test_there_are_the_appendix_dialogues_and_at_least_twenty_more():
+    names = [p.name for p in TRANSCRIPTS]
+    assert sum(n.startswith("appendix-") for n in names) == 4
+    assert len(names) >= 25
+
+
+@pytest.mark.parametrize("path", TRANSCRIPTS, ids=lambda p: p.stem)
+def test_transcript_replays_as_written(path):
+    result = replay_file(str(path))
+    assert result.passed, "\n".join(result.diff())
+
+
+@pytest.mark.parametrize("path", TRANSCRIPTS, ids=lambda p: p.stem)
+def test_update_of_a_passing_transcript_changes_nothing(path):
+    transcript = read_transcript(path)
+    result = replay_file(str(path))
+    assert updated_text(transcript, result) == path.read_text(encoding="utf-8")
+
+
+def test_normalisation_folds_case_space_quotes_and_final_punctuation():
+    assert normalise("  Lenka  is from \u2018Serbia\u2019, Lenka said. ") == "lenka is from 'serbia', lenka said"
+    assert normalise("Guess what? I just saw a cat!") == "guess what? i just saw a cat"
+
+
+def test_a_missing_or_extra_robot_line_fails_with_file_line_numbers(tmp_path):
+    path = tmp_path / "meet.txt"
+    path.write_text("# t\n[Selene arrives]\nL: Hi there, I would like to know you.\nL: Something else.\n", encoding="utf-8")
+    result = replay_file(str(path))
+    assert not result.passed
+    diff = "\n".join(result.diff())
+    assert f"{path}:2: after '[Selene arrives]'" in diff
+    assert "- 4: L: Something else." in diff
+    assert "+ L: My name is Leolani, what is your name?" in diff
+
+
+def test_update_rewrites_the_robot_lines(tmp_path):
+    path = tmp_path / "meet.txt"
+    path.write_text("# t\n[Selene arrives]\nL: Wrong.\n", encoding="utf-8")
+    transcript = read_transcript(path)
+    text = updated_text(transcript, replay_file(str(path)))
+    assert text == ("# t\n[Selene arrives]\nL: Hi there, I would like to know you.\n"
+                    "L: My name is Leolani, what is your name?\n")
