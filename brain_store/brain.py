@@ -206,7 +206,8 @@ class Brain:
         classes = grasp.entity_classes(entity, implied, self.ontology.is_class)
         return iri, grasp.instance_quads(iri, entity.label, classes)
 
-    def _statement_quads(self, st: Statement, index: int, with_utterance: bool) -> tuple[NamedNode, NamedNode, list[Quad]]:
+    def statement_quads(self, st: Statement, index: int = 0, with_utterance: bool = True) -> tuple[NamedNode, NamedNode, list[Quad]]:
+        """The quads one statement adds (for bulk builders); `capture_statement` writes them."""
         triple = st.triple
         info = self.ontology.predicate(local_name(grasp.predicate_iri(triple.predicate).value))
         s, s_quads = self._entity(triple.subject, info.domain if info else None)
@@ -247,7 +248,7 @@ class Brain:
         seen_utterances = set()
         for index, st in enumerate(statements):
             key = (st.chat, st.turn)
-            claim, mention, q = self._statement_quads(st, index, key not in seen_utterances)
+            claim, mention, q = self.statement_quads(st, index, key not in seen_utterances)
             seen_utterances.add(key)
             quads += q
             made.append((st, claim, mention))
@@ -325,7 +326,7 @@ class Brain:
         # The object keeps its identity IRI (object-ID), so the claims join the sensor's ones.
         quads: list[Quad] = []
         for index, st in enumerate(statements):
-            _, _, q = self._statement_quads(st, index, index == 0)
+            _, _, q = self.statement_quads(st, index, index == 0)
             quads += q
         quads = [self._as_object(q, r.object_id) for q in quads]
         self.backend.add(quads)

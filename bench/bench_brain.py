@@ -1,0 +1,136 @@
+"""Brain benchmark: capture plus thoughts, question answering, bulk import, disk and memory.
+
+    python bench/bench_brain.py --sizes 10000 100000 1000000 --rdflib-max 10000
+
+Each size runs in its own process (so peak RSS is that size's), builds the brain by bulk import
+(`bench/build_brain.py`), then times 300 captures (each followed by its thoughts, as the chat does)
+and 300 questions, and prints one JSON line; `--markdown` prints the table for docs/PERFORMANCE.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import resource
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from datetime import datetime, timedelta
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+SAMPLES = 300
+
+
+def _percentiles(values: list[float]) -> tuple[float, float]:
+    ordered = sorted(values)
+    p95 = ordered[min(len(ordered) - 1, int(round(0.95 * (len(ordered) - 1))))]
+    return statistics.median(ordered), p95
+
+
+def _du(path: Path) -> int:
+    return sum(f.stat().st_size for f in path.rglob("*") if f.is_file())
+
+
+def measure(backend: str, n_claims: int, workdir: Path) -> dict:
+    from bench.build_brain import COUNTRIES, THINGS, build, person
+    from brain_store import Entity, Statement, Triple
+
+    location = str(workdir / f"brain-{n_claims}") if backend == "oxigraph" else "rdflib:"
+    built = build(location, n_claims)
+    brain = built["brain"]
+    people = max(2, n_claims // 50)
+    rng = random.Random(11)
+    clock = datetime(2019, 1, 1)
+    chat = brain.start_chat("benchmark", clock)
+    capture_ms = []
+    for i in range(SAMPLES):
+        who = person(rng.randrange(people))
+        if i % 2:
+            triple = Triple(Entity(who, ("person",)), "like", Entity(rng.choice(THINGS)))  # often known
+        else:
+            triple = Triple(Entity(who, ("person",)), "be-from", Entity(rng.choice(COUNTRIES)))  # conflicts
+        st = Statement(triple, person(rng.randrange(people)), chat, i + 1, clock + timedelta(seconds=i), "bench")
+        t = time.perf_counter()
+        brain.capture_statement(st)
+        capture_ms.append((time.perf_counter() - t) * 1000)
+    question_ms = []
+    for i in range(SAMPLES):
+        t = time.perf_counter()
+        if i % 3 == 0:
+            brain.answer(person(rng.randrange(people)), "be-from", None)
+        elif i % 3 == 1:
+            brain.answer(person(rng.randrange(people)), None, None)
+        else:
+            brain.answer(None, "like", rng.choice(THINGS))
+        question_ms.append((time.perf_counter() - t) * 1000)
+    cap50, cap95 = _percentiles(capture_ms)
+    q50, q95 = _percentiles(question_ms)
+    brain.close()
+    disk = _du(Path(location)) if backend == "oxigraph" else None
+    return {
+        "backend": backend,
+        "claims": n_claims,
+        "quads": built["quads"],
+        "capture_p50_ms": round(cap50, 3),
+        "capture_p95_ms": round(cap95, 3),
+        "question_p50_ms": round(q50, 3),
+        "question_p95_ms": round(q95, 3),
+        "import_quads_per_s": round(built["quads"] / built["load_s"]),
+        "import_s": round(built["load_s"], 1),
+        "disk_mb": round(disk / 1e6, 1) if disk is not None else None,
+        "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024),
+    }
+
+
+def markdown(rows: list[dict]) -> str:
+    head = "| backend | claims | quads | capture+thoughts p50 / p95 (ms) | question p50 / p95 (ms) | bulk import (quads/s) | disk (MB) | peak RSS (MB) |"
+    lines = [head, "|" + "---|" * 8]
+    for r in rows:
+        lines.append(
+            f"| {r['backend']} | {r['claims']:,} | {r['quads']:,} | {r['capture_p50_ms']} / {r['capture_p95_ms']} | "
+            f"{r['question_p50_ms']} / {r['question_p95_ms']} | {r['import_quads_per_s']:,} | {r['disk_mb'] or '–'} | {r['peak_rss_mb']:,} |"
+        )
+    return "\n".join(lines)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--sizes", type=int, nargs="+", default=[10_000, 100_000, 1_000_000])
+    parser.add_argument("--rdflib-max", type=int, default=10_000, help="largest size to also run on rdflib's Memory store")
+    parser.add_argument("--one", nargs=2, metavar=("BACKEND", "CLAIMS"), help=argparse.SUPPRESS)
+    parser.add_argument("--workdir", default=None)
+    parser.add_argument("--markdown", action="store_true")
+    args = parser.parse_args()
+    if args.one:
+        workdir = Path(args.workdir)
+        print(json.dumps(measure(args.one[0], int(args.one[1]), workdir)), flush=True)
+        return
+    rows = []
+    workdir = Path(tempfile.mkdtemp(prefix="leolani-bench-"))
+    try:
+        for size in args.sizes:
+            for backend in ("oxigraph", "rdflib"):
+                if backend == "rdflib" and size > args.rdflib_max:
+                    continue
+                out = subprocess.run(
+                    [sys.executable, __file__, "--one", backend, str(size), "--workdir", str(workdir)],
+                    capture_output=True, text=True, check=True,
+                )
+                row = json.loads(out.stdout.strip().splitlines()[-1])
+                rows.append(row)
+                print(json.dumps(row), flush=True)
+                shutil.rmtree(workdir / f"brain-{size}", ignore_errors=True)
+    finally:
+        shutil.rmtree(workdir, ignore_errors=True)
+    if args.markdown:
+        print(markdown(rows))
+
+
+if __name__ == "__main__":
+    main()

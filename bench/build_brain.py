@@ -1,0 +1,108 @@
+"""Builds brains of N claims shaped like conversations, by bulk import.
+
+Each person has about 50 claims: where they are from and live, what they do, what they like, whom
+they know; each claim is said by one to three people (the subject among them), some deny it, some
+hedge, and one in a hundred origins is contradicted by someone else (a cardinality conflict). The
+quads are the brain's own (`Brain.statement_quads`), written to N-Quads and bulk-loaded.
+
+    python bench/build_brain.py DIR N_CLAIMS
+"""
+
+from __future__ import annotations
+
+import random
+import sys
+import time
+from collections.abc import Iterator
+from datetime import datetime, timedelta
+from pathlib import Path
+
+from pyoxigraph import Quad, RdfFormat, serialize
+
+from brain_store import Certainty, Entity, Perspective, Polarity, Statement, Triple, open_brain
+from brain_store.brain import Brain
+
+COUNTRIES = [f"country{i}" for i in range(60)]
+CITIES = [f"city{i}" for i in range(200)]
+JOBS = [f"job{i}" for i in range(80)]
+THINGS = [f"thing{i}" for i in range(3000)]
+CLAIMS_PER_PERSON = 50
+T0 = datetime(2018, 5, 12)
+
+
+def person(i: int) -> str:
+    return f"person{i}"
+
+
+def conversation_statements(n_claims: int, seed: int = 7) -> Iterator[Statement]:
+    """Statements for about ``n_claims`` distinct claims (more statements than claims)."""
+    rng = random.Random(seed)
+    people = max(2, n_claims // CLAIMS_PER_PERSON)
+    made = 0
+    chat, turn = 1, 0
+    clock = T0
+    for i in range(people):
+        name = person(i)
+        slots = [("be-from", rng.choice(COUNTRIES)), ("live-in", rng.choice(CITIES)), ("work-as", rng.choice(JOBS))]
+        slots += [("like", t) for t in rng.sample(THINGS, 30)]
+        slots += [("know", person(rng.randrange(people))) for _ in range(CLAIMS_PER_PERSON - len(slots))]
+        for predicate, obj in slots:
+            if made >= n_claims:
+                return
+            made += 1
+            sources = [name] + [person(rng.randrange(people)) for _ in range(rng.choice((0, 0, 1, 2)))]
+            for source in sources:
+                turn += 1
+                if turn > 12:
+                    chat, turn = chat + 1, 1
+                clock += timedelta(seconds=7)
+                perspective = Perspective(
+                    certainty=Certainty.PROBABLE if rng.random() < 0.1 else Certainty.CERTAIN,
+                    polarity=Polarity.NEGATIVE if rng.random() < 0.05 else Polarity.POSITIVE,
+                )
+                text = f"{name} {predicate} {obj}"
+                yield Statement(Triple(Entity(name, ("person",)), predicate, Entity(obj)), source, chat, turn, clock, text,
+                                perspective=perspective)
+            if predicate == "be-from" and rng.random() < 0.01:
+                made += 1
+                turn += 1
+                yield Statement(Triple(Entity(name, ("person",)), predicate, Entity(rng.choice(COUNTRIES))),
+                                person(rng.randrange(people)), chat, turn, clock, f"{name} is from elsewhere")
+
+
+def quads_for(brain: Brain, statements) -> Iterator[Quad]:
+    seen_chats: set[int] = set()
+    from brain_store import grasp
+
+    for st in statements:
+        if st.chat not in seen_chats:
+            seen_chats.add(st.chat)
+            yield from grasp.chat_quads(st.chat, st.source, st.time)
+        _, _, quads = brain.statement_quads(st)
+        yield from quads
+
+
+def build(location: str, n_claims: int, seed: int = 7) -> dict:
+    """Writes the brain at ``location`` (a directory, or ``rdflib:``/``memory:`` kept in the result)."""
+    t0 = time.perf_counter()
+    brain = open_brain(location)
+    nq = Path(location + ".nq") if not location.endswith(":") else Path(f"/tmp/leolani-bench-{n_claims}.nq")
+    with nq.open("wb") as out:
+        serialize(quads_for(brain, conversation_statements(n_claims, seed)), out, format=RdfFormat.N_QUADS)
+    generated = time.perf_counter() - t0
+    size = nq.stat().st_size
+    t1 = time.perf_counter()
+    if hasattr(brain.backend, "bulk_load"):
+        brain.backend.bulk_load(str(nq), RdfFormat.N_QUADS)
+    else:
+        brain.backend.load(nq.read_bytes(), RdfFormat.N_QUADS)
+    loaded = time.perf_counter() - t1
+    quads = brain.backend.count()
+    nq.unlink()
+    return {"brain": brain, "quads": quads, "generate_s": generated, "load_s": loaded, "nquads_bytes": size}
+
+
+if __name__ == "__main__":
+    result = build(sys.argv[1], int(sys.argv[2]))
+    result["brain"].close()
+    print({k: v for k, v in result.items() if k != "brain"})
