@@ -385,7 +385,13 @@ class Brain:
             bindings["p"] = grasp.predicate_iri(predicate)
         if obj is not None:
             bindings["o"] = grasp.entity_iri(obj)
-        return self._claims_from_rows(self.backend.select(queries.ANSWER, bindings))
+        claims = self.backend.select(queries.MATCHING_CLAIMS, bindings)
+        if not claims:
+            return []
+        mention_rows = self.backend.select(queries.MENTIONS_OF_CLAIM, {"claim": [r["claim"] for r in claims]})
+        heads = {r["claim"].value: r for r in claims}
+        rows = [dict(heads[m["claim"].value], **m) for m in mention_rows if m["claim"].value in heads]
+        return self._claims_from_rows(rows)
 
     def told_by(self, source: str) -> list[ClaimAnswer]:
         """Everything one person told the robot (each claim with all its mentions, by anyone)."""

@@ -24,7 +24,19 @@ MENTION_FIELDS = """
     OPTIONAL { GRAPH leolaniWorld:Instances { ?src rdfs:label ?srcl } }
 """
 
-MENTIONS_OF_CLAIM = P + "SELECT ?m ?src ?srcl ?val ?conf ?time ?text ?chat WHERE {" + MENTION_FIELDS + "}"
+MENTIONS_OF_CLAIM = P + "SELECT ?claim ?m ?src ?srcl ?val ?conf ?time ?text ?chat WHERE {" + MENTION_FIELDS + "}"
+
+# Claims matching a pattern; their mentions are fetched with MENTIONS_OF_CLAIM (two small queries
+# plan far better than one join of everything).
+MATCHING_CLAIMS = (
+    P
+    + """SELECT ?claim ?s ?p ?o ?sl ?ol WHERE {
+    GRAPH ?claim { ?s ?p ?o }
+    GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?s rdfs:label ?sl } }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?o rdfs:label ?ol } }
+}"""
+)
 
 ANSWER = (
     P

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib
 import itertools
+import re
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Protocol, runtime_checkable
 
@@ -94,6 +95,9 @@ def open_backend(location: str, create: bool = True) -> Backend:
     return factory(location, create)
 
 
+_OUTER_GROUP = re.compile(r"\b(?:WHERE|ASK)\s*\{", re.IGNORECASE)
+
+
 def bind_values(query: str, bindings: Mapping[str, Term | Sequence[Term]] | None) -> str:
     """Appends a VALUES clause: how every backend binds values into the brain's fixed queries.
 
@@ -108,7 +112,13 @@ def bind_values(query: str, bindings: Mapping[str, Term | Sequence[Term]] | None
     rows = [" ".join(str(t) for t in row) for row in itertools.product(*columns)]
     head = " ".join(f"?{k}" for k in names)
     body = " ".join(f"({r})" for r in rows)
-    return f"{query}\nVALUES ({head}) {{ {body} }}"
+    values = f"VALUES ({head}) {{ {body} }}"
+    # First inside the outer group: Oxigraph (and most engines) then start from the bound values
+    # instead of joining them after evaluating the whole pattern.
+    opening = _OUTER_GROUP.search(query)
+    if opening is None:
+        return f"{query}\n{values}"
+    return f"{query[:opening.end()]}\n    {values}\n{query[opening.end():]}"
 
 
 def chunked(quads: Iterable[Quad], size: int) -> Iterable[list[Quad]]:
