@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-BrainOption = Annotated[str | None, typer.Option("--brain", help="Brain directory, memory:, or SPARQL URL.")]
+from leolani_cli.options import BrainOption  # noqa: E402  (honours LEOLANI_BRAIN)
 AsOption = Annotated[str | None, typer.Option("--as", help="Who is speaking plain text.")]
 
 
