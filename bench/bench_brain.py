@@ -3,7 +3,7 @@
     python bench/bench_brain.py --sizes 10000 100000 1000000 --rdflib-max 10000
 
 Each size runs in its own process (so peak RSS is that size's), builds the brain by bulk import
-(`bench/build_brain.py`), then times 300 captures (each followed by its thoughts, as the chat does)
+(`bench/build_brain.py`), then times 300 captures (30 on rdflib, where each takes long) (each followed by its thoughts, as the chat does)
 and 300 questions, and prints one JSON line; `--markdown` prints the table for docs/PERFORMANCE.md.
 """
 
@@ -37,7 +37,7 @@ def _du(path: Path) -> int:
     return sum(f.stat().st_size for f in path.rglob("*") if f.is_file())
 
 
-def measure(backend: str, n_claims: int, workdir: Path) -> dict:
+def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES) -> dict:
     from bench.build_brain import COUNTRIES, THINGS, build, person
     from brain_store import Entity, Statement, Triple
 
@@ -49,7 +49,7 @@ def measure(backend: str, n_claims: int, workdir: Path) -> dict:
     clock = datetime(2019, 1, 1)
     chat = brain.start_chat("benchmark", clock)
     capture_ms = []
-    for i in range(SAMPLES):
+    for i in range(samples):
         who = person(rng.randrange(people))
         if i % 2:
             triple = Triple(Entity(who, ("person",)), "like", Entity(rng.choice(THINGS)))  # often known
@@ -60,7 +60,7 @@ def measure(backend: str, n_claims: int, workdir: Path) -> dict:
         brain.capture_statement(st)
         capture_ms.append((time.perf_counter() - t) * 1000)
     question_ms = []
-    for i in range(SAMPLES):
+    for i in range(samples):
         t = time.perf_counter()
         if i % 3 == 0:
             brain.answer(person(rng.randrange(people)), "be-from", None)
@@ -75,6 +75,7 @@ def measure(backend: str, n_claims: int, workdir: Path) -> dict:
     disk = _du(Path(location)) if backend == "oxigraph" else None
     return {
         "backend": backend,
+        "samples": samples,
         "claims": n_claims,
         "quads": built["quads"],
         "capture_p50_ms": round(cap50, 3),
@@ -103,13 +104,15 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sizes", type=int, nargs="+", default=[10_000, 100_000, 1_000_000])
     parser.add_argument("--rdflib-max", type=int, default=10_000, help="largest size to also run on rdflib's Memory store")
+    parser.add_argument("--rdflib-samples", type=int, default=30, help="captures and questions timed on rdflib (each is slow)")
+    parser.add_argument("--samples", type=int, default=SAMPLES, help=argparse.SUPPRESS)
     parser.add_argument("--one", nargs=2, metavar=("BACKEND", "CLAIMS"), help=argparse.SUPPRESS)
     parser.add_argument("--workdir", default=None)
     parser.add_argument("--markdown", action="store_true")
     args = parser.parse_args()
     if args.one:
         workdir = Path(args.workdir)
-        print(json.dumps(measure(args.one[0], int(args.one[1]), workdir)), flush=True)
+        print(json.dumps(measure(args.one[0], int(args.one[1]), workdir, args.samples)), flush=True)
         return
     rows = []
     workdir = Path(tempfile.mkdtemp(prefix="leolani-bench-"))
@@ -118,8 +121,9 @@ def main() -> None:
             for backend in ("oxigraph", "rdflib"):
                 if backend == "rdflib" and size > args.rdflib_max:
                     continue
+                samples = args.rdflib_samples if backend == "rdflib" else SAMPLES
                 out = subprocess.run(
-                    [sys.executable, __file__, "--one", backend, str(size), "--workdir", str(workdir)],
+                    [sys.executable, __file__, "--one", backend, str(size), "--workdir", str(workdir), "--samples", str(samples)],
                     capture_output=True, text=True, check=True,
                 )
                 row = json.loads(out.stdout.strip().splitlines()[-1])
