@@ -1,75 +1,19 @@
 """The one place the dialogue layer meets the language layer (understanding and phrasing).
 
 `understand` hands an utterance to the grammar (`leolani_cli.language`); `Speech` phrases the
-controller's replies from the templates in ``replies.toml`` beside this module and realises claims
-from the brain as English ("Bram likes romantic movies", "Rabbits bite", "You are from the
-Netherlands"). When the grammar's own Phraser offers these phrasings, this adapter is where they
-are wired in.
+controller's replies from the templates in ``grammars/en/dialogue.toml`` (loaded and validated with
+the rest of the grammar) and realises claims from the brain as English ("Bram likes romantic
+movies", "Rabbits bite", "You are from the Netherlands").
 """
 
 from __future__ import annotations
 
 import random
-import string
-import tomllib
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
-from functools import lru_cache
-from pathlib import Path
 
-REPLIES_FILE = Path(__file__).with_name("replies.toml")
 # The object of a claim without one ("rabbits bite"): the brain needs an object entity.
 NO_OBJECT = "unspecified"
 _SMALL_WORDS = {"the", "of", "and", "de", "van", "der", "den", "la", "le", "von"}
-
-
-class RepliesError(ValueError):
-    """The replies file is malformed; the message names the file, line and template."""
-
-
-@dataclass(frozen=True)
-class ReplyTemplate:
-    name: str
-    alternatives: tuple[str, ...]
-    slots: frozenset[str]
-
-
-def _line_of(text: str, needle: str) -> int:
-    for number, line in enumerate(text.splitlines(), start=1):
-        if needle in line:
-            return number
-    return 0
-
-
-@lru_cache(maxsize=4)
-def load_replies(path: Path = REPLIES_FILE) -> dict[str, ReplyTemplate]:
-    """Reads and validates the reply templates.
-
-    Raises:
-        RepliesError: the file cannot be read or a template is malformed.
-    """
-    try:
-        text = path.read_text(encoding="utf-8")
-        data = tomllib.loads(text)
-    except (OSError, tomllib.TOMLDecodeError) as exc:
-        raise RepliesError(f"{path.name}: {exc}") from exc
-    formatter = string.Formatter()
-    templates = {}
-    for name, body in data.items():
-        line = _line_of(text, f"[{name}]")
-        alternatives = body.get("text") if isinstance(body, dict) else None
-        if isinstance(alternatives, str):
-            alternatives = [alternatives]
-        if not isinstance(alternatives, list) or not alternatives or not all(isinstance(a, str) for a in alternatives):
-            raise RepliesError(f"{path.name}:{line}: template {name!r}: text must be a string or a list of strings")
-        slots: set[str] = set()
-        for alternative in alternatives:
-            try:
-                slots |= {f for _, f, _, _ in formatter.parse(alternative) if f is not None}
-            except ValueError as exc:
-                raise RepliesError(f"{path.name}:{line}: template {name!r}: {exc}") from exc
-        templates[name] = ReplyTemplate(name, tuple(alternatives), frozenset(slots))
-    return templates
 
 
 def understand(text: str, context):
@@ -131,12 +75,14 @@ class Speech:
 
     Args:
         seed: the seed for choosing among alternative phrasings.
-        templates: the reply templates (the packaged ``replies.toml`` by default).
+        templates: the reply templates (the grammar's ``dialogue.toml`` by default).
     """
 
-    def __init__(self, seed: int = 0, templates: dict[str, ReplyTemplate] | None = None) -> None:
+    def __init__(self, seed: int = 0, templates: dict | None = None) -> None:
+        from leolani_cli.language.grammar import load_grammar
+
         self.rng = random.Random(seed)
-        self.templates = templates if templates is not None else load_replies()
+        self.templates = templates if templates is not None else load_grammar().dialogue_templates
 
     def reseed(self, seed: int) -> None:
         self.rng = random.Random(seed)
@@ -149,7 +95,7 @@ class Speech:
         """
         name = template_name
         template = self.templates[name]
-        missing = template.slots - set(slots)
+        missing = set(template.params) - set(slots)
         if missing:
             raise KeyError(f"template {name!r} needs {sorted(missing)}")
         choice = template.alternatives[0] if len(template.alternatives) == 1 else self.rng.choice(template.alternatives)

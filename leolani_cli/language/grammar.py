@@ -72,6 +72,7 @@ class Grammar:
     predicate_classes: dict[str, dict[str, str]]
     acts: tuple[ActPattern, ...]
     templates: dict[str, Template]
+    dialogue_templates: dict[str, Template]  # the controller's own phrasings (dialogue.toml)
     gap_questions: dict[str, dict[str, str]]
     predicates_out: dict[str, str]
     noise_symbols: frozenset[str] = frozenset()
@@ -200,8 +201,8 @@ def _load_acts(path: Path) -> tuple[ActPattern, ...]:
     return tuple(out)
 
 
-def _load_replies(path: Path) -> tuple[dict[str, Template], dict[str, dict[str, str]], dict[str, str]]:
-    data, text = _read(path)
+def _load_templates(path: Path, data: dict, text: str) -> dict[str, Template]:
+    """The ``[templates.NAME]`` tables of one file, each checked: placeholders must be in params."""
     templates = {}
     formatter = string.Formatter()
     for name, body in data.get("templates", {}).items():
@@ -226,6 +227,13 @@ def _load_replies(path: Path) -> tuple[dict[str, Template], dict[str, dict[str, 
                 raise GrammarError(path, _line_of(text, alternative) or line, name,
                                    f"placeholder(s) {sorted(unknown)} not in params {params}")
         templates[name] = Template(name, tuple(params), tuple(alternatives))
+    return templates
+
+
+def _load_replies(path: Path) -> tuple[dict[str, Template], dict[str, dict[str, str]], dict[str, str]]:
+    data, text = _read(path)
+    templates = _load_templates(path, data, text)
+    formatter = string.Formatter()
     gaps = {}
     for predicate, roles in data.get("gaps", {}).items():
         line = _line_of(text, predicate)
@@ -280,6 +288,8 @@ def load_grammar(directory: Path | None = None) -> Grammar:
         for noun in _strings(path, text, lex["classes"], cls, "classes"):
             noun_classes.setdefault(noun, cls)
     templates, gaps, predicates_out = _load_replies(directory / "replies.toml")
+    dialogue_path = directory / "dialogue.toml"
+    dialogue_templates = _load_templates(dialogue_path, *_read(dialogue_path))
     return Grammar(
         contractions={str(k): str(v) for k, v in lex["contractions"].items()},
         pronouns={k: _strings(path, text, lex["pronouns"], k, "pronouns") for k in lex["pronouns"]},
@@ -299,6 +309,7 @@ def load_grammar(directory: Path | None = None) -> Grammar:
         predicate_classes={k: dict(v) for k, v in lex.get("predicate_classes", {}).items()},
         acts=_load_acts(directory / "acts.toml"),
         templates=templates,
+        dialogue_templates=dialogue_templates,
         gap_questions=gaps,
         predicates_out=predicates_out,
         noise_symbols=_strings(path, text, lex.get("noise", {"symbols": []}), "symbols", "noise"),

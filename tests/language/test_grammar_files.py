@@ -59,3 +59,13 @@ def test_pattern_syntax_captures_optional_and_alternative_words():
     assert regex.fullmatch("my name is bram ")
     with pytest.raises(ValueError):
         compile_pattern("(unclosed")
+
+
+def test_dialogue_template_placeholder_not_in_params_is_reported(tmp_path):
+    folder = copy_grammar(tmp_path)
+    dialogue = folder / "dialogue.toml"
+    dialogue.write_text(dialogue.read_text().replace('"Nice to meet you {name}.', '"Nice to meet you {nme}.'))
+    with pytest.raises(GrammarError) as error:
+        load_grammar(folder)
+    assert error.value.path.name == "dialogue.toml"
+    assert error.value.rule == "meet_new_friend" and "nme" in str(error.value) and error.value.line
