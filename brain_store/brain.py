@@ -44,9 +44,7 @@ from brain_store.namespaces import (
     GRASPE,
     GRASPF,
     GRASPS,
-    LF,
     LI,
-    LW,
     N2MU,
     ONTOLOGY_GRAPH,
     PREFIXES,
@@ -122,16 +120,20 @@ def _source_name(src: NamedNode, label) -> str:
     return unslug(local_name(src.value))
 
 
+def _by_mention(rows: Iterable[dict]) -> list[tuple[dict, Perspective]]:
+    """Rows that repeat a mention once per attribution value (``?m``, ``?val``), folded into one
+    row and its perspective per mention."""
+    grouped: dict[str, tuple[dict, set[str]]] = {}
+    for row in rows:
+        _, values = grouped.setdefault(row["m"].value, (row, set()))
+        values.add(row["val"].value)
+    return [(row, _fold_perspective(values)) for row, values in grouped.values()]
+
+
 def _fold_mentions(rows: Iterable[dict]) -> list[MentionInfo]:
     """Rows of MENTION_FIELDS (one per attribution value) into one MentionInfo per mention."""
-    grouped: dict[str, dict] = {}
-    for row in rows:
-        m = row["m"].value
-        entry = grouped.setdefault(m, {"row": row, "values": set()})
-        entry["values"].add(row["val"].value)
     mentions = []
-    for m, entry in grouped.items():
-        row = entry["row"]
+    for row, perspective in _by_mention(rows):
         src = row["src"]
         chat = row.get("chat")
         chat_no = None
@@ -140,11 +142,11 @@ def _fold_mentions(rows: Iterable[dict]) -> list[MentionInfo]:
             chat_no = int(tail) if tail.isdigit() else None
         mentions.append(
             MentionInfo(
-                mention=m,
+                mention=row["m"].value,
                 source=_source_name(src, row.get("srcl")),
                 source_kind="sensor" if src.value.startswith(LI) else "person",
                 time=_time(row.get("time")),
-                perspective=_fold_perspective(entry["values"]),
+                perspective=perspective,
                 utterance=row["text"].value if "text" in row else None,
                 confidence=float(row["conf"].value) if "conf" in row else None,
                 chat=chat_no,
@@ -261,7 +263,7 @@ class Brain:
     def _is_instance(self, iri: NamedNode) -> bool:
         return self.backend.ask(queries.IS_INSTANCE, {"e": iri})
 
-    def _new_signal(self, sensor: str, time: datetime, label: str) -> NamedNode:
+    def _new_signal(self, sensor: str, time: datetime) -> NamedNode:
         base = f"{LI}{grasp.slug(sensor)}_signal{time.strftime('%Y%m%dT%H%M%S%f')}"
         candidate, n = NamedNode(base), 1
         while self.backend.ask(queries.EXISTS_NODE, {"x": candidate}):
@@ -279,7 +281,7 @@ class Brain:
         obs = observation
         if not 0.0 <= obs.confidence <= 1.0:
             raise BrainError(f"confidence must be between 0 and 1, not {obs.confidence}")
-        signal = self._new_signal(obs.sensor, obs.time, obs.label)
+        signal = self._new_signal(obs.sensor, obs.time)
         perspective = Perspective(certainty=Certainty.from_score(obs.confidence))
         quads = grasp.sensor_quads(obs.sensor) + grasp.signal_quads(signal, obs.sensor, obs.time)
         if obs.face:
@@ -317,31 +319,19 @@ class Brain:
         if old is None:
             current = self.observed_object(r.object_id)
             old = current.label
-        subject = Entity(f"object-{r.object_id}")
+        subject = Entity(grasp.object_label(r.object_id))
         statements = [
             Statement(Triple(subject, "be", Entity(old)), r.source, r.chat, r.turn, r.time, r.utterance,
                       perspective=Perspective(polarity=Polarity.NEGATIVE)),
             Statement(Triple(subject, "be", Entity(r.new_label)), r.source, r.chat, r.turn, r.time, r.utterance),
         ]
-        # The object keeps its identity IRI (object-ID), so the claims join the sensor's ones.
+        # The object's entity is the sensor's object-ID, so these claims join the sensor's ones.
         quads: list[Quad] = []
         for index, st in enumerate(statements):
             _, _, q = self.statement_quads(st, index, index == 0)
             quads += q
-        quads = [self._as_object(q, r.object_id) for q in quads]
         self.backend.add(quads)
         return self.observed_object(r.object_id)
-
-    @staticmethod
-    def _as_object(quad: Quad, object_id: str) -> Quad:
-        # _statement_quads names the subject by label; the observed object's IRI is object-ID.
-        wrong = grasp.entity_iri(f"object-{object_id}")
-        right = grasp.object_iri(object_id)
-        if quad.subject == wrong:
-            return Quad(right, quad.predicate, quad.object, quad.graph_name)
-        if quad.object == wrong:
-            return Quad(quad.subject, quad.predicate, right, quad.graph_name)
-        return quad
 
     # --- reading -----------------------------------------------------------------------------
 
@@ -385,20 +375,19 @@ class Brain:
             bindings["p"] = grasp.predicate_iri(predicate)
         if obj is not None:
             bindings["o"] = grasp.entity_iri(obj)
-        claims = self.backend.select(queries.MATCHING_CLAIMS, bindings)
+        return self._answers(self.backend.select(queries.MATCHING_CLAIMS, bindings))
+
+    def _answers(self, claims: list[dict]) -> list[ClaimAnswer]:
+        """Claim rows (``?claim ?s ?p ?o ?sl ?ol``) with every mention of each claim."""
         if not claims:
             return []
-        mention_rows = self.backend.select(queries.MENTIONS_OF_CLAIM, {"claim": [r["claim"] for r in claims]})
         heads = {r["claim"].value: r for r in claims}
-        rows = [dict(heads[m["claim"].value], **m) for m in mention_rows if m["claim"].value in heads]
-        return self._claims_from_rows(rows)
+        mention_rows = self.backend.select(queries.MENTIONS_OF_CLAIM, {"claim": [r["claim"] for r in heads.values()]})
+        return self._claims_from_rows([dict(heads[m["claim"].value], **m) for m in mention_rows])
 
     def told_by(self, source: str) -> list[ClaimAnswer]:
         """Everything one person told the robot (each claim with all its mentions, by anyone)."""
-        rows = self.backend.select(queries.TOLD_BY, {"src": grasp.friend_iri(source)})
-        answers = self._claims_from_rows(rows)
-        # TOLD_BY reaches the claims through the source's mentions, then lists all mentions.
-        return answers
+        return self._answers(self.backend.select(queries.CLAIMS_TOLD_BY, {"src": grasp.friend_iri(source)}))
 
     def knows(self, name: str) -> bool:
         return self._is_instance(grasp.entity_iri(name))
@@ -458,22 +447,16 @@ class Brain:
         People outrank sensors: once someone said what the object is, a later, higher-scored
         detection of another label does not change it (the paper's rabbit and cat).
         """
-        mentions: dict[str, dict] = {}
-        for row in rows:
-            m = row["m"].value
-            entry = mentions.setdefault(m, {"row": row, "values": set()})
-            entry["values"].add(row["val"].value)
         people: list[tuple[datetime, str, str, Polarity]] = []
         sensors: dict[str, tuple[float, str]] = {}
         labels: dict[str, str] = {}
         times = []
-        for entry in mentions.values():
-            row = entry["row"]
+        for row, perspective in _by_mention(rows):
             label_iri = row["l"].value
             labels[label_iri] = self._label(row["l"], row.get("ll"))
             when = _time(row.get("time")) or datetime.min
             times.append(when)
-            polarity = _fold_perspective(entry["values"]).polarity
+            polarity = perspective.polarity
             src = row["src"].value
             who = _source_name(row["src"], row.get("srcl"))
             if src.startswith(LI):
@@ -556,16 +539,11 @@ class Brain:
     def _values(self, s: NamedNode, p: NamedNode) -> list[ValueSources]:
         """The values claimed for a subject's predicate, each with the sources asserting it."""
         rows = self.backend.select(queries.VALUES_OF, {"s": s, "p": p})
-        per_mention: dict[tuple[str, str], dict] = {}
-        for row in rows:
-            key = (row["claim"].value, row["src"].value)
-            entry = per_mention.setdefault(key, {"row": row, "values": set()})
-            entry["values"].add(row["val"].value)
         per_claim: dict[str, dict] = {}
-        for (claim, src), entry in per_mention.items():
-            if _fold_perspective(entry["values"]).polarity is not Polarity.POSITIVE:
+        for row, perspective in _by_mention(rows):
+            if perspective.polarity is not Polarity.POSITIVE:
                 continue
-            row = entry["row"]
+            claim = row["claim"].value
             item = per_claim.setdefault(claim, {"value": self._label(row["o"], row.get("ol")), "sources": []})
             item["sources"].append(_source_name(row["src"], row.get("srcl")))
         return [

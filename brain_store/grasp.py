@@ -98,8 +98,13 @@ def sensor_iri(name: str) -> NamedNode:
     return NamedNode(LI + slug(name))
 
 
+def object_label(object_id: str) -> str:
+    """The label of a perceived object's entity (its IRI is `entity_iri` of it, like any other)."""
+    return f"object-{object_id}"
+
+
 def object_iri(object_id: str) -> NamedNode:
-    return NamedNode(LW + "object-" + slug(object_id))
+    return entity_iri(object_label(object_id))
 
 
 def predicate_iri(predicate: str) -> NamedNode:

@@ -38,28 +38,12 @@ MATCHING_CLAIMS = (
 }"""
 )
 
-ANSWER = (
+# The claims one source mentioned; `Brain.told_by` then lists every mention of each.
+CLAIMS_TOLD_BY = (
     P
-    + """SELECT ?claim ?s ?p ?o ?sl ?ol ?m ?src ?srcl ?val ?conf ?time ?text ?chat WHERE {
-    GRAPH ?claim { ?s ?p ?o }
-    GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion }
-"""
-    + MENTION_FIELDS
-    + """
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?s rdfs:label ?sl } }
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?o rdfs:label ?ol } }
-}"""
-)
-
-# Everything one source said: the claims are reached from the source's own mentions.
-TOLD_BY = (
-    P
-    + """SELECT ?claim ?s ?p ?o ?sl ?ol ?m ?src ?srcl ?val ?conf ?time ?text ?chat WHERE {
+    + """SELECT DISTINCT ?claim ?s ?p ?o ?sl ?ol WHERE {
     GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo ?src ; gaf:denotes ?claim }
     GRAPH ?claim { ?s ?p ?o }
-"""
-    + MENTION_FIELDS
-    + """
     OPTIONAL { GRAPH leolaniWorld:Instances { ?s rdfs:label ?sl } }
     OPTIONAL { GRAPH leolaniWorld:Instances { ?o rdfs:label ?ol } }
 }"""
@@ -83,7 +67,7 @@ SUBJECT_PREDICATES = (
 
 VALUES_OF = (
     P
-    + """SELECT ?claim ?o ?ol ?src ?srcl ?val WHERE {
+    + """SELECT ?claim ?o ?ol ?m ?src ?srcl ?val WHERE {
     GRAPH ?claim { ?s ?p ?o }
     GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion }
     GRAPH leolaniTalk:Perspectives {
