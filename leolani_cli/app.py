@@ -25,18 +25,19 @@ class InputError(Exception):
     """An input file or text given on the command line is missing or malformed."""
 
 
+_registered = False
+
+
 def _register() -> None:
     # Each command module adds itself to the app; importing them is cheap (heavy imports are lazy).
-    from leolani_cli.commands import brain_cmd
+    # Once per process: `run` is called many times in one process by the tests.
+    global _registered
+    if _registered:
+        return
+    _registered = True
+    from leolani_cli.commands import brain_cmd, chat_cmd, dump_cmd, eval_cmd, parse_cmd, query_cmd, replay_cmd
 
-    brain_cmd.register(app)
-    for name in ("parse_cmd", "eval_cmd", "chat_cmd", "query_cmd", "dump_cmd", "replay_cmd"):
-        try:
-            module = __import__(f"leolani_cli.commands.{name}", fromlist=["register"])
-        except ModuleNotFoundError as exc:
-            if exc.name != f"leolani_cli.commands.{name}":
-                raise
-            continue
+    for module in (brain_cmd, parse_cmd, eval_cmd, chat_cmd, query_cmd, dump_cmd, replay_cmd):
         module.register(app)
 
 

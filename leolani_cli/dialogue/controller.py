@@ -122,7 +122,7 @@ class Controller:
         identity = b.faces.get(face.casefold())
         b.in_view[face] = Face(face, identity)
         if identity is None:
-            self._intend(Intention.MEET_NEW_PERSON, Desire.LEARN_ABOUT_PEOPLE, f"an unknown face is in view")
+            self._intend(Intention.MEET_NEW_PERSON, Desire.LEARN_ABOUT_PEOPLE, "an unknown face is in view")
             return [self.speech.say("meet_hello"), self.speech.say("meet_ask_name")]
         return self._greet(b.in_view[face])
 

@@ -6,7 +6,7 @@ import re
 from dataclasses import dataclass, field
 
 from leolani_cli.dialogue.clock import TranscriptClock
-from leolani_cli.dialogue.events import INPUTS, Comment, Expect, Lenient, Says, SetDate
+from leolani_cli.dialogue.events import INPUTS, Comment, Expect, Lenient, SetDate
 from leolani_cli.dialogue.transcript import Transcript, read_transcript
 
 _QUOTES = str.maketrans({"\u2018": "'", "\u2019": "'", "\u201c": '"', "\u201d": '"', "\u00b4": "'", "\u0060": "'"})

@@ -36,7 +36,7 @@ def test_leolani_brain_environment_variable_names_the_brain(tmp_path):
 
 
 def test_export_then_import_into_another_brain_gives_the_same_dataset(tmp_path):
-    first, second = str(tmp_path / "one"), str(tmp_path / "two")
+    first = str(tmp_path / "one")
     _filled(first)
     for fmt, suffix in (("trig", "trig"), ("nquads", "nq"), ("jsonld", "jsonld")):
         file = tmp_path / f"brain.{suffix}"

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from datetime import datetime
 
 from pyoxigraph import Dataset, RdfFormat, parse
 

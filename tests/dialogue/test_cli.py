@@ -33,7 +33,7 @@ def test_replay_exits_1_with_a_diff_when_a_transcript_fails(tmp_path, capsys):
     assert run(["replay", str(bad)]) == 1
     out = capsys.readouterr().out
     assert out.splitlines()[0] == f"FAIL {bad}"
-    assert f"- 2: L: Go away." in out
+    assert "- 2: L: Go away." in out
 
 
 def test_replay_of_a_malformed_transcript_is_one_line_error(tmp_path, capsys):
