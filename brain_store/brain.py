@@ -533,7 +533,7 @@ class Brain:
             subject_gaps=tuple(self.gaps(triple.subject.label)),
             object_gaps=tuple(self.gaps(triple.object.label)),
             overlaps=tuple(self._overlaps(s, p, o)),
-            trust=self.trust(source),
+            trust_of=lambda: self.trust(source),
         )
 
     def _values(self, s: NamedNode, p: NamedNode) -> list[ValueSources]:

@@ -8,8 +8,10 @@ free text from people: the brain never pastes them into query syntax.
 from __future__ import annotations
 
 import enum
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from datetime import datetime
+from functools import cached_property
 
 
 class Certainty(enum.Enum):
@@ -279,7 +281,14 @@ class Thoughts:
     subject_gaps: tuple[Gap, ...]
     object_gaps: tuple[Gap, ...]
     overlaps: tuple[Overlap, ...]
-    trust: Trust | None
+    # Trust aggregates over everything the speaker ever said, and most turns never phrase it: it
+    # is computed when first read, not on every capture.
+    trust_of: Callable[[], Trust] | None = field(default=None, compare=False, repr=False)
+
+    @cached_property
+    def trust(self) -> Trust | None:
+        """The brain's trust in the speaker (computed on first use)."""
+        return self.trust_of() if self.trust_of is not None else None
 
 
 @dataclass(frozen=True)

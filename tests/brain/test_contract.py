@@ -218,3 +218,10 @@ def test_reset_forgets_everything_but_the_ontology(brain):
     assert brain.stats().claims == 0
     assert brain.ontology.is_functional("be-from")
     assert brain.stats().triples > 100  # the ontology is back
+
+
+def test_thoughts_carry_the_trust_in_the_speaker(brain):
+    say(brain, "Lenka", "Lenka", "be-from", "Serbia", turn=1)
+    thoughts = say(brain, "Selene", "Lenka", "be-from", "Mexico", turn=2)
+    assert thoughts.trust == brain.trust("Selene")
+    assert thoughts.trust.conflicts == 1

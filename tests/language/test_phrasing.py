@@ -21,7 +21,7 @@ def mention(source: str, perspective: m.Perspective = POSITIVE) -> m.MentionInfo
 def thoughts(**changes) -> m.Thoughts:
     base = dict(claim="c", statement_novelty=(), entity_novelty=m.EntityNovelty(False, False),
                 negation_conflicts=(), cardinality_conflicts=(), subject_gaps=(), object_gaps=(),
-                overlaps=(), trust=None)
+                overlaps=())
     base.update(changes)
     return m.Thoughts(**base)
 
