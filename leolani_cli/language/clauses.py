@@ -190,7 +190,7 @@ class ClauseParser:
             elif copula:
                 if word == "going" and i + 2 < n and tokens[i + 1] == "to" and morph.can_be_verb(tokens[i + 2]) \
                         and morph.verb_form(tokens[i + 2]) == "base" and not self.is_determiner(tokens[i + 2]) \
-                        and tokens[i + 2] not in self.w["bare_place_nouns"] and morph.is_known(tokens[i + 2]) \
+                        and tokens[i + 2] not in self.g.verb_classes["bare_place_nouns"] and morph.is_known(tokens[i + 2]) \
                         and "NOUN" not in morph.lemmas(tokens[i + 2]):
                     self.stance.doubt(1.0)
                     i += 2

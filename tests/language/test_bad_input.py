@@ -46,3 +46,13 @@ def test_random_word_salad_never_breaks_the_parser(words):
 def test_random_labels_never_break_the_claim_phrasing(subject, predicate, obj, polarity):
     text = Phraser(random.Random(0)).claim(subject or "x", predicate, obj, speaker="lenka", polarity=polarity or 1)
     assert isinstance(text, str)
+
+
+def test_going_to_future_is_understood_not_swallowed_by_the_safety_net():
+    # Found by the word-salad property test: this clause shape raised inside the parser, and
+    # understand()'s safety net turned a plain statement into "other".
+    from leolani_cli.language import Context, understand
+
+    analysis = understand("I am going to eat pizza", Context(speaker="lenka"))
+    assert analysis.act.value == "statement"
+    assert [t.lab() for t in analysis.triples] == [("lenka", "eat", "pizza")]
