@@ -199,6 +199,18 @@ class Brain:
         self.backend.add(grasp.person_source_quads(speaker) + grasp.chat_quads(number, speaker, time))
         return number
 
+    def chats_per_partner(self) -> dict[str, int]:
+        """How many chats the robot had with each person, by the person's name."""
+        counts: dict[str, int] = defaultdict(int)
+        for row in self.backend.select(queries.CHAT_PARTNERS):
+            counts[_source_name(row["f"], row.get("l"))] += 1
+        return dict(counts)
+
+    def chat_count(self, name: str) -> int:
+        """How many chats the robot had with this person."""
+        rows = self.backend.select(queries.CHATS_WITH, {"f": grasp.friend_iri(name)})
+        return int(rows[0]["n"].value) if rows else 0
+
     def add_friend(self, name: str) -> None:
         """Records that the robot has met this person and knows them as a friend."""
         self.backend.add(grasp.person_source_quads(name, friend=True))

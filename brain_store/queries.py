@@ -151,6 +151,17 @@ OBSERVED_OBJECTS = (
 }"""
 )
 
+# One row per chat: whom the robot talked with.
+CHAT_PARTNERS = (
+    P
+    + """SELECT DISTINCT ?c ?f ?l WHERE {
+    GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?f rdfs:label ?l } }
+}"""
+)
+
+CHATS_WITH = P + "SELECT (COUNT(DISTINCT ?c) AS ?n) WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
+
 CHAT_COUNT = P + "SELECT (COUNT(?c) AS ?n) WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat } }"
 
 EXISTS_NODE = P + "ASK { GRAPH leolaniTalk:Interactions { ?x a ?t } }"

@@ -7,7 +7,6 @@ from datetime import datetime
 from brain_store.model import Polarity
 
 from leolani_cli.dialogue.language import NO_OBJECT, join_names
-from leolani_cli.dialogue.memory import chats_per_partner
 from leolani_cli.dialogue.reactions import _latest_by_source
 
 ROBOT = "leolani"
@@ -248,7 +247,7 @@ class Answerer:
         return [self.say("count_things", count=self.ctl.speech.count(self.brain.stats().claims, "thing"))]
 
     def _topic_talked_to(self, analysis, speaker: str) -> list[str]:
-        names = [("you" if n.casefold() == speaker.casefold() else n) for n in chats_per_partner(self.brain)]
+        names = [("you" if n.casefold() == speaker.casefold() else n) for n in self.brain.chats_per_partner()]
         names.sort(key=lambda n: (n == "you", n.casefold()))
         if not names:
             return [self.say("talked_to_nobody")]

@@ -9,9 +9,8 @@ from dataclasses import dataclass
 
 
 def people_rows(brain) -> list[dict]:
-    from leolani_cli.dialogue.memory import chats_per_partner
 
-    chats = chats_per_partner(brain)
+    chats = brain.chats_per_partner()
     return [{"person": f, "chats": chats.get(f, 0), "claims told": len(brain.told_by(f)),
              "trust": brain.trust(f).value} for f in brain.friends()]
 

@@ -18,7 +18,6 @@ from leolani_cli.dialogue.clock import Clock
 from leolani_cli.dialogue.events import (
     Arrives, Friend, Leaves, Lenient, Says, Seed, Seen, Sees, SetDate, Told,
 )
-from leolani_cli.dialogue.memory import chat_count
 from leolani_cli.dialogue.reactions import react_to_statement
 
 CAMERA = "front-camera"
@@ -137,7 +136,7 @@ class Controller:
         name = face.identity
         first_in_session = not b.greeted
         this_session = len(b.session_chats.get(name.casefold(), []))
-        talked_before = chat_count(self.brain, name) > this_session
+        talked_before = self.brain.chat_count(name) > this_session
         self._open_chat(face)
         b.greeted.append(name)
         b.mention(name, person=True)

@@ -225,3 +225,11 @@ def test_thoughts_carry_the_trust_in_the_speaker(brain):
     thoughts = say(brain, "Selene", "Lenka", "be-from", "Mexico", turn=2)
     assert thoughts.trust == brain.trust("Selene")
     assert thoughts.trust.conflicts == 1
+
+
+def test_chats_are_counted_per_partner(brain):
+    brain.start_chat("Lenka", at(0))
+    brain.start_chat("Bram", at(10))
+    brain.start_chat("Lenka", at(20))
+    assert brain.chats_per_partner() == {"Lenka": 2, "Bram": 1}
+    assert (brain.chat_count("lenka"), brain.chat_count("Bram"), brain.chat_count("Selene")) == (2, 1, 0)
