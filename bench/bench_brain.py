@@ -38,13 +38,14 @@ def _du(path: Path) -> int:
 
 
 def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES) -> dict:
-    from bench.build_brain import COUNTRIES, THINGS, build, person
+    from bench.build_brain import COUNTRIES, build, people_for, person, things
     from brain_store import Entity, Statement, Triple
 
     location = str(workdir / f"brain-{n_claims}") if backend == "oxigraph" else "rdflib:"
     built = build(location, n_claims)
     brain = built["brain"]
-    people = max(2, n_claims // 50)
+    people = people_for(n_claims)
+    liked = things(n_claims)
     rng = random.Random(11)
     clock = datetime(2019, 1, 1)
     chat = brain.start_chat("benchmark", clock)
@@ -52,7 +53,7 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES) 
     for i in range(samples):
         who = person(rng.randrange(people))
         if i % 2:
-            triple = Triple(Entity(who, ("person",)), "like", Entity(rng.choice(THINGS)))  # often known
+            triple = Triple(Entity(who, ("person",)), "like", Entity(rng.choice(liked)))  # often known
         else:
             triple = Triple(Entity(who, ("person",)), "be-from", Entity(rng.choice(COUNTRIES)))  # conflicts
         st = Statement(triple, person(rng.randrange(people)), chat, i + 1, clock + timedelta(seconds=i), "bench")
@@ -60,15 +61,21 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES) 
         brain.capture_statement(st)
         capture_ms.append((time.perf_counter() - t) * 1000)
     question_ms = []
+    # Three kinds of question, in turn: where is X from (one claim), what do you know about X
+    # (all of a person's ~50 claims) and who likes T (a thing's few claims).
+    kinds = {
+        "s_p": lambda: brain.answer(person(rng.randrange(people)), "be-from", None),
+        "s": lambda: brain.answer(person(rng.randrange(people)), None, None),
+        "p_o": lambda: brain.answer(None, "like", rng.choice(liked)),
+    }
+    by_kind: dict[str, list[float]] = {k: [] for k in kinds}
     for i in range(samples):
+        kind = list(kinds)[i % 3]
         t = time.perf_counter()
-        if i % 3 == 0:
-            brain.answer(person(rng.randrange(people)), "be-from", None)
-        elif i % 3 == 1:
-            brain.answer(person(rng.randrange(people)), None, None)
-        else:
-            brain.answer(None, "like", rng.choice(THINGS))
-        question_ms.append((time.perf_counter() - t) * 1000)
+        kinds[kind]()
+        elapsed = (time.perf_counter() - t) * 1000
+        question_ms.append(elapsed)
+        by_kind[kind].append(elapsed)
     cap50, cap95 = _percentiles(capture_ms)
     q50, q95 = _percentiles(question_ms)
     brain.close()
@@ -82,6 +89,7 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES) 
         "capture_p95_ms": round(cap95, 3),
         "question_p50_ms": round(q50, 3),
         "question_p95_ms": round(q95, 3),
+        **{f"question_{k}_p50_p95_ms": [round(v, 3) for v in _percentiles(ms)] for k, ms in by_kind.items()},
         "import_quads_per_s": round(built["quads"] / built["load_s"]),
         "import_s": round(built["load_s"], 1),
         "disk_mb": round(disk / 1e6, 1) if disk is not None else None,
@@ -97,6 +105,10 @@ def markdown(rows: list[dict]) -> str:
             f"| {r['backend']} | {r['claims']:,} | {r['quads']:,} | {r['capture_p50_ms']} / {r['capture_p95_ms']} | "
             f"{r['question_p50_ms']} / {r['question_p95_ms']} | {r['import_quads_per_s']:,} | {r['disk_mb'] or '–'} | {r['peak_rss_mb']:,} |"
         )
+    lines += ["", "| backend | claims | where is X from (p50 / p95 ms) | what do you know about X | who likes T |", "|---|---|---|---|---|"]
+    for r in rows:
+        cells = [" / ".join(str(v) for v in r[f"question_{k}_p50_p95_ms"]) for k in ("s_p", "s", "p_o")]
+        lines.append(f"| {r['backend']} | {r['claims']:,} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 

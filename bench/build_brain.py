@@ -1,7 +1,7 @@
 """Builds brains of N claims shaped like conversations, by bulk import.
 
-Each person has about 50 claims: where they are from and live, what they do, what they like, whom
-they know; each claim is said by one to three people (the subject among them), some deny it, some
+Each person has about 50 claims: where they are from and live, what they do, 30 things they like
+(from a vocabulary that grows with the brain), whom they know; each claim is said by one to three people (the subject among them), some deny it, some
 hedge, and one in a hundred origins is contradicted by someone else (a cardinality conflict). The
 quads are the brain's own (`Brain.statement_quads`), written to N-Quads and bulk-loaded.
 
@@ -25,8 +25,20 @@ from brain_store.brain import Brain
 COUNTRIES = [f"country{i}" for i in range(60)]
 CITIES = [f"city{i}" for i in range(200)]
 JOBS = [f"job{i}" for i in range(80)]
-THINGS = [f"thing{i}" for i in range(3000)]
 CLAIMS_PER_PERSON = 50
+LIKES_PER_PERSON = 30
+# The things people like grow with the brain (15 per person: each is liked by about two people at
+# every size), so a question's answer is as long at 1M claims as at 10k and the growth measured
+# is the store's, not the answers'.
+THINGS_PER_PERSON = 15
+
+
+def people_for(n_claims: int) -> int:
+    return max(2, n_claims // CLAIMS_PER_PERSON)
+
+
+def things(n_claims: int) -> list[str]:
+    return [f"thing{i}" for i in range(max(LIKES_PER_PERSON, people_for(n_claims) * THINGS_PER_PERSON))]
 T0 = datetime(2018, 5, 12)
 
 
@@ -37,14 +49,15 @@ def person(i: int) -> str:
 def conversation_statements(n_claims: int, seed: int = 7) -> Iterator[Statement]:
     """Statements for about ``n_claims`` distinct claims (more statements than claims)."""
     rng = random.Random(seed)
-    people = max(2, n_claims // CLAIMS_PER_PERSON)
+    people = people_for(n_claims)
+    liked = things(n_claims)
     made = 0
     chat, turn = 1, 0
     clock = T0
     for i in range(people):
         name = person(i)
         slots = [("be-from", rng.choice(COUNTRIES)), ("live-in", rng.choice(CITIES)), ("work-as", rng.choice(JOBS))]
-        slots += [("like", t) for t in rng.sample(THINGS, 30)]
+        slots += [("like", t) for t in rng.sample(liked, LIKES_PER_PERSON)]
         slots += [("know", person(rng.randrange(people))) for _ in range(CLAIMS_PER_PERSON - len(slots))]
         for predicate, obj in slots:
             if made >= n_claims:
