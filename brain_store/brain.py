@@ -579,9 +579,14 @@ class Brain:
         classes = self._classes_of(iri)
         if not classes:
             return []
-        known = {local_name(r["p"].value) for r in self.backend.select(queries.SUBJECT_PREDICATES, {"e": iri})}
+        candidates = self.ontology.predicates_for(classes, "subject")
+        if not candidates:
+            return []
+        # Only the predicates worth asking about are looked up, each bound: cheap on any brain.
+        bound = {"e": iri, "p": [grasp.predicate_iri(info.name) for info in candidates]}
+        known = {local_name(r["p"].value) for r in self.backend.select(queries.SUBJECT_PREDICATES, bound)}
         gaps = []
-        for info in self.ontology.predicates_for(classes, "subject"):
+        for info in candidates:
             if info.name not in known:
                 gaps.append(Gap(entity=label, predicate=info.name, role="subject", expected=info.range or "thing"))
         return gaps
