@@ -35,13 +35,15 @@ def test_unknown_act_is_reported_with_file_line_and_rule(tmp_path):
     assert str(error.value).startswith("acts.toml:") and error.value.line
 
 
-def test_template_placeholder_not_in_params_is_reported(tmp_path):
+@pytest.mark.parametrize("file, template", [("replies.toml", "new_friend"), ("dialogue.toml", "meet_new_friend")])
+def test_template_placeholder_not_in_params_is_reported(tmp_path, file, template):
     folder = copy_grammar(tmp_path)
-    replies = folder / "replies.toml"
+    replies = folder / file
     replies.write_text(replies.read_text().replace('"Nice to meet you {name}.', '"Nice to meet you {nme}.'))
     with pytest.raises(GrammarError) as error:
         load_grammar(folder)
-    assert error.value.rule == "new_friend" and "nme" in str(error.value) and error.value.line
+    assert error.value.path.name == file
+    assert error.value.rule == template and "nme" in str(error.value) and error.value.line
 
 
 def test_toml_syntax_error_names_the_line(tmp_path):
@@ -60,12 +62,3 @@ def test_pattern_syntax_captures_optional_and_alternative_words():
     with pytest.raises(ValueError):
         compile_pattern("(unclosed")
 
-
-def test_dialogue_template_placeholder_not_in_params_is_reported(tmp_path):
-    folder = copy_grammar(tmp_path)
-    dialogue = folder / "dialogue.toml"
-    dialogue.write_text(dialogue.read_text().replace('"Nice to meet you {name}.', '"Nice to meet you {nme}.'))
-    with pytest.raises(GrammarError) as error:
-        load_grammar(folder)
-    assert error.value.path.name == "dialogue.toml"
-    assert error.value.rule == "meet_new_friend" and "nme" in str(error.value) and error.value.line
