@@ -46,6 +46,7 @@ from brain_store.namespaces import (
     GRASPS,
     LI,
     N2MU,
+    INSTANCES_GRAPH,
     ONTOLOGY_GRAPH,
     PREFIXES,
     local_name,
@@ -121,17 +122,20 @@ def _source_name(src: NamedNode, label) -> str:
 
 
 def _by_mention(rows: Iterable[dict]) -> list[tuple[dict, Perspective]]:
-    """Rows that repeat a mention once per attribution value (``?m``, ``?val``), folded into one
-    row and its perspective per mention."""
+    """Rows of mentions with their attribution values (one row per value in ``?val``, or all of
+    them space-separated in ``?vals``), folded into one row and its perspective per mention."""
     grouped: dict[str, tuple[dict, set[str]]] = {}
     for row in rows:
         _, values = grouped.setdefault(row["m"].value, (row, set()))
-        values.add(row["val"].value)
+        if "vals" in row:
+            values.update(row["vals"].value.split())
+        else:
+            values.add(row["val"].value)
     return [(row, _fold_perspective(values)) for row, values in grouped.values()]
 
 
 def _fold_mentions(rows: Iterable[dict]) -> list[MentionInfo]:
-    """Rows of MENTION_FIELDS (one per attribution value) into one MentionInfo per mention."""
+    """Rows of MENTIONS_OF_CLAIM into one MentionInfo per mention."""
     mentions = []
     for row, perspective in _by_mention(rows):
         src = row["src"]
@@ -250,10 +254,18 @@ class Brain:
         """Stores several claims from one utterance (or turn) in one atomic write."""
         if not statements:
             return []
+        # Each entity's types before the write tell whether it is new; with the types this write
+        # adds, they are its classes for the gaps (one lookup per entity, not three).
+        types: dict[NamedNode, set[str]] = {}
+        for st in statements:
+            for entity in (st.triple.subject, st.triple.object):
+                iri = grasp.entity_iri(entity.label)
+                if iri not in types:
+                    types[iri] = self._types(iri)
         novelty = [
             EntityNovelty(
-                not self._is_instance(grasp.entity_iri(st.triple.subject.label)),
-                not self._is_instance(grasp.entity_iri(st.triple.object.label)),
+                grasp.INSTANCE.value not in types[grasp.entity_iri(st.triple.subject.label)],
+                grasp.INSTANCE.value not in types[grasp.entity_iri(st.triple.object.label)],
             )
             for st in statements
         ]
@@ -267,8 +279,11 @@ class Brain:
             quads += q
             made.append((st, claim, mention))
         self.backend.add(quads)
+        for q in quads:
+            if q.predicate == grasp.A and q.subject in types and q.graph_name == INSTANCES_GRAPH:
+                types[q.subject].add(q.object.value)
         return [
-            self._think(st.triple, claim, mention, st.source, st.perspective, nov)
+            self._think(st.triple, claim, mention, st.source, st.perspective, nov, types)
             for (st, claim, mention), nov in zip(made, novelty)
         ]
 
@@ -348,7 +363,25 @@ class Brain:
     # --- reading -----------------------------------------------------------------------------
 
     def mentions_of(self, claim: str) -> list[MentionInfo]:
-        return _fold_mentions(self.backend.select(queries.MENTIONS_OF_CLAIM, {"claim": NamedNode(claim)}))
+        return _fold_mentions(self._mention_rows([NamedNode(claim)]))
+
+    def _mention_rows(self, claims: list[NamedNode], labels: dict[str, object] | None = None) -> list[dict]:
+        """MENTIONS_OF_CLAIM rows of these claims, each with its source's label (``srcl``)."""
+        rows = self.backend.select(queries.MENTIONS_OF_CLAIM, {"claim": claims})
+        labels = self._labels([r["src"] for r in rows], labels)
+        for row in rows:
+            if row["src"].value in labels:
+                row["srcl"] = labels[row["src"].value]
+        return rows
+
+    def _labels(self, terms: Iterable[object], known: dict[str, object] | None = None) -> dict[str, object]:
+        """The rdfs:label of each of these IRIs that has one (looked up once each)."""
+        found = dict(known or {})
+        wanted = list({t.value: t for t in terms if isinstance(t, NamedNode) and t.value not in found}.values())
+        if wanted:
+            for row in self.backend.select(queries.LABELS, {"e": wanted}):
+                found.setdefault(row["e"].value, row["l"])
+        return found
 
     def _claims_from_rows(self, rows: list[dict]) -> list[ClaimAnswer]:
         by_claim: dict[str, list[dict]] = defaultdict(list)
@@ -394,7 +427,12 @@ class Brain:
         if not claims:
             return []
         heads = {r["claim"].value: r for r in claims}
-        mention_rows = self.backend.select(queries.MENTIONS_OF_CLAIM, {"claim": [r["claim"] for r in heads.values()]})
+        labels = self._labels(t for r in heads.values() for t in (r["s"], r["o"]))
+        for head in heads.values():
+            for var in ("s", "o"):
+                if head[var].value in labels:
+                    head[var + "l"] = labels[head[var].value]
+        mention_rows = self._mention_rows([r["claim"] for r in heads.values()], labels)
         return self._claims_from_rows([dict(heads[m["claim"].value], **m) for m in mention_rows])
 
     def told_by(self, source: str) -> list[ClaimAnswer]:
@@ -405,7 +443,8 @@ class Brain:
         return self._is_instance(grasp.entity_iri(name))
 
     def is_friend(self, name: str) -> bool:
-        return name.casefold() in {f.casefold() for f in self.friends()}
+        # Friend IRIs are slugs of case-folded names: one lookup, however many friends there are.
+        return self.backend.ask(queries.IS_FRIEND, {"f": grasp.friend_iri(name)})
 
     def friends(self) -> list[str]:
         rows = self.backend.select(queries.FRIENDS)
@@ -430,11 +469,17 @@ class Brain:
         """The entity's n2mu classes with all their ancestors."""
         return self._classes_of(grasp.entity_iri(label))
 
+    def _types(self, iri: NamedNode) -> set[str]:
+        """The IRIs of the entity's types (``gaf:Instance`` among them once it is known)."""
+        return {r["t"].value for r in self.backend.select(queries.ENTITY_CLASSES, {"e": iri})}
+
     def _classes_of(self, iri: NamedNode) -> frozenset[str]:
-        rows = self.backend.select(queries.ENTITY_CLASSES, {"e": iri})
+        return self._classes(self._types(iri))
+
+    def _classes(self, types: Iterable[str]) -> frozenset[str]:
+        """The n2mu classes among these types, with all their ancestors."""
         classes: set[str] = set()
-        for r in rows:
-            t = r["t"].value
+        for t in types:
             if t.startswith(N2MU):
                 classes |= self.ontology.ancestors(t[len(N2MU):])
         return frozenset(classes)
@@ -522,7 +567,7 @@ class Brain:
 
     def _think(
         self, triple: Triple, claim: NamedNode, mention: NamedNode, source: str, perspective: Perspective,
-        novelty: EntityNovelty,
+        novelty: EntityNovelty, types: dict[NamedNode, set[str]],
     ) -> Thoughts:
         mentions = self.mentions_of(claim.value)
         earlier = tuple(m for m in mentions if m.mention != mention.value)
@@ -536,15 +581,17 @@ class Brain:
             values = self._values(s, p)
             if len(values) > 1:
                 cardinality = tuple(values)
+        overlaps, overlap_count = self._overlaps(s, p, o)
         return Thoughts(
             claim=claim.value,
             statement_novelty=earlier,
             entity_novelty=novelty,
             negation_conflicts=negations,
             cardinality_conflicts=cardinality,
-            subject_gaps=tuple(self.gaps(triple.subject.label)),
-            object_gaps=tuple(self.gaps(triple.object.label)),
-            overlaps=tuple(self._overlaps(s, p, o)),
+            subject_gaps=tuple(self._gaps(triple.subject.label, s, self._classes(types[s]))),
+            object_gaps=tuple(self._gaps(triple.object.label, o, self._classes(types[o]))),
+            overlaps=tuple(overlaps),
+            overlap_count=overlap_count,
             trust_of=lambda: self.trust(source),
         )
 
@@ -562,21 +609,28 @@ class Brain:
             ValueSources(v["value"], tuple(sorted(set(v["sources"]))), c) for c, v in sorted(per_claim.items())
         ]
 
-    def _overlaps(self, s: NamedNode, p: NamedNode, o: NamedNode) -> list[Overlap]:
-        rows = self.backend.select(queries.SAME_PREDICATE_OBJECT, {"p": p, "o": o})
+    def _overlaps(self, s: NamedNode, p: NamedNode, o: NamedNode) -> tuple[list[Overlap], int]:
+        """A few others with the same predicate and object, with their sources, and how many in all."""
+        bound = {"s": s, "p": p, "o": o}
+        rows = self.backend.select(queries.OVERLAP_COUNT, bound)
+        total = int(rows[0]["n"].value) if rows else 0
+        if not total:
+            return [], 0
+        claims = [r["claim"] for r in self.backend.select(queries.OVERLAPPING_CLAIMS, bound)]
         per_entity: dict[str, dict] = {}
-        for row in rows:
+        for row in self.backend.select(queries.CLAIM_SOURCES, {"claim": claims}):
             x = row["x"]
-            if x == s:
-                continue
             item = per_entity.setdefault(x.value, {"label": self._label(x, row.get("xl")), "sources": set()})
             item["sources"].add(_source_name(row["src"], row.get("srcl")))
-        return [Overlap(v["label"], "subject", tuple(sorted(v["sources"]))) for v in per_entity.values()]
+        overlaps = [Overlap(v["label"], "subject", tuple(sorted(v["sources"]))) for v in per_entity.values()]
+        return overlaps, total
 
     def gaps(self, label: str) -> list[Gap]:
         """What the ontology says this entity can have that the brain does not know yet."""
         iri = grasp.entity_iri(label)
-        classes = self._classes_of(iri)
+        return self._gaps(label, iri, self._classes_of(iri))
+
+    def _gaps(self, label: str, iri: NamedNode, classes: frozenset[str]) -> list[Gap]:
         if not classes:
             return []
         candidates = self.ontology.predicates_for(classes, "subject")

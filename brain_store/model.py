@@ -280,7 +280,8 @@ class Thoughts:
     cardinality_conflicts: tuple[ValueSources, ...]
     subject_gaps: tuple[Gap, ...]
     object_gaps: tuple[Gap, ...]
-    overlaps: tuple[Overlap, ...]
+    overlaps: tuple[Overlap, ...]  # some of the others sharing the predicate and object, with sources
+    overlap_count: int = 0  # how many others share them in all (a popular place has thousands)
     # Trust aggregates over everything the speaker ever said, and most turns never phrase it: it
     # is computed when first read, not on every capture.
     trust_of: Callable[[], Trust] | None = field(default=None, compare=False, repr=False)

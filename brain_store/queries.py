@@ -21,31 +21,36 @@ MENTION_FIELDS = """
         OPTIONAL { ?sig rdf:value ?text }
         OPTIONAL { ?sig sem:subEventOf ?chat }
     } }
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?src rdfs:label ?srcl } }
 """
 
-MENTIONS_OF_CLAIM = P + "SELECT ?claim ?m ?src ?srcl ?val ?conf ?time ?text ?chat WHERE {" + MENTION_FIELDS + "}"
+# One row per mention, its attribution values joined in ?vals: a row per value would decode every
+# other field again for each (the cost of an answer is mostly decoding terms).
+MENTIONS_OF_CLAIM = (
+    P
+    + "SELECT ?claim ?m ?src ?conf ?time ?text ?chat (GROUP_CONCAT(STR(?val)) AS ?vals) WHERE {"
+    + MENTION_FIELDS
+    + "} GROUP BY ?claim ?m ?src ?conf ?time ?text ?chat"
+)
 
-# Claims matching a pattern; their mentions are fetched with MENTIONS_OF_CLAIM (two small queries
-# plan far better than one join of everything).
+# The labels of entities and sources, fetched once for all the rows of an answer that show them.
+LABELS = P + "SELECT ?e ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } }"
+
+# Claims matching a pattern; their mentions (MENTIONS_OF_CLAIM) and labels (LABELS) are fetched
+# after: small queries plan far better than one join of everything.
 MATCHING_CLAIMS = (
     P
-    + """SELECT ?claim ?s ?p ?o ?sl ?ol WHERE {
+    + """SELECT ?claim ?s ?p ?o WHERE {
     GRAPH ?claim { ?s ?p ?o }
     GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion }
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?s rdfs:label ?sl } }
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?o rdfs:label ?ol } }
 }"""
 )
 
 # The claims one source mentioned; `Brain.told_by` then lists every mention of each.
 CLAIMS_TOLD_BY = (
     P
-    + """SELECT DISTINCT ?claim ?s ?p ?o ?sl ?ol WHERE {
+    + """SELECT DISTINCT ?claim ?s ?p ?o WHERE {
     GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo ?src ; gaf:denotes ?claim }
     GRAPH ?claim { ?s ?p ?o }
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?s rdfs:label ?sl } }
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?o rdfs:label ?ol } }
 }"""
 )
 
@@ -57,13 +62,8 @@ ENTITY_CLASSES = P + "SELECT ?t WHERE { GRAPH leolaniWorld:Instances { ?e a ?t }
 
 ENTITY_LABEL = P + "SELECT ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } } LIMIT 1"
 
-SUBJECT_PREDICATES = (
-    P
-    + """SELECT DISTINCT ?p WHERE {
-    GRAPH ?claim { ?e ?p ?o }
-    GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion }
-}"""
-)
+# ?p is bound to n2mu predicates, which only claim graphs hold: no need to check the graph.
+SUBJECT_PREDICATES = P + "SELECT DISTINCT ?p WHERE { GRAPH ?claim { ?e ?p ?o } }"
 
 VALUES_OF = (
     P
@@ -79,14 +79,21 @@ VALUES_OF = (
 }"""
 )
 
-SAME_PREDICATE_OBJECT = (
+# Others with the same predicate and object: how many, then a few of them with their sources.
+# A popular place is shared by thousands; the thought carries the count and names only a few, so
+# its cost does not grow with the brain.
+OVERLAP_COUNT = P + "SELECT (COUNT(DISTINCT ?x) AS ?n) WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s) }"
+
+OVERLAPPING_CLAIMS = P + "SELECT ?claim ?x WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s) } LIMIT 8"
+
+CLAIM_SOURCES = (
     P
-    + """SELECT ?x ?xl ?src ?srcl WHERE {
+    + """SELECT ?claim ?x ?xl ?src ?srcl WHERE {
     GRAPH ?claim { ?x ?p ?o }
     GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim ; grasp:wasAttributedTo ?src }
     OPTIONAL { GRAPH leolaniWorld:Instances { ?x rdfs:label ?xl } }
     OPTIONAL { GRAPH leolaniWorld:Instances { ?src rdfs:label ?srcl } }
-} LIMIT 200"""
+}"""
 )
 
 SOURCE_MENTIONS = (
@@ -125,6 +132,8 @@ CARDINALITY_CONFLICTS_OF_SOURCE = (
     FILTER(?src2 != ?src)
 }"""
 )
+
+IS_FRIEND = P + "ASK { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } }"
 
 FRIENDS = (
     P

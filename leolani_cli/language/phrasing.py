@@ -166,8 +166,8 @@ class Phraser:
                                         source=surface.person(earlier.source, "subject")))
         if p == "be-from" and thoughts.entity_novelty.object_is_new:
             options.append(self.say("novel_origin", place=surface.noun_phrase(o)))
-        elif thoughts.overlaps and p in ("be-from", "live-in"):
-            count = len({ov.entity for ov in thoughts.overlaps} | {s})
+        elif thoughts.overlap_count and p in ("be-from", "live-in"):
+            count = thoughts.overlap_count + 1  # the others and the subject
             options.append(self.say("count_from", count=self.count(count, "person"), place=surface.noun_phrase(o)))
         if not options and not thoughts.statement_novelty:
             options.append(self.say("new_claim"))

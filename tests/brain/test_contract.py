@@ -104,6 +104,16 @@ def test_overlaps_name_others_with_the_same_predicate_and_object(brain):
     say(brain, "Bram", "Bram", "like", "rabbits", turn=1)
     thoughts = say(brain, "Lenka", "Lenka", "like", "rabbits", turn=2)
     assert [(o.entity, o.sources) for o in thoughts.overlaps] == [("Bram", ("Bram",))]
+    assert thoughts.overlap_count == 1
+
+
+def test_overlaps_count_everyone_but_name_only_a_few(brain):
+    people = [f"Person {i}" for i in range(12)]
+    for turn, name in enumerate(people, start=1):
+        thoughts = say(brain, name, name, "be-from", "Amsterdam", turn=turn)
+    assert thoughts.overlap_count == 11
+    named = {o.entity for o in thoughts.overlaps}
+    assert 0 < len(named) < 11 and named <= set(people[:-1])
 
 
 def test_trust_falls_with_denials_conflicts_and_uncertainty_and_rises_with_corroboration(brain):

@@ -151,6 +151,7 @@ def test_negation_conflict_names_believer_and_denier(phraser):
 def test_thoughts_about_new_origin_overlaps_and_repeats(phraser):
     new = thoughts(entity_novelty=m.EntityNovelty(False, True))
     assert phraser.thoughts(new, "selene", ("selene", "be-from", "serbia")) == "Nice, I did not know anybody from Serbia yet."
-    repeat = thoughts(statement_novelty=(mention("lenka"),), overlaps=(m.Overlap("bram", "subject", ("bram",)),))
+    repeat = thoughts(statement_novelty=(mention("lenka"),), overlaps=(m.Overlap("bram", "subject", ("bram",)),),
+                      overlap_count=1)
     assert phraser.thoughts(repeat, "lenka", ("lenka", "be-from", "mexico")) == \
         "You told me that you are from Mexico. Now I know 2 people from Mexico."
