@@ -92,18 +92,19 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES) 
         **{f"question_{k}_p50_p95_ms": [round(v, 3) for v in _percentiles(ms)] for k, ms in by_kind.items()},
         "import_quads_per_s": round(built["quads"] / built["load_s"]),
         "import_s": round(built["load_s"], 1),
+        "optimize_s": round(built["optimize_s"], 1),
         "disk_mb": round(disk / 1e6, 1) if disk is not None else None,
         "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024),
     }
 
 
 def markdown(rows: list[dict]) -> str:
-    head = "| backend | claims | quads | capture+thoughts p50 / p95 (ms) | question p50 / p95 (ms) | bulk import (quads/s) | disk (MB) | peak RSS (MB) |"
-    lines = [head, "|" + "---|" * 8]
+    head = "| backend | claims | quads | capture+thoughts p50 / p95 (ms) | question p50 / p95 (ms) | bulk import (quads/s) | compaction (s) | disk (MB) | peak RSS (MB) |"
+    lines = [head, "|" + "---|" * 9]
     for r in rows:
         lines.append(
             f"| {r['backend']} | {r['claims']:,} | {r['quads']:,} | {r['capture_p50_ms']} / {r['capture_p95_ms']} | "
-            f"{r['question_p50_ms']} / {r['question_p95_ms']} | {r['import_quads_per_s']:,} | {r['disk_mb'] or '–'} | {r['peak_rss_mb']:,} |"
+            f"{r['question_p50_ms']} / {r['question_p95_ms']} | {r['import_quads_per_s']:,} | {r.get('optimize_s', '–')} | {r['disk_mb'] or '–'} | {r['peak_rss_mb']:,} |"
         )
     lines += ["", "| backend | claims | where is X from (p50 / p95 ms) | what do you know about X | who likes T |", "|---|---|---|---|---|"]
     for r in rows:

@@ -110,9 +110,14 @@ def build(location: str, n_claims: int, seed: int = 7) -> dict:
     else:
         brain.backend.load(nq.read_bytes(), RdfFormat.N_QUADS)
     loaded = time.perf_counter() - t1
+    t2 = time.perf_counter()
+    if hasattr(brain.backend, "optimize"):
+        brain.backend.optimize()
+    optimized = time.perf_counter() - t2
     quads = brain.backend.count()
     nq.unlink()
-    return {"brain": brain, "quads": quads, "generate_s": generated, "load_s": loaded, "nquads_bytes": size}
+    return {"brain": brain, "quads": quads, "generate_s": generated, "load_s": loaded, "optimize_s": optimized,
+            "nquads_bytes": size}
 
 
 if __name__ == "__main__":

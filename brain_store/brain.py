@@ -13,9 +13,10 @@ from collections.abc import Iterable, Sequence
 from datetime import datetime
 from pathlib import Path
 
-from pyoxigraph import NamedNode, Quad, RdfFormat
+from pyoxigraph import Literal, NamedNode, Quad, RdfFormat
 
 from brain_store import grasp, queries
+from brain_store.digests import DIGEST, digest_quad, read_digest
 from brain_store.backends import Backend, open_backend
 from brain_store.errors import BrainError, FormatError
 from brain_store.model import (
@@ -48,6 +49,7 @@ from brain_store.namespaces import (
     N2MU,
     INSTANCES_GRAPH,
     ONTOLOGY_GRAPH,
+    PERSPECTIVES_GRAPH,
     PREFIXES,
     local_name,
     unslug,
@@ -134,16 +136,18 @@ def _by_mention(rows: Iterable[dict]) -> list[tuple[dict, Perspective]]:
     return [(row, _fold_perspective(values)) for row, values in grouped.values()]
 
 
+def _chat_number(chat) -> int | None:
+    if chat is None or "chat" not in chat.value:
+        return None
+    tail = chat.value.rsplit("chat", 1)[-1]
+    return int(tail) if tail.isdigit() else None
+
+
 def _fold_mentions(rows: Iterable[dict]) -> list[MentionInfo]:
     """Rows of MENTIONS_OF_CLAIM into one MentionInfo per mention."""
     mentions = []
     for row, perspective in _by_mention(rows):
         src = row["src"]
-        chat = row.get("chat")
-        chat_no = None
-        if chat is not None and "chat" in chat.value:
-            tail = chat.value.rsplit("chat", 1)[-1]
-            chat_no = int(tail) if tail.isdigit() else None
         mentions.append(
             MentionInfo(
                 mention=row["m"].value,
@@ -153,11 +157,74 @@ def _fold_mentions(rows: Iterable[dict]) -> list[MentionInfo]:
                 perspective=perspective,
                 utterance=row["text"].value if "text" in row else None,
                 confidence=float(row["conf"].value) if "conf" in row else None,
-                chat=chat_no,
+                chat=_chat_number(row.get("chat")),
             )
         )
     mentions.sort(key=lambda mi: (mi.time or datetime.min, mi.mention))
     return mentions
+
+
+def _mention_rows(backend: Backend, claims: list[NamedNode], labels: dict[str, object] | None = None) -> list[dict]:
+    """MENTIONS_OF_CLAIM rows of these claims, each with its source's label (``srcl``) if known."""
+    rows: list[dict] = []
+    for batch in range(0, len(claims), 500):
+        rows += backend.select(queries.MENTIONS_OF_CLAIM, {"claim": claims[batch:batch + 500]})
+    labels = _labels(backend, [r["src"] for r in rows], labels)
+    for row in rows:
+        if row["src"].value in labels:
+            row["srcl"] = labels[row["src"].value]
+    return rows
+
+
+def _labels(backend: Backend, terms: Iterable[object], known: dict[str, object] | None = None) -> dict[str, object]:
+    """The rdfs:label of each of these IRIs that has one (looked up once each).
+
+    An entity named in different ways ("Bram", "bram"; "#1", "object-1") has several labels: the
+    least in code-point order is shown, so capitals win and every store shows the same one.
+    """
+    found = dict(known or {})
+    wanted = list({t.value: t for t in terms if isinstance(t, NamedNode) and t.value not in found}.values())
+    for batch in range(0, len(wanted), 500):
+        fetched: dict[str, object] = {}
+        for row in backend.select(queries.LABELS, {"e": wanted[batch:batch + 500]}):
+            key, label = row["e"].value, row["l"]
+            if key not in fetched or label.value < fetched[key].value:
+                fetched[key] = label
+        found.update(fetched)
+    return found
+
+
+def _missing_digests(quads: list[Quad]) -> list[Quad]:
+    """Digests for the mentions among these quads that come without one (data from another GRaSP
+    brain), read from the quads themselves."""
+    denoted = {q.subject.value: q.object for q in quads if q.predicate == grasp.DENOTES and q.graph_name == PERSPECTIVES_GRAPH}
+    if not denoted:
+        return []
+    for q in quads:
+        if q.predicate == DIGEST and isinstance(q.object, Literal):
+            info = read_digest(q.object.value, _fold_perspective)
+            if info is not None:
+                denoted.pop(info.mention, None)
+    if not denoted:
+        return []
+    from pyoxigraph import Store
+
+    from brain_store.backends.oxigraph_store import OxigraphBackend
+
+    scratch = Store()
+    scratch.extend(quads)
+    backend = OxigraphBackend(scratch, "memory", "memory:")
+    claims = list({c.value: c for c in denoted.values() if isinstance(c, NamedNode)}.values())
+    digests = []
+    for row, perspective in _by_mention(_mention_rows(backend, claims)):
+        if row["m"].value not in denoted:
+            continue
+        digests.append(digest_quad(
+            row["claim"], row["m"], row["src"], _source_name(row["src"], row.get("srcl")), row.get("time"),
+            [NamedNode(v) for v in row["vals"].value.split()], row["text"].value if "text" in row else None,
+            row.get("conf"), _chat_number(row.get("chat")),
+        ))
+    return digests
 
 
 class Brain:
@@ -240,10 +307,13 @@ class Brain:
         if with_utterance:
             quads += grasp.person_source_quads(st.source)
             quads += grasp.utterance_quads(st.chat, st.turn, st.source, st.time, st.utterance, st.confidence)
-        quads += grasp.mention_quads(
-            mention, claim, utterance, grasp.friend_iri(st.source), (s, o), st.perspective, span,
-            st.confidence if st.confidence < 1.0 else None,
-        )
+        confidence = st.confidence if st.confidence < 1.0 else None
+        source = grasp.friend_iri(st.source)
+        quads += grasp.mention_quads(mention, claim, utterance, source, (s, o), st.perspective, span, confidence)
+        quads.append(digest_quad(
+            claim, mention, source, st.source, grasp.time_literal(st.time), grasp.perspective_values(st.perspective),
+            st.utterance, grasp.decimal_literal(confidence) if confidence is not None else None, st.chat,
+        ))
         return claim, mention, quads
 
     def capture_statement(self, statement: Statement) -> Thoughts:
@@ -327,9 +397,12 @@ class Brain:
         claim = grasp.claim_iri(subject, predicate, thing)
         mention = NamedNode(f"{signal.value}_{local_name(subject.value)}")
         quads += grasp.claim_quads(claim, subject, predicate, thing, mention)
-        quads += grasp.mention_quads(
-            mention, claim, signal, grasp.sensor_iri(obs.sensor), (subject, thing), perspective, None, obs.confidence
-        )
+        sensor = grasp.sensor_iri(obs.sensor)
+        quads += grasp.mention_quads(mention, claim, signal, sensor, (subject, thing), perspective, None, obs.confidence)
+        quads.append(digest_quad(
+            claim, mention, sensor, obs.sensor, grasp.time_literal(obs.time), grasp.perspective_values(perspective),
+            confidence=grasp.decimal_literal(obs.confidence),
+        ))
         self.backend.add(quads)
         if obs.face:
             return ObservedObject(object_id, obs.label, obs.sensor, obs.confidence, obs.time, obs.time)
@@ -363,47 +436,36 @@ class Brain:
     # --- reading -----------------------------------------------------------------------------
 
     def mentions_of(self, claim: str) -> list[MentionInfo]:
-        return _fold_mentions(self._mention_rows([NamedNode(claim)]))
+        return self._mentions([NamedNode(claim)]).get(claim, [])
 
-    def _mention_rows(self, claims: list[NamedNode], labels: dict[str, object] | None = None) -> list[dict]:
-        """MENTIONS_OF_CLAIM rows of these claims, each with its source's label (``srcl``)."""
-        rows = self.backend.select(queries.MENTIONS_OF_CLAIM, {"claim": claims})
-        labels = self._labels([r["src"] for r in rows], labels)
-        for row in rows:
-            if row["src"].value in labels:
-                row["srcl"] = labels[row["src"].value]
-        return rows
+    def _mentions(self, claims: list[NamedNode], labels: dict[str, object] | None = None) -> dict[str, list[MentionInfo]]:
+        """Every mention of each of these claims, oldest first, by claim IRI.
 
-    def _labels(self, terms: Iterable[object], known: dict[str, object] | None = None) -> dict[str, object]:
-        """The rdfs:label of each of these IRIs that has one (looked up once each)."""
-        found = dict(known or {})
-        wanted = list({t.value: t for t in terms if isinstance(t, NamedNode) and t.value not in found}.values())
-        if wanted:
-            for row in self.backend.select(queries.LABELS, {"e": wanted}):
-                found.setdefault(row["e"].value, row["l"])
-        return found
+        A brain that is its store's sole writer reads the mention digests (one lookup per claim);
+        claims without digests, and every claim on a shared store, are read from the GRaSP graphs.
+        """
+        found: dict[str, dict[str, MentionInfo]] = defaultdict(dict)
+        rest = claims
+        if self.backend.sole_writer:
+            for row in self.backend.select(queries.DIGESTS_OF_CLAIM, {"claim": claims}):
+                info = read_digest(row["d"].value, _fold_perspective)
+                if info is not None:
+                    found[row["claim"].value].setdefault(info.mention, info)
+            rest = [c for c in claims if c.value not in found]
+        if rest:
+            for claim, infos in self._mentions_from_graphs(rest, labels).items():
+                for info in infos:
+                    found[claim].setdefault(info.mention, info)
+        return {
+            claim: sorted(infos.values(), key=lambda mi: (mi.time or datetime.min, mi.mention))
+            for claim, infos in found.items()
+        }
 
-    def _claims_from_rows(self, rows: list[dict]) -> list[ClaimAnswer]:
+    def _mentions_from_graphs(self, claims: list[NamedNode], labels: dict[str, object] | None = None) -> dict[str, list[MentionInfo]]:
         by_claim: dict[str, list[dict]] = defaultdict(list)
-        heads: dict[str, dict] = {}
-        for row in rows:
-            c = row["claim"].value
-            by_claim[c].append(row)
-            heads.setdefault(c, row)
-        answers = []
-        for c, claim_rows in by_claim.items():
-            head = heads[c]
-            answers.append(
-                ClaimAnswer(
-                    claim=c,
-                    subject=self._label(head["s"], head.get("sl")),
-                    predicate=local_name(head["p"].value),
-                    object=self._label(head["o"], head.get("ol")),
-                    mentions=tuple(_fold_mentions(claim_rows)),
-                )
-            )
-        answers.sort(key=lambda a: (min((m.time or datetime.min) for m in a.mentions) if a.mentions else datetime.min, a.claim))
-        return answers
+        for row in _mention_rows(self.backend, claims, labels):
+            by_claim[row["claim"].value].append(row)
+        return {claim: _fold_mentions(claim_rows) for claim, claim_rows in by_claim.items()}
 
     @staticmethod
     def _label(term, label) -> str:
@@ -423,17 +485,25 @@ class Brain:
         return self._answers(self.backend.select(queries.MATCHING_CLAIMS, bindings))
 
     def _answers(self, claims: list[dict]) -> list[ClaimAnswer]:
-        """Claim rows (``?claim ?s ?p ?o ?sl ?ol``) with every mention of each claim."""
+        """Claim rows (``?claim ?s ?p ?o``) as answers, each with every mention of the claim."""
         if not claims:
             return []
         heads = {r["claim"].value: r for r in claims}
-        labels = self._labels(t for r in heads.values() for t in (r["s"], r["o"]))
-        for head in heads.values():
-            for var in ("s", "o"):
-                if head[var].value in labels:
-                    head[var + "l"] = labels[head[var].value]
-        mention_rows = self._mention_rows([r["claim"] for r in heads.values()], labels)
-        return self._claims_from_rows([dict(heads[m["claim"].value], **m) for m in mention_rows])
+        labels = _labels(self.backend, (t for r in heads.values() for t in (r["s"], r["o"])))
+        mentions = self._mentions([r["claim"] for r in heads.values()], labels)
+        answers = [
+            ClaimAnswer(
+                claim=c,
+                subject=self._label(head["s"], labels.get(head["s"].value)),
+                predicate=local_name(head["p"].value),
+                object=self._label(head["o"], labels.get(head["o"].value)),
+                mentions=tuple(mentions[c]),
+            )
+            for c, head in heads.items()
+            if mentions.get(c)
+        ]
+        answers.sort(key=lambda a: (a.mentions[0].time or datetime.min, a.claim))
+        return answers
 
     def told_by(self, source: str) -> list[ClaimAnswer]:
         """Everything one person told the robot (each claim with all its mentions, by anyone)."""
@@ -717,8 +787,23 @@ class Brain:
         return merged.dump(format=rdf_format, from_graph=DefaultGraph(), prefixes=PREFIXES)
 
     def import_data(self, data: bytes, fmt: str = "trig") -> int:
-        """Adds RDF data to the brain in one write; returns the number of quads read."""
-        return self.backend.load(data, _format(fmt))
+        """Adds RDF data to the brain in one write; returns the number of quads read.
+
+        Mentions that come without digests (from another GRaSP brain) get them in the same write.
+        """
+        from pyoxigraph import parse, serialize
+
+        rdf_format = _format(fmt)
+        try:
+            quads = list(parse(data, format=rdf_format))
+        except (SyntaxError, ValueError) as exc:
+            raise FormatError(f"cannot parse {rdf_format.name} data: {exc}") from exc
+        digests = _missing_digests(quads)
+        if digests:
+            self.backend.load(serialize(quads + digests, format=RdfFormat.N_QUADS), RdfFormat.N_QUADS)
+        else:
+            self.backend.load(data, rdf_format)
+        return len(quads)
 
 
 def _format(name: str) -> RdfFormat:

@@ -32,6 +32,9 @@ MENTIONS_OF_CLAIM = (
     + "} GROUP BY ?claim ?m ?src ?conf ?time ?text ?chat"
 )
 
+# The mention digests of claims (see brain_store/digests.py).
+DIGESTS_OF_CLAIM = P + "SELECT ?claim ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?claim leolaniTalk:mentionDigest ?d } }"
+
 # The labels of entities and sources, fetched once for all the rows of an answer that show them.
 LABELS = P + "SELECT ?e ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } }"
 

@@ -26,6 +26,9 @@ class Backend(Protocol):
 
     name: str
     location: str
+    # True when no other process can write to the store (it is locked, or lives in this process):
+    # then data the brain derives and stores beside the record (mention digests) is never stale.
+    sole_writer: bool
 
     def add(self, quads: Sequence[Quad]) -> None:
         """Adds all the quads or, on any failure, none of them."""

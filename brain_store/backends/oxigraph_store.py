@@ -33,6 +33,7 @@ class OxigraphBackend:
         self.store = store
         self.name = name
         self.location = location
+        self.sole_writer = True  # on disk, RocksDB's lock keeps every other process out
 
     def add(self, quads: Sequence[Quad]) -> None:
         # Store.extend is one transaction: all the quads land or none do.
@@ -75,6 +76,12 @@ class OxigraphBackend:
     def bulk_load(self, path: str, fmt: RdfFormat) -> None:
         """Loads a large file fast, without one transaction (for building benchmark brains)."""
         self.store.bulk_load(path=path, format=fmt)
+
+    def optimize(self) -> None:
+        """Compacts the store. A bulk load leaves many overlapping files that every lookup must
+        search (about twice the cost of each lookup at 100k claims) until this runs."""
+        if hasattr(self.store, "optimize"):
+            self.store.optimize()
 
     def clear(self) -> None:
         self.store.clear()

@@ -51,6 +51,7 @@ class RdflibBackend:
         self.dataset = rdflib.Dataset(store="Memory", default_union=False)
         self.name = "rdflib"
         self.location = "rdflib:"
+        self.sole_writer = True
 
     def _graph(self, graph_name):
         if isinstance(graph_name, DefaultGraph):

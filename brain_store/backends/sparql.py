@@ -51,6 +51,7 @@ class SparqlBackend:
         self.update_url = update_url
         self.name = "sparql"
         self.location = query_url
+        self.sole_writer = False  # anyone may write to an endpoint, without digests
 
     def _post(self, url: str, body: str, content_type: str, accept: str | None = None) -> bytes:
         headers = {"Content-Type": f"{content_type}; charset=utf-8"}

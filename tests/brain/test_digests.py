@@ -1,0 +1,89 @@
+"""Mention digests (brain_store/digests.py) say exactly what the GRaSP graphs say."""
+
+from __future__ import annotations
+
+from pyoxigraph import RdfFormat, parse, serialize
+
+from brain_store import (
+    Certainty,
+    Emotion,
+    Observation,
+    Perspective,
+    Polarity,
+    Relabelling,
+    Sentiment,
+    Statement,
+    Triple,
+    Entity,
+    open_brain,
+)
+from brain_store.digests import DIGEST, DIGESTS_GRAPH
+from tests.brain.helpers import at, say
+
+
+def _varied(brain) -> None:
+    """Claims with every kind of mention: hedged, denied, emotional, heard with low confidence,
+    several utterances and chats, a sensor's sightings and a person's correction."""
+    say(brain, "Lenka", "Bram", "like", "romantic movies", turn=1, second=1,
+        perspective=Perspective(certainty=Certainty.PROBABLE, emotion=Emotion.SURPRISE, sentiment=Sentiment.POSITIVE))
+    say(brain, "Bram", "Bram", "like", "romantic movies", chat=2, turn=1, second=9,
+        perspective=Perspective(polarity=Polarity.NEGATIVE), text='No, I do not "like" them')
+    say(brain, "Selene", "Selene", "be-from", "Mexico", chat=3, turn=2, second=20)
+    brain.capture_statement(Statement(Triple(Entity("Selene", ("person",)), "live-in", Entity("Amsterdam")), "Selene",
+                                      3, 3, at(30), "I live in Amsterdam", confidence=0.62))
+    brain.capture_observation(Observation("front-camera", "cat", 0.7, at(40), object_id="1"))
+    brain.relabel(Relabelling("1", "rabbit", "Lenka", 4, 1, at(50), "that is not a cat but a rabbit"))
+    brain.capture_observation(Observation("face-recognizer", "Lenka", 0.91, at(60), face=True))
+
+
+def _answers_both_ways(brain):
+    by_digest = brain.answer(None, None, None)
+    brain.backend.sole_writer = False  # as on a shared endpoint: read the GRaSP graphs
+    try:
+        by_graphs = brain.answer(None, None, None)
+    finally:
+        brain.backend.sole_writer = True
+    return by_digest, by_graphs
+
+
+def test_answers_read_from_digests_equal_answers_read_from_the_graphs(brain):
+    _varied(brain)
+    by_digest, by_graphs = _answers_both_ways(brain)
+    assert len(by_graphs) == 6
+    assert by_digest == by_graphs
+    assert sum(len(a.mentions) for a in by_digest) == 8
+
+
+def test_every_mention_gets_one_digest_in_its_own_graph(brain):
+    _varied(brain)
+    rows = brain.backend.select(
+        "SELECT ?claim ?d WHERE { GRAPH ?g { ?claim ?p ?d } }", {"g": DIGESTS_GRAPH, "p": DIGEST}
+    )
+    assert len(rows) == brain.stats().mentions == 8
+
+
+def test_mentions_imported_without_digests_get_them(tmp_path):
+    source = open_brain("memory:")
+    _varied(source)
+    expected = source.answer(None, None, None)
+    foreign = [q for q in parse(source.export("nquads"), format=RdfFormat.N_QUADS) if q.graph_name != DIGESTS_GRAPH]
+    target = open_brain(str(tmp_path / "brain"))
+    target.import_data(serialize(foreign, format=RdfFormat.TRIG), "trig")
+    assert len(target.backend.select("SELECT ?d WHERE { GRAPH ?g { ?c ?p ?d } }", {"g": DIGESTS_GRAPH, "p": DIGEST})) == 8
+    assert target.answer(None, None, None) == expected
+    target.close()
+
+
+def test_a_claim_whose_only_digest_is_unreadable_is_read_from_the_graphs(brain):
+    from pyoxigraph import Literal, Quad
+
+    from brain_store.digests import JSON
+
+    say(brain, "Lenka", "Lenka", "be-from", "Serbia", second=3)
+    expected = brain.answer("Lenka", "be-from", "Serbia")
+    quads = [q for q in parse(brain.export("nquads"), format=RdfFormat.N_QUADS) if q.graph_name != DIGESTS_GRAPH]
+    claim = next(q.subject for q in parse(brain.export("nquads"), format=RdfFormat.N_QUADS) if q.predicate == DIGEST)
+    brain.backend.clear()
+    brain.backend.add(quads + [Quad(claim, DIGEST, Literal("{not json", datatype=JSON), DIGESTS_GRAPH)])
+    assert brain.answer("Lenka", "be-from", "Serbia") == expected
+    assert expected[0].mentions[0].time == at(3)
