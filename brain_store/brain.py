@@ -667,17 +667,15 @@ class Brain:
 
     def _values(self, s: NamedNode, p: NamedNode) -> list[ValueSources]:
         """The values claimed for a subject's predicate, each with the sources asserting it."""
-        rows = self.backend.select(queries.VALUES_OF, {"s": s, "p": p})
-        per_claim: dict[str, dict] = {}
-        for row, perspective in _by_mention(rows):
-            if perspective.polarity is not Polarity.POSITIVE:
-                continue
-            claim = row["claim"].value
-            item = per_claim.setdefault(claim, {"value": self._label(row["o"], row.get("ol")), "sources": []})
-            item["sources"].append(_source_name(row["src"], row.get("srcl")))
-        return [
-            ValueSources(v["value"], tuple(sorted(set(v["sources"]))), c) for c, v in sorted(per_claim.items())
-        ]
+        claims = self.backend.select(queries.MATCHING_CLAIMS, {"s": s, "p": p})
+        labels = _labels(self.backend, (r["o"] for r in claims))
+        mentions = self._mentions([r["claim"] for r in claims], labels)
+        values = []
+        for row in sorted(claims, key=lambda r: r["claim"].value):
+            sources = {m.source for m in mentions.get(row["claim"].value, ()) if m.perspective.polarity is Polarity.POSITIVE}
+            if sources:
+                values.append(ValueSources(self._label(row["o"], labels.get(row["o"].value)), tuple(sorted(sources)), row["claim"].value))
+        return values
 
     def _overlaps(self, s: NamedNode, p: NamedNode, o: NamedNode) -> tuple[list[Overlap], int]:
         """A few others with the same predicate and object, with their sources, and how many in all."""
@@ -686,13 +684,14 @@ class Brain:
         total = int(rows[0]["n"].value) if rows else 0
         if not total:
             return [], 0
-        claims = [r["claim"] for r in self.backend.select(queries.OVERLAPPING_CLAIMS, bound)]
-        per_entity: dict[str, dict] = {}
-        for row in self.backend.select(queries.CLAIM_SOURCES, {"claim": claims}):
-            x = row["x"]
-            item = per_entity.setdefault(x.value, {"label": self._label(x, row.get("xl")), "sources": set()})
-            item["sources"].add(_source_name(row["src"], row.get("srcl")))
-        overlaps = [Overlap(v["label"], "subject", tuple(sorted(v["sources"]))) for v in per_entity.values()]
+        claims = self.backend.select(queries.OVERLAPPING_CLAIMS, bound)
+        labels = _labels(self.backend, (r["x"] for r in claims))
+        mentions = self._mentions([r["claim"] for r in claims], labels)
+        overlaps = []
+        for row in claims:
+            sources = {m.source for m in mentions.get(row["claim"].value, ())}
+            if sources:
+                overlaps.append(Overlap(self._label(row["x"], labels.get(row["x"].value)), "subject", tuple(sorted(sources))))
         return overlaps, total
 
     def gaps(self, label: str) -> list[Gap]:

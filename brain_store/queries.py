@@ -68,36 +68,12 @@ ENTITY_LABEL = P + "SELECT ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:lab
 # ?p is bound to n2mu predicates, which only claim graphs hold: no need to check the graph.
 SUBJECT_PREDICATES = P + "SELECT DISTINCT ?p WHERE { GRAPH ?claim { ?e ?p ?o } }"
 
-VALUES_OF = (
-    P
-    + """SELECT ?claim ?o ?ol ?m ?src ?srcl ?val WHERE {
-    GRAPH ?claim { ?s ?p ?o }
-    GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion }
-    GRAPH leolaniTalk:Perspectives {
-        ?m gaf:denotes ?claim ; grasp:wasAttributedTo ?src ; grasp:hasAttribution ?a .
-        ?a rdf:value ?val .
-    }
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?o rdfs:label ?ol } }
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?src rdfs:label ?srcl } }
-}"""
-)
-
 # Others with the same predicate and object: how many, then a few of them with their sources.
 # A popular place is shared by thousands; the thought carries the count and names only a few, so
 # its cost does not grow with the brain.
 OVERLAP_COUNT = P + "SELECT (COUNT(DISTINCT ?x) AS ?n) WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s) }"
 
 OVERLAPPING_CLAIMS = P + "SELECT ?claim ?x WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s) } LIMIT 8"
-
-CLAIM_SOURCES = (
-    P
-    + """SELECT ?claim ?x ?xl ?src ?srcl WHERE {
-    GRAPH ?claim { ?x ?p ?o }
-    GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim ; grasp:wasAttributedTo ?src }
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?x rdfs:label ?xl } }
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?src rdfs:label ?srcl } }
-}"""
-)
 
 SOURCE_MENTIONS = (
     P
