@@ -265,10 +265,30 @@ class Brain:
 
     def start_chat(self, speaker: str, time: datetime) -> int:
         """Records a new chat with a speaker and returns its number."""
-        rows = self.backend.select(queries.CHAT_COUNT)
-        number = int(rows[0]["n"].value) + 1 if rows else 1
+        number = self._last_chat() + 1
         self.backend.add(grasp.person_source_quads(speaker) + grasp.chat_quads(number, speaker, time))
         return number
+
+    def _last_chat(self) -> int:
+        """The number of the last chat: chats are numbered 1, 2, 3, ... so the first missing
+        number is found by galloping and bisection, in O(log n) lookups rather than a count of
+        every chat (140,000 of them in a 1M-claim brain)."""
+
+        def exists(n: int) -> bool:
+            return self.backend.ask(queries.IS_CHAT, {"c": grasp.chat_iri(n)})
+
+        if not exists(1):
+            return 0
+        low, high = 1, 2
+        while exists(high):
+            low, high = high, high * 2
+        while high - low > 1:  # exists(low) and not exists(high)
+            middle = (low + high) // 2
+            if exists(middle):
+                low = middle
+            else:
+                high = middle
+        return low
 
     def chats_per_partner(self) -> dict[str, int]:
         """How many chats the robot had with each person, by the person's name."""

@@ -150,7 +150,7 @@ CHAT_PARTNERS = (
 
 CHATS_WITH = P + "SELECT (COUNT(DISTINCT ?c) AS ?n) WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
 
-CHAT_COUNT = P + "SELECT (COUNT(?c) AS ?n) WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat } }"
+IS_CHAT = P + "ASK { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat } }"
 
 EXISTS_NODE = P + "ASK { GRAPH leolaniTalk:Interactions { ?x a ?t } }"
 
