@@ -44,11 +44,11 @@ def plural(noun: str) -> str:
     words = noun.split()
     if not words:
         return noun
-    import lemminflect
+    from leolani_cli.language import lemma_tables
 
     if words[-1].lower() == "person":  # lemminflect says "persons"
         return " ".join(words[:-1] + ["people"])
-    forms = lemminflect.getInflection(words[-1], "NNS")
+    forms = lemma_tables.inflection(words[-1], "NNS")
     head = forms[0] if forms else words[-1] + "s"
     return " ".join(words[:-1] + [head])
 
@@ -169,9 +169,9 @@ class Speech:
             return f"{'does' if third else 'do'} not {verb}"
         if not third:
             return verb
-        import lemminflect
+        from leolani_cli.language import lemma_tables
 
-        forms = lemminflect.getInflection(verb, "VBZ")
+        forms = lemma_tables.inflection(verb, "VBZ")
         return forms[0] if forms else verb + "s"
 
 

@@ -1,4 +1,9 @@
-"""English morphology from lemminflect and inflect, cached (both libraries load lazily)."""
+"""English morphology from lemminflect's tables and inflect, cached.
+
+Lemmas and inflections come from lemminflect's tables, read by ``lemma_tables`` without importing
+lemminflect (and numpy); lemminflect itself is imported only for a form its tables lack. inflect
+costs seconds to import and is imported only for ``plural`` and ``with_article``.
+"""
 
 from __future__ import annotations
 
@@ -8,12 +13,9 @@ from functools import lru_cache
 @lru_cache(maxsize=65536)
 def lemmas(word: str) -> dict[str, tuple[str, ...]]:
     """The dictionary lemmas of a word by part of speech (empty for unknown words)."""
-    import lemminflect
+    from leolani_cli.language import lemma_tables
 
-    try:
-        return dict(lemminflect.getAllLemmas(word))
-    except Exception:  # lemminflect raises on odd input (digits, symbols): treat as unknown
-        return {}
+    return lemma_tables.lemmas(word)
 
 
 def is_known(word: str) -> bool:
@@ -51,11 +53,11 @@ def verb_lemma(word: str) -> str:
 @lru_cache(maxsize=65536)
 def inflections(lemma: str, tag: str) -> tuple[str, ...]:
     """The inflected forms of a lemma for a Penn tag (VBZ, VBD, VBN, VBG, NNS)."""
-    import lemminflect
+    from leolani_cli.language import lemma_tables
 
     try:
-        return tuple(lemminflect.getInflection(lemma, tag=tag)) or ()
-    except Exception:
+        return tuple(lemma_tables.inflection(lemma, tag)) or ()
+    except Exception:  # lemminflect raises on odd input (digits, symbols): no form
         return ()
 
 

@@ -1,0 +1,86 @@
+"""Cold start of ``leolani query``: the wall time of one question in a fresh process.
+
+Each run starts the installed ``leolani`` command anew (interpreter, imports, grammar, brain,
+answer) and is timed from launch to exit; the questions take turns so that a change in the
+machine's load falls on all of them alike. One untimed run per question first puts the brain's
+files in the page cache, as they are on a machine that has used its brain before.
+
+    python bench/bench_cold_start.py --brain PATH [--runs 7] [--question "who likes thing5" ...]
+    python bench/bench_cold_start.py [--claims 100000]   # builds a brain with bench/build_brain.py
+
+The brain is only read. Every run must succeed and print what the first run printed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+QUESTIONS = ["who likes thing5", "where is person3 from"]
+
+
+def time_query(leolani: str, question: str, brain: str) -> tuple[float, str]:
+    """Runs one ``leolani query`` in a new process; returns its wall time and its output."""
+    start = time.perf_counter()
+    done = subprocess.run([leolani, "query", question, "--brain", brain], capture_output=True, text=True, check=False)
+    elapsed = time.perf_counter() - start
+    if done.returncode != 0:
+        raise SystemExit(f"leolani query {question!r} failed ({done.returncode}): {done.stderr.strip()}")
+    return elapsed, done.stdout
+
+
+def cold_starts(brain: str, questions: list[str], runs: int) -> dict[str, list[float]]:
+    """The wall times of ``runs`` fresh runs of each question, after one untimed run each."""
+    leolani = str(Path(sys.executable).with_name("leolani"))
+    expected = {q: time_query(leolani, q, brain)[1] for q in questions}
+    times: dict[str, list[float]] = {q: [] for q in questions}
+    for _ in range(runs):
+        for question in questions:
+            elapsed, output = time_query(leolani, question, brain)
+            if output != expected[question]:
+                raise SystemExit(f"leolani query {question!r} answered differently between runs")
+            times[question].append(elapsed)
+    return times
+
+
+def report(times: dict[str, list[float]]) -> None:
+    print(f"{os.cpu_count()} cores, load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}, "
+          f"Python {sys.version.split()[0]}, PYTHONDONTWRITEBYTECODE={os.environ.get('PYTHONDONTWRITEBYTECODE', '')!r}")
+    for question, values in times.items():
+        print(f"{question!r}: median {statistics.median(values):.3f} s, min {min(values):.3f} s over {len(values)} runs")
+    every = [t for values in times.values() for t in values]
+    print(f"all: median {statistics.median(every):.3f} s, min {min(every):.3f} s over {len(every)} runs")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--brain", help="an existing brain directory (or URL); without it one is built")
+    parser.add_argument("--claims", type=int, default=100_000, help="size of the brain to build (without --brain)")
+    parser.add_argument("--runs", type=int, default=7, help="timed runs per question")
+    parser.add_argument("--question", action="append", help=f"a question to ask (repeatable; default {QUESTIONS})")
+    args = parser.parse_args()
+    questions = args.question or QUESTIONS
+    if args.brain:
+        report(cold_starts(args.brain, questions, args.runs))
+        return
+    from bench.build_brain import build
+
+    with tempfile.TemporaryDirectory() as tmp:
+        location = f"{tmp}/brain{args.claims}"
+        built = build(location, args.claims)
+        built["brain"].close()
+        print(f"built {args.claims} claims ({built['quads']} quads) in {built['generate_s'] + built['load_s']:.0f} s")
+        report(cold_starts(location, questions, args.runs))
+
+
+if __name__ == "__main__":
+    main()
