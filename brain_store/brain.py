@@ -775,6 +775,11 @@ class Brain:
 
     # --- whole brain -------------------------------------------------------------------------
 
+    def claim_count(self) -> int:
+        """How many claims the brain holds (cheaper than `stats`, which counts every quad too)."""
+        rows = self.backend.select(queries.CLAIM_COUNT)
+        return int(rows[0]["n"].value) if rows else 0
+
     def stats(self) -> BrainStats:
         counts = {r["kind"].value: int(r["n"].value) for r in self.backend.select(queries.STATS)}
         return BrainStats(

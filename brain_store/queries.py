@@ -154,9 +154,13 @@ IS_CHAT = P + "ASK { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat } }"
 
 EXISTS_NODE = P + "ASK { GRAPH leolaniTalk:Interactions { ?x a ?t } }"
 
+# Each ?x is typed once per graph and quads are a set, so counting rows counts things, without
+# the memory and time of DISTINCT over a million claims.
+CLAIM_COUNT = P + "SELECT (COUNT(?x) AS ?n) WHERE { GRAPH leolaniWorld:Claims { ?x a gaf:Assertion } }"
+
 STATS = (
     P
-    + """SELECT ?kind (COUNT(DISTINCT ?x) AS ?n) WHERE {
+    + """SELECT ?kind (COUNT(?x) AS ?n) WHERE {
     {
         GRAPH leolaniWorld:Claims { ?x a gaf:Assertion } BIND("claims" AS ?kind)
     } UNION {

@@ -244,7 +244,7 @@ class Answerer:
         return lines or [self.say("told_me_nothing")]
 
     def _topic_count_things(self, analysis, speaker: str) -> list[str]:
-        return [self.say("count_things", count=self.ctl.speech.count(self.brain.stats().claims, "thing"))]
+        return [self.say("count_things", count=self.ctl.speech.count(self.brain.claim_count(), "thing"))]
 
     def _topic_talked_to(self, analysis, speaker: str) -> list[str]:
         names = [("you" if n.casefold() == speaker.casefold() else n) for n in self.brain.chats_per_partner()]

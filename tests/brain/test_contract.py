@@ -196,8 +196,10 @@ def test_stats_count_what_was_captured(brain):
     brain.start_chat("Lenka", at(0))
     say(brain, "Lenka", "Lenka", "be-from", "Serbia")
     brain.capture_observation(Observation("front-camera", "cup", 0.9, at(1), object_id="1"))
+    say(brain, "Lenka", "Lenka", "be-from", "Serbia", turn=2)  # said again: one claim, two mentions
     stats = brain.stats()
-    assert (stats.claims, stats.mentions, stats.friends, stats.chats, stats.observations) == (2, 2, 1, 1, 1)
+    assert (stats.claims, stats.mentions, stats.friends, stats.chats, stats.observations) == (2, 3, 1, 1, 1)
+    assert brain.claim_count() == 2
 
 
 def _dataset(data: bytes, fmt: RdfFormat) -> Dataset:
