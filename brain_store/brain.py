@@ -292,9 +292,11 @@ class Brain:
 
     def chats_per_partner(self) -> dict[str, int]:
         """How many chats the robot had with each person, by the person's name."""
+        rows = self.backend.select(queries.CHAT_PARTNERS)
+        labels = _labels(self.backend, (r["f"] for r in rows))
         counts: dict[str, int] = defaultdict(int)
-        for row in self.backend.select(queries.CHAT_PARTNERS):
-            counts[_source_name(row["f"], row.get("l"))] += 1
+        for row in rows:
+            counts[_source_name(row["f"], labels.get(row["f"].value))] += int(row["n"].value)
         return dict(counts)
 
     def chat_count(self, name: str) -> int:

@@ -139,13 +139,12 @@ OBSERVED_OBJECTS = (
 }"""
 )
 
-# One row per chat: whom the robot talked with.
+# How many chats the robot had with each partner.
 CHAT_PARTNERS = (
     P
-    + """SELECT DISTINCT ?c ?f ?l WHERE {
+    + """SELECT ?f (COUNT(?c) AS ?n) WHERE {
     GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f }
-    OPTIONAL { GRAPH leolaniWorld:Instances { ?f rdfs:label ?l } }
-}"""
+} GROUP BY ?f"""
 )
 
 CHATS_WITH = P + "SELECT (COUNT(DISTINCT ?c) AS ?n) WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
