@@ -5,12 +5,13 @@ input line (person line or event) is one turn, timed from the event reaching the
 its reply lines (understanding, brain, thoughts, phrasing). Cold start is the wall time of
 ``leolani query`` as a fresh process on the 100k brain.
 
-    python bench/bench_dialogue.py [--sizes 10000 100000 1000000] [--runs 5]
+    python bench/bench_dialogue.py [--sizes 10000 100000 1000000] [--runs 5] [--brain 1000000 DIR]
 """
 
 from __future__ import annotations
 
 import argparse
+import shutil
 import statistics
 import subprocess
 import sys
@@ -27,8 +28,9 @@ def percentile(values: list[float], p: float) -> float:
     return ordered[min(len(ordered) - 1, int(round(p / 100 * (len(ordered) - 1))))]
 
 
-def turn_latencies(brain) -> list[float]:
-    """Replays every transcript on the brain; returns each turn's latency in seconds."""
+def turn_latencies(brain, slowest: list | None = None) -> list[float]:
+    """Replays every transcript on the brain; returns each turn's latency in seconds (and, into
+    ``slowest`` when given, each turn's latency, transcript and event)."""
     from leolani_cli.dialogue.controller import Controller
     from leolani_cli.dialogue.replay import run_transcript
     from leolani_cli.dialogue.transcript import read_transcript
@@ -36,16 +38,21 @@ def turn_latencies(brain) -> list[float]:
     timings: list[float] = []
     original = Controller.handle
 
+    current = [""]
+
     def timed(self, event):
         t0 = time.perf_counter()
         try:
             return original(self, event)
         finally:
             timings.append(time.perf_counter() - t0)
+            if slowest is not None:
+                slowest.append((timings[-1], current[0], event))
 
     Controller.handle = timed
     try:
         for path in sorted((ROOT / "transcripts").glob("*.txt")):
+            current[0] = path.name
             run_transcript(read_transcript(path), brain=brain)
     finally:
         Controller.handle = original
@@ -64,8 +71,11 @@ def cold_start(location: str, runs: int) -> list[float]:
 
 def main() -> None:
     parser = argparse.ArgumentParser()
-    parser.add_argument("--sizes", type=int, nargs="+", default=[10_000, 100_000])
+    parser.add_argument("--sizes", type=int, nargs="*", default=[10_000, 100_000])
     parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--brain", nargs=2, action="append", metavar=("CLAIMS", "PATH"), default=[],
+                        help="use a copy of a brain built by bench/build_brain.py instead of building one")
+    parser.add_argument("--slowest", type=int, default=5, help="list the N slowest turns")
     args = parser.parse_args()
     from bench.build_brain import build
     from brain_store import open_brain
@@ -74,14 +84,21 @@ def main() -> None:
         memory = turn_latencies(open_brain("memory:"))
         print(f"memory brain (empty): {len(memory)} turns, p50 {percentile(memory, 50)*1000:.1f} ms, "
               f"p95 {percentile(memory, 95)*1000:.1f} ms")
-        for size in args.sizes:
+        prebuilt = {int(claims): path for claims, path in args.brain}
+        for size in sorted(set(args.sizes) | set(prebuilt)):
             location = f"{tmp}/brain{size}"
-            built = build(location, size)
-            brain = built["brain"]
+            if size in prebuilt:
+                shutil.copytree(prebuilt[size], location)
+                brain = open_brain(location, create=False)
+            else:
+                brain = build(location, size)["brain"]
             turn_latencies(brain)  # warm: lemminflect tables, grammar, query plans
-            timings = turn_latencies(brain)
-            print(f"{size} claims ({built['quads']} quads): {len(timings)} turns, p50 {percentile(timings, 50)*1000:.1f} ms, "
+            slowest: list = []
+            timings = turn_latencies(brain, slowest)
+            print(f"{size} claims ({brain.backend.count()} quads): {len(timings)} turns, p50 {percentile(timings, 50)*1000:.1f} ms, "
                   f"p95 {percentile(timings, 95)*1000:.1f} ms, max {max(timings)*1000:.1f} ms", flush=True)
+            for seconds, transcript, event in sorted(slowest, key=lambda t: -t[0])[:args.slowest]:
+                print(f"    {seconds*1000:8.1f} ms  {transcript}: {event}")
             brain.close()
             if size == 100_000:
                 starts = cold_start(location, args.runs)
