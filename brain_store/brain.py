@@ -233,6 +233,7 @@ class Brain:
     def __init__(self, backend: Backend, ontology: Ontology):
         self.backend = backend
         self.ontology = ontology
+        self._chats: int | None = None  # the last chat's number, once known
         if not backend.ask(queries.HAS_ONTOLOGY):
             self._install_ontology()
 
@@ -259,14 +260,18 @@ class Brain:
     def reset(self) -> None:
         """Forgets everything, keeping only the ontology."""
         self.backend.clear()
+        self._chats = None
         self._install_ontology()
 
     # --- writing -----------------------------------------------------------------------------
 
     def start_chat(self, speaker: str, time: datetime) -> int:
         """Records a new chat with a speaker and returns its number."""
-        number = self._last_chat() + 1
+        # The sole writer knows what it numbered last; otherwise another process may have added one.
+        last = self._chats if self._chats is not None and self.backend.sole_writer else self._last_chat()
+        number = last + 1
         self.backend.add(grasp.person_source_quads(speaker) + grasp.chat_quads(number, speaker, time))
+        self._chats = number
         return number
 
     def _last_chat(self) -> int:
@@ -825,6 +830,7 @@ class Brain:
         except (SyntaxError, ValueError) as exc:
             raise FormatError(f"cannot parse {rdf_format.name} data: {exc}") from exc
         digests = _missing_digests(quads)
+        self._chats = None  # the data may hold chats
         if digests:
             self.backend.load(serialize(quads + digests, format=RdfFormat.N_QUADS), RdfFormat.N_QUADS)
         else:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import importlib
 import itertools
 import re
@@ -101,6 +102,14 @@ def open_backend(location: str, create: bool = True) -> Backend:
 _OUTER_GROUP = re.compile(r"\b(?:WHERE|ASK)\s*\{", re.IGNORECASE)
 
 
+@functools.lru_cache(maxsize=256)
+def _outer_group_end(query: str) -> int:
+    """Where the outer group of a query opens (-1: nowhere). The queries are a fixed few, and the
+    search through their prefixes costs more than a small query's evaluation."""
+    opening = _OUTER_GROUP.search(query)
+    return opening.end() if opening is not None else -1
+
+
 def bind_values(query: str, bindings: Mapping[str, Term | Sequence[Term]] | None) -> str:
     """Appends a VALUES clause: how every backend binds values into the brain's fixed queries.
 
@@ -118,10 +127,10 @@ def bind_values(query: str, bindings: Mapping[str, Term | Sequence[Term]] | None
     values = f"VALUES ({head}) {{ {body} }}"
     # First inside the outer group: Oxigraph (and most engines) then start from the bound values
     # instead of joining them after evaluating the whole pattern.
-    opening = _OUTER_GROUP.search(query)
-    if opening is None:
+    end = _outer_group_end(query)
+    if end < 0:
         return f"{query}\n{values}"
-    return f"{query[:opening.end()]}\n    {values}\n{query[opening.end():]}"
+    return f"{query[:end]}\n    {values}\n{query[end:]}"
 
 
 def chunked(quads: Iterable[Quad], size: int) -> Iterable[list[Quad]]:

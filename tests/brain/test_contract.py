@@ -187,8 +187,12 @@ def test_listings_friends_people_from_and_told_by(brain):
 def test_chats_are_numbered_in_order(brain):
     assert brain.start_chat("Lenka", at(0)) == 1
     assert brain.start_chat("Bram", at(10)) == 2
-    numbers = [brain.start_chat(f"Person {i}", at(20 + i)) for i in range(3, 40)]
-    assert numbers == list(range(3, 40))  # past powers of two and between them
+    assert brain.start_chat("Selene", at(20)) == 3
+    # A brain opened later finds the last number in the store (past powers of two and between them).
+    from brain_store.brain import Brain
+
+    numbers = [Brain(brain.backend, brain.ontology).start_chat(f"Person {i}", at(20 + i)) for i in range(4, 40)]
+    assert numbers == list(range(4, 40))
 
 
 def test_stats_count_what_was_captured(brain):
