@@ -92,20 +92,23 @@ def open_brain(location: str | None = None, *, create: bool = True, ontology: On
     return Brain(backend, ontology or load_ontology())
 
 
+# Each attribution value IRI and the perspective field it sets (certainty, polarity, sentiment or
+# emotion): folding is a dictionary lookup per value, which answers do thousands of times.
+_PERSPECTIVE_VALUES: dict[str, tuple[int, object]] = {
+    **{GRASPF + m.name: (0, m) for m in Certainty},
+    **{GRASPF + m.name: (1, m) for m in Polarity},
+    **{GRASPS + m.name: (2, m) for m in Sentiment},
+    **{GRASPE + m.name: (3, m) for m in Emotion},
+}
+
+
 def _fold_perspective(values: Iterable[str]) -> Perspective:
-    certainty, polarity, sentiment, emotion = Certainty.CERTAIN, Polarity.POSITIVE, Sentiment.NEUTRAL, None
+    fields: list = [Certainty.CERTAIN, Polarity.POSITIVE, Sentiment.NEUTRAL, None]
     for v in values:
-        if v.startswith(GRASPF):
-            local = v[len(GRASPF):]
-            if local in Certainty.__members__:
-                certainty = Certainty[local]
-            elif local in Polarity.__members__:
-                polarity = Polarity[local]
-        elif v.startswith(GRASPS) and v[len(GRASPS):] in Sentiment.__members__:
-            sentiment = Sentiment[v[len(GRASPS):]]
-        elif v.startswith(GRASPE) and v[len(GRASPE):] in Emotion.__members__:
-            emotion = Emotion[v[len(GRASPE):]]
-    return Perspective(certainty, polarity, sentiment, emotion)
+        known = _PERSPECTIVE_VALUES.get(v)
+        if known is not None:
+            fields[known[0]] = known[1]
+    return Perspective(*fields)
 
 
 def _time(term) -> datetime | None:
