@@ -40,13 +40,12 @@ LABELS = P + "SELECT ?e ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label 
 
 # Claims matching a pattern; their mentions (MENTIONS_OF_CLAIM) and labels (LABELS) are fetched
 # after: small queries plan far better than one join of everything.
-MATCHING_CLAIMS = (
-    P
-    + """SELECT ?claim ?s ?p ?o WHERE {
-    GRAPH ?claim { ?s ?p ?o }
-    GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion }
-}"""
-)
+# Every graph but the brain's fixed ones is a claim's; excluding those by name costs no lookup,
+# where checking each graph is a gaf:Assertion costs one per claim.
+NOT_A_CLAIM_GRAPH = """FILTER(?claim NOT IN (leolaniWorld:Ontology, leolaniWorld:Instances, leolaniWorld:Claims,
+        leolaniTalk:Perspectives, leolaniTalk:Interactions, leolaniTalk:MentionDigests))"""
+
+MATCHING_CLAIMS = P + "SELECT ?claim ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } " + NOT_A_CLAIM_GRAPH + " }"
 
 # The claims one source mentioned; `Brain.told_by` then lists every mention of each.
 CLAIMS_TOLD_BY = (
