@@ -122,13 +122,15 @@ def main() -> None:
     parser.add_argument("--one", nargs=2, metavar=("BACKEND", "CLAIMS"), help=argparse.SUPPRESS)
     parser.add_argument("--workdir", default=None)
     parser.add_argument("--markdown", action="store_true")
+    parser.add_argument("--keep", metavar="DIR", help="build the embedded brains in DIR and keep them (for bench_dialogue.py --brain)")
     args = parser.parse_args()
     if args.one:
         workdir = Path(args.workdir)
         print(json.dumps(measure(args.one[0], int(args.one[1]), workdir, args.samples)), flush=True)
         return
     rows = []
-    workdir = Path(tempfile.mkdtemp(prefix="leolani-bench-"))
+    workdir = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="leolani-bench-"))
+    workdir.mkdir(parents=True, exist_ok=True)
     try:
         for size in args.sizes:
             for backend in ("oxigraph", "rdflib"):
@@ -142,9 +144,11 @@ def main() -> None:
                 row = json.loads(out.stdout.strip().splitlines()[-1])
                 rows.append(row)
                 print(json.dumps(row), flush=True)
-                shutil.rmtree(workdir / f"brain-{size}", ignore_errors=True)
+                if not args.keep or backend != "oxigraph":
+                    shutil.rmtree(workdir / f"brain-{size}", ignore_errors=True)
     finally:
-        shutil.rmtree(workdir, ignore_errors=True)
+        if not args.keep:
+            shutil.rmtree(workdir, ignore_errors=True)
     if args.markdown:
         print(markdown(rows))
 

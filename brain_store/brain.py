@@ -16,7 +16,7 @@ from pathlib import Path
 from pyoxigraph import Literal, NamedNode, Quad, RdfFormat
 
 from brain_store import grasp, queries
-from brain_store.digests import DIGEST, digest_quad, read_digest
+from brain_store.digests import DIGEST, digest_quads, read_digest
 from brain_store.backends import Backend, open_backend
 from brain_store.errors import BrainError, FormatError
 from brain_store.model import (
@@ -205,9 +205,9 @@ def _missing_digests(quads: list[Quad]) -> list[Quad]:
         return []
     for q in quads:
         if q.predicate == DIGEST and isinstance(q.object, Literal):
-            info = read_digest(q.object.value, _fold_perspective)
-            if info is not None:
-                denoted.pop(info.mention, None)
+            read = read_digest(q.object.value, _fold_perspective)
+            if read is not None:
+                denoted.pop(read[3].mention, None)
     if not denoted:
         return []
     from pyoxigraph import Store
@@ -218,15 +218,17 @@ def _missing_digests(quads: list[Quad]) -> list[Quad]:
     scratch.extend(quads)
     backend = OxigraphBackend(scratch, "memory", "memory:")
     claims = list({c.value: c for c in denoted.values() if isinstance(c, NamedNode)}.values())
+    triples = {r["claim"].value: (r["s"], r["p"], r["o"]) for r in backend.select(queries.CLAIM_TRIPLE, {"claim": claims})}
     digests = []
     for row, perspective in _by_mention(_mention_rows(backend, claims)):
-        if row["m"].value not in denoted:
+        if row["m"].value not in denoted or row["claim"].value not in triples:
             continue
-        digests.append(digest_quad(
-            row["claim"], row["m"], row["src"], _source_name(row["src"], row.get("srcl")), row.get("time"),
+        digests += digest_quads(
+            row["claim"], triples[row["claim"].value], row["m"], row["src"],
+            _source_name(row["src"], row.get("srcl")), row.get("time"),
             [NamedNode(v) for v in row["vals"].value.split()], row["text"].value if "text" in row else None,
             row.get("conf"), _chat_number(row.get("chat")),
-        ))
+        )
     return digests
 
 
@@ -340,10 +342,11 @@ class Brain:
         confidence = st.confidence if st.confidence < 1.0 else None
         source = grasp.friend_iri(st.source)
         quads += grasp.mention_quads(mention, claim, utterance, source, (s, o), st.perspective, span, confidence)
-        quads.append(digest_quad(
-            claim, mention, source, st.source, grasp.time_literal(st.time), grasp.perspective_values(st.perspective),
-            st.utterance, grasp.decimal_literal(confidence) if confidence is not None else None, st.chat,
-        ))
+        quads += digest_quads(
+            claim, (s, p, o), mention, source, st.source, grasp.time_literal(st.time),
+            grasp.perspective_values(st.perspective), st.utterance,
+            grasp.decimal_literal(confidence) if confidence is not None else None, st.chat,
+        )
         return claim, mention, quads
 
     def capture_statement(self, statement: Statement) -> Thoughts:
@@ -429,10 +432,10 @@ class Brain:
         quads += grasp.claim_quads(claim, subject, predicate, thing, mention)
         sensor = grasp.sensor_iri(obs.sensor)
         quads += grasp.mention_quads(mention, claim, signal, sensor, (subject, thing), perspective, None, obs.confidence)
-        quads.append(digest_quad(
-            claim, mention, sensor, obs.sensor, grasp.time_literal(obs.time), grasp.perspective_values(perspective),
-            confidence=grasp.decimal_literal(obs.confidence),
-        ))
+        quads += digest_quads(
+            claim, (subject, predicate, thing), mention, sensor, obs.sensor, grasp.time_literal(obs.time),
+            grasp.perspective_values(perspective), confidence=grasp.decimal_literal(obs.confidence),
+        )
         self.backend.add(quads)
         if obs.face:
             return ObservedObject(object_id, obs.label, obs.sensor, obs.confidence, obs.time, obs.time)
@@ -478,9 +481,9 @@ class Brain:
         rest = claims
         if self.backend.sole_writer:
             for row in self.backend.select(queries.DIGESTS_OF_CLAIM, {"claim": claims}):
-                info = read_digest(row["d"].value, _fold_perspective)
-                if info is not None:
-                    found[row["claim"].value].setdefault(info.mention, info)
+                read = read_digest(row["d"].value, _fold_perspective)
+                if read is not None and read[0] == row["claim"].value:
+                    found[read[0]].setdefault(read[3].mention, read[3])
             rest = [c for c in claims if c.value not in found]
         if rest:
             for claim, infos in self._mentions_from_graphs(rest, labels).items():
@@ -512,7 +515,40 @@ class Brain:
             bindings["p"] = grasp.predicate_iri(predicate)
         if obj is not None:
             bindings["o"] = grasp.entity_iri(obj)
+        if subject is not None and self.backend.sole_writer:
+            about = self._answers_about(bindings["s"], bindings.get("p"), bindings.get("o"))
+            if about is not None:
+                return about
         return self._answers(self.backend.select(queries.MATCHING_CLAIMS, bindings))
+
+    def _answers_about(self, s: NamedNode, p: NamedNode | None, o: NamedNode | None) -> list[ClaimAnswer] | None:
+        """Claims about one subject read from its digests (one lookup for all of them), or None
+        when the subject has none to read (a brain whose data came without digests)."""
+        rows = self.backend.select(queries.DIGESTS_ABOUT, {"s": s})
+        claims: dict[str, tuple[NamedNode, NamedNode, dict[str, MentionInfo]]] = {}
+        for row in rows:
+            read = read_digest(row["d"].value, _fold_perspective)
+            if read is None:
+                return None
+            claim, predicate, obj, info = read
+            if (p is not None and predicate != p.value) or (o is not None and obj != o):
+                continue
+            _, _, infos = claims.setdefault(claim, (NamedNode(predicate), obj, {}))
+            infos.setdefault(info.mention, info)
+        if not rows:
+            return None
+        labels = _labels(self.backend, [s] + [obj for _, obj, _ in claims.values()])  # IRIs only
+        subject = self._label(s, labels.get(s.value))
+        answers = [
+            ClaimAnswer(
+                claim=c, subject=subject, predicate=local_name(predicate.value),
+                object=self._label(obj, labels.get(obj.value)),
+                mentions=tuple(sorted(infos.values(), key=lambda mi: (mi.time or datetime.min, mi.mention))),
+            )
+            for c, (predicate, obj, infos) in claims.items()
+        ]
+        answers.sort(key=lambda a: (a.mentions[0].time or datetime.min, a.claim))
+        return answers
 
     def _answers(self, claims: list[dict]) -> list[ClaimAnswer]:
         """Claim rows (``?claim ?s ?p ?o``) as answers, each with every mention of the claim."""

@@ -4,8 +4,11 @@ Answering "what do you know about Bram" lists some fifty claims with every menti
 from the GRaSP graphs, every mention costs about ten index lookups (its source, attribution values,
 utterance, time, text, chat, the source's label), and each lookup into a large on-disk store costs
 tens of microseconds: 50 ms for one answer. So each capture also writes one literal per mention,
-in the graph ``leolaniTalk:MentionDigests`` and with the claim as subject, holding those fields as
-JSON (``rdf:JSON``): a claim's mentions are then one lookup.
+in the graph ``leolaniTalk:MentionDigests``, holding those fields and the claim's triple as JSON
+(``rdf:JSON``), twice: with the claim as subject (``leolaniTalk:mentionDigest``: a claim's mentions
+are one lookup) and with the claim's subject as subject (``leolaniTalk:aboutDigest``: everything
+said about an entity is one lookup, where the claims' IRIs, being hashed by the store, lie
+scattered). The store keeps the literal once; the second quad costs only its index entries.
 
 Digests are derived data, never the record: the GRaSP graphs stay complete on their own, and a
 digest repeats what its mention says at capture time. A mention never changes after it is made, so
@@ -26,11 +29,13 @@ from brain_store.model import MentionInfo, Perspective
 
 DIGESTS_GRAPH = n(LTALK, "MentionDigests")
 DIGEST = NamedNode(LTALK + "mentionDigest")
+ABOUT = NamedNode(LTALK + "aboutDigest")
 JSON = NamedNode(RDF + "JSON")
 
 
-def digest_quad(
+def digest_quads(
     claim: NamedNode,
+    triple: tuple[NamedNode, NamedNode, object],
     mention: NamedNode,
     source: NamedNode,
     source_name: str,
@@ -39,10 +44,16 @@ def digest_quad(
     text: str | None = None,
     confidence: Literal | None = None,
     chat: int | None = None,
-) -> Quad:
-    """The digest of one mention. ``time`` and ``confidence`` are the literals the mention's own
-    quads hold, so both readings give the same values."""
+) -> list[Quad]:
+    """The two digest quads of one mention. ``time`` and ``confidence`` are the literals the
+    mention's own quads hold, so both readings give the same values."""
+    subject, predicate, obj = triple
     data = {
+        "claim": claim.value,
+        "s": subject.value,
+        "p": predicate.value,
+        "o": obj.value,
+        "o_is_iri": isinstance(obj, NamedNode),
         "m": mention.value,
         "src": source.value,
         "name": source_name,
@@ -52,12 +63,13 @@ def digest_quad(
         "conf": confidence.value if confidence is not None else None,
         "chat": chat,
     }
-    text_json = json.dumps(data, ensure_ascii=False, separators=(",", ":"), sort_keys=True)
-    return Quad(claim, DIGEST, Literal(text_json, datatype=JSON), DIGESTS_GRAPH)
+    literal = Literal(json.dumps(data, ensure_ascii=False, separators=(",", ":"), sort_keys=True), datatype=JSON)
+    return [Quad(claim, DIGEST, literal, DIGESTS_GRAPH), Quad(subject, ABOUT, literal, DIGESTS_GRAPH)]
 
 
-def read_digest(text: str, fold) -> MentionInfo | None:
-    """The mention a digest describes, or None for a digest this version cannot read.
+def read_digest(text: str, fold) -> tuple[str, str, NamedNode | Literal, MentionInfo] | None:
+    """The claim (its IRI, predicate IRI and object) and the mention a digest describes, or None
+    for a digest this version cannot read.
 
     ``fold`` turns attribution values into a `Perspective` (the brain's own rule, shared with the
     GRaSP reading).
@@ -65,18 +77,19 @@ def read_digest(text: str, fold) -> MentionInfo | None:
     try:
         data = json.loads(text)
         perspective: Perspective = fold(data["values"])
-        when = data.get("time")
         conf = data.get("conf")
-        return MentionInfo(
+        info = MentionInfo(
             mention=data["m"],
             source=data["name"],
             source_kind="sensor" if data["src"].startswith(LI) else "person",
-            time=_time(when),
+            time=_time(data.get("time")),
             perspective=perspective,
             utterance=data.get("text"),
             confidence=float(conf) if conf is not None else None,
             chat=data.get("chat"),
         )
+        obj = NamedNode(data["o"]) if data.get("o_is_iri", True) else Literal(data["o"])
+        return data["claim"], data["p"], obj, info
     except (ValueError, KeyError, TypeError, AttributeError):
         return None
 

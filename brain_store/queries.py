@@ -35,6 +35,10 @@ MENTIONS_OF_CLAIM = (
 # The mention digests of claims (see brain_store/digests.py).
 DIGESTS_OF_CLAIM = P + "SELECT ?claim ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?claim leolaniTalk:mentionDigest ?d } }"
 
+DIGESTS_ABOUT = P + "SELECT ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?s leolaniTalk:aboutDigest ?d } }"
+
+CLAIM_TRIPLE = P + "SELECT ?claim ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } }"
+
 # The labels of entities and sources, fetched once for all the rows of an answer that show them.
 LABELS = P + "SELECT ?e ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } }"
 

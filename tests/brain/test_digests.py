@@ -36,11 +36,11 @@ def _varied(brain) -> None:
     brain.capture_observation(Observation("face-recognizer", "Lenka", 0.91, at(60), face=True))
 
 
-def _answers_both_ways(brain):
-    by_digest = brain.answer(None, None, None)
+def _answers_both_ways(brain, *pattern):
+    by_digest = brain.answer(*pattern)
     brain.backend.sole_writer = False  # as on a shared endpoint: read the GRaSP graphs
     try:
-        by_graphs = brain.answer(None, None, None)
+        by_graphs = brain.answer(*pattern)
     finally:
         brain.backend.sole_writer = True
     return by_digest, by_graphs
@@ -48,18 +48,31 @@ def _answers_both_ways(brain):
 
 def test_answers_read_from_digests_equal_answers_read_from_the_graphs(brain):
     _varied(brain)
-    by_digest, by_graphs = _answers_both_ways(brain)
+    by_digest, by_graphs = _answers_both_ways(brain, None, None, None)
     assert len(by_graphs) == 6
     assert by_digest == by_graphs
     assert sum(len(a.mentions) for a in by_digest) == 8
 
 
-def test_every_mention_gets_one_digest_in_its_own_graph(brain):
+def test_answers_about_a_subject_read_from_its_digests_equal_answers_read_from_the_graphs(brain):
     _varied(brain)
-    rows = brain.backend.select(
-        "SELECT ?claim ?d WHERE { GRAPH ?g { ?claim ?p ?d } }", {"g": DIGESTS_GRAPH, "p": DIGEST}
-    )
-    assert len(rows) == brain.stats().mentions == 8
+    patterns = [(s, None, None) for s in ("Bram", "selene", "object-1", "Leolani", "nobody")]
+    patterns += [("Selene", "live-in", None), ("object-1", "be", "rabbit"), ("bram", "like", "cats")]
+    for pattern in patterns:
+        by_digest, by_graphs = _answers_both_ways(brain, *pattern)
+        assert by_digest == by_graphs, pattern
+    assert [len(_answers_both_ways(brain, *p)[0]) for p in patterns] == [1, 2, 2, 1, 0, 1, 1, 0]
+
+
+def test_every_mention_gets_two_digests_in_their_own_graph(brain):
+    from brain_store.digests import ABOUT
+
+    _varied(brain)
+    for predicate in (DIGEST, ABOUT):
+        rows = brain.backend.select(
+            "SELECT ?claim ?d WHERE { GRAPH ?g { ?claim ?p ?d } }", {"g": DIGESTS_GRAPH, "p": predicate}
+        )
+        assert len(rows) == brain.stats().mentions == 8
 
 
 def test_mentions_imported_without_digests_get_them(tmp_path):
