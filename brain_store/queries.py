@@ -76,7 +76,7 @@ SUBJECT_PREDICATES = P + "SELECT DISTINCT ?p WHERE { GRAPH ?claim { ?e ?p ?o } }
 # its cost does not grow with the brain.
 OVERLAP_COUNT = P + "SELECT (COUNT(DISTINCT ?x) AS ?n) WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s) }"
 
-OVERLAPPING_CLAIMS = P + "SELECT ?claim ?x WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s) } LIMIT 8"
+OVERLAPPING_CLAIMS = P + "SELECT ?claim ?x WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s) } LIMIT 3"
 
 SOURCE_MENTIONS = (
     P
