@@ -515,7 +515,9 @@ class Brain:
             bindings["p"] = grasp.predicate_iri(predicate)
         if obj is not None:
             bindings["o"] = grasp.entity_iri(obj)
-        if subject is not None and self.backend.sole_writer:
+        # Everything about a subject is one lookup in its digests; with the predicate known too,
+        # the claim index finds the one or two claims faster than reading all the subject's.
+        if subject is not None and predicate is None and self.backend.sole_writer:
             about = self._answers_about(bindings["s"], bindings.get("p"), bindings.get("o"))
             if about is not None:
                 return about
