@@ -144,7 +144,7 @@ def main() -> None:
                 row = json.loads(out.stdout.strip().splitlines()[-1])
                 rows.append(row)
                 print(json.dumps(row), flush=True)
-                if not args.keep or backend != "oxigraph":
+                if backend == "oxigraph" and not args.keep:
                     shutil.rmtree(workdir / f"brain-{size}", ignore_errors=True)
     finally:
         if not args.keep:

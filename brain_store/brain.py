@@ -16,7 +16,7 @@ from pathlib import Path
 from pyoxigraph import Literal, NamedNode, Quad, RdfFormat
 
 from brain_store import grasp, queries
-from brain_store.digests import DIGEST, digest_quads, read_digest
+from brain_store.digests import DIGEST, Digest, digest_quads, read_digest
 from brain_store.backends import Backend, open_backend
 from brain_store.errors import BrainError, FormatError
 from brain_store.model import (
@@ -197,6 +197,19 @@ def _labels(backend: Backend, terms: Iterable[object], known: dict[str, object] 
     return found
 
 
+def _first_labels(quads: list[Quad], labels: dict[str, str]) -> list[Quad]:
+    """The quads without a second label for an entity: those in ``labels`` (already labelled)
+    lose theirs, and the first label of each other one is added to ``labels``."""
+    kept = []
+    for q in quads:
+        if q.predicate == grasp.LABEL and q.graph_name == INSTANCES_GRAPH:
+            if q.subject.value in labels:
+                continue
+            labels[q.subject.value] = q.object.value
+        kept.append(q)
+    return kept
+
+
 def _missing_digests(quads: list[Quad]) -> list[Quad]:
     """Digests for the mentions among these quads that come without one (data from another GRaSP
     brain), read from the quads themselves."""
@@ -207,7 +220,7 @@ def _missing_digests(quads: list[Quad]) -> list[Quad]:
         if q.predicate == DIGEST and isinstance(q.object, Literal):
             read = read_digest(q.object.value, _fold_perspective)
             if read is not None:
-                denoted.pop(read[3].mention, None)
+                denoted.pop(read.mention.mention, None)
     if not denoted:
         return []
     from pyoxigraph import Store
@@ -219,12 +232,15 @@ def _missing_digests(quads: list[Quad]) -> list[Quad]:
     backend = OxigraphBackend(scratch, "memory", "memory:")
     claims = list({c.value: c for c in denoted.values() if isinstance(c, NamedNode)}.values())
     triples = {r["claim"].value: (r["s"], r["p"], r["o"]) for r in backend.select(queries.CLAIM_TRIPLE, {"claim": claims})}
+    labels = _labels(backend, (t for s, _, o in triples.values() for t in (s, o)))
     digests = []
     for row, perspective in _by_mention(_mention_rows(backend, claims)):
         if row["m"].value not in denoted or row["claim"].value not in triples:
             continue
+        s, _, o = triples[row["claim"].value]
+        entity_labels = tuple(labels[t.value].value if t.value in labels else None for t in (s, o))
         digests += digest_quads(
-            row["claim"], triples[row["claim"].value], row["m"], row["src"],
+            row["claim"], triples[row["claim"].value], entity_labels, row["m"], row["src"],
             _source_name(row["src"], row.get("srcl")), row.get("time"),
             [NamedNode(v) for v in row["vals"].value.split()], row["text"].value if "text" in row else None,
             row.get("conf"), _chat_number(row.get("chat")),
@@ -323,8 +339,16 @@ class Brain:
         classes = grasp.entity_classes(entity, implied, self.ontology.is_class)
         return iri, grasp.instance_quads(iri, entity.label, classes)
 
-    def statement_quads(self, st: Statement, index: int = 0, with_utterance: bool = True) -> tuple[NamedNode, NamedNode, list[Quad]]:
-        """The quads one statement adds (for bulk builders); `capture_statement` writes them."""
+    def statement_quads(
+        self, st: Statement, index: int = 0, with_utterance: bool = True, labels: dict[str, str] | None = None,
+    ) -> tuple[NamedNode, NamedNode, list[Quad]]:
+        """The quads one statement adds (for bulk builders); `capture_statement` writes them.
+
+        ``labels`` maps the IRIs of entities the brain already labelled to their label: an entity
+        keeps the label it was first given, so no second one is written, and the digests name it
+        by that label. The labels this statement gives are added to it.
+        """
+        labels = {} if labels is None else labels
         triple = st.triple
         info = self.ontology.predicate(local_name(grasp.predicate_iri(triple.predicate).value))
         s, s_quads = self._entity(triple.subject, info.domain if info else None)
@@ -342,8 +366,10 @@ class Brain:
         confidence = st.confidence if st.confidence < 1.0 else None
         source = grasp.friend_iri(st.source)
         quads += grasp.mention_quads(mention, claim, utterance, source, (s, o), st.perspective, span, confidence)
+        quads = _first_labels(quads, labels)
         quads += digest_quads(
-            claim, (s, p, o), mention, source, st.source, grasp.time_literal(st.time),
+            claim, (s, p, o), (labels.get(s.value), labels.get(o.value)), mention, source,
+            labels.get(source.value, st.source), grasp.time_literal(st.time),
             grasp.perspective_values(st.perspective), st.utterance,
             grasp.decimal_literal(confidence) if confidence is not None else None, st.chat,
         )
@@ -358,13 +384,12 @@ class Brain:
         if not statements:
             return []
         # Each entity's types before the write tell whether it is new; with the types this write
-        # adds, they are its classes for the gaps (one lookup per entity, not three).
-        types: dict[NamedNode, set[str]] = {}
+        # adds, they are its classes for the gaps. One lookup for all the entities, with their labels.
+        iris = []
         for st in statements:
-            for entity in (st.triple.subject, st.triple.object):
-                iri = grasp.entity_iri(entity.label)
-                if iri not in types:
-                    types[iri] = self._types(iri)
+            iris += [grasp.entity_iri(st.triple.subject.label), grasp.entity_iri(st.triple.object.label)]
+            iris += [grasp.friend_iri(st.source), grasp.entity_iri(st.source)]
+        types, labels = self._facts(iris)
         novelty = [
             EntityNovelty(
                 grasp.INSTANCE.value not in types[grasp.entity_iri(st.triple.subject.label)],
@@ -377,7 +402,7 @@ class Brain:
         seen_utterances = set()
         for index, st in enumerate(statements):
             key = (st.chat, st.turn)
-            claim, mention, q = self.statement_quads(st, index, key not in seen_utterances)
+            claim, mention, q = self.statement_quads(st, index, key not in seen_utterances, labels)
             seen_utterances.add(key)
             quads += q
             made.append((st, claim, mention))
@@ -389,6 +414,18 @@ class Brain:
             self._think(st.triple, claim, mention, st.source, st.perspective, nov, types)
             for (st, claim, mention), nov in zip(made, novelty)
         ]
+
+    def _facts(self, iris: Iterable[NamedNode]) -> tuple[dict[NamedNode, set[str]], dict[str, str]]:
+        """The types of each of these entities (IRIs of them), and the label of each labelled one."""
+        types: dict[NamedNode, set[str]] = {iri: set() for iri in iris}
+        labels: dict[str, str] = {}
+        for row in self.backend.select(queries.ENTITY_FACTS, {"e": list(types)}):
+            types[row["e"]].add(row["t"].value)
+            if "l" in row:
+                key, label = row["e"].value, row["l"].value
+                if key not in labels or label < labels[key]:  # the rule of `_labels`, for old data
+                    labels[key] = label
+        return types, labels
 
     def _is_instance(self, iri: NamedNode) -> bool:
         return self.backend.ask(queries.IS_INSTANCE, {"e": iri})
@@ -413,15 +450,19 @@ class Brain:
             raise BrainError(f"confidence must be between 0 and 1, not {obs.confidence}")
         signal = self._new_signal(obs.sensor, obs.time)
         perspective = Perspective(certainty=Certainty.from_score(obs.confidence))
+        object_id = obs.label if obs.face else obs.object_id or obs.time.strftime("%Y%m%dT%H%M%S%f")
+        if obs.face:
+            entities = [grasp.entity_iri("Leolani"), grasp.entity_iri(obs.label), grasp.friend_iri(obs.label)]
+        else:
+            entities = [grasp.object_iri(object_id), grasp.entity_iri(obs.label)]
+        _, labels = self._facts(entities)
         quads = grasp.sensor_quads(obs.sensor) + grasp.signal_quads(signal, obs.sensor, obs.time)
         if obs.face:
             subject, subject_quads = self._entity(Entity("Leolani", ("robot",)), None)
             thing, thing_quads = grasp.entity_iri(obs.label), grasp.person_source_quads(obs.label)
             predicate = grasp.SEE
-            object_id = obs.label
             quads += subject_quads + thing_quads
         else:
-            object_id = obs.object_id or obs.time.strftime("%Y%m%dT%H%M%S%f")
             subject = grasp.object_iri(object_id)
             quads += grasp.instance_quads(subject, f"#{object_id}", ["physical-object"])
             thing, thing_quads = self._entity(Entity(obs.label), None)
@@ -432,9 +473,11 @@ class Brain:
         quads += grasp.claim_quads(claim, subject, predicate, thing, mention)
         sensor = grasp.sensor_iri(obs.sensor)
         quads += grasp.mention_quads(mention, claim, signal, sensor, (subject, thing), perspective, None, obs.confidence)
+        quads = _first_labels(quads, labels)
         quads += digest_quads(
-            claim, (subject, predicate, thing), mention, sensor, obs.sensor, grasp.time_literal(obs.time),
-            grasp.perspective_values(perspective), confidence=grasp.decimal_literal(obs.confidence),
+            claim, (subject, predicate, thing), (labels.get(subject.value), labels.get(thing.value)), mention,
+            sensor, obs.sensor, grasp.time_literal(obs.time), grasp.perspective_values(perspective),
+            confidence=grasp.decimal_literal(obs.confidence),
         )
         self.backend.add(quads)
         if obs.face:
@@ -459,9 +502,11 @@ class Brain:
             Statement(Triple(subject, "be", Entity(r.new_label)), r.source, r.chat, r.turn, r.time, r.utterance),
         ]
         # The object's entity is the sensor's object-ID, so these claims join the sensor's ones.
+        _, labels = self._facts([grasp.object_iri(r.object_id), grasp.entity_iri(old), grasp.entity_iri(r.new_label),
+                                 grasp.friend_iri(r.source), grasp.entity_iri(r.source)])
         quads: list[Quad] = []
         for index, st in enumerate(statements):
-            _, _, q = self.statement_quads(st, index, index == 0)
+            _, _, q = self.statement_quads(st, index, index == 0, labels)
             quads += q
         self.backend.add(quads)
         return self.observed_object(r.object_id)
@@ -482,8 +527,8 @@ class Brain:
         if self.backend.sole_writer:
             for row in self.backend.select(queries.DIGESTS_OF_CLAIM, {"claim": claims}):
                 read = read_digest(row["d"].value, _fold_perspective)
-                if read is not None and read[0] == row["claim"].value:
-                    found[read[0]].setdefault(read[3].mention, read[3])
+                if read is not None and read.claim == row["claim"].value:
+                    found[read.claim].setdefault(read.mention.mention, read.mention)
             rest = [c for c in claims if c.value not in found]
         if rest:
             for claim, infos in self._mentions_from_graphs(rest, labels).items():
@@ -527,27 +572,26 @@ class Brain:
         """Claims about one subject read from its digests (one lookup for all of them), or None
         when the subject has none to read (a brain whose data came without digests)."""
         rows = self.backend.select(queries.DIGESTS_ABOUT, {"s": s})
-        claims: dict[str, tuple[NamedNode, NamedNode, dict[str, MentionInfo]]] = {}
-        for row in rows:
-            read = read_digest(row["d"].value, _fold_perspective)
-            if read is None:
-                return None
-            claim, predicate, obj, info = read
-            if (p is not None and predicate != p.value) or (o is not None and obj != o):
-                continue
-            _, _, infos = claims.setdefault(claim, (NamedNode(predicate), obj, {}))
-            infos.setdefault(info.mention, info)
         if not rows:
             return None
-        labels = _labels(self.backend, [s] + [obj for _, obj, _ in claims.values()])  # IRIs only
-        subject = self._label(s, labels.get(s.value))
+        claims: dict[str, tuple[Digest, dict[str, MentionInfo]]] = {}
+        for row in rows:
+            digest = read_digest(row["d"].value, _fold_perspective)
+            if digest is None:
+                return None
+            if (p is not None and digest.predicate != p.value) or (o is not None and digest.obj != o):
+                continue
+            _, infos = claims.setdefault(digest.claim, (digest, {}))
+            infos.setdefault(digest.mention.mention, digest.mention)
         answers = [
             ClaimAnswer(
-                claim=c, subject=subject, predicate=local_name(predicate.value),
-                object=self._label(obj, labels.get(obj.value)),
+                claim=c,
+                subject=digest.subject_label if digest.subject_label is not None else self._label(s, None),
+                predicate=local_name(digest.predicate),
+                object=digest.object_label if digest.object_label is not None else self._label(digest.obj, None),
                 mentions=tuple(sorted(infos.values(), key=lambda mi: (mi.time or datetime.min, mi.mention))),
             )
-            for c, (predicate, obj, infos) in claims.items()
+            for c, (digest, infos) in claims.items()
         ]
         answers.sort(key=lambda a: (a.mentions[0].time or datetime.min, a.claim))
         return answers

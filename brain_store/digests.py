@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable
+from typing import NamedTuple
 from datetime import datetime
 
 from pyoxigraph import Literal, NamedNode, Quad
@@ -33,9 +34,21 @@ ABOUT = NamedNode(LTALK + "aboutDigest")
 JSON = NamedNode(RDF + "JSON")
 
 
+class Digest(NamedTuple):
+    """What one digest says: the claim, its triple with the entities' labels, and the mention."""
+
+    claim: str
+    subject_label: str | None
+    predicate: str
+    obj: NamedNode | Literal
+    object_label: str | None
+    mention: MentionInfo
+
+
 def digest_quads(
     claim: NamedNode,
     triple: tuple[NamedNode, NamedNode, object],
+    labels: tuple[str | None, str | None],
     mention: NamedNode,
     source: NamedNode,
     source_name: str,
@@ -45,12 +58,15 @@ def digest_quads(
     confidence: Literal | None = None,
     chat: int | None = None,
 ) -> list[Quad]:
-    """The two digest quads of one mention. ``time`` and ``confidence`` are the literals the
-    mention's own quads hold, so both readings give the same values."""
+    """The two digest quads of one mention. ``labels`` are the subject's and object's labels (an
+    entity keeps the label it was first given, so they never change); ``time`` and ``confidence``
+    are the literals the mention's own quads hold, so both readings give the same values."""
     subject, predicate, obj = triple
     data = {
         "claim": claim.value,
         "s": subject.value,
+        "sl": labels[0],
+        "ol": labels[1],
         "p": predicate.value,
         "o": obj.value,
         "o_is_iri": isinstance(obj, NamedNode),
@@ -67,9 +83,8 @@ def digest_quads(
     return [Quad(claim, DIGEST, literal, DIGESTS_GRAPH), Quad(subject, ABOUT, literal, DIGESTS_GRAPH)]
 
 
-def read_digest(text: str, fold) -> tuple[str, str, NamedNode | Literal, MentionInfo] | None:
-    """The claim (its IRI, predicate IRI and object) and the mention a digest describes, or None
-    for a digest this version cannot read.
+def read_digest(text: str, fold) -> Digest | None:
+    """What a digest says, or None for a digest this version cannot read.
 
     ``fold`` turns attribution values into a `Perspective` (the brain's own rule, shared with the
     GRaSP reading).
@@ -89,7 +104,7 @@ def read_digest(text: str, fold) -> tuple[str, str, NamedNode | Literal, Mention
             chat=data.get("chat"),
         )
         obj = NamedNode(data["o"]) if data.get("o_is_iri", True) else Literal(data["o"])
-        return data["claim"], data["p"], obj, info
+        return Digest(data["claim"], data.get("sl"), data["p"], obj, data.get("ol"), info)
     except (ValueError, KeyError, TypeError, AttributeError):
         return None
 

@@ -66,6 +66,9 @@ HAS_ONTOLOGY = P + "ASK { GRAPH leolaniWorld:Ontology { ?s ?p ?o } }"
 
 ENTITY_CLASSES = P + "SELECT ?t WHERE { GRAPH leolaniWorld:Instances { ?e a ?t } }"
 
+# Types and labels of the entities a capture touches, in one lookup.
+ENTITY_FACTS = P + "SELECT ?e ?t ?l WHERE { GRAPH leolaniWorld:Instances { ?e a ?t OPTIONAL { ?e rdfs:label ?l } } }"
+
 ENTITY_LABEL = P + "SELECT ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } } LIMIT 1"
 
 # ?p is bound to n2mu predicates, which only claim graphs hold: no need to check the graph.

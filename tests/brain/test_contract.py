@@ -14,6 +14,7 @@ from brain_store import (
     Relabelling,
     Sentiment,
 )
+from brain_store import grasp
 from tests.brain.helpers import at, say
 
 
@@ -43,6 +44,18 @@ def test_answer_matches_any_unknown_slot(brain):
 def test_entities_meet_whatever_their_case(brain):
     say(brain, "Bram", "Bram", "like", "Rabbit")
     assert [a.object for a in brain.answer("BRAM", "like", "rabbit")] == ["Rabbit"]
+
+
+def test_an_entity_keeps_the_label_it_was_first_given(brain):
+    say(brain, "lenka", "bram", "like", "rabbits", turn=1)
+    say(brain, "Lenka", "Bram", "like", "Rabbits", turn=2)
+    say(brain, "LENKA", "BRAM", "be-from", "Utrecht", turn=3)
+    for answers in (brain.answer("Bram", None, None), brain.answer(None, "like", "RABBITS")):
+        assert {(a.subject, a.object) for a in answers} <= {("bram", "rabbits"), ("bram", "Utrecht")}
+        assert {m.source for a in answers for m in a.mentions} == {"lenka"}
+    labels = brain.backend.select("SELECT ?l WHERE { GRAPH ?g { ?e ?p ?l } }", {
+        "e": [grasp.entity_iri("bram"), grasp.friend_iri("lenka")], "p": grasp.LABEL})
+    assert sorted(r["l"].value for r in labels) == ["bram", "lenka"]
 
 
 def test_every_mention_of_a_claim_is_kept_with_its_own_perspective(brain):
