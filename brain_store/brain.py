@@ -420,7 +420,8 @@ class Brain:
         types: dict[NamedNode, set[str]] = {iri: set() for iri in iris}
         labels: dict[str, str] = {}
         for row in self.backend.select(queries.ENTITY_FACTS, {"e": list(types)}):
-            types[row["e"]].add(row["t"].value)
+            if "t" in row:
+                types[row["e"]].add(row["t"].value)
             if "l" in row:
                 key, label = row["e"].value, row["l"].value
                 if key not in labels or label < labels[key]:  # the rule of `_labels`, for old data

@@ -66,8 +66,9 @@ HAS_ONTOLOGY = P + "ASK { GRAPH leolaniWorld:Ontology { ?s ?p ?o } }"
 
 ENTITY_CLASSES = P + "SELECT ?t WHERE { GRAPH leolaniWorld:Instances { ?e a ?t } }"
 
-# Types and labels of the entities a capture touches, in one lookup.
-ENTITY_FACTS = P + "SELECT ?e ?t ?l WHERE { GRAPH leolaniWorld:Instances { ?e a ?t OPTIONAL { ?e rdfs:label ?l } } }"
+# Types and labels of the entities a capture touches, in one query. A UNION, not an OPTIONAL:
+# Oxigraph evaluates that OPTIONAL as a hash join over every label in the brain (30 ms at 10k).
+ENTITY_FACTS = P + "SELECT ?e ?t ?l WHERE { GRAPH leolaniWorld:Instances { { ?e a ?t } UNION { ?e rdfs:label ?l } } }"
 
 ENTITY_LABEL = P + "SELECT ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } } LIMIT 1"
 
