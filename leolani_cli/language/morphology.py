@@ -139,6 +139,8 @@ def plural(noun: str, count: int = 2) -> str:
     if count == 1:
         return noun
     words = noun.split(" ")
+    if not words[-1]:  # inflect rejects an empty word (a label "-" reaches here as " ")
+        return noun
     words[-1] = _inflect().plural_noun(words[-1]) or words[-1]
     return " ".join(words)
 
