@@ -5,10 +5,16 @@ answer) and is timed from launch to exit; the questions take turns so that a cha
 machine's load falls on all of them alike. One untimed run per question first puts the brain's
 files in the page cache, as they are on a machine that has used its brain before.
 
+Two rounds: Python as this environment runs it, and with the bytecode of every module cached (in
+a temporary PYTHONPYCACHEPREFIX, written by the untimed runs), as an installed package has it.
+With PYTHONDONTWRITEBYTECODE set, as on the development machine, the first round compiles the
+project's modules from source on every start.
+
     python bench/bench_cold_start.py --brain PATH [--runs 7] [--question "who likes thing5" ...]
     python bench/bench_cold_start.py [--claims 100000]   # builds a brain with bench/build_brain.py
 
-The brain is only read. Every run must succeed and print what the first run printed.
+Questions do not change what the brain holds. Every run must succeed and print what the first
+run printed.
 """
 
 from __future__ import annotations
@@ -28,37 +34,47 @@ sys.path.insert(0, str(ROOT))
 QUESTIONS = ["who likes thing5", "where is person3 from"]
 
 
-def time_query(leolani: str, question: str, brain: str) -> tuple[float, str]:
+def time_query(leolani: str, question: str, brain: str, env: dict[str, str]) -> tuple[float, str]:
     """Runs one ``leolani query`` in a new process; returns its wall time and its output."""
     start = time.perf_counter()
-    done = subprocess.run([leolani, "query", question, "--brain", brain], capture_output=True, text=True, check=False)
+    done = subprocess.run([leolani, "query", question, "--brain", brain], capture_output=True, text=True, check=False,
+                          env=env)
     elapsed = time.perf_counter() - start
     if done.returncode != 0:
         raise SystemExit(f"leolani query {question!r} failed ({done.returncode}): {done.stderr.strip()}")
     return elapsed, done.stdout
 
 
-def cold_starts(brain: str, questions: list[str], runs: int) -> dict[str, list[float]]:
+def cold_starts(brain: str, questions: list[str], runs: int, env: dict[str, str]) -> dict[str, list[float]]:
     """The wall times of ``runs`` fresh runs of each question, after one untimed run each."""
     leolani = str(Path(sys.executable).with_name("leolani"))
-    expected = {q: time_query(leolani, q, brain)[1] for q in questions}
+    expected = {q: time_query(leolani, q, brain, env)[1] for q in questions}
     times: dict[str, list[float]] = {q: [] for q in questions}
     for _ in range(runs):
         for question in questions:
-            elapsed, output = time_query(leolani, question, brain)
+            elapsed, output = time_query(leolani, question, brain, env)
             if output != expected[question]:
                 raise SystemExit(f"leolani query {question!r} answered differently between runs")
             times[question].append(elapsed)
     return times
 
 
-def report(times: dict[str, list[float]]) -> None:
-    print(f"{os.cpu_count()} cores, load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}, "
-          f"Python {sys.version.split()[0]}, PYTHONDONTWRITEBYTECODE={os.environ.get('PYTHONDONTWRITEBYTECODE', '')!r}")
+def report(title: str, times: dict[str, list[float]]) -> None:
+    print(f"{title} (load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}):")
     for question, values in times.items():
-        print(f"{question!r}: median {statistics.median(values):.3f} s, min {min(values):.3f} s over {len(values)} runs")
+        print(f"  {question!r}: median {statistics.median(values):.3f} s, min {min(values):.3f} s over {len(values)} runs")
     every = [t for values in times.values() for t in values]
-    print(f"all: median {statistics.median(every):.3f} s, min {min(every):.3f} s over {len(every)} runs")
+    print(f"  all: median {statistics.median(every):.3f} s, min {min(every):.3f} s over {len(every)} runs", flush=True)
+
+
+def measure(brain: str, questions: list[str], runs: int) -> None:
+    print(f"{os.cpu_count()} cores, Python {sys.version.split()[0]}, "
+          f"PYTHONDONTWRITEBYTECODE={os.environ.get('PYTHONDONTWRITEBYTECODE', '')!r}")
+    report("as this environment runs Python", cold_starts(brain, questions, runs, dict(os.environ)))
+    with tempfile.TemporaryDirectory() as cache:
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+        env["PYTHONPYCACHEPREFIX"] = cache
+        report("with bytecode cached", cold_starts(brain, questions, runs, env))
 
 
 def main() -> None:
@@ -70,7 +86,7 @@ def main() -> None:
     args = parser.parse_args()
     questions = args.question or QUESTIONS
     if args.brain:
-        report(cold_starts(args.brain, questions, args.runs))
+        measure(args.brain, questions, args.runs)
         return
     from bench.build_brain import build
 
@@ -79,7 +95,7 @@ def main() -> None:
         built = build(location, args.claims)
         built["brain"].close()
         print(f"built {args.claims} claims ({built['quads']} quads) in {built['generate_s'] + built['load_s']:.0f} s")
-        report(cold_starts(location, questions, args.runs))
+        measure(location, questions, args.runs)
 
 
 if __name__ == "__main__":
