@@ -37,12 +37,18 @@ def _du(path: Path) -> int:
     return sum(f.stat().st_size for f in path.rglob("*") if f.is_file())
 
 
-def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES) -> dict:
+def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, reuse: str | None = None) -> dict:
     from bench.build_brain import COUNTRIES, build, people_for, person, things
-    from brain_store import Entity, Statement, Triple
+    from brain_store import Entity, Statement, Triple, open_brain
 
     location = str(workdir / f"brain-{n_claims}") if backend == "oxigraph" else "rdflib:"
-    built = build(location, n_claims)
+    if reuse:
+        # A brain built by an earlier run (--keep): copied, so it stays as built; no import figures.
+        shutil.copytree(reuse, location)
+        brain = open_brain(location, create=False)
+        built = {"brain": brain, "quads": brain.backend.count(), "load_s": None, "optimize_s": None}
+    else:
+        built = build(location, n_claims)
     brain = built["brain"]
     people = people_for(n_claims)
     liked = things(n_claims)
@@ -90,9 +96,9 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES) 
         "question_p50_ms": round(q50, 3),
         "question_p95_ms": round(q95, 3),
         **{f"question_{k}_p50_p95_ms": [round(v, 3) for v in _percentiles(ms)] for k, ms in by_kind.items()},
-        "import_quads_per_s": round(built["quads"] / built["load_s"]),
-        "import_s": round(built["load_s"], 1),
-        "optimize_s": round(built["optimize_s"], 1),
+        "import_quads_per_s": round(built["quads"] / built["load_s"]) if built["load_s"] else None,
+        "import_s": round(built["load_s"], 1) if built["load_s"] else None,
+        "optimize_s": round(built["optimize_s"], 1) if built["optimize_s"] is not None else None,
         "disk_mb": round(disk / 1e6, 1) if disk is not None else None,
         "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024),
     }
@@ -104,7 +110,7 @@ def markdown(rows: list[dict]) -> str:
     for r in rows:
         lines.append(
             f"| {r['backend']} | {r['claims']:,} | {r['quads']:,} | {r['capture_p50_ms']} / {r['capture_p95_ms']} | "
-            f"{r['question_p50_ms']} / {r['question_p95_ms']} | {r['import_quads_per_s']:,} | {r.get('optimize_s', '–')} | {r['disk_mb'] or '–'} | {r['peak_rss_mb']:,} |"
+            f"{r['question_p50_ms']} / {r['question_p95_ms']} | {f"{r['import_quads_per_s']:,}" if r['import_quads_per_s'] else '–'} | {r.get('optimize_s') if r.get('optimize_s') is not None else '–'} | {r['disk_mb'] or '–'} | {r['peak_rss_mb']:,} |"
         )
     lines += ["", "| backend | claims | where is X from (p50 / p95 ms) | what do you know about X | who likes T |", "|---|---|---|---|---|"]
     for r in rows:
@@ -123,10 +129,13 @@ def main() -> None:
     parser.add_argument("--workdir", default=None)
     parser.add_argument("--markdown", action="store_true")
     parser.add_argument("--keep", metavar="DIR", help="build the embedded brains in DIR and keep them (for bench_dialogue.py --brain)")
+    parser.add_argument("--reuse", nargs=2, action="append", metavar=("CLAIMS", "DIR"), default=[],
+                        help="time captures and questions on a copy of a brain kept by --keep, instead of building one")
+    parser.add_argument("--reuse-one", default=None, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.one:
         workdir = Path(args.workdir)
-        print(json.dumps(measure(args.one[0], int(args.one[1]), workdir, args.samples)), flush=True)
+        print(json.dumps(measure(args.one[0], int(args.one[1]), workdir, args.samples, args.reuse_one)), flush=True)
         return
     rows = []
     workdir = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="leolani-bench-"))
@@ -137,10 +146,11 @@ def main() -> None:
                 if backend == "rdflib" and size > args.rdflib_max:
                     continue
                 samples = args.rdflib_samples if backend == "rdflib" else SAMPLES
-                out = subprocess.run(
-                    [sys.executable, __file__, "--one", backend, str(size), "--workdir", str(workdir), "--samples", str(samples)],
-                    capture_output=True, text=True, check=True,
-                )
+                reuse = dict((int(c), d) for c, d in args.reuse).get(size) if backend == "oxigraph" else None
+                command = [sys.executable, __file__, "--one", backend, str(size), "--workdir", str(workdir), "--samples", str(samples)]
+                if reuse:
+                    command += ["--reuse-one", reuse]
+                out = subprocess.run(command, capture_output=True, text=True, check=True)
                 row = json.loads(out.stdout.strip().splitlines()[-1])
                 rows.append(row)
                 print(json.dumps(row), flush=True)

@@ -7,6 +7,7 @@ claim behind.
 
 from __future__ import annotations
 
+import functools
 import os
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
@@ -103,6 +104,18 @@ _PERSPECTIVE_VALUES: dict[str, tuple[int, object]] = {
 
 
 def _fold_perspective(values: Iterable[str]) -> Perspective:
+    if isinstance(values, tuple):
+        return _fold_cached(values)
+    return _fold(values)
+
+
+@functools.lru_cache(maxsize=1024)
+def _fold_cached(values: tuple[str, ...]) -> Perspective:
+    # A few dozen combinations of values recur across every digest: Perspective is frozen.
+    return _fold(values)
+
+
+def _fold(values: Iterable[str]) -> Perspective:
     fields: list = [Certainty.CERTAIN, Polarity.POSITIVE, Sentiment.NEUTRAL, None]
     for v in values:
         known = _PERSPECTIVE_VALUES.get(v)
@@ -580,7 +593,7 @@ class Brain:
             digest = read_digest(row["d"].value, _fold_perspective)
             if digest is None:
                 return None
-            if (p is not None and digest.predicate != p.value) or (o is not None and digest.obj != o):
+            if (p is not None and digest.predicate != p.value) or (o is not None and digest.object_term() != o):
                 continue
             _, infos = claims.setdefault(digest.claim, (digest, {}))
             infos.setdefault(digest.mention.mention, digest.mention)
@@ -589,7 +602,7 @@ class Brain:
                 claim=c,
                 subject=digest.subject_label if digest.subject_label is not None else self._label(s, None),
                 predicate=local_name(digest.predicate),
-                object=digest.object_label if digest.object_label is not None else self._label(digest.obj, None),
+                object=digest.object_label if digest.object_label is not None else self._label(digest.object_term(), None),
                 mentions=tuple(sorted(infos.values(), key=lambda mi: (mi.time or datetime.min, mi.mention))),
             )
             for c, (digest, infos) in claims.items()

@@ -40,9 +40,13 @@ class Digest(NamedTuple):
     claim: str
     subject_label: str | None
     predicate: str
-    obj: NamedNode | Literal
+    obj: str  # an IRI, or a literal's text when `object_is_iri` is false
+    object_is_iri: bool
     object_label: str | None
     mention: MentionInfo
+
+    def object_term(self) -> NamedNode | Literal:
+        return NamedNode(self.obj) if self.object_is_iri else Literal(self.obj)
 
 
 def digest_quads(
@@ -91,7 +95,7 @@ def read_digest(text: str, fold) -> Digest | None:
     """
     try:
         data = json.loads(text)
-        perspective: Perspective = fold(data["values"])
+        perspective: Perspective = fold(tuple(data["values"]))
         conf = data.get("conf")
         info = MentionInfo(
             mention=data["m"],
@@ -103,8 +107,7 @@ def read_digest(text: str, fold) -> Digest | None:
             confidence=float(conf) if conf is not None else None,
             chat=data.get("chat"),
         )
-        obj = NamedNode(data["o"]) if data.get("o_is_iri", True) else Literal(data["o"])
-        return Digest(data["claim"], data.get("sl"), data["p"], obj, data.get("ol"), info)
+        return Digest(data["claim"], data.get("sl"), data["p"], data["o"], data.get("o_is_iri", True), data.get("ol"), info)
     except (ValueError, KeyError, TypeError, AttributeError):
         return None
 
