@@ -104,13 +104,17 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, 
     }
 
 
+def _cell(value) -> str:
+    return "–" if value is None else f"{value:,}"
+
+
 def markdown(rows: list[dict]) -> str:
     head = "| backend | claims | quads | capture+thoughts p50 / p95 (ms) | question p50 / p95 (ms) | bulk import (quads/s) | compaction (s) | disk (MB) | peak RSS (MB) |"
     lines = [head, "|" + "---|" * 9]
     for r in rows:
         lines.append(
             f"| {r['backend']} | {r['claims']:,} | {r['quads']:,} | {r['capture_p50_ms']} / {r['capture_p95_ms']} | "
-            f"{r['question_p50_ms']} / {r['question_p95_ms']} | {f"{r['import_quads_per_s']:,}" if r['import_quads_per_s'] else '–'} | {r.get('optimize_s') if r.get('optimize_s') is not None else '–'} | {r['disk_mb'] or '–'} | {r['peak_rss_mb']:,} |"
+            f"{r['question_p50_ms']} / {r['question_p95_ms']} | {_cell(r['import_quads_per_s'])} | {_cell(r.get('optimize_s'))} | {r['disk_mb'] or '–'} | {r['peak_rss_mb']:,} |"
         )
     lines += ["", "| backend | claims | where is X from (p50 / p95 ms) | what do you know about X | who likes T |", "|---|---|---|---|---|"]
     for r in rows:
