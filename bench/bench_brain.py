@@ -43,8 +43,9 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, 
 
     location = str(workdir / f"brain-{n_claims}") if backend == "oxigraph" else "rdflib:"
     if reuse:
-        # A brain built by an earlier run (--keep): copied, so it stays as built; no import figures.
-        shutil.copytree(reuse, location)
+        # A brain built by an earlier run (--keep), no import figures. Timed where it lies: a copy
+        # would be timed cold, half of it out of the page cache, unlike a brain in use.
+        location = reuse
         brain = open_brain(location, create=False)
         built = {"brain": brain, "quads": brain.backend.count(), "load_s": None, "optimize_s": None}
     else:
@@ -134,7 +135,7 @@ def main() -> None:
     parser.add_argument("--markdown", action="store_true")
     parser.add_argument("--keep", metavar="DIR", help="build the embedded brains in DIR and keep them (for bench_dialogue.py --brain)")
     parser.add_argument("--reuse", nargs=2, action="append", metavar=("CLAIMS", "DIR"), default=[],
-                        help="time captures and questions on a copy of a brain kept by --keep, instead of building one")
+                        help="time captures and questions on a brain kept by --keep (it gains the timed captures), instead of building one")
     parser.add_argument("--reuse-one", default=None, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.one:
