@@ -25,7 +25,7 @@ from datetime import datetime
 
 from pyoxigraph import Literal, NamedNode, Quad
 
-from brain_store.namespaces import LI, LTALK, RDF, n
+from brain_store.namespaces import GRASPE, GRASPF, GRASPS, LC, LF, LI, LTALK, LW, N2MU, RDF, SEM, n
 from brain_store.model import MentionInfo, Perspective
 
 DIGESTS_GRAPH = n(LTALK, "MentionDigests")
@@ -49,6 +49,26 @@ class Digest(NamedTuple):
         return NamedNode(self.obj) if self.object_is_iri else Literal(self.obj)
 
 
+# IRIs in a digest are written short, ``w:bram`` for ``leolaniWorld:bram`` (a digest is read
+# ninety times for one broad answer: half the text is half the reading); others as ``<IRI>``.
+_SHORT = {"w": LW, "t": LTALK, "f": LF, "i": LI, "n": N2MU, "c": LC, "sem": SEM, "gf": GRASPF, "gs": GRASPS, "ge": GRASPE}
+_BY_LENGTH = sorted(_SHORT.items(), key=lambda item: -len(item[1]))
+
+
+def _short(iri: str) -> str:
+    for prefix, namespace in _BY_LENGTH:
+        if iri.startswith(namespace):
+            return f"{prefix}:{iri[len(namespace):]}"
+    return f"<{iri}>"
+
+
+def _long(text: str) -> str:
+    if text.startswith("<"):
+        return text[1:-1]
+    prefix, _, local = text.partition(":")
+    return _SHORT[prefix] + local
+
+
 def digest_quads(
     claim: NamedNode,
     triple: tuple[NamedNode, NamedNode, object],
@@ -66,23 +86,20 @@ def digest_quads(
     entity keeps the label it was first given, so they never change); ``time`` and ``confidence``
     are the literals the mention's own quads hold, so both readings give the same values."""
     subject, predicate, obj = triple
-    data = {
-        "claim": claim.value,
-        "s": subject.value,
-        "sl": labels[0],
-        "ol": labels[1],
-        "p": predicate.value,
-        "o": obj.value,
-        "o_is_iri": isinstance(obj, NamedNode),
-        "m": mention.value,
-        "src": source.value,
-        "name": source_name,
-        "time": time.value if time is not None else None,
-        "values": sorted(v.value for v in values),
-        "text": text,
-        "conf": confidence.value if confidence is not None else None,
-        "chat": chat,
+    data: dict[str, object] = {
+        "c": _short(claim.value),
+        "p": _short(predicate.value),
+        "o": _short(obj.value) if isinstance(obj, NamedNode) else None,
+        "m": _short(mention.value),
+        "src": _short(source.value),
+        "n": source_name,
+        "v": " ".join(sorted(_short(v.value) for v in values)),
     }
+    # "o" is the object's IRI, "ot" a literal object's text; "sl" and "ol" the entities' labels.
+    optional = {"ot": obj.value if not isinstance(obj, NamedNode) else None, "sl": labels[0], "ol": labels[1],
+                "t": time.value if time is not None else None, "x": text,
+                "cf": confidence.value if confidence is not None else None, "ch": chat}
+    data.update((k, v) for k, v in optional.items() if v is not None)
     literal = Literal(json.dumps(data, ensure_ascii=False, separators=(",", ":"), sort_keys=True), datatype=JSON)
     return [Quad(claim, DIGEST, literal, DIGESTS_GRAPH), Quad(subject, ABOUT, literal, DIGESTS_GRAPH)]
 
@@ -90,24 +107,26 @@ def digest_quads(
 def read_digest(text: str, fold) -> Digest | None:
     """What a digest says, or None for a digest this version cannot read.
 
-    ``fold`` turns attribution values into a `Perspective` (the brain's own rule, shared with the
-    GRaSP reading).
+    ``fold`` turns attribution values (a tuple of IRIs) into a `Perspective` (the brain's own
+    rule, shared with the GRaSP reading).
     """
     try:
         data = json.loads(text)
-        perspective: Perspective = fold(tuple(data["values"]))
-        conf = data.get("conf")
+        conf = data.get("cf")
+        src = _long(data["src"])
         info = MentionInfo(
-            mention=data["m"],
-            source=data["name"],
-            source_kind="sensor" if data["src"].startswith(LI) else "person",
-            time=_time(data.get("time")),
-            perspective=perspective,
-            utterance=data.get("text"),
+            mention=_long(data["m"]),
+            source=data["n"],
+            source_kind="sensor" if src.startswith(LI) else "person",
+            time=_time(data.get("t")),
+            perspective=fold(tuple(_long(v) for v in data["v"].split())),
+            utterance=data.get("x"),
             confidence=float(conf) if conf is not None else None,
-            chat=data.get("chat"),
+            chat=data.get("ch"),
         )
-        return Digest(data["claim"], data.get("sl"), data["p"], data["o"], data.get("o_is_iri", True), data.get("ol"), info)
+        is_iri = data["o"] is not None
+        obj = _long(data["o"]) if is_iri else data["ot"]
+        return Digest(_long(data["c"]), data.get("sl"), _long(data["p"]), obj, is_iri, data.get("ol"), info)
     except (ValueError, KeyError, TypeError, AttributeError):
         return None
 
