@@ -26,7 +26,7 @@ from datetime import datetime
 from pyoxigraph import Literal, NamedNode, Quad
 
 from brain_store.namespaces import GRASPE, GRASPF, GRASPS, LC, LF, LI, LTALK, LW, N2MU, RDF, SEM, n
-from brain_store.model import MentionInfo, Perspective
+from brain_store.model import MentionInfo
 
 DIGESTS_GRAPH = n(LTALK, "MentionDigests")
 DIGEST = NamedNode(LTALK + "mentionDigest")
