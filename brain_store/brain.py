@@ -195,8 +195,8 @@ def _mention_rows(backend: Backend, claims: list[NamedNode], labels: dict[str, o
 def _labels(backend: Backend, terms: Iterable[object], known: dict[str, object] | None = None) -> dict[str, object]:
     """The rdfs:label of each of these IRIs that has one (looked up once each).
 
-    An entity named in different ways ("Bram", "bram"; "#1", "object-1") has several labels: the
-    least in code-point order is shown, so capitals win and every store shows the same one.
+    An entity keeps the label it was first given, but old or imported data may hold several: the
+    least in code-point order is shown (here and in `Brain._facts`), so every store shows the same.
     """
     found = dict(known or {})
     wanted = list({t.value: t for t in terms if isinstance(t, NamedNode) and t.value not in found}.values())
