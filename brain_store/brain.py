@@ -104,24 +104,27 @@ _PERSPECTIVE_VALUES: dict[str, tuple[int, object]] = {
 
 
 def _fold_perspective(values: Iterable[str]) -> Perspective:
-    if isinstance(values, tuple):
-        return _fold_cached(values)
-    return _fold(values)
+    return _fold(frozenset(values))
 
 
 @functools.lru_cache(maxsize=1024)
-def _fold_cached(values: tuple[str, ...]) -> Perspective:
-    # A few dozen combinations of values recur across every digest: Perspective is frozen.
-    return _fold(values)
-
-
-def _fold(values: Iterable[str]) -> Perspective:
+def _fold(values: frozenset[str]) -> Perspective:
+    # A few dozen combinations of values recur across every answer; Perspective is frozen.
     fields: list = [Certainty.CERTAIN, Polarity.POSITIVE, Sentiment.NEUTRAL, None]
     for v in values:
         known = _PERSPECTIVE_VALUES.get(v)
         if known is not None:
             fields[known[0]] = known[1]
     return Perspective(*fields)
+
+
+def _oldest_first(mentions: Iterable[MentionInfo]) -> list[MentionInfo]:
+    return sorted(mentions, key=lambda mi: (mi.time or datetime.min, mi.mention))
+
+
+def _by_first_mention(answers: list[ClaimAnswer]) -> list[ClaimAnswer]:
+    """Answers in the order their claims were first mentioned (each has its mentions oldest first)."""
+    return sorted(answers, key=lambda a: (a.mentions[0].time or datetime.min, a.claim))
 
 
 def _time(term) -> datetime | None:
@@ -176,8 +179,7 @@ def _fold_mentions(rows: Iterable[dict]) -> list[MentionInfo]:
                 chat=_chat_number(row.get("chat")),
             )
         )
-    mentions.sort(key=lambda mi: (mi.time or datetime.min, mi.mention))
-    return mentions
+    return _oldest_first(mentions)
 
 
 def _mention_rows(backend: Backend, claims: list[NamedNode], labels: dict[str, object] | None = None) -> list[dict]:
@@ -549,7 +551,7 @@ class Brain:
                 for info in infos:
                     found[claim].setdefault(info.mention, info)
         return {
-            claim: sorted(infos.values(), key=lambda mi: (mi.time or datetime.min, mi.mention))
+            claim: _oldest_first(infos.values())
             for claim, infos in found.items()
         }
 
@@ -603,12 +605,11 @@ class Brain:
                 subject=digest.subject_label if digest.subject_label is not None else self._label(s, None),
                 predicate=local_name(digest.predicate),
                 object=digest.object_label if digest.object_label is not None else self._label(digest.object_term(), None),
-                mentions=tuple(sorted(infos.values(), key=lambda mi: (mi.time or datetime.min, mi.mention))),
+                mentions=tuple(_oldest_first(infos.values())),
             )
             for c, (digest, infos) in claims.items()
         ]
-        answers.sort(key=lambda a: (a.mentions[0].time or datetime.min, a.claim))
-        return answers
+        return _by_first_mention(answers)
 
     def _answers(self, claims: list[dict]) -> list[ClaimAnswer]:
         """Claim rows (``?claim ?s ?p ?o``) as answers, each with every mention of the claim."""
@@ -628,8 +629,7 @@ class Brain:
             for c, head in heads.items()
             if mentions.get(c)
         ]
-        answers.sort(key=lambda a: (a.mentions[0].time or datetime.min, a.claim))
-        return answers
+        return _by_first_mention(answers)
 
     def told_by(self, source: str) -> list[ClaimAnswer]:
         """Everything one person told the robot (each claim with all its mentions, by anyone)."""
