@@ -12,17 +12,27 @@ from leolani_cli.dialogue.transcript import Transcript, read_transcript
 _QUOTES = str.maketrans({"\u2018": "'", "\u2019": "'", "\u201c": '"', "\u201d": '"', "\u00b4": "'", "\u0060": "'"})
 
 
-def normalise(text: str) -> str:
-    """Case folded, white space runs made one space, typographic quotes straight, final . ! ? dropped."""
-    text = " ".join(text.translate(_QUOTES).split()).casefold()
+def normalise(text: str, fold_case: bool = True) -> str:
+    """White space runs made one space, typographic quotes straight, final . ! ? dropped; case folded
+    unless ``fold_case`` is False (TRANSCRIPTS.md folds case; the golden tests compare it too)."""
+    text = " ".join(text.translate(_QUOTES).split())
+    if fold_case:
+        text = text.casefold()
     return re.sub(r"[.!?]+$", "", text).rstrip()
 
 
-def matches(expect: Expect, said: str) -> bool:
+def matches(expect: Expect, said: str, fold_case: bool = True) -> bool:
+    """Whether a robot line matches the expected one (TRANSCRIPTS.md, "Matching").
+
+    Args:
+        fold_case: compare ``L:`` lines case-folded, as the format says; False compares their capitals
+            too (an addition to the format). ``L~`` patterns are case-insensitive either way: the
+            format defines them so.
+    """
     if expect.pattern:
         return bool(re.fullmatch(expect.text, said.strip(), re.IGNORECASE)) or bool(
             re.fullmatch(expect.text, normalise(said), re.IGNORECASE))
-    return normalise(expect.text) == normalise(said)
+    return normalise(expect.text, fold_case) == normalise(said, fold_case)
 
 
 @dataclass
@@ -34,13 +44,16 @@ class Block:
     expected: list[Expect] = field(default_factory=list)
     said: list[str] = field(default_factory=list)
     lenient: bool = False
+    fold_case: bool = True
 
     def passes(self) -> bool:
+        fold = self.fold_case
         if not self.lenient:
-            return len(self.expected) == len(self.said) and all(matches(e, s) for e, s in zip(self.expected, self.said))
+            return len(self.expected) == len(self.said) and all(
+                matches(e, s, fold) for e, s in zip(self.expected, self.said))
         position = 0
         for expect in self.expected:
-            while position < len(self.said) and not matches(expect, self.said[position]):
+            while position < len(self.said) and not matches(expect, self.said[position], fold):
                 position += 1
             if position == len(self.said):
                 return False
@@ -78,8 +91,12 @@ def _input_text(text_lines: list[str], line: int) -> str:
     return text_lines[line - 1].strip() if 0 < line <= len(text_lines) else ""
 
 
-def run_transcript(transcript: Transcript, brain=None, seed: int = 0) -> ReplayResult:
-    """Runs a transcript on a brain (a fresh memory brain by default) and collects every block."""
+def run_transcript(transcript: Transcript, brain=None, seed: int = 0, fold_case: bool = True) -> ReplayResult:
+    """Runs a transcript on a brain (a fresh memory brain by default) and collects every block.
+
+    Args:
+        fold_case: compare robot lines case-folded (TRANSCRIPTS.md); False compares capitals too.
+    """
     from brain_store import open_brain
 
     from leolani_cli.dialogue.controller import Controller
@@ -89,7 +106,7 @@ def run_transcript(transcript: Transcript, brain=None, seed: int = 0) -> ReplayR
     clock = TranscriptClock()
     controller = Controller(brain, clock, Speech(seed))
     lenient = False
-    blocks = [Block(0, "", lenient=False)]
+    blocks = [Block(0, "", lenient=False, fold_case=fold_case)]
     for item in transcript.lines:
         clock.tick()
         if isinstance(item, Comment):
@@ -105,7 +122,8 @@ def run_transcript(transcript: Transcript, brain=None, seed: int = 0) -> ReplayR
             blocks[-1].expected.append(item)
             continue
         if isinstance(item, INPUTS):
-            block = Block(item.line, _input_text(transcript.text_lines, item.line), lenient=lenient)
+            block = Block(item.line, _input_text(transcript.text_lines, item.line), lenient=lenient,
+                          fold_case=fold_case)
             block.said = controller.handle(item)
             blocks.append(block)
             continue
@@ -113,13 +131,13 @@ def run_transcript(transcript: Transcript, brain=None, seed: int = 0) -> ReplayR
     return ReplayResult(transcript.path, transcript.title, blocks)
 
 
-def replay_file(path: str) -> ReplayResult:
-    """Reads and replays one transcript file.
+def replay_file(path: str, fold_case: bool = True) -> ReplayResult:
+    """Reads and replays one transcript file (``fold_case`` as in `run_transcript`).
 
     Raises:
         TranscriptError: the file cannot be read or has a malformed line.
     """
-    return run_transcript(read_transcript(path))
+    return run_transcript(read_transcript(path), fold_case=fold_case)
 
 
 def updated_text(transcript: Transcript, result: ReplayResult) -> str:

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from leolani_cli.dialogue.replay import normalise, replay_file, updated_text
+from leolani_cli.dialogue.replay import matches, normalise, replay_file, updated_text
 from leolani_cli.dialogue.transcript import read_transcript
 
 TRANSCRIPTS = sorted((Path(__file__).resolve().parents[2] / "transcripts").glob("*.txt"))
@@ -17,8 +17,8 @@ def test_there_are_the_appendix_dialogues_and_at_least_twenty_more():
 
 
 @pytest.mark.parametrize("path", TRANSCRIPTS, ids=lambda p: p.stem)
-def test_transcript_replays_as_written(path):
-    result = replay_file(str(path))
+def test_transcript_replays_as_written_capitals_included(path):
+    result = replay_file(str(path), fold_case=False)
     assert result.passed, "\n".join(result.diff())
 
 
@@ -32,6 +32,16 @@ def test_update_of_a_passing_transcript_changes_nothing(path):
 def test_normalisation_folds_case_space_quotes_and_final_punctuation():
     assert normalise("  Lenka  is from \u2018Serbia\u2019, Lenka said. ") == "lenka is from 'serbia', lenka said"
     assert normalise("Guess what? I just saw a cat!") == "guess what? i just saw a cat"
+
+
+def test_case_sensitive_comparison_tells_capitals_apart():
+    from leolani_cli.dialogue.events import Expect
+
+    assert matches(Expect("Bram is from Italy."), "bram is from italy")
+    assert not matches(Expect("Bram is from Italy."), "bram is from italy", fold_case=False)
+    assert matches(Expect("Bram is from Italy."), "Bram is from Italy", fold_case=False)
+    # L~ patterns are case-insensitive by the format's own definition.
+    assert matches(Expect(r"Bram is from \w+", pattern=True), "bram is from Italy", fold_case=False)
 
 
 def test_a_missing_or_extra_robot_line_fails_with_file_line_numbers(tmp_path):
