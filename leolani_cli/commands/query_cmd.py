@@ -22,21 +22,18 @@ def query(question: str, speaker: str = "stranger", brain_location: str | None =
         raise InputError(f"--as needs a name of letters only, not {speaker!r}")
     from brain_store import open_brain
 
+    from leolani_cli.dialogue.ask import ask
     from leolani_cli.dialogue.clock import WallClock
-    from leolani_cli.dialogue.controller import Controller
-    from leolani_cli.dialogue.session import ChatSession, SessionClock
 
     brain = open_brain(brain_location)
     try:
-        controller = Controller(brain, WallClock())
-        lines, analysis = controller.ask(question, speaker.replace("_", " "))
-        if not lines:
+        asked = ask(brain, question, speaker.replace("_", " "), WallClock())
+        if not asked.lines:
             raise InputError(f"cannot answer {question.strip()!r}: it is not a question I understand")
-        why = ChatSession(controller, SessionClock(WallClock())).why()
     finally:
         brain.close()
-    return {"question": question, "speaker": speaker, "act": analysis.act.value, "answer": " ".join(lines),
-            "lines": lines, "claims": why["claims"]}
+    return {"question": question, "speaker": speaker, "act": asked.act, "answer": " ".join(asked.lines),
+            "lines": asked.lines, "claims": asked.why["claims"]}
 
 
 def register(app: typer.Typer) -> None:

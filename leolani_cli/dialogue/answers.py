@@ -6,10 +6,11 @@ from datetime import datetime
 
 from brain_store.model import Polarity
 
-from leolani_cli.dialogue.language import NO_OBJECT, join_names
-from leolani_cli.dialogue.reactions import _latest_by_source
+from leolani_cli.dialogue.beliefs import Beliefs
+from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
+from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, join_names, with_article
+from leolani_cli.dialogue.mentions import latest_by_source
 
-ROBOT = "leolani"
 WH_BY_PREDICATE = {"be-from": "where", "live-in": "where", "born-in": "where", "work-at": "where"}
 PRONOUNS = {"female": ("she", "her"), "male": ("he", "him")}
 
@@ -19,26 +20,37 @@ def _newest(answer) -> datetime:
 
 
 class Answerer:
-    """Turns questions into brain queries and the results into lines."""
+    """Turns questions into brain queries and the results into lines.
 
-    def __init__(self, controller) -> None:
-        self.ctl = controller
+    Args:
+        brain: where the answers come from.
+        voice: entities and claims as English.
+        beliefs: the dialogue's beliefs (what was mentioned; the claims behind the last answer).
+    """
 
-    @property
-    def brain(self):
-        return self.ctl.brain
+    def __init__(self, brain, voice: ClaimVoice, beliefs: Beliefs) -> None:
+        self.brain = brain
+        self.voice = voice
+        self.speech = voice.speech
+        self.people = voice.people
+        self.beliefs = beliefs
+        # The knowledge questions the grammar can ask (its topics), each with its answer.
+        self.topics = {
+            "person": self._topic_person, "trust": self._topic_trust, "count-people": self._topic_count_people,
+            "count-from": self._topic_count_from, "friends": self._topic_friends, "about": self._topic_about,
+            "told-me": self._topic_told_me, "count-things": self._topic_count_things,
+            "talked-to": self._topic_talked_to, "likes": self._topic_likes,
+        }
 
     def say(self, template: str, /, **slots) -> str:
-        return self.ctl.speech.say(template, **slots)
+        return self.speech.say(template, **slots)
 
     def reply(self, analysis, speaker: str) -> list[str]:
         """The lines answering a question; empty when it cannot be answered at all."""
-        self.ctl.beliefs.last_answer = []
+        self.beliefs.last_answer = []
         act = analysis.act.value
-        if act == "knowledge-question" and analysis.topic:
-            handler = getattr(self, "_topic_" + analysis.topic.replace("-", "_"), None)
-            if handler is not None:
-                return handler(analysis, speaker)
+        if act == "knowledge-question" and analysis.topic in self.topics:
+            return self.topics[analysis.topic](analysis, speaker)
         triple = analysis.triple
         if triple is None:
             return []
@@ -46,7 +58,7 @@ class Answerer:
         if not s.asked and s.label == ROBOT and p == "see":
             return self._seen(analysis, o)
         if not s.asked and s.label == ROBOT and p == "know" and not o.asked:
-            return self._know_person(self.ctl.entity(o).label)
+            return self._know_person(self.voice.entity(o).label)
         if s.asked or o.asked:
             return self._wh(analysis, speaker)
         return self._yes_no(analysis, speaker)
@@ -61,32 +73,30 @@ class Answerer:
             if any(m.source_kind == "person" for m in answer.mentions):
                 found.append(answer)
         found.sort(key=_newest, reverse=True)
-        self.ctl.beliefs.last_answer = found
+        self.beliefs.last_answer = found
         return found
 
     def claim_lines(self, answer, speaker: str, prefix: str = "") -> list[str]:
         """One claim with its sources: a fact when several agree, else who said it."""
-        latest = _latest_by_source(answer.mentions)
+        latest = latest_by_source(answer.mentions)
         by_polarity: dict[Polarity, list[str]] = {}
         for m in latest.values():
             by_polarity.setdefault(m.perspective.polarity, []).append(m.source)
-        claim = lambda negative: self.ctl.claim_text(answer.subject, answer.predicate, answer.object,
-                                                     negative=negative, listener=speaker)
+        def claim(negative: bool) -> str:
+            return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
+                                     listener=speaker)
+
         if len(by_polarity) > 1:
             lines = []
             for m in sorted(latest.values(), key=lambda m: m.time or datetime.min):
                 neg = m.perspective.polarity is Polarity.NEGATIVE
-                lines.append(self.say("value_says", claim=self._relative(claim(neg)), source=self._who(m.source, speaker, answer.subject)))
+                lines.append(self.say("value_says", claim=claim(neg), source=self._who(m.source, speaker, answer.subject)))
             return lines
         polarity, sources = next(iter(by_polarity.items()))
         text = prefix + self._lower_first(claim(polarity is Polarity.NEGATIVE)) if prefix else claim(polarity is Polarity.NEGATIVE)
         if len(sources) > 1:
             return [self.say("answer_fact", claim=text)]
         return [self.say("answer_said", claim=text, source=self._who(sources[0], speaker, answer.subject))]
-
-    @staticmethod
-    def _relative(text: str) -> str:
-        return text
 
     @staticmethod
     def _lower_first(text: str) -> str:
@@ -101,13 +111,10 @@ class Answerer:
         own = source.casefold() == speaker.casefold()
         return "you" if own and (subject is None or subject.casefold() == speaker.casefold()) else source
 
-    def _label(self, element) -> str | None:
-        return None if element.asked else self.ctl.entity(element).label
-
     def _wh(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
         predicate = None if t.predicate in ("do", "") else t.predicate
-        subject, obj = self._label(t.subject), self._label(t.object)
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
         found = self._person_claims(subject, predicate, obj)
         if not found:
             return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
@@ -119,18 +126,18 @@ class Answerer:
     def _embedded(self, analysis, speaker: str) -> str:
         t = analysis.triple
         if t.subject.asked:
-            clause = self.ctl.claim_text("somebody", t.predicate, self._label(t.object) or NO_OBJECT, listener=speaker)
+            clause = self.voice.clause("somebody", t.predicate, self.voice.label(t.object) or NO_OBJECT, listener=speaker)
             return "who" + clause[len("Somebody"):]
         wh = analysis.wh or WH_BY_PREDICATE.get(t.predicate, "what")
-        clause = self.ctl.claim_text(self._label(t.subject), t.predicate if t.predicate != "do" else "do", NO_OBJECT,
+        clause = self.voice.clause(self.voice.label(t.subject), t.predicate if t.predicate != "do" else "do", NO_OBJECT,
                                      listener=speaker)
         return f"{wh} {self._lower_first(clause)}"
 
     def _yes_no(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
-        found = self._person_claims(self._label(t.subject), t.predicate, self._label(t.object))
+        found = self._person_claims(self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
         if not found:
-            clause = self.ctl.claim_text(self._label(t.subject), t.predicate, self._label(t.object), listener=speaker)
+            clause = self.voice.clause(self.voice.label(t.subject), t.predicate, self.voice.label(t.object), listener=speaker)
             return [self.say("answer_unknown", question="whether " + self._lower_first(clause))]
         answer = found[0]
         yes = answer.polarity is Polarity.POSITIVE
@@ -139,8 +146,6 @@ class Answerer:
     # --- perception --------------------------------------------------------------------------
 
     def _seen(self, analysis, obj) -> list[str]:
-        from leolani_cli.dialogue.language import asked_kind, with_article
-
         if not obj.asked:
             label = obj.label
             found = self.brain.seen(label)
@@ -159,14 +164,11 @@ class Answerer:
     # --- knowledge questions -----------------------------------------------------------------
 
     def _pronouns(self, name: str) -> tuple[str, str]:
-        from leolani_cli.dialogue.controller import guess_gender
-
-        gender = self.ctl.beliefs.genders.get(name) or guess_gender(name)
-        return PRONOUNS.get(gender or "", (name, name))
+        return PRONOUNS.get(self.people.gender(name) or "", (name, name))
 
     def _know_person(self, name: str) -> list[str]:
         subject, obj = self._pronouns(name)
-        self.ctl.beliefs.mention(name, person=True)
+        self.beliefs.mention(name, person=True)
         if self.brain.is_friend(name):
             return [self.say("know_friend", object=obj, subject=subject)]
         if self.brain.knows(name):
@@ -178,12 +180,12 @@ class Answerer:
 
     def _person(self, analysis) -> str:
         name = analysis.person or (analysis.triple.object.label if analysis.triple else "")
-        known = self.ctl.beliefs.faces.get(name.casefold())
+        known = self.people.known_name(name)
         return known or " ".join(w[:1].upper() + w[1:] for w in name.split())
 
     def _topic_trust(self, analysis, speaker: str) -> list[str]:
         name = self._person(analysis)
-        self.ctl.beliefs.mention(name, person=True)
+        self.beliefs.mention(name, person=True)
         trust = self.brain.trust(name)
         subject, obj = self._pronouns(name)
         if trust.claims == 0:
@@ -192,15 +194,15 @@ class Answerer:
             return [self.say("believe", object=obj)]
         reasons = []
         if trust.denied_by_others:
-            reasons.append(f"others denied {self.ctl.speech.count(trust.denied_by_others, 'thing')} {subject} said")
+            reasons.append(f"others denied {self.speech.count(trust.denied_by_others, 'thing')} {subject} said")
         if trust.conflicts:
-            reasons.append(f"{self.ctl.speech.count(trust.conflicts, 'claim')} conflict with what others said")
+            reasons.append(f"{self.speech.count(trust.conflicts, 'claim')} conflict with what others said")
         if trust.uncertain:
             reasons.append(f"{subject} was not sure {trust.uncertain} times")
         return [self.say("doubt", object=obj, reason=join_names(reasons) or "I do not know enough")]
 
     def _topic_count_people(self, analysis, speaker: str) -> list[str]:
-        return [self.say("count_people", count=self.ctl.speech.count(len(self.brain.friends()), "person"))]
+        return [self.say("count_people", count=self.speech.count(len(self.brain.friends()), "person"))]
 
     def _topic_count_from(self, analysis, speaker: str) -> list[str]:
         place = analysis.place or ""
@@ -208,7 +210,7 @@ class Answerer:
         label = self.brain.entity_label(place) if self.brain.knows(place) else " ".join(w[:1].upper() + w[1:] for w in place.split())
         if not people:
             return [self.say("count_from_none", place=label)]
-        return [self.say("count_from", count=self.ctl.speech.count(len(people), "person"), place=label)]
+        return [self.say("count_from", count=self.speech.count(len(people), "person"), place=label)]
 
     def _topic_friends(self, analysis, speaker: str) -> list[str]:
         friends = [("you" if f.casefold() == speaker.casefold() else f) for f in self.brain.friends()]
@@ -230,7 +232,7 @@ class Answerer:
     def _topic_told_me(self, analysis, speaker: str) -> list[str]:
         lines = []
         told = self.brain.told_by(speaker)
-        self.ctl.beliefs.last_answer = told
+        self.beliefs.last_answer = told
         for answer in told:
             if answer.subject.startswith("#") or answer.subject.startswith("object-"):
                 continue
@@ -239,12 +241,12 @@ class Answerer:
                 continue
             latest = max(own, key=lambda m: m.time or datetime.min)
             negative = latest.perspective.polarity is Polarity.NEGATIVE
-            text = self.ctl.claim_text(answer.subject, answer.predicate, answer.object, negative=negative, listener=speaker)
+            text = self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative, listener=speaker)
             lines.append(self.say("told_about_other", claim=self._lower_first(text)))
         return lines or [self.say("told_me_nothing")]
 
     def _topic_count_things(self, analysis, speaker: str) -> list[str]:
-        return [self.say("count_things", count=self.ctl.speech.count(self.brain.claim_count(), "thing"))]
+        return [self.say("count_things", count=self.speech.count(self.brain.claim_count(), "thing"))]
 
     def _topic_talked_to(self, analysis, speaker: str) -> list[str]:
         names = [("you" if n.casefold() == speaker.casefold() else n) for n in self.brain.chats_per_partner()]

@@ -30,18 +30,23 @@ class Desire(str, enum.Enum):
 
 @dataclass
 class Face:
-    """A face in view: who it really is (the transcript's NAME) and whom the robot takes it for."""
+    """A face in view: its track, whom the robot takes it for (None: not yet known), their chat, and
+    how many turns they have spoken in it.
 
-    face: str
+    A person known by name but not seen (``leolani query --as``) is a face with no track.
+    """
+
+    track: str | None
     identity: str | None
     chat: int | None = None
+    turns: int = 0
 
 
 @dataclass
 class PendingName:
-    """A name heard with low confidence, waiting for the person to confirm it."""
+    """A name heard with low confidence, waiting for the person of the track to confirm it."""
 
-    face: str
+    track: str
     name: str
 
 
@@ -59,21 +64,21 @@ class Beliefs:
     """What the robot holds true right now, besides what is in the brain.
 
     Args:
-        in_view: faces in the camera's view, by the transcript's NAME, in order of arrival.
-        faces: the face recogniser's memory: face NAME to the person's name it knows it by.
+        in_view: faces in view, by track, in order of arrival.
         sightings: objects seen in this session (object id to label), most recent last.
         pending_sightings: objects seen while nobody was there to tell.
         shared: which objects were shared with whom (person name to object ids).
         recent_people: people mentioned recently, most recent last (for he and she).
         recent_entities: other things mentioned recently, most recent last (for it and that).
         greeted: the people greeted in this session.
-        last_analysis: the last utterance as understood.
+        session_chats: the chats opened in this session, by person (case-folded).
+        pending_name: a name waiting to be confirmed.
         last_answer: the claims behind the last answer (for /why).
         last_statement: the last statement captured (for "yes, you are right").
+        met: the people met for the first time in this session.
     """
 
     in_view: dict[str, Face] = field(default_factory=dict)
-    faces: dict[str, str] = field(default_factory=dict)
     sightings: dict[str, str] = field(default_factory=dict)
     pending_sightings: list[str] = field(default_factory=list)
     shared: dict[str, set[str]] = field(default_factory=dict)
@@ -81,12 +86,9 @@ class Beliefs:
     recent_entities: list[str] = field(default_factory=list)
     greeted: list[str] = field(default_factory=list)
     session_chats: dict[str, list[int]] = field(default_factory=dict)
-    turns: dict[int, int] = field(default_factory=dict)
     pending_name: PendingName | None = None
-    last_analysis: object | None = None
     last_answer: list = field(default_factory=list)
     last_statement: tuple | None = None
-    genders: dict[str, str] = field(default_factory=dict)
     met: list[str] = field(default_factory=list)
 
     def mention(self, label: str, person: bool) -> None:

@@ -10,6 +10,14 @@ class Clock(Protocol):
     def now(self) -> datetime: ...
 
 
+class SettableClock(Clock, Protocol):
+    """A clock a transcript drives: ``@date`` sets it, and it advances one second per line."""
+
+    def set(self, time: datetime) -> None: ...
+
+    def tick(self, seconds: int = 1) -> None: ...
+
+
 class WallClock:
     """The real time, to the second."""
 
@@ -35,3 +43,23 @@ class TranscriptClock:
 
     def tick(self, seconds: int = 1) -> None:
         self._time += timedelta(seconds=seconds)
+
+
+class SessionClock:
+    """The wall clock, until a typed ``@date`` sets a transcript clock that then ticks per line."""
+
+    def __init__(self, wall: Clock) -> None:
+        self.wall = wall
+        self.transcript: TranscriptClock | None = None
+
+    def now(self) -> datetime:
+        return self.transcript.now() if self.transcript else self.wall.now()
+
+    def set(self, time: datetime) -> None:
+        if self.transcript is None:
+            self.transcript = TranscriptClock(time)
+        self.transcript.set(time)
+
+    def tick(self, seconds: int = 1) -> None:
+        if self.transcript:
+            self.transcript.tick(seconds)

@@ -9,84 +9,92 @@ from __future__ import annotations
 
 from datetime import datetime
 
-from brain_store.model import Certainty, Polarity
+from brain_store.model import Certainty, Polarity, Statement, Thoughts
 
+from leolani_cli.dialogue.beliefs import Beliefs
+from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.language import NO_OBJECT, join_names
+from leolani_cli.dialogue.mentions import latest_by_source
 
 
-def _latest_by_source(mentions) -> dict[str, object]:
-    latest: dict[str, object] = {}
-    for m in sorted(mentions, key=lambda m: m.time or datetime.min):
-        if m.source_kind == "person":
-            latest[m.source.casefold()] = m
-    return latest
+class Reactions:
+    """Decides what to say about a captured claim.
 
-
-def other_values(ctl, subject: str, predicate: str, obj: str, speaker: str) -> list[tuple[str, list[str], datetime]]:
-    """Other values of the subject's predicate that another source asserts, each with its sources.
-
-    For one-valued predicates these are the brain's cardinality conflicts; for others (the paper's
-    "Bram likes romantic movies, says Lenka") what another person said the subject has.
+    Args:
+        brain: where other values and the people from a place are read.
+        voice: entities and claims as English.
+        beliefs: the dialogue's beliefs (whom she met in this session).
     """
-    values = []
-    others = False
-    for answer in ctl.brain.answer(subject, predicate, None):
-        latest = _latest_by_source(answer.mentions)
-        sources = [m.source for m in latest.values() if m.perspective.polarity is Polarity.POSITIVE]
-        if not sources or answer.object == NO_OBJECT:
-            continue
-        first = min((m.time or datetime.min) for m in latest.values())
-        values.append((answer.object, sources, first))
-        if answer.object.casefold() != obj.casefold() and any(s.casefold() != speaker.casefold() for s in sources):
-            others = True
-    if not others:
-        return []
-    values.sort(key=lambda v: v[2])
-    return values
 
+    def __init__(self, brain, voice: ClaimVoice, beliefs: Beliefs) -> None:
+        self.brain = brain
+        self.voice = voice
+        self.speech = voice.speech
+        self.beliefs = beliefs
 
-def react_to_statement(ctl, statement, thoughts, speaker: str) -> list[str]:
-    """The lines Leolani says about one captured claim (often none: she listens)."""
-    say = ctl.speech.say
-    triple = statement.triple
-    s, p, o = triple.subject.label, triple.predicate, triple.object.label
-    negative = statement.perspective.polarity is Polarity.NEGATIVE
-    if not negative:
-        conflict = other_values(ctl, s, p, o, speaker)
-        if conflict:
-            lines = [say("surprised")]
-            for value, sources, _ in conflict:
-                for source in sources:
-                    lines.append(say("value_says", claim=ctl.claim_text(s, p, value), source=source))
-            return lines
-    denials = [m for m in thoughts.negation_conflicts if m.source_kind == "person"
-               and m.source.casefold() != speaker.casefold()]
-    if denials:
-        lines = [say("surprised")]
-        latest = _latest_by_source(list(thoughts.negation_conflicts) + list(thoughts.statement_novelty))
-        for m in sorted(latest.values(), key=lambda m: m.time or datetime.min):
-            if m.source.casefold() == speaker.casefold():
+    def other_values(self, subject: str, predicate: str, obj: str, speaker: str) -> list[tuple[str, list[str], datetime]]:
+        """Other values of the subject's predicate that another source asserts, each with its sources.
+
+        For one-valued predicates these are the brain's cardinality conflicts; for others (the paper's
+        "Bram likes romantic movies, says Lenka") what another person said the subject has.
+        """
+        values = []
+        others = False
+        for answer in self.brain.answer(subject, predicate, None):
+            latest = latest_by_source(answer.mentions)
+            sources = [m.source for m in latest.values() if m.perspective.polarity is Polarity.POSITIVE]
+            if not sources or answer.object == NO_OBJECT:
                 continue
-            neg = m.perspective.polarity is Polarity.NEGATIVE
-            lines.append(say("value_says", claim=ctl.claim_text(s, p, o, negative=neg), source=m.source))
-        lines.append(say("value_says", claim=ctl.claim_text(s, p, o, negative=negative), source=speaker))
-        return lines
-    same = [m for m in thoughts.statement_novelty if m.source_kind == "person"
-            and m.perspective.polarity is statement.perspective.polarity]
-    if same:
-        others = sorted({m.source for m in same if m.source.casefold() != speaker.casefold()}, key=str.casefold)
-        if others and len(others) == len({m.source.casefold() for m in same}):
-            return [say("heard_before_from", sources=join_names(others))]
-        return [say("heard_before_self")]
-    if p == "be-from" and not negative and s.casefold() == speaker.casefold():
-        people = ctl.brain.people_from(o)
-        place = ctl.brain.entity_label(o)
-        if len(people) == 1 and speaker not in ctl.beliefs.met:
-            return [say("first_from_place", place=place)]
-        return [say("know_from_place", count=ctl.speech.count(len(people), "person"), place=place)]
-    subject_is_person = "person" in triple.subject.types or ctl.brain.is_friend(s)
-    if subject_is_person and s.casefold() not in (speaker.casefold(), "leolani"):
-        if statement.perspective.certainty is not Certainty.CERTAIN:
-            return [say("thinks_about_other", claim=ctl.claim_text(s, p, o, negative=negative, listener=speaker))]
-        return [say("told_about_other", claim=ctl.claim_text(s, p, o, negative=negative, listener=speaker))]
-    return []
+            first = min((m.time or datetime.min) for m in latest.values())
+            values.append((answer.object, sources, first))
+            if answer.object.casefold() != obj.casefold() and any(s.casefold() != speaker.casefold() for s in sources):
+                others = True
+        if not others:
+            return []
+        values.sort(key=lambda v: v[2])
+        return values
+
+    def to_statement(self, statement: Statement, thoughts: Thoughts, speaker: str) -> list[str]:
+        """The lines Leolani says about one captured claim (often none: she listens)."""
+        say = self.speech.say
+        clause = self.voice.clause
+        triple = statement.triple
+        s, p, o = triple.subject.label, triple.predicate, triple.object.label
+        negative = statement.perspective.polarity is Polarity.NEGATIVE
+        if not negative:
+            conflict = self.other_values(s, p, o, speaker)
+            if conflict:
+                lines = [say("surprised")]
+                for value, sources, _ in conflict:
+                    for source in sources:
+                        lines.append(say("value_says", claim=clause(s, p, value), source=source))
+                return lines
+        denials = [m for m in thoughts.negation_conflicts if m.source_kind == "person"
+                   and m.source.casefold() != speaker.casefold()]
+        if denials:
+            lines = [say("surprised")]
+            latest = latest_by_source(list(thoughts.negation_conflicts) + list(thoughts.statement_novelty))
+            for m in sorted(latest.values(), key=lambda m: m.time or datetime.min):
+                if m.source.casefold() == speaker.casefold():
+                    continue
+                neg = m.perspective.polarity is Polarity.NEGATIVE
+                lines.append(say("value_says", claim=clause(s, p, o, negative=neg), source=m.source))
+            lines.append(say("value_says", claim=clause(s, p, o, negative=negative), source=speaker))
+            return lines
+        same = [m for m in thoughts.statement_novelty if m.source_kind == "person"
+                and m.perspective.polarity is statement.perspective.polarity]
+        if same:
+            others = sorted({m.source for m in same if m.source.casefold() != speaker.casefold()}, key=str.casefold)
+            if others and len(others) == len({m.source.casefold() for m in same}):
+                return [say("heard_before_from", sources=join_names(others))]
+            return [say("heard_before_self")]
+        if p == "be-from" and not negative and s.casefold() == speaker.casefold():
+            people = self.brain.people_from(o)
+            place = self.brain.entity_label(o)
+            if len(people) == 1 and speaker not in self.beliefs.met:
+                return [say("first_from_place", place=place)]
+            return [say("know_from_place", count=self.speech.count(len(people), "person"), place=place)]
+        if self.voice.is_person(triple.subject) and s.casefold() not in (speaker.casefold(), ROBOT):
+            template = "told_about_other" if statement.perspective.certainty is Certainty.CERTAIN else "thinks_about_other"
+            return [say(template, claim=clause(s, p, o, negative=negative, listener=speaker))]
+        return []

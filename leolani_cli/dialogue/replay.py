@@ -5,9 +5,15 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from brain_store import open_brain
+
 from leolani_cli.dialogue.clock import TranscriptClock
-from leolani_cli.dialogue.events import INPUTS, Comment, Expect, Lenient, SetDate
+from leolani_cli.dialogue.controller import Controller
+from leolani_cli.dialogue.language import Speech
+from leolani_cli.dialogue.port import said
 from leolani_cli.dialogue.transcript import Transcript, read_transcript
+from leolani_cli.dialogue.transcript_lines import Comment, Expect, Lenient
+from leolani_cli.dialogue.transcript_source import transcript_source
 
 _QUOTES = str.maketrans({"\u2018": "'", "\u2019": "'", "\u201c": '"', "\u201d": '"', "\u00b4": "'", "\u0060": "'"})
 
@@ -97,22 +103,14 @@ def run_transcript(transcript: Transcript, brain=None, seed: int = 0, fold_case:
     Args:
         fold_case: compare robot lines case-folded (TRANSCRIPTS.md); False compares capitals too.
     """
-    from brain_store import open_brain
-
-    from leolani_cli.dialogue.controller import Controller
-    from leolani_cli.dialogue.language import Speech
-
     brain = brain or open_brain("memory:")
     clock = TranscriptClock()
-    controller = Controller(brain, clock, Speech(seed))
+    source = transcript_source(Controller(brain, clock, Speech(seed)), clock)
     lenient = False
     blocks = [Block(0, "", lenient=False, fold_case=fold_case)]
     for item in transcript.lines:
         clock.tick()
         if isinstance(item, Comment):
-            continue
-        if isinstance(item, SetDate):
-            clock.set(item.time)
             continue
         if isinstance(item, Lenient):
             lenient = True
@@ -121,13 +119,13 @@ def run_transcript(transcript: Transcript, brain=None, seed: int = 0, fold_case:
         if isinstance(item, Expect):
             blocks[-1].expected.append(item)
             continue
-        if isinstance(item, INPUTS):
+        if source.is_input(item):
             block = Block(item.line, _input_text(transcript.text_lines, item.line), lenient=lenient,
                           fold_case=fold_case)
-            block.said = controller.handle(item)
+            block.said = said(source.feed(item))
             blocks.append(block)
             continue
-        controller.apply(item)
+        source.feed(item)
     return ReplayResult(transcript.path, transcript.title, blocks)
 
 

@@ -1,18 +1,22 @@
 """A chat session: lines typed by people (transcript lines, plain text, slash commands) in, replies out.
 
 The session knows nothing of terminals: `leolani chat` reads lines from a prompt or a pipe and
-prints what `feed` returns.
+prints what `feed` returns. Typed lines go through the same `TranscriptSource` as a replayed
+transcript; plain text is said by the current speaker (``/as``, or the last ``NAME:`` line), and
+with nobody named it belongs to whoever is in view: the person at the keyboard, met as a new face.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from datetime import datetime
 
-from leolani_cli.dialogue.clock import TranscriptClock
-from leolani_cli.dialogue.events import INPUTS, Comment, Expect, SetDate
+from leolani_cli.dialogue.clock import SessionClock
+from leolani_cli.dialogue.controller import Controller
+from leolani_cli.dialogue.port import Source, said
 from leolani_cli.dialogue.transcript import TranscriptError, looks_like_transcript_line, parse_line
-from leolani_cli.dialogue.events import Says
+from leolani_cli.dialogue.transcript_lines import Comment, Expect, Says
+from leolani_cli.dialogue.transcript_source import transcript_source
+from leolani_cli.dialogue.why import explain
 
 SLASH_COMMANDS = {
     "/help": "show this help",
@@ -21,21 +25,6 @@ SLASH_COMMANDS = {
     "/brain": "where the brain is and what it holds",
     "/quit": "leave (Ctrl-D and Ctrl-C too)",
 }
-
-
-class SessionClock:
-    """The wall clock, until a typed @date sets a transcript clock that then ticks per line."""
-
-    def __init__(self, wall) -> None:
-        self.wall = wall
-        self.transcript: TranscriptClock | None = None
-
-    def now(self) -> datetime:
-        return self.transcript.now() if self.transcript else self.wall.now()
-
-    def line(self) -> None:
-        if self.transcript:
-            self.transcript.tick()
 
 
 @dataclass
@@ -55,21 +44,23 @@ class ChatSession:
     Args:
         controller: the dialogue controller (with its brain).
         clock: the session's clock (the controller's).
-        speaker: who plain text is said by, until ``/as``.
+        speaker: who plain text is said by, until ``/as``; None: whoever is in view.
         source: the name used in error messages (``<stdin>``).
     """
 
-    def __init__(self, controller, clock: SessionClock, speaker: str | None = None, source: str = "<input>") -> None:
+    def __init__(self, controller: Controller, clock: SessionClock, speaker: str | None = None,
+                 source: str = "<input>") -> None:
         self.controller = controller
         self.clock = clock
         self.speaker = speaker
         self.source = source
         self.line_number = 0
+        self.transcript = transcript_source(controller, clock, Source.KEYBOARD)
 
     def feed(self, text: str) -> Reply:
         """Handles one typed line."""
         self.line_number += 1
-        self.clock.line()
+        self.clock.tick()
         text = text.strip()
         if not text:
             return Reply()
@@ -78,24 +69,16 @@ class ChatSession:
         try:
             item = parse_line(text, self.source, self.line_number)
         except TranscriptError as exc:
-            if looks_like_transcript_line(text) or self.speaker is None:
-                if self.speaker is None and not looks_like_transcript_line(text):
-                    return Reply(error=f"{self.source}:{self.line_number}: who is speaking? Use /as NAME or NAME: text")
+            if looks_like_transcript_line(text):
                 return Reply(error=str(exc))
+            if self.speaker is None:
+                return Reply(lines=said(self.transcript.say_unattributed(text)))
             item = Says(self.speaker, text, 1.0, self.line_number)
         if item is None or isinstance(item, (Comment, Expect)):
             return Reply()
-        if isinstance(item, SetDate):
-            if self.clock.transcript is None:
-                self.clock.transcript = TranscriptClock(item.time)
-            self.clock.transcript.set(item.time)
-            return Reply()
-        if isinstance(item, INPUTS):
-            if isinstance(item, Says) and self.speaker is None:
-                self.speaker = item.name
-            return Reply(lines=self.controller.handle(item))
-        self.controller.apply(item)
-        return Reply()
+        if isinstance(item, Says) and self.speaker is None:
+            self.speaker = item.name
+        return Reply(lines=said(self.transcript.feed(item)))
 
     def _command(self, text: str) -> Reply:
         command, _, argument = text.partition(" ")
@@ -121,28 +104,4 @@ class ChatSession:
 
     def why(self) -> dict:
         """The active intention with its desire and reason, and the provenance of the last answer."""
-        active = self.controller.active
-        claims = []
-        for answer in self.controller.beliefs.last_answer:
-            claims.append({
-                "claim": f"{answer.subject} {answer.predicate} {answer.object}",
-                "mentions": [
-                    {
-                        "source": m.source,
-                        "kind": m.source_kind,
-                        "time": m.time.isoformat(sep=" ") if m.time else None,
-                        "polarity": m.perspective.polarity.value,
-                        "certainty": m.perspective.certainty.value,
-                        "sentiment": m.perspective.sentiment.value,
-                        "emotion": m.perspective.emotion.value if m.perspective.emotion else None,
-                        "utterance": m.utterance,
-                    }
-                    for m in answer.mentions
-                ],
-            })
-        return {
-            "intention": active.intention.value,
-            "desire": active.desire.value if active.desire else None,
-            "reason": active.reason,
-            "claims": claims,
-        }
+        return explain(self.controller)

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from datetime import datetime
 from pathlib import Path
 
-from leolani_cli.dialogue.events import (
+from leolani_cli.dialogue.transcript_lines import (
     Arrives,
     Comment,
     Expect,

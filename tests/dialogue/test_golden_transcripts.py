@@ -35,7 +35,7 @@ def test_normalisation_folds_case_space_quotes_and_final_punctuation():
 
 
 def test_case_sensitive_comparison_tells_capitals_apart():
-    from leolani_cli.dialogue.events import Expect
+    from leolani_cli.dialogue.transcript_lines import Expect
 
     assert matches(Expect("Bram is from Italy."), "bram is from italy")
     assert not matches(Expect("Bram is from Italy."), "bram is from italy", fold_case=False)

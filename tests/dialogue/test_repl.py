@@ -35,7 +35,7 @@ def test_repl_quit_command_leaves():
 
 def test_session_slash_commands_and_plain_text():
     s = session()
-    assert "who is speaking" in s.feed("hello").error
+    assert s.feed("hello").lines == ["Hi there, I would like to know you.", "My name is Leolani, what is your name?"]
     assert s.feed("/as Bram").info == ["You are now Bram."]
     assert s.feed("/as x');DROP").error.startswith("/as needs a name")
     assert "unknown command /frob" in s.feed("/frob").error

@@ -4,7 +4,7 @@ from datetime import datetime
 
 import pytest
 
-from leolani_cli.dialogue.events import Arrives, Expect, Friend, Leaves, Lenient, Says, Seed, Seen, Sees, SetDate, Told
+from leolani_cli.dialogue.transcript_lines import Arrives, Expect, Friend, Leaves, Lenient, Says, Seed, Seen, Sees, SetDate, Told
 from leolani_cli.dialogue.transcript import TranscriptError, parse_line, read_transcript
 
 

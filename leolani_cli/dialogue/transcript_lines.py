@@ -1,8 +1,8 @@
-"""What reaches the controller and what the transcript expects of it, as plain values.
+"""The lines of the transcript language (see ``shared/TRANSCRIPTS.md``), as plain values.
 
-Every line of the transcript language (see ``shared/TRANSCRIPTS.md``) is one of these. Perception
-events and utterances are *inputs*; ``Expect`` lines are what the robot must say; directives set
-up the world or the replay mode.
+Perception lines and person lines are *inputs*, which `transcript_source.py` turns into the port's
+events; ``Expect`` lines are what the robot must say; directives set up the world or the replay
+mode.
 """
 
 from __future__ import annotations

@@ -1,0 +1,75 @@
+"""Between the grammar's triples and the brain's claims: entities in, English clauses out.
+
+`ClaimVoice` is what the controller, the answerer and the reactions share: it turns a parsed
+triple element into the brain's `Entity` (names keep their capitals) and a claim from the brain
+into an English clause relative to who listens. It asks the brain only what kind of thing a
+label names (a kind is said in the plural, a name capitalised).
+"""
+
+from __future__ import annotations
+
+from brain_store.model import Entity
+
+from leolani_cli.dialogue import language
+from leolani_cli.dialogue.people import People
+
+# The robot's own label in the brain, the grammar's context and the phrasing.
+ROBOT = "leolani"
+# Classes whose members English names in the plural as a kind ("rabbits bite").
+KIND_CLASSES = frozenset({"animal", "object", "movie", "food"})
+# Types whose members are names: capitalised as written.
+PROPER_TYPES = frozenset({"person", "location", "country", "city", "organization", "organisation"})
+
+
+class ClaimVoice:
+    """Entities for the brain and claims as English.
+
+    Args:
+        brain: the brain the labels are looked up in.
+        speech: the phrasing.
+        people: the people the dialogue knows by name.
+    """
+
+    def __init__(self, brain, speech: language.Speech, people: People) -> None:
+        self.brain = brain
+        self.speech = speech
+        self.people = people
+
+    def entity(self, element) -> Entity:
+        """The brain entity for a triple element: names and places keep their words and capitals."""
+        types = tuple(t for t in element.types if t)
+        if element.label == "" or element.text == "":
+            return Entity(language.NO_OBJECT)
+        known = self.people.known_name(element.label)
+        if known or "person" in types:
+            return Entity(known or language.display_label(element.label, True), types)
+        if set(types) & PROPER_TYPES:
+            return Entity(language.display_label(element.text, True), types)
+        return Entity(element.label, types)
+
+    def label(self, element) -> str | None:
+        """The entity label of a triple element, None for the asked one."""
+        return None if element.asked else self.entity(element).label
+
+    def is_kind(self, label: str) -> bool:
+        """True for labels that name a kind of thing ("rabbit"), which English says in the plural."""
+        words = label.split()
+        head = words[-1].casefold() if words else ""
+        ontology = self.brain.ontology
+        classes = (self.brain.entity_classes(label) | ontology.ancestors(label.replace(" ", "-").casefold())
+                   | ontology.ancestors(head))
+        return bool(classes & KIND_CLASSES) and "person" not in classes
+
+    def is_proper(self, label: str) -> bool:
+        """True for names of people and places."""
+        classes = self.brain.entity_classes(label)
+        return bool(classes & PROPER_TYPES) or self.brain.is_friend(label)
+
+    def is_person(self, entity: Entity) -> bool:
+        return "person" in entity.types or self.brain.is_friend(entity.label)
+
+    def clause(self, subject: str, predicate: str, obj: str, negative: bool = False,
+               listener: str | None = None) -> str:
+        """A claim as English, relative to the listener ("you") and the robot ("I")."""
+        return self.speech.claim(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
+                                 kind=self.is_kind, proper=self.is_proper)

@@ -1,0 +1,62 @@
+"""The people the dialogue knows by name, and the gender it takes their first name for (for he/she)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from functools import lru_cache
+
+_GENDERS = {"female": "female", "mostly_female": "female", "male": "male", "mostly_male": "male"}
+
+
+@lru_cache(maxsize=1)
+def _gender_detector():
+    try:
+        import gender_guesser.detector as detector
+    except ImportError:  # without the name list, people are "they"
+        return None
+    return detector.Detector(case_sensitive=False)
+
+
+def guess_gender(name: str) -> str | None:
+    """``female``, ``male`` or None, from the first name (gender-guesser's name list)."""
+    detector = _gender_detector()
+    if detector is None or not name.split():
+        return None
+    return _GENDERS.get(detector.get_gender(name.split()[0]))
+
+
+class People:
+    """Names as the dialogue writes them ("Selene", "Anna Maria"), looked up case-insensitively.
+
+    Args:
+        names: the people known from the start (the brain's friends).
+    """
+
+    def __init__(self, names: Iterable[str] = ()) -> None:
+        self._names = {n.casefold(): n for n in names}
+        self._genders: dict[str, str | None] = {}
+
+    def add(self, name: str) -> None:
+        self._names[name.casefold()] = name
+
+    def known_name(self, label: str) -> str | None:
+        """The name as written for a label that names a known person ("selene": "Selene")."""
+        return self._names.get(label.casefold())
+
+    def names(self) -> list[str]:
+        return sorted(self._names.values(), key=str.casefold)
+
+    def gender(self, name: str) -> str | None:
+        key = name.casefold()
+        if key not in self._genders:
+            self._genders[key] = guess_gender(name)
+        return self._genders[key]
+
+    def genders(self, names: Iterable[str]) -> dict[str, str]:
+        """Gender by name, both as given and case-folded (the grammar's context looks up either)."""
+        out: dict[str, str] = {}
+        for name in names:
+            gender = self.gender(name)
+            if gender:
+                out[name] = out[name.casefold()] = gender
+        return out
