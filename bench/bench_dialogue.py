@@ -2,7 +2,7 @@
 
 Every transcript in transcripts/ is replayed on a brain built by `bench/build_brain.py`; each
 input line (person line or event) is one turn, timed from the event reaching the controller to
-its reply lines (understanding, brain, thoughts, phrasing). Cold start is the wall time of
+its reply lines (the transcript source, the loop, understanding, brain, thoughts, phrasing). Cold start is the wall time of
 ``leolani query`` as a fresh process on the 100k brain.
 
     python bench/bench_dialogue.py [--sizes 10000 100000 1000000] [--runs 5] [--brain 1000000 DIR]
@@ -31,31 +31,34 @@ def percentile(values: list[float], p: float) -> float:
 def turn_latencies(brain, slowest: list | None = None) -> list[float]:
     """Replays every transcript on the brain; returns each turn's latency in seconds (and, into
     ``slowest`` when given, each turn's latency, transcript and event)."""
-    from leolani_cli.dialogue.controller import Controller
     from leolani_cli.dialogue.replay import run_transcript
     from leolani_cli.dialogue.transcript import read_transcript
+    from leolani_cli.dialogue.transcript_source import TranscriptSource
 
     timings: list[float] = []
-    original = Controller.handle
+    # A turn is one input line: its events through the loop (an implied arrival included).
+    original = TranscriptSource.feed
 
     current = [""]
 
-    def timed(self, event):
+    def timed(self, line):
+        if not self.is_input(line):
+            return original(self, line)
         t0 = time.perf_counter()
         try:
-            return original(self, event)
+            return original(self, line)
         finally:
             timings.append(time.perf_counter() - t0)
             if slowest is not None:
-                slowest.append((timings[-1], current[0], event))
+                slowest.append((timings[-1], current[0], line))
 
-    Controller.handle = timed
+    TranscriptSource.feed = timed
     try:
         for path in sorted((ROOT / "transcripts").glob("*.txt")):
             current[0] = path.name
             run_transcript(read_transcript(path), brain=brain)
     finally:
-        Controller.handle = original
+        TranscriptSource.feed = original
     return timings
 
 
