@@ -27,8 +27,8 @@ def ask(brain, question: str, speaker: str, clock: Clock) -> Asked:
     lines are empty.
     """
     controller = Controller(brain, clock)
-    act = controller.analyse(question, speaker).act.value
-    if act not in ("wh-question", "verb-question", "knowledge-question"):
-        return Asked([], act, explain(controller))
+    act = controller.analyse(question, speaker).act
+    if not act.is_question:
+        return Asked([], act.value, explain(controller))
     actions = Loop(controller).step(Utterance(question, None, speaker, Source.KEYBOARD, clock.now()))
-    return Asked(said(actions), act, explain(controller))
+    return Asked(said(actions), act.value, explain(controller))

@@ -25,7 +25,6 @@ from leolani_cli.dialogue.reactions import Reactions
 
 # Below this speech-recogniser confidence a heard name is confirmed before it is stored.
 NAME_CONFIDENCE = 0.6
-QUESTION_ACTS = frozenset({"wh-question", "verb-question", "knowledge-question"})
 
 
 class Controller:
@@ -257,7 +256,7 @@ class Controller:
         act = analysis.act.value
         face.turns += 1
         turn = face.turns
-        if act in QUESTION_ACTS:
+        if analysis.act.is_question:
             self._intend(Intention.REPLY, Desire.ANSWER, f"{speaker} asked a question")
             lines = self.answerer.reply(analysis, speaker)
             return [Say(line) for line in lines] or [self._say("not_understood")]

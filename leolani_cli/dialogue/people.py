@@ -10,7 +10,7 @@ _GENDERS = {"female": "female", "mostly_female": "female", "male": "male", "most
 
 @lru_cache(maxsize=1)
 def _gender_detector():
-    try:
+    try:  # imported on first use: it reads its whole name list on import
         import gender_guesser.detector as detector
     except ImportError:  # without the name list, people are "they"
         return None

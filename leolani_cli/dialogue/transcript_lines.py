@@ -115,6 +115,3 @@ class Lenient:
 Input = Arrives | Leaves | Sees | Says
 Directive = SetDate | Friend | Told | Seen | Seed | Lenient
 Line = Input | Directive | Expect | Comment
-
-INPUTS = (Arrives, Leaves, Sees, Says)
-DIRECTIVES = (SetDate, Friend, Told, Seen, Seed, Lenient)
