@@ -35,6 +35,8 @@ _SEES = re.compile(r"^\[\s*sees(?:\s+(?P<rest>[^\]]*))?\]$", re.IGNORECASE)
 _DIRECTIVE = re.compile(r"^@(?P<name>\w+)(?:\s+(?P<args>.*))?$")
 _OBJECT_ID = re.compile(r"^#(?P<id>\w+)$")
 _LABEL_WORD = re.compile(r"^[^\W\d_][\w'-]*$")
+# The clock advances a second per line from @date; the last year leaves it room to.
+_LAST_DATE = datetime(9999, 1, 1)
 
 
 class TranscriptError(ValueError):
@@ -92,9 +94,14 @@ def _directive(name: str, args: str, source: str, line: int) -> Line:
     name = name.lower()
     if name == "date":
         try:
-            return SetDate(datetime.fromisoformat(args), line)
+            time = datetime.fromisoformat(args)
         except ValueError:
             raise TranscriptError(source, line, f"@date needs a date such as 2018-05-12 or 2018-05-12T10:30, not {args!r}") from None
+        if time.tzinfo is not None:  # the clock keeps local time, as the brain stores it
+            time = time.astimezone().replace(tzinfo=None)
+        if time >= _LAST_DATE:
+            raise TranscriptError(source, line, f"@date {args} leaves the clock no room to advance: use a date before {_LAST_DATE.year}")
+        return SetDate(time, line)
     if name == "friend":
         if not re.fullmatch(_NAME, args):
             raise TranscriptError(source, line, f"@friend needs one NAME (words joined by _), not {args!r}")

@@ -64,3 +64,16 @@ def test_first_comment_is_the_title(tmp_path):
     path = tmp_path / "t.txt"
     path.write_text("# Meeting\n# second\n[Bram arrives]\n", encoding="utf-8")
     assert read_transcript(path).title == "Meeting"
+
+
+def test_a_date_that_leaves_the_clock_no_room_to_advance_is_a_line_error():
+    with pytest.raises(TranscriptError, match=r"^t\.txt:3: @date 9999-12-31T23:59:59 leaves the clock no room"):
+        parse_line("@date 9999-12-31T23:59:59", "t.txt", 3)
+
+
+def test_a_date_with_a_time_zone_is_kept_as_local_time():
+    from datetime import timezone
+
+    line = parse_line("@date 2018-05-12T10:00+00:00", "t.txt", 1)
+    expected = datetime(2018, 5, 12, 10, tzinfo=timezone.utc).astimezone().replace(tzinfo=None)
+    assert line == SetDate(expected, 1) and line.time.tzinfo is None
