@@ -5,17 +5,30 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+import regex
+
 from brain_store import open_brain
 
 from leolani_cli.dialogue.clock import TranscriptClock
 from leolani_cli.dialogue.controller import Controller
 from leolani_cli.dialogue.language import Speech
 from leolani_cli.dialogue.port import said
-from leolani_cli.dialogue.transcript import Transcript, read_transcript
+from leolani_cli.dialogue.transcript import Transcript, TranscriptError, read_transcript
 from leolani_cli.dialogue.transcript_lines import Comment, Expect, Lenient
 from leolani_cli.dialogue.transcript_source import transcript_source
 
+# How long one L~ pattern may take to match one robot line.
+PATTERN_SECONDS = 1.0
 _QUOTES = str.maketrans({"\u2018": "'", "\u2019": "'", "\u201c": '"', "\u201d": '"', "\u00b4": "'", "\u0060": "'"})
+
+
+class PatternTimeout(ValueError):
+    """An ``L~`` pattern took too long to match a robot line."""
+
+    def __init__(self, expect: Expect) -> None:
+        super().__init__(f"the pattern took longer than {PATTERN_SECONDS:g} s to match a line "
+                         f"(nested quantifiers?): {expect.text}")
+        self.line = expect.line
 
 
 def normalise(text: str, fold_case: bool = True) -> str:
@@ -27,6 +40,15 @@ def normalise(text: str, fold_case: bool = True) -> str:
     return re.sub(r"[.!?]+$", "", text).rstrip()
 
 
+def _pattern_matches(expect: Expect, text: str) -> bool:
+    # `regex` runs Python's pattern syntax with a time limit: a pattern written by anyone must not
+    # hang a replay by catastrophic backtracking.
+    try:
+        return regex.fullmatch(expect.text, text, regex.IGNORECASE, timeout=PATTERN_SECONDS) is not None
+    except TimeoutError:
+        raise PatternTimeout(expect) from None
+
+
 def matches(expect: Expect, said: str, fold_case: bool = True) -> bool:
     """Whether a robot line matches the expected one (TRANSCRIPTS.md, "Matching").
 
@@ -36,8 +58,7 @@ def matches(expect: Expect, said: str, fold_case: bool = True) -> bool:
             format defines them so.
     """
     if expect.pattern:
-        return bool(re.fullmatch(expect.text, said.strip(), re.IGNORECASE)) or bool(
-            re.fullmatch(expect.text, normalise(said), re.IGNORECASE))
+        return _pattern_matches(expect, said.strip()) or _pattern_matches(expect, normalise(said))
     return normalise(expect.text, fold_case) == normalise(said, fold_case)
 
 
@@ -102,6 +123,9 @@ def run_transcript(transcript: Transcript, brain=None, seed: int = 0, fold_case:
 
     Args:
         fold_case: compare robot lines case-folded (TRANSCRIPTS.md); False compares capitals too.
+
+    Raises:
+        TranscriptError: an ``L~`` pattern took too long to match.
     """
     brain = brain or open_brain("memory:")
     clock = TranscriptClock()
@@ -126,7 +150,13 @@ def run_transcript(transcript: Transcript, brain=None, seed: int = 0, fold_case:
             blocks.append(block)
             continue
         source.feed(item)
-    return ReplayResult(transcript.path, transcript.title, blocks)
+    result = ReplayResult(transcript.path, transcript.title, blocks)
+    try:
+        for block in blocks:  # every block, so that no later reading of the result can time out
+            block.passes()
+    except PatternTimeout as exc:
+        raise TranscriptError(transcript.path, exc.line, str(exc)) from None
+    return result
 
 
 def replay_file(path: str, fold_case: bool = True) -> ReplayResult:

@@ -62,3 +62,20 @@ def test_update_rewrites_the_robot_lines(tmp_path):
     text = updated_text(transcript, replay_file(str(path)))
     assert text == ("# t\n[Selene arrives]\nL: Hi there, I would like to know you.\n"
                     "L: My name is Leolani, what is your name?\n")
+
+
+def test_a_pattern_that_backtracks_without_end_is_stopped_with_its_line(tmp_path):
+    import time
+
+    from leolani_cli.dialogue.replay import run_transcript
+    from leolani_cli.dialogue.transcript import TranscriptError
+
+    path = tmp_path / "slow.txt"
+    # Said: "Nice to meet you aaaa…a." — the pattern's alternation doubles its work per "a".
+    name = "A" + "a" * 40
+    path.write_text(f"# t\n@lenient\n[{name} arrives]\n{name}: My name is {name}.\nL~ nice to meet you (a|aa)+b\n",
+                    encoding="utf-8")
+    started = time.monotonic()
+    with pytest.raises(TranscriptError, match=r"slow\.txt:5: the pattern took longer than 1 s"):
+        run_transcript(read_transcript(path))
+    assert time.monotonic() - started < 60
