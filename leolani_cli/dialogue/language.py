@@ -3,63 +3,61 @@
 `understand` hands an utterance to the grammar (`leolani_cli.language`); `Speech` phrases the
 controller's replies from the templates in ``grammars/en/dialogue.toml`` (loaded and validated with
 the rest of the grammar) and realises claims from the brain as English ("Bram likes romantic
-movies", "Rabbits bite", "You are from the Netherlands").
+movies", "Rabbits bite", "You are from the Netherlands"). Articles, plurals and counts come from
+`leolani_cli.language.morphology`; every English word used here comes from ``grammars/en/``.
 """
 
 from __future__ import annotations
 
 import random
+import string
 from collections.abc import Callable, Sequence
+from typing import Any
+
+from leolani_cli.language import morphology
+from leolani_cli.language import understand as grammar_understand
+from leolani_cli.language.analysis import Analysis, Context
+from leolani_cli.language.grammar import Grammar, Template, load_grammar
+from leolani_cli.language.tokens import POSSESSIVE
 
 # The object of a claim without one ("rabbits bite"): the brain needs an object entity.
 NO_OBJECT = "unspecified"
-_SMALL_WORDS = {"the", "of", "and", "de", "van", "der", "den", "la", "le", "von"}
+
+Test = Callable[[str], bool]
 
 
-def understand(text: str, context):
+def _never(label: str) -> bool:
+    return False
+
+
+def understand(text: str, context: Context | None) -> Analysis:
     """The grammar's analysis of one utterance (`leolani_cli.language.understand`)."""
-    from leolani_cli.language import understand as grammar_understand
-
     return grammar_understand(text, context)
 
 
-def make_context(**fields):
+def make_context(**fields: Any) -> Context:
     """The grammar's `Context` for the next utterance."""
-    from leolani_cli.language.analysis import Context
-
     return Context(**fields)
 
 
-def _morph():
-    from leolani_cli.language import morphology
-
-    return morphology
-
-
 def plural(noun: str) -> str:
-    """The plural of a noun phrase's head ("science fiction movies", "people").
-
-    lemminflect, not inflect: importing inflect costs seconds, too slow for ``leolani query``.
-    """
-    words = noun.split()
-    if not words:
-        return noun
-    from leolani_cli.language import lemma_tables
-
-    if words[-1].lower() == "person":  # lemminflect says "persons"
-        return " ".join(words[:-1] + ["people"])
-    forms = lemma_tables.inflection(words[-1], "NNS")
-    head = forms[0] if forms else words[-1] + "s"
-    return " ".join(words[:-1] + [head])
+    """The plural of a noun phrase's head ("science fiction movies", "people")."""
+    return morphology.plural(noun)
 
 
 def display_label(label: str, proper: bool) -> str:
-    """A label as it is written in English: names and places capitalised ("the Netherlands")."""
+    """A label as it is written in English: names and places capitalised ("the Netherlands").
+
+    A name's particles ("the", "van") stay lower case except at its end; common nouns are left as
+    the brain spells them.
+    """
     label = label.replace("-", " ").strip()
     if not proper:
         return label
+    particles = load_grammar().words["name_particles"]
     words = label.split()
-    return " ".join(w if (w in _SMALL_WORDS and i < len(words) - 1) else w[:1].upper() + w[1:] for i, w in enumerate(words))
+    return " ".join(w if (w in particles and i < len(words) - 1) else w[:1].upper() + w[1:]
+                    for i, w in enumerate(words))
 
 
 def join_names(names: Sequence[str]) -> str:
@@ -67,7 +65,44 @@ def join_names(names: Sequence[str]) -> str:
     names = list(names)
     if len(names) <= 1:
         return "".join(names)
-    return ", ".join(names[:-1]) + " and " + names[-1]
+    conjunction = load_grammar().dialogue_words["speech"]["and"]
+    return ", ".join(names[:-1]) + f" {conjunction} " + names[-1]
+
+
+def with_article(noun: str) -> str:
+    """``a rabbit``, ``an elephant``, ``a uniform``, ``an hour``: the article goes by sound."""
+    return morphology.with_article(noun.replace("-", " "))
+
+
+def asked_kind(utterance: str, ontology) -> str | None:
+    """The kind a which/what question asks about ("what animals did you see": animal), or None.
+
+    The grammar does not report the noun of a ``what NOUN`` question yet; until it does, the
+    noun right after the question word is looked up in the ontology.
+    """
+    words = [w.strip("?!.,").lower() for w in utterance.split()]
+    if len(words) >= 2 and words[0] in load_grammar().words["wh_determiners"]:
+        cls = ontology.class_for_label(morphology.singular(words[1]))
+        if cls:
+            return cls
+    return None
+
+
+class _Forms(string.Formatter):
+    """Fills a template, realising the forms its placeholders ask for (see dialogue.toml)."""
+
+    def format_field(self, value: Any, format_spec: str) -> str:
+        if format_spec == "a":
+            return with_article(str(value))
+        kind, _, word = format_spec.partition(" ")
+        if kind == "count":
+            return morphology.count(int(value), word)
+        if kind == "verb":
+            return morphology.third_person(word) if int(value) == 1 else word
+        return super().format_field(value, format_spec)
+
+
+_FORMS = _Forms()
 
 
 class Speech:
@@ -76,15 +111,18 @@ class Speech:
     Args:
         seed: the seed for choosing among alternative phrasings.
         templates: the reply templates (the grammar's ``dialogue.toml`` by default).
+        grammar: the grammar whose words the claims are built from (the shipped English one by default).
     """
 
-    def __init__(self, seed: int = 0, templates: dict | None = None) -> None:
-        from leolani_cli.language.grammar import load_grammar
-
+    def __init__(self, seed: int = 0, templates: dict[str, Template] | None = None,
+                 grammar: Grammar | None = None) -> None:
+        self.grammar = grammar or load_grammar()
         self.rng = random.Random(seed)
-        self.templates = templates if templates is not None else load_grammar().dialogue_templates
+        self.templates = templates if templates is not None else self.grammar.dialogue_templates
+        self._words = self.grammar.dialogue_words["speech"]
 
     def reseed(self, seed: int) -> None:
+        """Restarts the choice among alternative phrasings from a seed (``@seed`` in a transcript)."""
         self.rng = random.Random(seed)
 
     def say(self, template_name: str, /, **slots: object) -> str:
@@ -99,16 +137,69 @@ class Speech:
         if missing:
             raise KeyError(f"template {name!r} needs {sorted(missing)}")
         choice = template.alternatives[0] if len(template.alternatives) == 1 else self.rng.choice(template.alternatives)
-        return choice.format(**slots)
+        return _FORMS.format(choice, **slots)
 
     def has(self, name: str) -> bool:
+        """True when there is a template of that name."""
         return name in self.templates
 
-    # --- claims as English ---------------------------------------------------------------------
+    # --- small pieces --------------------------------------------------------------------------
 
     def count(self, n: int, noun: str) -> str:
         """``1 person``, ``2 people``, ``3 things``."""
-        return f"{n} {noun if n == 1 else plural(noun)}"
+        return morphology.count(n, noun)
+
+    def pronouns(self, gender: str | None, name: str = "") -> tuple[str, str]:
+        """The subject and object pronoun for a gender (``("she", "her")``); the name twice when unknown."""
+        return self.grammar.gender_pronouns.get(gender or "", (name, name))
+
+    def lower_first(self, text: str, proper: Test = _never) -> str:
+        """The text with its first word in lower case, to go inside a sentence.
+
+        "You like cats" -> "you like cats", "Rabbits bite" -> "rabbits bite"; the robot's "I" and
+        names (``proper`` of the first word, or of the words up to the verb) keep their capitals.
+        """
+        first = text.split(" ", 1)[0]
+        if not first or first == self._words["robot_subject"] or proper(first):
+            return text
+        if any(proper(" ".join(text.split()[:n])) for n in range(2, min(len(text.split()), 4) + 1)):
+            return text  # "New York is big", "The Netherlands is flat"
+        return first.lower() + text[len(first):]
+
+    def yes_no(self, yes: bool, clause: str) -> str:
+        """"Yes, Bram likes cats" / "No, you are not from Paris": the answer before its claim.
+
+        Args:
+            yes: the claim as the brain holds it is the one asked about.
+            clause: the claim as `clause` realises it (first word in lower case unless a name).
+        """
+        return self.say("answer_yes" if yes else "answer_no", claim=clause)
+
+    def trust_reasons(self, subject: str, denied: int, conflicts: int, uncertain: int) -> str:
+        """Why she doubts someone: "others denied 1 thing she said and 2 claims conflict with ...".
+
+        Args:
+            subject: the person as the subject of "said" ("she", "Piek").
+            denied: claims of theirs that others denied.
+            conflicts: claims of theirs that conflict with what others said.
+            uncertain: times they were not sure.
+        """
+        reasons = []
+        if denied:
+            reasons.append(self.say("reason_denied", things=denied, subject=subject))
+        if conflicts:
+            reasons.append(self.say("reason_conflicts", claims=conflicts))
+        if uncertain:
+            reasons.append(self.say("reason_uncertain", subject=subject, times=uncertain))
+        return join_names(reasons) if reasons else self.say("reason_unknown")
+
+    def brain_summary(self, claims: int, mentions: int, people: int, friends: int, chats: int,
+                      observations: int) -> str:
+        """``/brain``'s line: "3 claims, 4 mentions, 1 person, 1 friend, 2 chats, 0 observations"."""
+        return self.say("brain_summary", claims=claims, mentions=mentions, people=people, friends=friends,
+                        chats=chats, observations=observations)
+
+    # --- claims as English ---------------------------------------------------------------------
 
     def claim(
         self,
@@ -119,10 +210,10 @@ class Speech:
         negative: bool = False,
         listener: str | None = None,
         robot: str = "leolani",
-        kind: Callable[[str], bool] = lambda label: False,
-        proper: Callable[[str], bool] = lambda label: False,
+        kind: Test = _never,
+        proper: Test = _never,
     ) -> str:
-        """A claim as an English clause, relative to who listens ("you") and the robot ("I").
+        """A claim as an English sentence start, relative to who listens ("you") and the robot ("I").
 
         Args:
             subject: the subject's label.
@@ -134,63 +225,128 @@ class Speech:
             kind: tells whether a label names a kind of thing ("rabbit"), said in the plural.
             proper: tells whether a label is a name or a place, capitalised.
         """
+        text = self.clause(subject, predicate, obj, negative=negative, listener=listener, robot=robot,
+                           kind=kind, proper=proper)
+        return text[:1].upper() + text[1:]
+
+    def clause(
+        self,
+        subject: str,
+        predicate: str,
+        obj: str,
+        *,
+        negative: bool = False,
+        listener: str | None = None,
+        robot: str = "leolani",
+        kind: Test = _never,
+        proper: Test = _never,
+    ) -> str:
+        """`claim` as a clause inside a sentence: only names are capitalised ("rabbits bite").
+
+        Arguments as for `claim`.
+        """
+        subject_text, verb, particles, object_text = self._parts(
+            subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper)
+        return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
+
+    def embedded_question(
+        self,
+        wh: str | None,
+        subject: str | None,
+        predicate: str,
+        obj: str | None,
+        *,
+        listener: str | None = None,
+        robot: str = "leolani",
+        kind: Test = _never,
+        proper: Test = _never,
+    ) -> str:
+        """A question as a clause ("I don't know {it}"): in declarative order, its wh-word first.
+
+        "where Bram is from", "what Bram likes", "where you work", "who likes cats", "whether
+        Bram likes cats", "whether cats bite".
+
+        Args:
+            wh: the question word asked with (None for a yes/no question, or to choose by predicate).
+            subject: the subject's label; None when the question asks for the subject.
+            predicate: the predicate in the lab's convention.
+            obj: the object's label; None when the question asks for the object, `NO_OBJECT` for none.
+            listener, robot, kind, proper: as for `claim`.
+        """
+        words = self.grammar.dialogue_words
+        relative = dict(listener=listener, robot=robot, kind=kind, proper=proper)
+        if subject is None:
+            # The asked subject agrees as a third person singular ("who likes cats").
+            _, verb, particles, object_text = self._parts("", predicate, obj or NO_OBJECT, **relative)
+            return " ".join(w for w in (wh or words["embedded"]["asked_subject"], verb, *particles, object_text) if w)
+        if obj is None:
+            wh = wh or words["wh_by_predicate"].get(predicate) or words["embedded"]["asked_object"]
+            subject_text, verb, particles, _ = self._parts(subject, predicate, NO_OBJECT, **relative)
+            dropped = set(words["dropped_particles"].get(wh, "").split())
+            particles = [p for p in particles if p not in dropped]
+            return " ".join(w for w in (wh, subject_text, verb, *particles) if w)
+        return f"{wh or words['embedded']['whether']} {self.clause(subject, predicate, obj, **relative)}"
+
+    def _parts(self, subject: str, predicate: str, obj: str, *, negative: bool = False,
+               listener: str | None = None, robot: str = "leolani", kind: Test = _never,
+               proper: Test = _never) -> tuple[str, str, list[str], str]:
+        """The subject, verb group, particles and object of a clause, each as English."""
+        w = self._words
         person, is_plural = 3, False
         s = subject.casefold()
         if listener and s == listener.casefold():
-            subject_text, person = "you", 2
+            subject_text, person = w["listener_subject"], 2
         elif s == robot.casefold():
-            subject_text, person = "I", 1
-        elif kind(subject):
-            subject_text, is_plural = plural(display_label(subject, False)), True
+            subject_text, person = w["robot_subject"], 1
+        elif subject and kind(subject):
+            subject_text, is_plural = morphology.plural(display_label(subject, False)), True
         else:
-            subject_text = display_label(subject, proper(subject))
-        verb, *particles = predicate.split("-") if predicate else ["be"]
+            subject_text = self._noun(subject, listener, robot, proper)
+        verb, *particles = predicate.split("-") if predicate else [w["be"]]
         verb_text = self._verb(verb, person, is_plural, negative)
         if obj == NO_OBJECT or not obj:
             object_text = ""
         elif listener and obj.casefold() == listener.casefold():
-            object_text = "you"
+            object_text = w["listener_object"]
         elif obj.casefold() == robot.casefold():
-            object_text = "me"
-        elif kind(obj) and verb != "be":
-            object_text = plural(display_label(obj, False))
+            object_text = w["robot_object"]
+        elif verb == w["be"] and not particles and self._predicate_noun(obj, kind, proper):
+            # "cats are pets", "I am a robot"; an adjective stays bare ("the shirt is lovely")
+            noun = display_label(obj, False)
+            object_text = morphology.plural(noun) if is_plural else morphology.with_article(noun)
+        elif kind(obj) and verb != w["be"]:
+            object_text = morphology.plural(display_label(obj, False))
         else:
-            object_text = display_label(obj, proper(obj))
-        words = [subject_text, verb_text, *particles, object_text]
-        clause = " ".join(w for w in words if w)
-        return clause[:1].upper() + clause[1:]
+            object_text = self._noun(obj, listener, robot, proper)
+        return subject_text, verb_text, particles, object_text
+
+    @staticmethod
+    def _predicate_noun(label: str, kind: Test, proper: Test) -> bool:
+        """True for a common noun after "be", which takes an article or the plural."""
+        if proper(label) or POSSESSIVE in label:
+            return False
+        head = label.replace("-", " ").split()[-1].lower() if label.split() else ""
+        return kind(label) or (morphology.is_known(head) and morphology.can_be_noun(head)
+                               and not morphology.is_adjective(head))
+
+    def _noun(self, label: str, listener: str | None, robot: str, proper: Test) -> str:
+        """A label as a noun phrase: "Bram", "the Netherlands", and owners relative to the listener."""
+        owner, mark, owned = label.rpartition(POSSESSIVE + " ")
+        if not mark:
+            return display_label(label, proper(label))
+        if listener and owner.casefold() == listener.casefold():
+            return f"{self._words['listener_possessive']} {owned.lower()}"
+        if owner.casefold() == robot.casefold():
+            return f"{self._words['robot_possessive']} {owned.lower()}"
+        return f"{display_label(owner, True)}{POSSESSIVE} {owned.lower()}"
 
     def _verb(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
-        if verb == "be":
-            form = "am" if person == 1 else "are" if person == 2 or is_plural else "is"
-            return f"{form} not" if negative else form
+        w = self._words
+        negation = f" {w['negation']}" if negative else ""
+        if verb == w["be"]:
+            form = w["be_first"] if person == 1 else w["be_plural"] if person == 2 or is_plural else w["be_third"]
+            return form + negation
         third = person == 3 and not is_plural
         if negative:
-            return f"{'does' if third else 'do'} not {verb}"
-        if not third:
-            return verb
-        from leolani_cli.language import lemma_tables
-
-        forms = lemma_tables.inflection(verb, "VBZ")
-        return forms[0] if forms else verb + "s"
-
-
-def with_article(noun: str) -> str:
-    """``a rabbit``, ``an elephant``."""
-    noun = noun.replace("-", " ")
-    return ("an " if noun[:1].lower() in "aeiou" else "a ") + noun
-
-
-def asked_kind(utterance: str, ontology) -> str | None:
-    """The kind a which/what question asks about ("what animals did you see": animal), or None.
-
-    The grammar does not report the noun of a ``what NOUN`` question yet; until it does, the
-    noun right after the question word is looked up in the ontology.
-    """
-    words = [w.strip("?!.,").lower() for w in utterance.split()]
-    if len(words) >= 2 and words[0] in ("what", "which"):
-        singular = _morph().singular(words[1])
-        cls = ontology.class_for_label(singular)
-        if cls:
-            return cls
-    return None
+            return f"{morphology.third_person(w['do']) if third else w['do']}{negation} {verb}"
+        return morphology.third_person(verb) if third else verb

@@ -1,18 +1,15 @@
-"""The language layer: understanding utterances and phrasing the brain's answers and thoughts.
+"""The language layer: understanding utterances (grammar, lexicon, morphology).
 
-Importing this package is cheap: the grammar files and the morphology tables load on first use.
+Phrasing replies is the dialogue's `leolani_cli.dialogue.language.Speech`, over the templates of
+``grammars/en/dialogue.toml`` and this layer's morphology. Importing this package is cheap: the
+grammar files and the morphology tables load on first use.
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
-
 from leolani_cli.language.analysis import (
     ASKED, Act, Analysis, Context, Element, PerspectiveAnalysis, TripleAnalysis,
 )
-
-if TYPE_CHECKING:
-    from leolani_cli.language.phrasing import Phraser
 
 
 def understand(text: str, context: Context | None = None) -> Analysis:
@@ -22,13 +19,4 @@ def understand(text: str, context: Context | None = None) -> Analysis:
     return _understand(text, context)
 
 
-def __getattr__(name: str) -> Any:
-    if name == "Phraser":
-        from leolani_cli.language.phrasing import Phraser
-
-        return Phraser
-    raise AttributeError(name)
-
-
-__all__ = ["ASKED", "Act", "Analysis", "Context", "Element", "PerspectiveAnalysis", "Phraser",
-           "TripleAnalysis", "understand"]
+__all__ = ["ASKED", "Act", "Analysis", "Context", "Element", "PerspectiveAnalysis", "TripleAnalysis", "understand"]

@@ -6,7 +6,6 @@ slot as the placeholder ``?``. The rules read their word classes from `grammars/
 
 from __future__ import annotations
 
-import enum
 from dataclasses import dataclass
 
 from leolani_cli.language import morphology as morph
@@ -14,23 +13,9 @@ from leolani_cli.language.analysis import ASKED, Context
 from leolani_cli.language.grammar import Grammar
 from leolani_cli.language.perspective import Stance
 from leolani_cli.language.phrases import NounPhrase, noun_phrase
+from leolani_cli.language.questions import embedded_wh
+from leolani_cli.language.syntax import Mode, RawTriple
 from leolani_cli.language.tokens import POSSESSIVE
-
-
-class Mode(enum.Enum):
-    """How a clause is read: as a statement, or as a question of some kind."""
-
-    STATEMENT = "statement"
-    YES_NO = "yes-no"  # copular yes/no questions put the possessed attribute first
-    WH = "wh"
-    WH_PLACE = "wh-place"  # "where": the attribute stays with its owner ("lenka-friend be ?")
-
-
-@dataclass
-class RawTriple:
-    subject: NounPhrase
-    predicate: str
-    object: NounPhrase
 
 
 @dataclass
@@ -60,8 +45,7 @@ class ClauseParser:
         return kind is not None and kind not in ("demonstrative", "place")
 
     def is_determiner(self, word: str) -> bool:
-        return word in self.w["determiners"] or (
-            self.g.possessive_kind(word) is not None and word not in ("mine", "yours", "hers", "ours", "theirs"))
+        return word in self.w["determiners"] or word in self.w["possessive_determiners"]
 
     def _noun_like(self, word: str) -> bool:
         return (word == ASKED or self.is_pronoun(word) or morph.can_be_noun(word)
@@ -71,7 +55,7 @@ class ClauseParser:
         if any(t in self.w["conjunctions"] for t in tokens):
             return True
         head = tokens[-1]
-        if head in ("i", "you", "we", "they", "these", "those"):
+        if head in self.w["plural_agreement"]:
             return True
         return morph.is_plural_noun(head)
 
@@ -166,10 +150,10 @@ class ClauseParser:
             elif word in self.w["do_support"]:
                 j = self._next_content(tokens, i + 1)
                 if j < n and morph.can_be_verb(tokens[j]) and morph.verb_lemma(tokens[j]) == tokens[j]:
-                    past = past or word == "did"
+                    past = past or word in self.w["past_auxiliaries"]
                     i += 1
                 else:
-                    return _VerbGroup("do", False, False, i + 1, word == "did")
+                    return _VerbGroup("do", False, False, i + 1, word in self.w["past_auxiliaries"])
             elif word in self.w["perfect"]:
                 j = self._next_content(tokens, i + 1)
                 if j < n and tokens[j] == "to" and j + 1 < n and morph.can_be_verb(tokens[j + 1]):
@@ -182,10 +166,10 @@ class ClauseParser:
                     self._semi_modal("got")
                     i = j + 2
                 else:
-                    return _VerbGroup("have", False, False, i + 1, word == "had")
+                    return _VerbGroup("have", False, False, i + 1, word in self.w["past_auxiliaries"])
             elif word in self.w["copulas"]:
                 copula = True
-                past = past or word in ("was", "were")
+                past = past or word in self.w["past_auxiliaries"]
                 i += 1
             elif copula:
                 if word == "going" and i + 2 < n and tokens[i + 1] == "to" and morph.can_be_verb(tokens[i + 2]) \
@@ -375,7 +359,7 @@ class ClauseParser:
             objects = self._objects(complement)
         for obj in objects:
             for word in obj.words:
-                if word in ("favorite", "favourite"):
+                if word in self.w["attribute_adjectives"]:  # "my favorite food": the speaker likes it
                     self._feel(word)
         return [RawTriple(s, predicate, o) for s in subjects for o in objects]
 
@@ -383,13 +367,11 @@ class ClauseParser:
         if not complement:
             return None
         inner = complement
-        if inner[0] in ("me", "us", "him", "her", "them") and len(inner) > 1:
+        if inner[0] in self.w["object_pronouns"] and len(inner) > 1:
             inner = inner[1:]
         if inner[0] in self.w["complementisers"] and len(inner) > 1:
             return self.parse(inner[1:], mode)
         if inner[0] in self.w["wh_words"]:
-            from leolani_cli.language.questions import embedded_wh
-
             return embedded_wh(self, inner)
         if self.find_verb(inner) is not None and not (len(inner) <= 2 and not morph.can_be_verb(inner[-1])):
             return self.parse(inner, mode)

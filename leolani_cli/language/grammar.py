@@ -8,15 +8,19 @@ from __future__ import annotations
 import re
 import string
 import tomllib
+from collections.abc import Collection
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+
+from grammars import language_dir
 
 ACTS = {
     "greeting", "farewell", "introduction", "confirmation", "denial", "correction",
     "knowledge-question", "statement", "wh-question", "verb-question", "other",
 }
-GAP_SLOTS = {"subject", "be", "be_past", "do", "possessive", "object"}
+# The forms a template placeholder may ask for (see dialogue.toml): article, count, agreeing verb.
+TEMPLATE_FORM = re.compile(r"|a|(?:count|verb) [a-z][a-z \-]*")
 EMOTIONS = {"ANGER", "DISGUST", "FEAR", "HAPPINESS", "SADNESS", "SURPRISE"}
 
 
@@ -40,6 +44,33 @@ class ActPattern:
     source: str
     regex: re.Pattern[str]
     name_slots: tuple[str, ...]
+    path: Path
+    line: int | None
+
+
+@dataclass(frozen=True)
+class Topic:
+    """A knowledge-question topic the dialogue answers, with the templates its answers use."""
+
+    name: str
+    templates: tuple[str, ...]
+    path: Path
+    line: int | None
+
+
+@dataclass(frozen=True)
+class ArticleRules:
+    """The lexicon's ``[articles]``: the two articles and the spelling rules for their sound."""
+
+    consonant: str
+    vowel: str
+    vowel_letters: str
+    consonant_sound_prefixes: tuple[str, ...]
+    vowel_sound_prefixes: tuple[str, ...]
+    vowel_sound_letters: str
+    word_onsets: tuple[str, ...]
+    vowel_sound_digits: tuple[str, ...]
+    vowel_sound_teens: tuple[str, ...]
 
 
 @dataclass(frozen=True)
@@ -71,10 +102,12 @@ class Grammar:
     noun_classes: dict[str, str]
     predicate_classes: dict[str, dict[str, str]]
     acts: tuple[ActPattern, ...]
-    templates: dict[str, Template]
-    dialogue_templates: dict[str, Template]  # the controller's own phrasings (dialogue.toml)
-    gap_questions: dict[str, dict[str, str]]
-    predicates_out: dict[str, str]
+    dialogue_templates: dict[str, Template]  # what the robot says (dialogue.toml)
+    dialogue_words: dict[str, dict[str, str]]  # dialogue.toml's word tables ([embedded], ...)
+    topics: dict[str, Topic]
+    articles: ArticleRules
+    plurals: dict[str, str]
+    gender_pronouns: dict[str, tuple[str, str]]  # gender: (subject, object)
     noise_symbols: frozenset[str] = frozenset()
 
     def pronoun_kind(self, word: str) -> str | None:
@@ -197,6 +230,7 @@ def _load_acts(path: Path) -> tuple[ActPattern, ...]:
                 rule=name, act=act, topic=rule.get("topic"), parse=bool(rule.get("parse", False)),
                 source=pattern, regex=regex,
                 name_slots=tuple(n for n in names if n.startswith(("person", "name"))),
+                path=path, line=line,
             ))
     return tuple(out)
 
@@ -219,9 +253,15 @@ def _load_templates(path: Path, data: dict, text: str) -> dict[str, Template]:
             raise GrammarError(path, line, name, "params must be a list of strings")
         for alternative in alternatives:
             try:
-                slots = {field for _, field, _, _ in formatter.parse(alternative) if field is not None}
+                fields = [(field, spec, conversion) for _, field, spec, conversion in formatter.parse(alternative)
+                          if field is not None]
             except ValueError as exc:
                 raise GrammarError(path, _line_of(text, alternative) or line, name, str(exc)) from exc
+            slots = {field for field, _, _ in fields}
+            for field, spec, conversion in fields:
+                if conversion or not TEMPLATE_FORM.fullmatch(spec or ""):
+                    raise GrammarError(path, _line_of(text, alternative) or line, name,
+                                       f"{{{field}:{spec}}}: a placeholder's form is none, 'a', 'count NOUN' or 'verb VERB'")
             unknown = slots - set(params)
             if unknown:
                 raise GrammarError(path, _line_of(text, alternative) or line, name,
@@ -230,23 +270,91 @@ def _load_templates(path: Path, data: dict, text: str) -> dict[str, Template]:
     return templates
 
 
-def _load_replies(path: Path) -> tuple[dict[str, Template], dict[str, dict[str, str]], dict[str, str]]:
+def _load_dialogue(path: Path, acts: tuple[ActPattern, ...]) -> tuple[dict[str, Template], dict[str, dict[str, str]],
+                                                                    dict[str, Topic]]:
+    """dialogue.toml: the templates, the word tables, and the topics with the templates they use.
+
+    Every topic an act rule can produce must be declared here with templates that exist, so a
+    topic without replies is an error on load (`check_topics` then checks the dialogue's handlers).
+    """
     data, text = _read(path)
     templates = _load_templates(path, data, text)
-    formatter = string.Formatter()
-    gaps = {}
-    for predicate, roles in data.get("gaps", {}).items():
-        line = _line_of(text, predicate)
-        if not isinstance(roles, dict) or not set(roles) <= {"subject", "object"}:
-            raise GrammarError(path, line, f"gaps.{predicate}", "expected subject and/or object questions")
-        for question in roles.values():
-            slots = {f for _, f, _, _ in formatter.parse(str(question)) if f is not None}
-            if not slots <= GAP_SLOTS:
-                raise GrammarError(path, _line_of(text, str(question)) or line, f"gaps.{predicate}",
-                                   f"placeholder(s) {sorted(slots - GAP_SLOTS)} not in {sorted(GAP_SLOTS)}")
-        gaps[predicate] = {k: str(v) for k, v in roles.items()}
-    predicates = {str(k): str(v) for k, v in data.get("predicates", {}).items()}
-    return templates, gaps, predicates
+    words: dict[str, dict[str, str]] = {}
+    for section in ("speech", "embedded", "wh_by_predicate", "dropped_particles"):
+        table = data.get(section)
+        if not isinstance(table, dict) or not all(isinstance(v, str) for v in table.values()):
+            raise GrammarError(path, _line_of(text, f"[{section}]"), section, "must be a table of strings")
+        words[section] = dict(table)
+    for section, keys in (("embedded", ("whether", "asked_subject", "asked_object")),
+                          ("speech", ("robot_subject", "robot_object", "listener_subject", "listener_object",
+                                      "robot_possessive", "listener_possessive", "be", "be_first", "be_plural",
+                                      "be_third", "do", "negation", "and"))):
+        for key in keys:
+            if key not in words[section]:
+                raise GrammarError(path, _line_of(text, f"[{section}]"), f"{section}.{key}", "missing")
+    topics = {}
+    for name, body in data.get("topics", {}).items():
+        line = _line_of(text, f"[topics.{name}]")
+        used = body.get("templates") if isinstance(body, dict) else None
+        if not isinstance(used, list) or not used or not all(isinstance(t, str) for t in used):
+            raise GrammarError(path, line, f"topics.{name}", "templates must be a non-empty list of template names")
+        unknown = [t for t in used if t not in templates]
+        if unknown:
+            raise GrammarError(path, line, f"topics.{name}", f"no such template(s) {unknown}")
+        topics[name] = Topic(name, tuple(used), path, line)
+    for act in acts:
+        if act.topic is not None and act.topic not in topics:
+            raise GrammarError(act.path, act.line, act.rule,
+                               f"topic {act.topic!r} is not declared in {path.name} ([topics.{act.topic}])")
+    return templates, words, topics
+
+
+def _load_articles(path: Path, text: str, table: object) -> ArticleRules:
+    if not isinstance(table, dict):
+        raise GrammarError(path, _line_of(text, "[articles]"), "articles", "section missing")
+    def word(key: str) -> str:
+        if not isinstance(table.get(key), str) or not table[key]:
+            raise GrammarError(path, _line_of(text, key) or _line_of(text, "[articles]"), f"articles.{key}",
+                               "must be a non-empty string")
+        return table[key]
+    def words(key: str) -> tuple[str, ...]:
+        return tuple(sorted(_strings(path, text, table, key, "articles")))
+    return ArticleRules(
+        consonant=word("consonant"), vowel=word("vowel"), vowel_letters=word("vowel_letters"),
+        consonant_sound_prefixes=words("consonant_sound_prefixes"), vowel_sound_prefixes=words("vowel_sound_prefixes"),
+        vowel_sound_letters=word("vowel_sound_letters"), word_onsets=words("word_onsets"),
+        vowel_sound_digits=words("vowel_sound_digits"), vowel_sound_teens=words("vowel_sound_teens"),
+    )
+
+
+def _gender_pronouns(path: Path, text: str, table: object) -> dict[str, tuple[str, str]]:
+    out = {}
+    for gender, forms in (table or {}).items() if isinstance(table, dict) else ():
+        if not isinstance(forms, dict) or not all(isinstance(forms.get(k), str) for k in ("subject", "object")):
+            raise GrammarError(path, _line_of(text, gender), f"pronouns_by_gender.{gender}",
+                               "needs subject and object (strings)")
+        out[gender] = (forms["subject"], forms["object"])
+    if not out:
+        raise GrammarError(path, _line_of(text, "[pronouns_by_gender]"), "pronouns_by_gender", "section missing")
+    return out
+
+
+def check_topics(handled: Collection[str], grammar: Grammar | None = None) -> None:
+    """Checks that the dialogue answers every topic the grammar can produce.
+
+    Args:
+        handled: the topics the dialogue has a handler for.
+        grammar: the grammar to check (the shipped English one by default).
+
+    Raises:
+        GrammarError: naming the file and line of each act rule whose topic has no handler.
+    """
+    grammar = grammar or load_grammar()
+    missing = [act for act in grammar.acts if act.topic is not None and act.topic not in handled]
+    if missing:
+        first = missing[0]
+        where = ", ".join(dict.fromkeys(f"{a.path.name}:{a.line} {a.topic!r}" for a in missing))
+        raise GrammarError(first.path, first.line, first.rule, f"no handler for topic(s): {where}")
 
 
 @lru_cache(maxsize=4)
@@ -257,8 +365,6 @@ def load_grammar(directory: Path | None = None) -> Grammar:
         GrammarError: a file is missing or malformed; the message names file, line and rule.
     """
     if directory is None:
-        from grammars import language_dir
-
         directory = language_dir("en")
     path = directory / "lexicon.toml"
     lex, text = _read(path)
@@ -269,7 +375,9 @@ def load_grammar(directory: Path | None = None) -> Grammar:
     for needed in ("drop_articles", "determiners", "auxiliaries", "copulas", "do_support", "perfect",
                    "negations", "conjunctions", "fillers", "interjections", "time_adverbs",
                    "prepositions", "wh_words", "keep_forms", "relational_nouns", "attribute_adjectives",
-                   "complementisers", "either"):
+                   "complementisers", "either", "possessive_pronouns", "possessive_determiners",
+                   "object_pronouns", "plural_agreement", "wh_determiners", "wh_place", "wh_location", "past_auxiliaries",
+                   "name_particles"):
         if needed not in words:
             raise GrammarError(path, _line_of(text, "[words]"), f"words.{needed}", "missing")
     verbs = lex["verbs"]
@@ -287,9 +395,11 @@ def load_grammar(directory: Path | None = None) -> Grammar:
     for cls, nouns in lex.get("classes", {}).items():
         for noun in _strings(path, text, lex["classes"], cls, "classes"):
             noun_classes.setdefault(noun, cls)
-    templates, gaps, predicates_out = _load_replies(directory / "replies.toml")
-    dialogue_path = directory / "dialogue.toml"
-    dialogue_templates = _load_templates(dialogue_path, *_read(dialogue_path))
+    acts = _load_acts(directory / "acts.toml")
+    dialogue_templates, dialogue_words, topics = _load_dialogue(directory / "dialogue.toml", acts)
+    plurals = lex.get("plurals", {})
+    if not isinstance(plurals, dict) or not all(isinstance(v, str) for v in plurals.values()):
+        raise GrammarError(path, _line_of(text, "[plurals]"), "plurals", "must be a table of strings")
     return Grammar(
         contractions={str(k): str(v) for k, v in lex["contractions"].items()},
         pronouns={k: _strings(path, text, lex["pronouns"], k, "pronouns") for k in lex["pronouns"]},
@@ -307,10 +417,12 @@ def load_grammar(directory: Path | None = None) -> Grammar:
         emotions=emotions,
         noun_classes=noun_classes,
         predicate_classes={k: dict(v) for k, v in lex.get("predicate_classes", {}).items()},
-        acts=_load_acts(directory / "acts.toml"),
-        templates=templates,
+        acts=acts,
         dialogue_templates=dialogue_templates,
-        gap_questions=gaps,
-        predicates_out=predicates_out,
+        dialogue_words=dialogue_words,
+        topics=topics,
+        articles=_load_articles(path, text, lex.get("articles")),
+        plurals=dict(plurals),
+        gender_pronouns=_gender_pronouns(path, text, lex.get("pronouns_by_gender")),
         noise_symbols=_strings(path, text, lex.get("noise", {"symbols": []}), "symbols", "noise"),
     )

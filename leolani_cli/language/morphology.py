@@ -1,20 +1,28 @@
-"""English morphology from lemminflect's tables and inflect, cached.
+"""English morphology: lemmas, inflections, plurals, counts and indefinite articles, cached.
 
-Lemmas and inflections come from lemminflect's tables, read by ``lemma_tables`` without importing
-lemminflect (and numpy); lemminflect itself is imported only for a form its tables lack. inflect
-costs seconds to import and is imported only for ``plural`` and ``with_article``.
+Lemmas and inflections are lemminflect's, read by ``lemma_tables`` without importing lemminflect
+(and numpy); lemminflect itself is imported only for a form its tables lack. The article before a
+word goes by its first sound, from the CMU Pronouncing Dictionary: ``data/article_exceptions.txt``
+lists the dictionary's words whose sound the spelling rules of ``grammars/en/lexicon.toml``
+(``[articles]``) get wrong, so every word the dictionary knows gets its article, and a word it does
+not know (a name, a new acronym) gets the rules' guess. Everything that says "a"/"an", a plural or a
+count goes through this module.
 """
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache, lru_cache
+from pathlib import Path
+
+from leolani_cli.language import lemma_tables
+from leolani_cli.language.grammar import ArticleRules, Grammar, load_grammar
+
+ARTICLE_EXCEPTIONS = Path(__file__).resolve().parent / "data" / "article_exceptions.txt"
 
 
 @lru_cache(maxsize=65536)
 def lemmas(word: str) -> dict[str, tuple[str, ...]]:
     """The dictionary lemmas of a word by part of speech (empty for unknown words)."""
-    from leolani_cli.language import lemma_tables
-
     return lemma_tables.lemmas(word)
 
 
@@ -53,8 +61,6 @@ def verb_lemma(word: str) -> str:
 @lru_cache(maxsize=65536)
 def inflections(lemma: str, tag: str) -> tuple[str, ...]:
     """The inflected forms of a lemma for a Penn tag (VBZ, VBD, VBN, VBG, NNS)."""
-    from leolani_cli.language import lemma_tables
-
     try:
         return tuple(lemma_tables.inflection(lemma, tag)) or ()
     except Exception:  # lemminflect raises on odd input (digits, symbols): no form
@@ -87,64 +93,124 @@ def verb_form(word: str) -> str:
 
 
 def third_person(lemma: str) -> str:
-    """The third person singular present ("like" -> "likes", "be" -> "is")."""
-    if lemma == "be":
-        return "is"
-    if lemma == "have":
-        return "has"
+    """The third person singular present ("like" -> "likes", "be" -> "is", "have" -> "has")."""
     forms = inflections(lemma, "VBZ")
     return forms[0] if forms else lemma + "s"
 
 
-def past_participle(lemma: str) -> str:
-    """The past participle ("see" -> "seen")."""
-    forms = inflections(lemma, "VBN")
-    return forms[0] if forms else lemma + "ed"
-
-
-def gerund(lemma: str) -> str:
-    """The -ing form ("laugh" -> "laughing")."""
-    forms = inflections(lemma, "VBG")
-    return forms[0] if forms else lemma + "ing"
-
-
 @lru_cache(maxsize=65536)
 def singular(word: str) -> str:
-    """The singular of a noun ("rabbits" -> "rabbit"); unknown words stay as they are."""
+    """The noun lemma ("rabbits" -> "rabbit"); unknown words stay as they are.
+
+    lemminflect's lemma, so "people" stays "people": the brain's labels are the lab's lemmas.
+    """
     found = lemmas(word)
-    if "NOUN" in found:
-        lemma = found["NOUN"][0]
-        # lemminflect lemmatises some plural-only nouns oddly; keep words that are their own lemma
-        return lemma
-    return word
+    return found["NOUN"][0] if "NOUN" in found else word
 
 
 def is_plural_noun(word: str) -> bool:
-    """True for a plural noun form ("cats", "people")."""
-    if word in ("people", "children", "men", "women"):
-        return True
-    found = lemmas(word)
-    return "NOUN" in found and found["NOUN"][0] != word and word.endswith("s")
+    """True for a plural noun form ("cats", "people", "children")."""
+    if word in load_grammar().plurals.values():
+        return word not in load_grammar().plurals  # "fish" is its own plural, and singular too
+    lemma = singular(word)
+    return lemma != word and word in inflections(lemma, "NNS")
 
 
-@lru_cache(maxsize=1)
-def _inflect():
-    import inflect
-
-    return inflect.engine()
-
-
+@lru_cache(maxsize=65536)
 def plural(noun: str, count: int = 2) -> str:
-    """The noun in the number the count asks for ("person", 2 -> "people")."""
+    """A noun phrase in the number a count asks for: its head in the plural ("science fiction movies").
+
+    The head's plural is the lexicon's ``[plurals]`` entry where English usage differs from
+    lemminflect's first form ("people", not "persons"), else lemminflect's.
+    """
     if count == 1:
         return noun
     words = noun.split(" ")
-    if not words[-1]:  # inflect rejects an empty word (a label "-" reaches here as " ")
+    head = words[-1]
+    if not head:
         return noun
-    words[-1] = _inflect().plural_noun(words[-1]) or words[-1]
+    irregular = load_grammar().plurals
+    if head.lower() in irregular:
+        form = irregular[head.lower()]
+        words[-1] = form.capitalize() if head[:1].isupper() else form
+    else:
+        forms = inflections(head, "NNS")
+        words[-1] = forms[0] if forms else head
     return " ".join(words)
 
 
-def with_article(noun: str) -> str:
-    """The noun with its indefinite article ("rabbit" -> "a rabbit", "owl" -> "an owl")."""
-    return _inflect().a(noun)
+def count(number: int, noun: str) -> str:
+    """A number and the noun agreeing with it ("1 person", "2 people", "0 things")."""
+    return f"{number} {plural(noun, number)}"
+
+
+def indefinite_article(phrase: str) -> str:
+    """The indefinite article for a noun phrase by the first sound of its first word.
+
+    "a uniform", "an hour", "a one-eyed cat", "an MRI", "a UFO", "an x-ray", "a European".
+    """
+    grammar = load_grammar()
+    rules = grammar.articles
+    return rules.vowel if starts_with_vowel_sound(phrase, grammar) else rules.consonant
+
+
+def with_article(phrase: str) -> str:
+    """The noun phrase after its indefinite article ("a rabbit", "an owl", "an hour")."""
+    return f"{indefinite_article(phrase)} {phrase}"
+
+
+def starts_with_vowel_sound(phrase: str, grammar: Grammar | None = None) -> bool:
+    """True when the phrase's first word is said with a vowel sound first ("hour", "MRI", not "one")."""
+    rules = (grammar or load_grammar()).articles
+    words = phrase.split()
+    if not words:
+        return False
+    token = words[0].lower()
+    stripped = token.strip("\"'()[],;:!?")
+    for key in (token, stripped):
+        if key in _exceptions():
+            return not spelled_vowel_sound(key, rules)
+    # A hyphenated word the dictionary lacks is said as its parts ("one-eyed"): the first decides.
+    part = stripped.split("-")[0] or stripped
+    if part != stripped and part in _exceptions():
+        return not spelled_vowel_sound(part, rules)
+    original = words[0].strip("\"'()[],;:!?").split("-")[0]
+    if _is_acronym(original, rules):
+        return part[0] in rules.vowel_sound_letters
+    return spelled_vowel_sound(part, rules)
+
+
+def spelled_vowel_sound(word: str, rules: ArticleRules) -> bool:
+    """The first sound as the lexicon's spelling rules guess it, for a lower-case word.
+
+    ``data/article_exceptions.txt`` holds exactly the dictionary words where this guess is wrong.
+    """
+    if not word:
+        return False
+    if word[0].isdigit():
+        # Numbers are said by their groups of three digits: "an 8", "an 11", "an 18,000", "a 110".
+        digits = "".join(c for c in word if c.isdigit())
+        return digits.startswith(rules.vowel_sound_digits) or (
+            len(digits) % 3 == 2 and digits.startswith(rules.vowel_sound_teens))
+    if word.startswith(rules.consonant_sound_prefixes):
+        return False
+    if word.startswith(rules.vowel_sound_prefixes):
+        return True
+    return word[0] in rules.vowel_letters
+
+
+def _is_acronym(word: str, rules: ArticleRules) -> bool:
+    # Capitals said letter by letter ("MRI", "FBI", "UFO", "SPQR"), unless they read as a word: a vowel
+    # after a first consonant or an onset ("NASA", "SCUBA").
+    if len(word) < 2 or not word.isalpha() or not word.isupper():
+        return False
+    lower = word.lower()
+    if not any(letter in rules.vowel_letters for letter in lower):
+        return True
+    return lower[1] not in rules.vowel_letters and not lower.startswith(rules.word_onsets)
+
+
+@cache
+def _exceptions() -> frozenset[str]:
+    lines = ARTICLE_EXCEPTIONS.read_text(encoding="utf-8").splitlines()
+    return frozenset(line for line in lines if line and not line.startswith("#"))

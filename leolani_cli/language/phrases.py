@@ -79,7 +79,7 @@ def noun_phrase(tokens: list[str], context: Context, grammar: Grammar) -> NounPh
                                   resolved=antecedent)
             return NounPhrase([word])
         kind = grammar.possessive_kind(word)
-        if kind and word in ("mine", "yours", "hers", "his", "ours", "theirs"):
+        if kind and word in words["possessive_pronouns"]:
             owner = resolve_pronoun(kind, word, context) or word
             return NounPhrase([], owner=owner, possessed_pronoun=True)
     phrase = NounPhrase()

@@ -4,24 +4,21 @@ from __future__ import annotations
 
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.analysis import ASKED
-from leolani_cli.language.clauses import ClauseParser, Mode, RawTriple
+from leolani_cli.language.syntax import ClauseGrammar, Mode, RawTriple
 from leolani_cli.language.tokens import POSSESSIVE
 
-_PLACE_WH = ("where", "when")
-
-
-def wh_question(parser: ClauseParser, tokens: list[str]) -> list[RawTriple] | None:
+def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | None:
     """Parses "what do I like", "who likes me", "where is selene from"... (``?`` for the asked slot)."""
     w = parser.w
     wh = tokens[0]
     rest = tokens[1:]
     # "what day is ...", "which colour do you like": the wh phrase takes its noun
-    if wh in ("what", "which", "whose") and rest and not parser.is_aux(rest[0]) and not morph.can_be_verb(rest[0]):
+    if wh in w["wh_determiners"] and rest and not parser.is_aux(rest[0]) and not morph.can_be_verb(rest[0]):
         rest = rest[1:]
     if not rest:
         return None
-    mode = Mode.WH_PLACE if wh == "where" else Mode.WH
-    place = wh in _PLACE_WH
+    mode = Mode.WH_PLACE if wh in w["wh_location"] else Mode.WH
+    place = wh in w["wh_place"]
     first = rest[0]
     if not parser.is_aux(first):
         return parser.parse([ASKED] + rest, mode)  # "who likes me": the wh word is the subject
@@ -49,7 +46,7 @@ def wh_question(parser: ClauseParser, tokens: list[str]) -> list[RawTriple] | No
     return parser.parse(inverted[:end] + [first] + inverted[end:], mode, place_wh=place)
 
 
-def embedded_wh(parser: ClauseParser, tokens: list[str]) -> list[RawTriple] | None:
+def embedded_wh(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | None:
     """An embedded question: "(do you know) what a dog is", "(tell me) what is a dog"."""
     if len(tokens) > 1 and parser.is_aux(tokens[1]):
         return wh_question(parser, tokens)
@@ -57,12 +54,12 @@ def embedded_wh(parser: ClauseParser, tokens: list[str]) -> list[RawTriple] | No
     if not rest:
         return None
     if rest[-1] in parser.w["copulas"]:
-        mode = Mode.WH_PLACE if tokens[0] == "where" else Mode.WH
+        mode = Mode.WH_PLACE if tokens[0] in parser.w["wh_location"] else Mode.WH
         return parser.parse(rest + [ASKED], mode)
     return parser.parse(rest, Mode.WH)
 
 
-def _possessed_end(parser: ClauseParser, tokens: list[str]) -> int:
+def _possessed_end(parser: ClauseGrammar, tokens: list[str]) -> int:
     """The end of a possessed noun phrase: "your best friend | selene"."""
     i = 1
     while i < len(tokens) and (tokens[i] in parser.w["attribute_adjectives"]
@@ -74,7 +71,7 @@ def _possessed_end(parser: ClauseParser, tokens: list[str]) -> int:
     return min(i, len(tokens))
 
 
-def yes_no_question(parser: ClauseParser, tokens: list[str]) -> list[RawTriple] | None:
+def yes_no_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | None:
     """Parses "do you like cats", "is your best friend Selene", "can a bird sing a song"."""
     w = parser.w
     first, inverted = tokens[0], tokens[1:]
@@ -89,7 +86,7 @@ def yes_no_question(parser: ClauseParser, tokens: list[str]) -> list[RawTriple] 
         else:
             end = parser.copular_subject_end(inverted)
             if end is None:
-                if parser.g.possessive_kind(inverted[0]) and inverted[0] not in ("mine", "yours"):
+                if inverted[0] in w["possessive_determiners"]:
                     end = _possessed_end(parser, inverted)
                 else:
                     later = [i for i, t in enumerate(inverted) if i > 0 and (

@@ -6,11 +6,12 @@ import re
 
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.analysis import ASKED, Act, Analysis, Context, Element, TripleAnalysis
-from leolani_cli.language.clauses import ClauseParser, Mode, RawTriple
+from leolani_cli.language.clauses import ClauseParser
 from leolani_cli.language.grammar import Grammar, load_grammar
 from leolani_cli.language.perspective import Stance
 from leolani_cli.language.phrases import element
 from leolani_cli.language.questions import wh_question, yes_no_question
+from leolani_cli.language.syntax import Mode, RawTriple
 from leolani_cli.language.tokens import tokenize
 
 _TRAILING_VOCATIVE = re.compile(r",\s*(\w+)\W*$")

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import random
 from pathlib import Path
 
 import pytest
@@ -25,10 +24,3 @@ def gold_files() -> list[Path]:
     if not files:
         pytest.skip(f"the lab's gold set is not at {folder} (set LEOLANI_SHARED)")
     return files
-
-
-@pytest.fixture
-def phraser():
-    from leolani_cli.language import Phraser
-
-    return Phraser(random.Random(7), genders={"bram": "male", "lenka": "female", "selene": "female"})

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import random
-
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from leolani_cli.language import Act, Context, Phraser
+from leolani_cli.dialogue.language import NO_OBJECT, Speech
+from leolani_cli.language import Act, Context
 from leolani_cli.language.understanding import analyse
 
 BAD = ["", "   \t\n", "?!...,;", "a" * 10_000, "🙂🙂🙂", "привет как дела", "你好吗",
@@ -16,18 +15,24 @@ BAD = ["", "   \t\n", "?!...,;", "a" * 10_000, "🙂🙂🙂", "привет к�
 
 
 @pytest.mark.parametrize("text", BAD)
-def test_bad_input_is_other_and_gets_a_graceful_reply(text):
+def test_bad_input_is_other(text):
     analysis = analyse(text, Context())
     assert analysis.act is Act.OTHER
-    assert Phraser(random.Random(0)).answer(analysis, [], speaker="lenka")
 
 
 @settings(max_examples=300, deadline=None)
 @given(st.text(max_size=200))
 def test_random_text_never_breaks_the_parser_or_the_generator(text):
     analysis = analyse(text, Context(speaker="lenka", recent_people=("bram",), in_view=("cat",)))
-    reply = Phraser(random.Random(0)).answer(analysis, [], speaker="lenka")
-    assert isinstance(reply, str) and reply
+    speech = Speech()
+    for triple in analysis.triples:
+        subject = None if triple.subject.asked else triple.subject.label
+        obj = None if triple.object.asked else (triple.object.label or NO_OBJECT)
+        if subject is None and obj is None:
+            continue
+        reply = speech.say("answer_unknown", question=speech.embedded_question(
+            analysis.wh, subject, triple.predicate, obj, listener="lenka"))
+        assert isinstance(reply, str) and reply.endswith(".")
 
 
 @settings(max_examples=200, deadline=None)
@@ -44,7 +49,8 @@ def test_random_word_salad_never_breaks_the_parser(words):
 @given(st.text(min_size=0, max_size=30), st.sampled_from(["be-from", "like", "live-in", "name", "see", "bite"]),
        st.text(max_size=30), st.integers(-1, 1))
 def test_random_labels_never_break_the_claim_phrasing(subject, predicate, obj, polarity):
-    text = Phraser(random.Random(0)).claim(subject or "x", predicate, obj, speaker="lenka", polarity=polarity or 1)
+    text = Speech().claim(subject or "x", predicate, obj, listener="lenka", negative=polarity < 0,
+                          kind=lambda label: len(label) % 2 == 0, proper=lambda label: len(label) % 3 == 0)
     assert isinstance(text, str)
 
 
