@@ -1,5 +1,7 @@
 """Speed of the language layer: grammar load, parse (utterances/s) and NLG (sentences/s).
 
+NLG is `Speech`, the one English generator: claims relative to the listener, with their source.
+
 Run: .venv/bin/python bench/bench_language.py [--runs 5]
 Reads the lab's gold utterances from ../shared/benchmarks/cltl-nlu (or $LEOLANI_SHARED).
 """
@@ -8,7 +10,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import random
 import statistics
 import sys
 import time
@@ -32,7 +33,8 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=20, help="passes over the gold utterances per run")
     args = parser.parse_args()
 
-    from leolani_cli.language import Context, Phraser
+    from leolani_cli.dialogue.language import NO_OBJECT, Speech
+    from leolani_cli.language import Context
     from leolani_cli.language import morphology
     from leolani_cli.language.grammar import load_grammar
     from leolani_cli.language.understanding import understand
@@ -66,9 +68,11 @@ def main() -> None:
         understand(text, context)
     cold_rate = len(utterances) / (time.perf_counter() - start)
 
-    phraser = Phraser(random.Random(0))
-    claims = [("bram", "like", "rabbit"), ("lenka", "be-from", "the-netherlands"), ("rabbit", "bite", ""),
-              ("leolani", "see", "cat"), ("lenka's sister", "favorite-color", "blue"), ("selene", "live-in", "new york")]
+    speech = Speech(seed=0)
+    kinds = {"rabbit", "cat", "owl"}
+    names = {"bram", "lenka", "selene", "the-netherlands", "new york"}
+    claims = [("bram", "like", "rabbit"), ("lenka", "be-from", "the-netherlands"), ("rabbit", "bite", NO_OBJECT),
+              ("leolani", "see", "owl"), ("lenka's sister", "favorite-color", "blue"), ("selene", "live-in", "new york")]
     speakers = ["lenka", "bram", "selene"]
     nlg_rates = []
     for _ in range(args.runs):
@@ -77,7 +81,8 @@ def main() -> None:
         for _ in range(200):
             for speaker in speakers:
                 for s, p, o in claims:
-                    phraser.say("said_by", claim=phraser.claim(s, p, o, speaker=speaker), source="Lenka")
+                    text = speech.claim(s, p, o, listener=speaker, kind=kinds.__contains__, proper=names.__contains__)
+                    speech.say("answer_said", claim=text, source="Lenka")
                     count += 1
         nlg_rates.append(count / (time.perf_counter() - start))
 
