@@ -133,9 +133,9 @@ class ClauseParser:
                 cue, certainty = self.g.modals[word]
                 self.stance.doubt(certainty, cue)
                 i += 1
-            elif word == "no" and i + 1 < n and tokens[i + 1] == "longer":
+            elif tokens[i:i + len(self.g.phrases["negation"])] == self.g.phrases["negation"]:  # "no longer"
                 self.stance.negate()
-                i += 2
+                i += len(self.g.phrases["negation"])
             elif word in self.w["negations"]:
                 self.stance.negate()
                 i += 1
@@ -156,15 +156,15 @@ class ClauseParser:
                     return _VerbGroup("do", False, False, i + 1, word in self.w["past_auxiliaries"])
             elif word in self.w["perfect"]:
                 j = self._next_content(tokens, i + 1)
-                if j < n and tokens[j] == "to" and j + 1 < n and morph.can_be_verb(tokens[j + 1]):
+                if j < n and tokens[j] in self.w["infinitive_markers"] and j + 1 < n and morph.can_be_verb(tokens[j + 1]):
                     self._semi_modal(word)
                     i = j + 1
-                elif j < n and (tokens[j] == "been" or morph.is_participle(tokens[j])):
+                elif j < n and morph.is_participle(tokens[j]):
                     past = True
                     i += 1
-                elif j < n and tokens[j] == "got" and j + 1 < n and tokens[j + 1] == "to":
-                    self._semi_modal("got")
-                    i = j + 2
+                elif j < n and tokens[j:j + len(self.g.phrases["obligation"])] == self.g.phrases["obligation"]:
+                    self._semi_modal(tokens[j])  # "have got to": a must
+                    i = j + len(self.g.phrases["obligation"])
                 else:
                     return _VerbGroup("have", False, False, i + 1, word in self.w["past_auxiliaries"])
             elif word in self.w["copulas"]:
@@ -172,7 +172,7 @@ class ClauseParser:
                 past = past or word in self.w["past_auxiliaries"]
                 i += 1
             elif copula:
-                if word == "going" and i + 2 < n and tokens[i + 1] == "to" and morph.can_be_verb(tokens[i + 2]) \
+                if tokens[i:i + 2] == self.g.phrases["future"] and i + 2 < n and morph.can_be_verb(tokens[i + 2]) \
                         and morph.verb_form(tokens[i + 2]) == "base" and not self.is_determiner(tokens[i + 2]) \
                         and tokens[i + 2] not in self.g.verb_classes["bare_place_nouns"] and morph.is_known(tokens[i + 2]) \
                         and "NOUN" not in morph.lemmas(tokens[i + 2]):
@@ -206,7 +206,7 @@ class ClauseParser:
         lemma = morph.verb_lemma(word)
         past = past or morph.verb_form(word) == "past" and word != lemma
         # "I want to go home": the wanting is a cue, going is the content
-        if lemma in self.g.modal_verbs and i + 2 < len(tokens) and tokens[i + 1] == "to" \
+        if lemma in self.g.modal_verbs and i + 2 < len(tokens) and tokens[i + 1] in self.w["infinitive_markers"] \
                 and morph.can_be_verb(tokens[i + 2]) and not self.is_determiner(tokens[i + 2]):
             self._semi_modal(lemma)
             inner = self.verb_group(tokens[i + 2:])
@@ -252,9 +252,9 @@ class ClauseParser:
         return [noun_phrase(tokens, self.context, self.g)]
 
     def _objects(self, tokens: list[str]) -> list[NounPhrase]:
-        if any(t in self.w["either"] for t in tokens) and "or" in tokens:
+        if any(t in self.w["either"] for t in tokens) and any(t in self.w["disjunctions"] for t in tokens):
             self.stance.doubt(0.5, "either")
-        if tokens and (morph.is_gerund(tokens[0]) or tokens[0] == "to"):
+        if tokens and (morph.is_gerund(tokens[0]) or tokens[0] in self.w["infinitive_markers"]):
             return [noun_phrase(tokens, self.context, self.g)]
         return self._coordinated(tokens)
 
@@ -337,9 +337,10 @@ class ClauseParser:
         if place_wh:
             complement = [t for t in complement if t not in self.w["time_adverbs"]]
         predicate = lemma
-        if complement and complement[0] == "from" and lemma in self.g.verb_classes["origin"] and not group.past:
+        if complement and complement[0] in self.w["origin_prepositions"] and lemma in self.g.verb_classes["origin"] \
+                and not group.past:
             predicate, complement = "be-from", complement[1:]
-        elif (complement and complement[0] == "to" and len(complement) > 1 and lemma not in self.g.verb_classes["to_noun_phrase"]
+        elif (complement and complement[0] in self.w["infinitive_markers"] and len(complement) > 1 and lemma not in self.g.verb_classes["to_noun_phrase"]
               and morph.can_be_verb(complement[1]) and not self.is_determiner(complement[1])
               and not self.is_pronoun(complement[1])):
             pass  # "like to talk": the infinitive is the object
@@ -349,9 +350,9 @@ class ClauseParser:
             if mode is not Mode.STATEMENT:
                 filler = [ASKED]
             elif lemma in self.g.verb_classes["implicit_thing"] and "-" not in predicate:
-                filler = ["something"]
+                filler = [self.g.implicit_objects["thing"]]
             elif lemma in self.g.verb_classes["implicit_place"] and "-" not in predicate:
-                filler = ["somewhere"]
+                filler = [self.g.implicit_objects["place"]]
             else:
                 filler = []
             objects = [NounPhrase(filler)]

@@ -108,6 +108,8 @@ class Grammar:
     articles: ArticleRules
     plurals: dict[str, str]
     gender_pronouns: dict[str, tuple[str, str]]  # gender: (subject, object)
+    phrases: dict[str, list[str]]  # word sequences with a grammatical job ("no longer")
+    implicit_objects: dict[str, str]  # the understood object of eat, go... ("something")
     noise_symbols: frozenset[str] = frozenset()
 
     def pronoun_kind(self, word: str) -> str | None:
@@ -339,6 +341,16 @@ def _gender_pronouns(path: Path, text: str, table: object) -> dict[str, tuple[st
     return out
 
 
+def _string_table(path: Path, text: str, data: dict, section: str, needed: tuple[str, ...]) -> dict[str, str]:
+    table = data.get(section)
+    if not isinstance(table, dict) or not all(isinstance(v, str) and v.strip() for v in table.values()):
+        raise GrammarError(path, _line_of(text, f"[{section}]"), section, "must be a table of non-empty strings")
+    for key in needed:
+        if key not in table:
+            raise GrammarError(path, _line_of(text, f"[{section}]"), f"{section}.{key}", "missing")
+    return dict(table)
+
+
 def check_topics(handled: Collection[str], grammar: Grammar | None = None) -> None:
     """Checks that the dialogue answers every topic the grammar can produce.
 
@@ -377,7 +389,8 @@ def load_grammar(directory: Path | None = None) -> Grammar:
                    "prepositions", "wh_words", "keep_forms", "relational_nouns", "attribute_adjectives",
                    "complementisers", "either", "possessive_pronouns", "possessive_determiners",
                    "object_pronouns", "plural_agreement", "wh_determiners", "wh_place", "wh_location", "past_auxiliaries",
-                   "name_particles"):
+                   "name_particles", "infinitive_markers", "origin_prepositions", "disjunctions", "manner_wh",
+                   "quantity_words", "anaphoric_places"):
         if needed not in words:
             raise GrammarError(path, _line_of(text, "[words]"), f"words.{needed}", "missing")
     verbs = lex["verbs"]
@@ -424,5 +437,8 @@ def load_grammar(directory: Path | None = None) -> Grammar:
         articles=_load_articles(path, text, lex.get("articles")),
         plurals=dict(plurals),
         gender_pronouns=_gender_pronouns(path, text, lex.get("pronouns_by_gender")),
+        phrases={k: v.split() for k, v in _string_table(path, text, lex, "phrases",
+                                                         ("negation", "negation_word", "future", "obligation")).items()},
+        implicit_objects=_string_table(path, text, lex, "implicit_objects", ("thing", "place")),
         noise_symbols=_strings(path, text, lex.get("noise", {"symbols": []}), "symbols", "noise"),
     )

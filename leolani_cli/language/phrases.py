@@ -40,7 +40,7 @@ class NounPhrase:
         return self.words[-1] if self.words else ""
 
 
-def resolve_pronoun(kind: str, word: str, context: Context) -> str | None:
+def resolve_pronoun(kind: str, word: str, context: Context, grammar: Grammar) -> str | None:
     """The antecedent of a pronoun from the context, or None."""
     if kind == "speaker":
         return context.speaker
@@ -57,7 +57,7 @@ def resolve_pronoun(kind: str, word: str, context: Context) -> str | None:
         things = list(context.recent_entities) + list(context.in_view)
         return things[-1] if things else None
     if kind == "place":
-        return context.recent_entities[-1] if context.recent_entities and word == "there" else None
+        return context.recent_entities[-1] if context.recent_entities and word in grammar.words["anaphoric_places"] else None
     return None
 
 
@@ -73,21 +73,21 @@ def noun_phrase(tokens: list[str], context: Context, grammar: Grammar) -> NounPh
         word = tokens[0]
         kind = grammar.pronoun_kind(word)
         if kind:
-            antecedent = resolve_pronoun(kind, word, context)
+            antecedent = resolve_pronoun(kind, word, context, grammar)
             if antecedent:
                 return NounPhrase([antecedent], person=kind in ("speaker", "robot", "male", "female"),
                                   resolved=antecedent)
             return NounPhrase([word])
         kind = grammar.possessive_kind(word)
         if kind and word in words["possessive_pronouns"]:
-            owner = resolve_pronoun(kind, word, context) or word
+            owner = resolve_pronoun(kind, word, context, grammar) or word
             return NounPhrase([], owner=owner, possessed_pronoun=True)
     phrase = NounPhrase()
     start = 0
     first = tokens[0]
     kind = grammar.possessive_kind(first)
     if kind and len(tokens) > 1:
-        phrase.owner = resolve_pronoun(kind, first, context) or first
+        phrase.owner = resolve_pronoun(kind, first, context, grammar) or first
         start = 1
     elif first in words["drop_articles"] and len(tokens) > 1:
         start = 1

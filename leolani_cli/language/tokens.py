@@ -28,7 +28,7 @@ def tokenize(text: str, grammar: Grammar) -> tuple[list[str], set[str]]:
         if word in grammar.contractions:
             tokens.extend(grammar.contractions[word].split())
         elif word.endswith("n't") and len(word) > 3:
-            tokens.extend((word[:-3], "not"))
+            tokens.extend((word[:-3], *grammar.phrases["negation_word"]))
         elif word.endswith("'s") and len(word) > 2:
             tokens.extend((word[:-2], POSSESSIVE))
         elif word.endswith("s'") and len(word) > 2:

@@ -69,7 +69,7 @@ def _strip_openers(tokens: list[str], grammar: Grammar, context: Context, stance
                                and tokens[0] not in grammar.pronouns.get("speaker", ())):
         if tokens[0] in grammar.emotions:
             stance.emotion = grammar.emotions[tokens[0]]
-        if tokens[0] == "no" and tokens[1] == "longer":
+        if tokens[:len(grammar.phrases["negation"])] == grammar.phrases["negation"]:
             break
         tokens = tokens[1:]
     while len(tokens) > 1 and tokens[0] in grammar.certainty_adverbs:
@@ -91,8 +91,8 @@ def _repair(tokens: list[str], grammar: Grammar) -> list[str]:
     robot_possessives = grammar.possessives.get("robot", frozenset())
     out: list[str] = []
     for token in tokens:
-        if token == "longer" and out and out[-1] == "no":
-            out[-1] = "not"  # "no longer": a negation
+        if out[-1:] + [token] == grammar.phrases["negation"]:
+            out[-1] = grammar.phrases["negation_word"][0]  # "no longer": a negation
         else:
             out.append(token)
     for i, token in enumerate(out):
@@ -145,7 +145,7 @@ def analyse(text: str, context: Context) -> Analysis:
     parser = ClauseParser(grammar, context, stance)
     first = tokens[0]
     wh = None
-    if first == "how" and not (len(tokens) > 2 and tokens[1] in ("many", "much")):
+    if first in grammar.words["manner_wh"] and not (len(tokens) > 2 and tokens[1] in grammar.words["quantity_words"]):
         raw = None  # "how old are you", "how are you": no triple in the lab's convention
         parsed_act = Act.WH_QUESTION
     elif first in grammar.words["wh_words"]:
