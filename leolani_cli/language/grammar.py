@@ -333,7 +333,7 @@ def _gender_pronouns(path: Path, text: str, table: object) -> dict[str, tuple[st
     out = {}
     for gender, forms in (table or {}).items() if isinstance(table, dict) else ():
         if not isinstance(forms, dict) or not all(isinstance(forms.get(k), str) for k in ("subject", "object")):
-            raise GrammarError(path, _line_of(text, gender), f"pronouns_by_gender.{gender}",
+            raise GrammarError(path, _line_of(text, f"{gender} = {{"), f"pronouns_by_gender.{gender}",
                                "needs subject and object (strings)")
         out[gender] = (forms["subject"], forms["object"])
     if not out:

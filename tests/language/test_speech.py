@@ -172,3 +172,19 @@ def test_every_template_renders_with_its_slots(speech):
         slots = {p: 2 for p in template.params}
         text = speech.say(name, **slots)
         assert "{" not in text and text.strip()
+
+
+def test_a_chat_says_articles_by_sound(tmp_path):
+    # Through the product: what the robot saw, shared and listed, with the article English wants.
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    leolani = str(Path(sys.executable).with_name("leolani"))
+    lines = "@friend Lenka\n[Lenka arrives]\n[sees owl]\n[sees uniform]\nLenka: What did you see?\n"
+    done = subprocess.run([leolani, "chat", "--brain", str(tmp_path / "brain")], input=lines,
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    said = done.stdout.splitlines()
+    assert "L: Guess what? I just saw an owl!" in said
+    assert said[-1] == "L: I saw a uniform."
