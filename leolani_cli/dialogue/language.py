@@ -94,6 +94,8 @@ class _Forms(string.Formatter):
     def format_field(self, value: Any, format_spec: str) -> str:
         if format_spec == "a":
             return with_article(str(value))
+        if format_spec == "plural":
+            return plural(str(value).replace("-", " "))
         kind, _, word = format_spec.partition(" ")
         if kind == "count":
             return morphology.count(int(value), word)

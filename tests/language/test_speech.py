@@ -112,6 +112,7 @@ def test_articles_in_templates_go_by_sound(speech):
     assert speech.say("have_seen", label="uniform") == "Yes I have seen a uniform."
     assert speech.say("never_seen", label="hour glass") == "No I have never seen an hour glass."
     assert with_article("teddy-bear") == "a teddy bear"
+    assert speech.say("saw_nothing", kind="animal") == "I have not seen any animals yet."
     assert speech.say("saw_list", things=join_names([with_article(x) for x in ("uniform", "owl", "cat")])) == \
         "I saw a uniform, an owl and a cat."
 
@@ -188,3 +189,9 @@ def test_a_chat_says_articles_by_sound(tmp_path):
     said = done.stdout.splitlines()
     assert "L: Guess what? I just saw an owl!" in said
     assert said[-1] == "L: I saw a uniform."
+
+
+def test_why_reasons_are_templates_with_articles_by_sound(speech):
+    assert speech.say("why_camera_saw", label="owl") == "the camera saw an owl"
+    assert speech.say("why_recognised_face", name="Bram") == "recognised Bram's face"
+    assert speech.say("why_stance", name="Lenka", other="Selene") == "Lenka took a stance on Selene's claim"
