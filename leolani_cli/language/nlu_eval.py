@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from leolani_cli.language.analysis import Analysis, Context
+from leolani_cli.language.understanding import understand
 
 
 class GoldFormatError(ValueError):
@@ -133,8 +134,6 @@ def _perspective_ok(item: GoldItem, analysis: Analysis) -> bool:
 
 def score_file(path: Path, context: Context) -> FileScore:
     """Scores the understanding on one gold file."""
-    from leolani_cli.language.understanding import understand
-
     score = FileScore(path.name)
     for item in read_gold(path):
         analysis = understand(item.utterance, context)
