@@ -159,7 +159,8 @@ class Speech:
         """The text with its first word in lower case, to go inside a sentence.
 
         "You like cats" -> "you like cats", "Rabbits bite" -> "rabbits bite"; the robot's "I" and
-        names (``proper`` of the first word, or of the words up to the verb) keep their capitals.
+        names (``proper`` of the first word, or of the first two to four words: "New York") keep
+        their capitals.
         """
         first = text.split(" ", 1)[0]
         if not first or first == self._words["robot_subject"] or proper(first):
