@@ -6,7 +6,6 @@ slot as the placeholder ``?``. The rules read their word classes from `grammars/
 
 from __future__ import annotations
 
-import enum
 from dataclasses import dataclass
 
 from leolani_cli.language import morphology as morph
@@ -14,23 +13,9 @@ from leolani_cli.language.analysis import ASKED, Context
 from leolani_cli.language.grammar import Grammar
 from leolani_cli.language.perspective import Stance
 from leolani_cli.language.phrases import NounPhrase, noun_phrase
+from leolani_cli.language.questions import embedded_wh
+from leolani_cli.language.syntax import Mode, RawTriple
 from leolani_cli.language.tokens import POSSESSIVE
-
-
-class Mode(enum.Enum):
-    """How a clause is read: as a statement, or as a question of some kind."""
-
-    STATEMENT = "statement"
-    YES_NO = "yes-no"  # copular yes/no questions put the possessed attribute first
-    WH = "wh"
-    WH_PLACE = "wh-place"  # "where": the attribute stays with its owner ("lenka-friend be ?")
-
-
-@dataclass
-class RawTriple:
-    subject: NounPhrase
-    predicate: str
-    object: NounPhrase
 
 
 @dataclass
@@ -60,8 +45,7 @@ class ClauseParser:
         return kind is not None and kind not in ("demonstrative", "place")
 
     def is_determiner(self, word: str) -> bool:
-        return word in self.w["determiners"] or (
-            self.g.possessive_kind(word) is not None and word not in ("mine", "yours", "hers", "ours", "theirs"))
+        return word in self.w["determiners"] or word in self.w["possessive_determiners"]
 
     def _noun_like(self, word: str) -> bool:
         return (word == ASKED or self.is_pronoun(word) or morph.can_be_noun(word)
@@ -71,7 +55,7 @@ class ClauseParser:
         if any(t in self.w["conjunctions"] for t in tokens):
             return True
         head = tokens[-1]
-        if head in ("i", "you", "we", "they", "these", "those"):
+        if head in self.w["plural_agreement"]:
             return True
         return morph.is_plural_noun(head)
 
@@ -149,9 +133,9 @@ class ClauseParser:
                 cue, certainty = self.g.modals[word]
                 self.stance.doubt(certainty, cue)
                 i += 1
-            elif word == "no" and i + 1 < n and tokens[i + 1] == "longer":
+            elif tokens[i:i + len(self.g.phrases["negation"])] == self.g.phrases["negation"]:  # "no longer"
                 self.stance.negate()
-                i += 2
+                i += len(self.g.phrases["negation"])
             elif word in self.w["negations"]:
                 self.stance.negate()
                 i += 1
@@ -166,29 +150,29 @@ class ClauseParser:
             elif word in self.w["do_support"]:
                 j = self._next_content(tokens, i + 1)
                 if j < n and morph.can_be_verb(tokens[j]) and morph.verb_lemma(tokens[j]) == tokens[j]:
-                    past = past or word == "did"
+                    past = past or word in self.w["past_auxiliaries"]
                     i += 1
                 else:
-                    return _VerbGroup("do", False, False, i + 1, word == "did")
+                    return _VerbGroup("do", False, False, i + 1, word in self.w["past_auxiliaries"])
             elif word in self.w["perfect"]:
                 j = self._next_content(tokens, i + 1)
-                if j < n and tokens[j] == "to" and j + 1 < n and morph.can_be_verb(tokens[j + 1]):
+                if j < n and tokens[j] in self.w["infinitive_markers"] and j + 1 < n and morph.can_be_verb(tokens[j + 1]):
                     self._semi_modal(word)
                     i = j + 1
-                elif j < n and (tokens[j] == "been" or morph.is_participle(tokens[j])):
+                elif j < n and morph.is_participle(tokens[j]):
                     past = True
                     i += 1
-                elif j < n and tokens[j] == "got" and j + 1 < n and tokens[j + 1] == "to":
-                    self._semi_modal("got")
-                    i = j + 2
+                elif j < n and tokens[j:j + len(self.g.phrases["obligation"])] == self.g.phrases["obligation"]:
+                    self._semi_modal(tokens[j])  # "have got to": a must
+                    i = j + len(self.g.phrases["obligation"])
                 else:
-                    return _VerbGroup("have", False, False, i + 1, word == "had")
+                    return _VerbGroup("have", False, False, i + 1, word in self.w["past_auxiliaries"])
             elif word in self.w["copulas"]:
                 copula = True
-                past = past or word in ("was", "were")
+                past = past or word in self.w["past_auxiliaries"]
                 i += 1
             elif copula:
-                if word == "going" and i + 2 < n and tokens[i + 1] == "to" and morph.can_be_verb(tokens[i + 2]) \
+                if tokens[i:i + 2] == self.g.phrases["future"] and i + 2 < n and morph.can_be_verb(tokens[i + 2]) \
                         and morph.verb_form(tokens[i + 2]) == "base" and not self.is_determiner(tokens[i + 2]) \
                         and tokens[i + 2] not in self.g.verb_classes["bare_place_nouns"] and morph.is_known(tokens[i + 2]) \
                         and "NOUN" not in morph.lemmas(tokens[i + 2]):
@@ -222,7 +206,7 @@ class ClauseParser:
         lemma = morph.verb_lemma(word)
         past = past or morph.verb_form(word) == "past" and word != lemma
         # "I want to go home": the wanting is a cue, going is the content
-        if lemma in self.g.modal_verbs and i + 2 < len(tokens) and tokens[i + 1] == "to" \
+        if lemma in self.g.modal_verbs and i + 2 < len(tokens) and tokens[i + 1] in self.w["infinitive_markers"] \
                 and morph.can_be_verb(tokens[i + 2]) and not self.is_determiner(tokens[i + 2]):
             self._semi_modal(lemma)
             inner = self.verb_group(tokens[i + 2:])
@@ -268,9 +252,9 @@ class ClauseParser:
         return [noun_phrase(tokens, self.context, self.g)]
 
     def _objects(self, tokens: list[str]) -> list[NounPhrase]:
-        if any(t in self.w["either"] for t in tokens) and "or" in tokens:
+        if any(t in self.w["either"] for t in tokens) and any(t in self.w["disjunctions"] for t in tokens):
             self.stance.doubt(0.5, "either")
-        if tokens and (morph.is_gerund(tokens[0]) or tokens[0] == "to"):
+        if tokens and (morph.is_gerund(tokens[0]) or tokens[0] in self.w["infinitive_markers"]):
             return [noun_phrase(tokens, self.context, self.g)]
         return self._coordinated(tokens)
 
@@ -353,9 +337,10 @@ class ClauseParser:
         if place_wh:
             complement = [t for t in complement if t not in self.w["time_adverbs"]]
         predicate = lemma
-        if complement and complement[0] == "from" and lemma in self.g.verb_classes["origin"] and not group.past:
+        if complement and complement[0] in self.w["origin_prepositions"] and lemma in self.g.verb_classes["origin"] \
+                and not group.past:
             predicate, complement = "be-from", complement[1:]
-        elif (complement and complement[0] == "to" and len(complement) > 1 and lemma not in self.g.verb_classes["to_noun_phrase"]
+        elif (complement and complement[0] in self.w["infinitive_markers"] and len(complement) > 1 and lemma not in self.g.verb_classes["to_noun_phrase"]
               and morph.can_be_verb(complement[1]) and not self.is_determiner(complement[1])
               and not self.is_pronoun(complement[1])):
             pass  # "like to talk": the infinitive is the object
@@ -365,9 +350,9 @@ class ClauseParser:
             if mode is not Mode.STATEMENT:
                 filler = [ASKED]
             elif lemma in self.g.verb_classes["implicit_thing"] and "-" not in predicate:
-                filler = ["something"]
+                filler = [self.g.implicit_objects["thing"]]
             elif lemma in self.g.verb_classes["implicit_place"] and "-" not in predicate:
-                filler = ["somewhere"]
+                filler = [self.g.implicit_objects["place"]]
             else:
                 filler = []
             objects = [NounPhrase(filler)]
@@ -375,7 +360,7 @@ class ClauseParser:
             objects = self._objects(complement)
         for obj in objects:
             for word in obj.words:
-                if word in ("favorite", "favourite"):
+                if word in self.w["attribute_adjectives"]:  # "my favorite food": the speaker likes it
                     self._feel(word)
         return [RawTriple(s, predicate, o) for s in subjects for o in objects]
 
@@ -383,13 +368,11 @@ class ClauseParser:
         if not complement:
             return None
         inner = complement
-        if inner[0] in ("me", "us", "him", "her", "them") and len(inner) > 1:
+        if inner[0] in self.w["object_pronouns"] and len(inner) > 1:
             inner = inner[1:]
         if inner[0] in self.w["complementisers"] and len(inner) > 1:
             return self.parse(inner[1:], mode)
         if inner[0] in self.w["wh_words"]:
-            from leolani_cli.language.questions import embedded_wh
-
             return embedded_wh(self, inner)
         if self.find_verb(inner) is not None and not (len(inner) <= 2 and not morph.can_be_verb(inner[-1])):
             return self.parse(inner, mode)
