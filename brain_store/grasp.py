@@ -12,12 +12,13 @@ Graphs:
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable
 from datetime import datetime
 
 from pyoxigraph import Literal, NamedNode, Quad
 
-from brain_store.model import Entity, Perspective
+from brain_store.model import Certainty, Emotion, Entity, Perspective, Polarity, Sentiment
 from brain_store.namespaces import (
     CLAIMS_GRAPH,
     GAF,
@@ -150,6 +151,35 @@ def perspective_values(perspective: Perspective) -> list[NamedNode]:
     if perspective.emotion is not None:
         values.append(NamedNode(GRASPE + perspective.emotion.value))
     return values
+
+
+# Each attribution value IRI and the perspective field it sets (certainty, polarity, sentiment or
+# emotion): folding is a dictionary lookup per value, which answers do thousands of times.
+_PERSPECTIVE_VALUES: dict[str, tuple[int, object]] = {
+    **{GRASPF + m.name: (0, m) for m in Certainty},
+    **{GRASPF + m.name: (1, m) for m in Polarity},
+    **{GRASPS + m.name: (2, m) for m in Sentiment},
+    **{GRASPE + m.name: (3, m) for m in Emotion},
+}
+
+
+def perspective_of(values: Iterable[str]) -> Perspective:
+    """The perspective an attribution's values (IRIs) give: the inverse of `perspective_values`.
+
+    A field that no value sets keeps its default; values of other vocabularies are ignored.
+    """
+    return _perspective_of(frozenset(values))
+
+
+@functools.lru_cache(maxsize=1024)
+def _perspective_of(values: frozenset[str]) -> Perspective:
+    # A few dozen combinations of values recur across every answer; Perspective is frozen.
+    fields: list = [Certainty.CERTAIN, Polarity.POSITIVE, Sentiment.NEUTRAL, None]
+    for v in values:
+        known = _PERSPECTIVE_VALUES.get(v)
+        if known is not None:
+            fields[known[0]] = known[1]
+    return Perspective(*fields)
 
 
 def instance_quads(iri: NamedNode, label: str, classes: Iterable[str]) -> list[Quad]:

@@ -1,0 +1,62 @@
+"""The people the robot knows: its friends, and the chats it had with them."""
+
+from __future__ import annotations
+
+from collections import defaultdict
+
+from brain_store import grasp, queries, reading
+from brain_store.backends import Backend
+from brain_store.labels import label_text
+
+
+def last_chat(backend: Backend) -> int:
+    """The number of the last chat (0 before the first).
+
+    Chats are numbered 1, 2, 3, ... so the first missing number is found by galloping and
+    bisection, in O(log n) lookups rather than a count of every chat (140,000 of them in a
+    1M-claim brain).
+    """
+
+    def exists(n: int) -> bool:
+        return backend.ask(queries.IS_CHAT, {"c": grasp.chat_iri(n)})
+
+    if not exists(1):
+        return 0
+    low, high = 1, 2
+    while exists(high):
+        low, high = high, high * 2
+    while high - low > 1:  # exists(low) and not exists(high)
+        middle = (low + high) // 2
+        if exists(middle):
+            low = middle
+        else:
+            high = middle
+    return low
+
+
+def chats_per_partner(backend: Backend) -> dict[str, int]:
+    """How many chats the robot had with each person, by the person's name."""
+    rows = backend.select(queries.CHAT_PARTNERS)
+    labels = reading.labels_of(backend, (r["f"] for r in rows))
+    counts: dict[str, int] = defaultdict(int)
+    for row in rows:
+        counts[label_text(row["f"], labels.get(row["f"].value))] += int(row["n"].value)
+    return dict(counts)
+
+
+def chat_count(backend: Backend, name: str) -> int:
+    """How many chats the robot had with this person."""
+    rows = backend.select(queries.CHATS_WITH, {"f": grasp.friend_iri(name)})
+    return int(rows[0]["n"].value) if rows else 0
+
+
+def is_friend(backend: Backend, name: str) -> bool:
+    """Whether the robot knows this person as a friend."""
+    # Friend IRIs are slugs of case-folded names: one lookup, however many friends there are.
+    return backend.ask(queries.IS_FRIEND, {"f": grasp.friend_iri(name)})
+
+
+def friends(backend: Backend) -> list[str]:
+    """The names of the robot's friends, in alphabetical order whatever their case."""
+    rows = backend.select(queries.FRIENDS)
+    return sorted({label_text(r["f"], r.get("l")) for r in rows}, key=str.casefold)

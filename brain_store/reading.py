@@ -1,0 +1,242 @@
+"""Reading the brain: claims, their mentions and the labels that show them.
+
+Mentions are read from the mention digests (one lookup per claim, see `brain_store.digests`) when
+the brain is its store's sole writer, else from the GRaSP graphs; both readings give equal values.
+Labels are looked up once for all the rows of an answer and shown by the one rule of
+`brain_store.labels`.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Iterable
+from datetime import datetime
+
+from pyoxigraph import Literal, NamedNode
+
+from brain_store import grasp, queries
+from brain_store.backends import Backend
+from brain_store.backends.base import Row
+from brain_store.digests import Digest, read_digest
+from brain_store.labels import label_text, shown_labels
+from brain_store.model import ClaimAnswer, MentionInfo, Perspective
+from brain_store.namespaces import LI, N2MU, local_name
+from brain_store.ontology import Ontology
+
+# Bound values per query: a VALUES clause of thousands of terms plans worse than a few of 500.
+BATCH = 500
+
+
+def time_of(term: Literal | None) -> datetime | None:
+    """The time a timestamp literal holds, or None (none given, or not a time)."""
+    if term is None:
+        return None
+    try:
+        return datetime.fromisoformat(term.value)
+    except ValueError:
+        return None
+
+
+def chat_number(chat: NamedNode | None) -> int | None:
+    """The number of a chat from its IRI (``leolaniTalk:chat12`` is 12), or None."""
+    if chat is None or "chat" not in chat.value:
+        return None
+    tail = chat.value.rsplit("chat", 1)[-1]
+    return int(tail) if tail.isdigit() else None
+
+
+def oldest_first(mentions: Iterable[MentionInfo]) -> list[MentionInfo]:
+    """Mentions by time (those without one first), then by IRI: every store gives this order."""
+    return sorted(mentions, key=lambda mi: (mi.time or datetime.min, mi.mention))
+
+
+def by_first_mention(answers: list[ClaimAnswer]) -> list[ClaimAnswer]:
+    """Answers in the order their claims were first mentioned (each has its mentions oldest first)."""
+    return sorted(answers, key=lambda a: (a.mentions[0].time or datetime.min, a.claim))
+
+
+def by_mention(rows: Iterable[Row]) -> list[tuple[Row, Perspective]]:
+    """Rows of mentions with their attribution values (one row per value in ``?val``, or all of
+    them space-separated in ``?vals``), folded into one row and its perspective per mention."""
+    grouped: dict[str, tuple[Row, set[str]]] = {}
+    for row in rows:
+        _, values = grouped.setdefault(row["m"].value, (row, set()))
+        if "vals" in row:
+            values.update(row["vals"].value.split())
+        else:
+            values.add(row["val"].value)
+    return [(row, grasp.perspective_of(values)) for row, values in grouped.values()]
+
+
+def fold_mentions(rows: Iterable[Row]) -> list[MentionInfo]:
+    """Rows of MENTIONS_OF_CLAIM (with ``srcl``, the source's label) into one MentionInfo per
+    mention, oldest first."""
+    mentions = []
+    for row, perspective in by_mention(rows):
+        src = row["src"]
+        mentions.append(
+            MentionInfo(
+                mention=row["m"].value,
+                source=label_text(src, row.get("srcl")),
+                source_kind="sensor" if src.value.startswith(LI) else "person",
+                time=time_of(row.get("time")),
+                perspective=perspective,
+                utterance=row["text"].value if "text" in row else None,
+                confidence=float(row["conf"].value) if "conf" in row else None,
+                chat=chat_number(row.get("chat")),
+            )
+        )
+    return oldest_first(mentions)
+
+
+def labels_of(backend: Backend, terms: Iterable[object], known: dict[str, Literal] | None = None) -> dict[str, Literal]:
+    """The label shown for each of these IRIs that has one (looked up once each).
+
+    Args:
+        backend: the store to read.
+        terms: the terms to label; literals and blank nodes are skipped.
+        known: labels already looked up, kept and not looked up again.
+    """
+    found = dict(known or {})
+    wanted = list({t.value: t for t in terms if isinstance(t, NamedNode) and t.value not in found}.values())
+    for batch in range(0, len(wanted), BATCH):
+        rows = backend.select(queries.LABELS, {"e": wanted[batch:batch + BATCH]})
+        found.update(shown_labels((row["e"].value, row["l"]) for row in rows))
+    return found
+
+
+def mention_rows(backend: Backend, claims: list[NamedNode], labels: dict[str, Literal] | None = None) -> list[Row]:
+    """MENTIONS_OF_CLAIM rows of these claims, each with its source's label (``srcl``) if known."""
+    rows: list[Row] = []
+    for batch in range(0, len(claims), BATCH):
+        rows += backend.select(queries.MENTIONS_OF_CLAIM, {"claim": claims[batch:batch + BATCH]})
+    labels = labels_of(backend, [r["src"] for r in rows], labels)
+    for row in rows:
+        if row["src"].value in labels:
+            row["srcl"] = labels[row["src"].value]
+    return rows
+
+
+def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Literal] | None = None) -> dict[str, list[MentionInfo]]:
+    """Every mention of each of these claims, oldest first, by claim IRI.
+
+    A brain that is its store's sole writer reads the mention digests (one lookup per claim);
+    claims without digests, and every claim on a shared store, are read from the GRaSP graphs.
+
+    Args:
+        backend: the store to read.
+        claims: the claims' IRIs.
+        labels: labels already looked up (the sources' are looked up only when missing).
+    """
+    found: dict[str, dict[str, MentionInfo]] = defaultdict(dict)
+    rest = claims
+    if backend.sole_writer:
+        for row in backend.select(queries.DIGESTS_OF_CLAIM, {"claim": claims}):
+            read = read_digest(row["d"].value, grasp.perspective_of)
+            if read is not None and read.claim == row["claim"].value:
+                found[read.claim].setdefault(read.mention.mention, read.mention)
+        rest = [c for c in claims if c.value not in found]
+    if rest:
+        by_claim: dict[str, list[Row]] = defaultdict(list)
+        for row in mention_rows(backend, rest, labels):
+            by_claim[row["claim"].value].append(row)
+        for claim, claim_rows in by_claim.items():
+            for info in fold_mentions(claim_rows):
+                found[claim].setdefault(info.mention, info)
+    return {claim: oldest_first(infos.values()) for claim, infos in found.items()}
+
+
+def answer(backend: Backend, subject: str | None, predicate: str | None, obj: str | None) -> list[ClaimAnswer]:
+    """Every claim matching the pattern (None is unknown), each with every mention of it."""
+    bindings = {}
+    if subject is not None:
+        bindings["s"] = grasp.entity_iri(subject)
+    if predicate is not None:
+        bindings["p"] = grasp.predicate_iri(predicate)
+    if obj is not None:
+        bindings["o"] = grasp.entity_iri(obj)
+    # Everything about a subject is one lookup in its digests; with the predicate known too,
+    # the claim index finds the one or two claims faster than reading all the subject's.
+    if subject is not None and predicate is None and backend.sole_writer:
+        about = answers_about(backend, bindings["s"], bindings.get("o"))
+        if about is not None:
+            return about
+    return answers(backend, backend.select(queries.MATCHING_CLAIMS, bindings))
+
+
+def answers_about(backend: Backend, s: NamedNode, o: NamedNode | None = None) -> list[ClaimAnswer] | None:
+    """Claims about one subject (with this object, when given) read from its digests, in one
+    lookup for all of them; None when the subject has none to read (data that came without)."""
+    rows = backend.select(queries.DIGESTS_ABOUT, {"s": s})
+    if not rows:
+        return None
+    claims: dict[str, tuple[Digest, dict[str, MentionInfo]]] = {}
+    for row in rows:
+        digest = read_digest(row["d"].value, grasp.perspective_of)
+        if digest is None:
+            return None
+        if o is not None and digest.object_term() != o:
+            continue
+        _, infos = claims.setdefault(digest.claim, (digest, {}))
+        infos.setdefault(digest.mention.mention, digest.mention)
+    found = [
+        ClaimAnswer(
+            claim=c,
+            subject=digest.subject_label if digest.subject_label is not None else label_text(s, None),
+            predicate=local_name(digest.predicate),
+            object=digest.object_label if digest.object_label is not None else label_text(digest.object_term(), None),
+            mentions=tuple(oldest_first(infos.values())),
+        )
+        for c, (digest, infos) in claims.items()
+    ]
+    return by_first_mention(found)
+
+
+def answers(backend: Backend, claims: list[Row]) -> list[ClaimAnswer]:
+    """Claim rows (``?claim ?s ?p ?o``) as answers, each with every mention of the claim."""
+    if not claims:
+        return []
+    heads = {r["claim"].value: r for r in claims}
+    labels = labels_of(backend, (t for r in heads.values() for t in (r["s"], r["o"])))
+    found = mentions(backend, [r["claim"] for r in heads.values()], labels)
+    return by_first_mention([
+        ClaimAnswer(
+            claim=c,
+            subject=label_text(head["s"], labels.get(head["s"].value)),
+            predicate=local_name(head["p"].value),
+            object=label_text(head["o"], labels.get(head["o"].value)),
+            mentions=tuple(found[c]),
+        )
+        for c, head in heads.items()
+        if found.get(c)
+    ])
+
+
+def entity_facts(backend: Backend, iris: Iterable[NamedNode]) -> tuple[dict[NamedNode, set[str]], dict[str, str]]:
+    """The types of each of these entities (IRIs of them), and the label of each labelled one.
+
+    One query for both, which a capture needs before it writes: the types tell whether an entity
+    is new, the labels which label it keeps.
+    """
+    types: dict[NamedNode, set[str]] = {iri: set() for iri in iris}
+    label_rows = []
+    for row in backend.select(queries.ENTITY_FACTS, {"e": list(types)}):
+        if "t" in row:
+            types[row["e"]].add(row["t"].value)
+        if "l" in row:
+            label_rows.append((row["e"].value, row["l"]))
+    return types, {key: label.value for key, label in shown_labels(label_rows).items()}
+
+
+def types_of(backend: Backend, iri: NamedNode) -> set[str]:
+    """The IRIs of the entity's types (``gaf:Instance`` among them once it is known)."""
+    return {r["t"].value for r in backend.select(queries.ENTITY_CLASSES, {"e": iri})}
+
+
+def classes(ontology: Ontology, types: Iterable[str]) -> frozenset[str]:
+    """The n2mu classes among these types (IRIs), with all their ancestors."""
+    found: set[str] = set()
+    for t in types:
+        if t.startswith(N2MU):
+            found |= ontology.ancestors(t[len(N2MU):])
+    return frozenset(found)

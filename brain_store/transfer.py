@@ -1,0 +1,120 @@
+"""Moving brains in and out as RDF: the formats, export, and import with the digests it backfills."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from pyoxigraph import DefaultGraph, Literal, NamedNode, Quad, RdfFormat, Store, parse, serialize
+
+from brain_store import grasp, queries, reading
+from brain_store.backends import Backend, open_backend
+from brain_store.digests import DIGEST, digest_quads, read_digest
+from brain_store.errors import FormatError
+from brain_store.labels import label_text
+from brain_store.namespaces import PERSPECTIVES_GRAPH, PREFIXES
+
+FORMATS = {
+    "trig": RdfFormat.TRIG,
+    "nquads": RdfFormat.N_QUADS,
+    "turtle": RdfFormat.TURTLE,
+    "jsonld": RdfFormat.JSON_LD,
+}
+
+_SUFFIXES = {".trig": "trig", ".nq": "nquads", ".nquads": "nquads", ".ttl": "turtle", ".jsonld": "jsonld", ".json": "jsonld"}
+
+
+def rdf_format(name: str) -> RdfFormat:
+    """The RDF format of one of the `FORMATS` names (any case).
+
+    Raises:
+        FormatError: no format has that name.
+    """
+    try:
+        return FORMATS[name.lower()]
+    except KeyError:
+        raise FormatError(f"unknown RDF format {name!r}: use one of {', '.join(FORMATS)}") from None
+
+
+def format_for_path(path: str) -> str | None:
+    """The format a file name implies (``.trig``, ``.nq``, ``.ttl``, ``.jsonld``), or None."""
+    return _SUFFIXES.get(Path(path).suffix.lower())
+
+
+def export(backend: Backend, fmt: str = "trig") -> bytes:
+    """The whole store in an RDF format: trig, nquads, jsonld, or turtle (graphs merged).
+
+    Raises:
+        FormatError: the format is unknown.
+    """
+    chosen = rdf_format(fmt)
+    if chosen.supports_datasets:
+        return backend.dump(chosen, PREFIXES)
+    # Turtle has no graphs: the triples of every graph, merged.
+    merged = Store()
+    merged.extend(
+        Quad(q.subject, q.predicate, q.object, DefaultGraph())
+        for q in parse(backend.dump(RdfFormat.N_QUADS), format=RdfFormat.N_QUADS)
+    )
+    return merged.dump(format=chosen, from_graph=DefaultGraph(), prefixes=PREFIXES)
+
+
+def import_data(backend: Backend, data: bytes, fmt: str = "trig") -> int:
+    """Adds RDF data to the store in one write; returns the number of quads read.
+
+    Mentions that come without digests (from another GRaSP brain) get them in the same write.
+
+    Raises:
+        FormatError: the format is unknown or the data is not in it.
+    """
+    chosen = rdf_format(fmt)
+    try:
+        quads = list(parse(data, format=chosen))
+    except (SyntaxError, ValueError) as exc:
+        raise FormatError(f"cannot parse {chosen.name} data: {exc}") from exc
+    digests = missing_digests(quads)
+    if digests:
+        backend.load(serialize(quads + digests, format=RdfFormat.N_QUADS), RdfFormat.N_QUADS)
+    else:
+        backend.load(data, chosen)
+    return len(quads)
+
+
+def missing_digests(quads: list[Quad]) -> list[Quad]:
+    """Digests for the mentions among these quads that come without one (data from another GRaSP
+    brain), read from the quads themselves in a scratch in-memory brain."""
+    denoted = {q.subject.value: q.object for q in quads if q.predicate == grasp.DENOTES and q.graph_name == PERSPECTIVES_GRAPH}
+    if not denoted:
+        return []
+    for q in quads:
+        if q.predicate == DIGEST and isinstance(q.object, Literal):
+            read = read_digest(q.object.value, grasp.perspective_of)
+            if read is not None:
+                denoted.pop(read.mention.mention, None)
+    if not denoted:
+        return []
+    scratch = open_backend("memory:")
+    try:
+        scratch.add(quads)
+        return _digests_of(scratch, denoted)
+    finally:
+        scratch.close()
+
+
+def _digests_of(scratch: Backend, denoted: dict[str, object]) -> list[Quad]:
+    """The digests of these mentions (mention IRI -> the claim it denotes), read from ``scratch``."""
+    claims = list({c.value: c for c in denoted.values() if isinstance(c, NamedNode)}.values())
+    triples = {r["claim"].value: (r["s"], r["p"], r["o"]) for r in scratch.select(queries.CLAIM_TRIPLE, {"claim": claims})}
+    labels = reading.labels_of(scratch, (t for s, _, o in triples.values() for t in (s, o)))
+    digests = []
+    for row, _ in reading.by_mention(reading.mention_rows(scratch, claims)):
+        if row["m"].value not in denoted or row["claim"].value not in triples:
+            continue
+        s, _, o = triples[row["claim"].value]
+        entity_labels = tuple(labels[t.value].value if t.value in labels else None for t in (s, o))
+        digests += digest_quads(
+            row["claim"], triples[row["claim"].value], entity_labels, row["m"], row["src"],
+            label_text(row["src"], row.get("srcl")), row.get("time"),
+            [NamedNode(v) for v in row["vals"].value.split()], row["text"].value if "text" in row else None,
+            row.get("conf"), reading.chat_number(row.get("chat")),
+        )
+    return digests
