@@ -4,7 +4,15 @@ Importing this package does no work; open a brain with `open_brain`.
 """
 
 from brain_store.brain import Brain, default_location, open_brain
-from brain_store.errors import BrainBusy, BrainCorrupt, BrainError, BrainNotFound, EndpointError, FormatError
+from brain_store.errors import (
+    BrainBusy,
+    BrainCorrupt,
+    BrainError,
+    BrainNotFound,
+    EndpointError,
+    FormatError,
+    UnknownBackend,
+)
 from brain_store.model import (
     Certainty,
     ClaimAnswer,
@@ -28,7 +36,7 @@ from brain_store.model import (
 
 __all__ = [
     "Brain", "open_brain", "default_location",
-    "BrainError", "BrainBusy", "BrainCorrupt", "BrainNotFound", "EndpointError", "FormatError",
+    "BrainError", "BrainBusy", "BrainCorrupt", "BrainNotFound", "EndpointError", "FormatError", "UnknownBackend",
     "Certainty", "ClaimAnswer", "Emotion", "Entity", "Gap", "MentionInfo", "Observation",
     "ObservedObject", "Overlap", "Perspective", "Polarity", "Relabelling", "Sentiment",
     "Statement", "Thoughts", "Triple", "Trust", "ValueSources",

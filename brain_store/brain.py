@@ -46,7 +46,7 @@ def default_location() -> str:
     env = os.environ.get("LEOLANI_BRAIN")
     if env:
         return env
-    # Imported here: only a brain at the default location needs it, and importing does no work.
+    # Imported here: platformdirs costs tens of ms of a cold start, and only the default needs it.
     from platformdirs import user_data_dir
 
     return str(Path(user_data_dir("leolani", appauthor=False)) / "brain")
@@ -90,9 +90,11 @@ class Brain:
 
     @property
     def location(self) -> str:
+        """Where the brain is: its directory, URL or scheme (``memory:``)."""
         return self.backend.location
 
     def close(self) -> None:
+        """Releases the store (and its lock, for an embedded brain)."""
         self.backend.close()
 
     def __enter__(self) -> "Brain":
@@ -131,9 +133,11 @@ class Brain:
         self.backend.add(grasp.person_source_quads(name, friend=True))
 
     def is_friend(self, name: str) -> bool:
+        """Whether the robot knows this person as a friend (whatever the case of the name)."""
         return people.is_friend(self.backend, name)
 
     def friends(self) -> list[str]:
+        """The names of the robot's friends, in alphabetical order whatever their case."""
         return people.friends(self.backend)
 
     # --- what people say ---------------------------------------------------------------------
@@ -172,6 +176,11 @@ class Brain:
         return perception.relabel(self.backend, self.ontology, relabelling)
 
     def observed_object(self, object_id: str) -> ObservedObject:
+        """The perceived object with this id, with the label that wins.
+
+        Raises:
+            BrainError: no object with this id was observed.
+        """
         return perception.observed_object(self.backend, object_id)
 
     def seen(self, cls: str | None = None) -> list[ObservedObject]:
@@ -182,6 +191,7 @@ class Brain:
     # --- reading -----------------------------------------------------------------------------
 
     def mentions_of(self, claim: str) -> list[MentionInfo]:
+        """Every mention of a claim (by its IRI), oldest first."""
         return reading.mentions(self.backend, [NamedNode(claim)]).get(claim, [])
 
     def answer(self, subject: str | None = None, predicate: str | None = None, obj: str | None = None) -> list[ClaimAnswer]:
@@ -193,6 +203,7 @@ class Brain:
         return reading.answers(self.backend, self.backend.select(queries.CLAIMS_TOLD_BY, {"src": grasp.friend_iri(source)}))
 
     def knows(self, name: str) -> bool:
+        """Whether the brain has this entity (a person, a place, a thing) at all."""
         return self.backend.ask(queries.IS_INSTANCE, {"e": grasp.entity_iri(name)})
 
     def subjects_with(self, predicate: str, obj: str) -> list[str]:
@@ -201,9 +212,11 @@ class Brain:
         return sorted(names, key=str.casefold)
 
     def people_from(self, place: str) -> list[str]:
+        """Who is said, positively, to be from this place."""
         return self.subjects_with("be-from", place)
 
     def entity_label(self, label: str) -> str:
+        """The label the brain knows an entity by ("Bram" for "bram"), else the label given."""
         rows = self.backend.select(queries.ENTITY_LABEL, {"e": grasp.entity_iri(label)})
         return rows[0]["l"].value if rows else label
 
@@ -236,6 +249,7 @@ class Brain:
         return int(rows[0]["n"].value) if rows else 0
 
     def stats(self) -> BrainStats:
+        """How much the brain holds: quads, claims, mentions, people, chats, observations."""
         counts = {r["kind"].value: int(r["n"].value) for r in self.backend.select(queries.STATS)}
         return BrainStats(
             triples=self.backend.count(),

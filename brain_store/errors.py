@@ -9,6 +9,10 @@ class BrainNotFound(BrainError):
     """There is no brain at the given location."""
 
 
+class UnknownBackend(BrainError):
+    """No backend serves the location's scheme (none registered, none installed)."""
+
+
 class BrainBusy(BrainError):
     """Another process holds the embedded brain open for writing."""
 

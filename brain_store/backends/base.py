@@ -1,17 +1,15 @@
-"""The interface every brain backend keeps, and the registry that picks one by location."""
+"""The interface every brain backend keeps, and what the backends share: binding values into the
+brain's fixed queries, and writing in batches."""
 
 from __future__ import annotations
 
 import functools
-import importlib
 import itertools
 import re
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from typing import Protocol, runtime_checkable
 
 from pyoxigraph import Quad, RdfFormat
-
-from brain_store.errors import BrainError
 
 Term = object  # a pyoxigraph NamedNode, BlankNode or Literal
 Row = dict[str, object]
@@ -56,49 +54,6 @@ class Backend(Protocol):
         """Releases the store (and its lock, for an on-disk one)."""
 
 
-BackendFactory = Callable[[str, bool], Backend]
-
-# scheme or kind -> "module:function"; imported lazily so the light backends stay light.
-_REGISTRY: dict[str, str] = {
-    "memory": "brain_store.backends.oxigraph_store:open_memory",
-    "oxigraph": "brain_store.backends.oxigraph_store:open_embedded",
-    "sparql": "brain_store.backends.sparql:open_sparql",
-    "rdflib": "brain_store.backends.rdflib_store:open_rdflib",
-}
-
-
-def register_backend(kind: str, target: str) -> None:
-    """Registers a backend factory ``"module:function"`` taking ``(location, create)``."""
-    _REGISTRY[kind] = target
-
-
-def backend_kind(location: str) -> str:
-    """Which backend a location names.
-
-    ``memory:`` is an in-memory Oxigraph store; ``rdflib:`` rdflib's Memory store; an ``http://`` or
-    ``https://`` URL a SPARQL 1.1 endpoint; anything else a path to an embedded Oxigraph brain.
-    """
-    lowered = location.lower()
-    if lowered in ("memory", "memory:", ":memory:"):
-        return "memory"
-    if lowered in ("rdflib", "rdflib:", "rdflib:memory"):
-        return "rdflib"
-    if lowered.startswith(("http://", "https://")):
-        return "sparql"
-    return "oxigraph"
-
-
-def open_backend(location: str, create: bool = True) -> Backend:
-    kind = backend_kind(location)
-    module_name, _, func_name = _REGISTRY[kind].partition(":")
-    try:
-        module = importlib.import_module(module_name)
-    except ImportError as exc:
-        raise BrainError(f"the {kind} backend needs a package that is not installed: {exc.name}") from exc
-    factory: BackendFactory = getattr(module, func_name)
-    return factory(location, create)
-
-
 _OUTER_GROUP = re.compile(r"\b(?:WHERE|ASK)\s*\{", re.IGNORECASE)
 
 
@@ -134,6 +89,7 @@ def bind_values(query: str, bindings: Mapping[str, Term | Sequence[Term]] | None
 
 
 def chunked(quads: Iterable[Quad], size: int) -> Iterable[list[Quad]]:
+    """The quads in lists of ``size`` (the last one shorter), for stores that limit a write."""
     batch: list[Quad] = []
     for q in quads:
         batch.append(q)

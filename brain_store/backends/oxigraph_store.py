@@ -15,7 +15,7 @@ import time
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from pyoxigraph import Quad, QueryBoolean, RdfFormat, Store
+from pyoxigraph import Quad, QueryBoolean, RdfFormat, Store, parse
 
 from brain_store.backends.base import Row, Term, _prefix_arg, bind_values
 from brain_store.errors import BrainBusy, BrainCorrupt, BrainError, BrainNotFound, FormatError
@@ -64,8 +64,6 @@ class OxigraphBackend:
         return self.store.dump(format=fmt, **_prefix_arg(fmt, prefixes))
 
     def load(self, data: bytes, fmt: RdfFormat) -> int:
-        from pyoxigraph import parse
-
         try:
             quads = list(parse(data, format=fmt))
         except (SyntaxError, ValueError) as exc:

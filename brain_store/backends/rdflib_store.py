@@ -1,6 +1,7 @@
 """rdflib's Memory store as a brain backend, kept to compare against Oxigraph (see bench/).
 
-rdflib is an optional dependency (extra ``rdflib``). Terms cross between pyoxigraph and rdflib
+rdflib is an optional dependency (extra ``rdflib``): the registry imports this module only when a
+location asks for this backend, and says so when rdflib is missing. Terms cross between pyoxigraph and rdflib
 through their N-Triples forms' parts, never through query text.
 """
 
@@ -8,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
+import rdflib
 from pyoxigraph import BlankNode, DefaultGraph, Literal, NamedNode, Quad, RdfFormat, Store, parse
 
 from brain_store.backends.base import Row, Term, _prefix_arg, bind_values
@@ -15,8 +17,6 @@ from brain_store.errors import FormatError
 
 
 def _to_rdflib(term):
-    import rdflib
-
     if isinstance(term, NamedNode):
         return rdflib.URIRef(term.value)
     if isinstance(term, BlankNode):
@@ -29,8 +29,6 @@ def _to_rdflib(term):
 
 
 def _from_rdflib(term):
-    import rdflib
-
     if isinstance(term, rdflib.URIRef):
         return NamedNode(str(term))
     if isinstance(term, rdflib.BNode):
@@ -45,9 +43,6 @@ def _from_rdflib(term):
 
 class RdflibBackend:
     def __init__(self):
-        import rdflib
-
-        self._rdflib = rdflib
         self.dataset = rdflib.Dataset(store="Memory", default_union=False)
         self.name = "rdflib"
         self.location = "rdflib:"
@@ -84,7 +79,7 @@ class RdflibBackend:
     def _quads(self) -> list[Quad]:
         out = []
         for s, p, o, g in self.dataset.quads((None, None, None, None)):
-            graph = DefaultGraph() if g is None or g == self._rdflib.graph.DATASET_DEFAULT_GRAPH_ID else _from_rdflib(g)
+            graph = DefaultGraph() if g is None or g == rdflib.graph.DATASET_DEFAULT_GRAPH_ID else _from_rdflib(g)
             out.append(Quad(_from_rdflib(s), _from_rdflib(p), _from_rdflib(o), graph))
         return out
 
