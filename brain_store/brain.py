@@ -17,7 +17,7 @@ from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import grasp, people, perception, queries, reading, statements, thoughts, transfer
+from brain_store import grasp, people, perception, queries, reading, thoughts, transfer
 from brain_store.backends import Backend, open_backend
 from brain_store.model import (
     BrainStats,
@@ -34,6 +34,7 @@ from brain_store.model import (
 )
 from brain_store.namespaces import ONTOLOGY_GRAPH
 from brain_store.ontology import Ontology, load_ontology
+from brain_store.statements import capture_statements, statement_quads
 
 # `brain import` and `brain export` read the format from a file name through this module.
 from brain_store.transfer import format_for_path
@@ -147,15 +148,15 @@ class Brain:
     ) -> tuple[NamedNode, NamedNode, list[Quad]]:
         """The claim, mention and quads one statement adds (for bulk builders); `capture_statement`
         writes them. See `brain_store.statements.statement_quads`."""
-        return statements.statement_quads(self.ontology, st, index, with_utterance, labels)
+        return statement_quads(self.ontology, st, index, with_utterance, labels)
 
     def capture_statement(self, statement: Statement) -> Thoughts:
         """Stores what someone said, with its source and perspective, and returns the thoughts."""
         return self.capture_statements([statement])[0]
 
-    def capture_statements(self, batch: Sequence[Statement]) -> list[Thoughts]:
+    def capture_statements(self, statements: Sequence[Statement]) -> list[Thoughts]:
         """Stores several claims from one utterance (or turn) in one atomic write."""
-        return statements.capture_statements(self.backend, self.ontology, batch)
+        return capture_statements(self.backend, self.ontology, statements)
 
     # --- what sensors perceive ---------------------------------------------------------------
 
@@ -217,8 +218,9 @@ class Brain:
 
     def entity_label(self, label: str) -> str:
         """The label the brain knows an entity by ("Bram" for "bram"), else the label given."""
-        rows = self.backend.select(queries.ENTITY_LABEL, {"e": grasp.entity_iri(label)})
-        return rows[0]["l"].value if rows else label
+        iri = grasp.entity_iri(label)
+        shown = reading.labels_of(self.backend, [iri]).get(iri.value)
+        return shown.value if shown is not None else label
 
     def entity_classes(self, label: str) -> frozenset[str]:
         """The entity's n2mu classes with all their ancestors."""

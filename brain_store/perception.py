@@ -25,7 +25,7 @@ from brain_store.model import (
 )
 from brain_store.namespaces import LI, local_name
 from brain_store.ontology import Ontology
-from brain_store.statements import utterance_quads
+from brain_store.statements import turn_quads
 
 
 def new_signal(backend: Backend, sensor: str, time: datetime) -> NamedNode:
@@ -97,7 +97,7 @@ def relabel(backend: Backend, ontology: Ontology, relabelling: Relabelling) -> O
         grasp.object_iri(r.object_id), grasp.entity_iri(old), grasp.entity_iri(r.new_label),
         grasp.friend_iri(r.source), grasp.entity_iri(r.source),
     ])
-    backend.add([q for _, _, quads in utterance_quads(ontology, statements, labels) for q in quads])
+    backend.add([q for _, _, quads in turn_quads(ontology, statements, labels) for q in quads])
     return observed_object(backend, r.object_id)
 
 

@@ -70,8 +70,6 @@ ENTITY_CLASSES = P + "SELECT ?t WHERE { GRAPH leolaniWorld:Instances { ?e a ?t }
 # Oxigraph evaluates that OPTIONAL as a hash join over every label in the brain (30 ms at 10k).
 ENTITY_FACTS = P + "SELECT ?e ?t ?l WHERE { GRAPH leolaniWorld:Instances { { ?e a ?t } UNION { ?e rdfs:label ?l } } }"
 
-ENTITY_LABEL = P + "SELECT ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } } LIMIT 1"
-
 # ?p is bound to n2mu predicates, which only claim graphs hold: no need to check the graph.
 SUBJECT_PREDICATES = P + "SELECT DISTINCT ?p WHERE { GRAPH ?claim { ?e ?p ?o } }"
 

@@ -48,8 +48,11 @@ def statement_quads(
     return claim, mention, quads
 
 
-def utterance_quads(ontology: Ontology, statements: Sequence[Statement], labels: dict[str, str]) -> list[tuple[NamedNode, NamedNode, list[Quad]]]:
-    """The claim, mention and quads of each statement, each utterance and speaker written once."""
+def turn_quads(
+    ontology: Ontology, statements: Sequence[Statement], labels: dict[str, str]
+) -> list[tuple[NamedNode, NamedNode, list[Quad]]]:
+    """The claim, mention and quads of each statement of a turn, each utterance and its speaker
+    written once."""
     made = []
     seen_utterances = set()
     for index, st in enumerate(statements):
@@ -74,7 +77,7 @@ def capture_statements(backend: Backend, ontology: Ontology, statements: Sequenc
         thinking.entity_novelty(types, grasp.entity_iri(st.triple.subject.label), grasp.entity_iri(st.triple.object.label))
         for st in statements
     ]
-    made = utterance_quads(ontology, statements, labels)
+    made = turn_quads(ontology, statements, labels)
     quads = [q for _, _, batch in made for q in batch]
     backend.add(quads)
     for q in quads:
