@@ -100,7 +100,7 @@ def keep_first_labels(quads: list[Quad], labels: dict[str, str]) -> list[Quad]:
     return kept
 
 
-def entity_quads(ontology: Ontology, entity: Entity, implied: str | None) -> tuple[NamedNode, list[Quad]]:
+def entity_instance(ontology: Ontology, entity: Entity, implied: str | None) -> tuple[NamedNode, list[Quad]]:
     """An entity's IRI and instance quads, with the classes it has or ``implied`` suggests."""
     iri = grasp.entity_iri(entity.label)
     classes = grasp.entity_classes(entity, implied, ontology.is_class)

@@ -19,7 +19,7 @@ from brain_store.backends import Backend
 from brain_store.backends.base import Row
 from brain_store.errors import BrainError
 from brain_store.labels import label_text
-from brain_store.mentions import Capture, capture_quads, entity_quads
+from brain_store.mentions import Capture, capture_quads, entity_instance
 from brain_store.model import (
     Certainty, Entity, Observation, ObservedObject, Perspective, Polarity, Relabelling, Statement, Triple,
 )
@@ -50,14 +50,14 @@ def capture_observation(backend: Backend, ontology: Ontology, observation: Obser
     signal = new_signal(backend, obs.sensor, obs.time)
     object_id = obs.label if obs.face else obs.object_id or obs.time.strftime("%Y%m%dT%H%M%S%f")
     if obs.face:
-        subject, subject_quads = entity_quads(ontology, Entity("Leolani", ("robot",)), None)
+        subject, subject_quads = entity_instance(ontology, Entity("Leolani", ("robot",)), None)
         thing, thing_quads = grasp.entity_iri(obs.label), grasp.person_source_quads(obs.label)
         predicate = grasp.SEE
         entities = [subject, thing, grasp.friend_iri(obs.label)]
     else:
         subject = grasp.object_iri(object_id)
         subject_quads = grasp.instance_quads(subject, f"#{object_id}", ["physical-object"])
-        thing, thing_quads = entity_quads(ontology, Entity(obs.label), None)
+        thing, thing_quads = entity_instance(ontology, Entity(obs.label), None)
         predicate = grasp.BE
         entities = [subject, thing]
     _, labels = reading.entity_facts(backend, entities)

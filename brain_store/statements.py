@@ -8,7 +8,7 @@ from pyoxigraph import NamedNode, Quad
 
 from brain_store import grasp, reading, thinking, thoughts
 from brain_store.backends import Backend
-from brain_store.mentions import Capture, capture_quads, entity_quads
+from brain_store.mentions import Capture, capture_quads, entity_instance
 from brain_store.model import Statement, Thoughts
 from brain_store.namespaces import INSTANCES_GRAPH, local_name
 from brain_store.ontology import Ontology
@@ -29,8 +29,8 @@ def statement_quads(
     triple = st.triple
     p = grasp.predicate_iri(triple.predicate)
     info = ontology.predicate(local_name(p.value))
-    s, s_quads = entity_quads(ontology, triple.subject, info.domain if info else None)
-    o, o_quads = entity_quads(ontology, triple.object, info.range if info else None)
+    s, s_quads = entity_instance(ontology, triple.subject, info.domain if info else None)
+    o, o_quads = entity_instance(ontology, triple.object, info.range if info else None)
     utterance = grasp.utterance_iri(st.chat, st.turn)
     span = st.span if st.span is not None else (0, len(st.utterance))
     said = []
