@@ -7,10 +7,15 @@ from __future__ import annotations
 
 import os
 import sys
+from typing import Annotated
 
 import typer
 
+from brain_store.errors import BrainError, FormatError
+from leolani_cli.commands import brain_cmd, chat_cmd, dump_cmd, eval_cmd, parse_cmd, query_cmd, replay_cmd
+from leolani_cli.errors import InputError
 from leolani_cli.exit_status import ExitStatus
+from leolani_cli.help_types import plain_help_types
 
 app = typer.Typer(
     name="leolani",
@@ -21,24 +26,28 @@ app = typer.Typer(
 )
 
 
-class InputError(Exception):
-    """An input file or text given on the command line is missing or malformed."""
-
-
-_registered = False
-
-
-def _register() -> None:
-    # Each command module adds itself to the app; importing them is cheap (heavy imports are lazy).
-    # Once per process: `run` is called many times in one process by the tests.
-    global _registered
-    if _registered:
+def _print_version(wanted: bool) -> None:
+    if not wanted:
         return
-    _registered = True
-    from leolani_cli.commands import brain_cmd, chat_cmd, dump_cmd, eval_cmd, parse_cmd, query_cmd, replay_cmd
+    from importlib.metadata import version
 
-    for module in (brain_cmd, parse_cmd, eval_cmd, chat_cmd, query_cmd, dump_cmd, replay_cmd):
-        module.register(app)
+    typer.echo(f"leolani {version('leolani')}")
+    raise typer.Exit()
+
+
+@app.callback()
+def _leolani(
+    version: Annotated[
+        bool, typer.Option("--version", callback=_print_version, is_eager=True, help="Show the version and exit.")
+    ] = False,
+) -> None:
+    # Only --version lives here; Typer needs the callback to give the app options of its own.
+    pass
+
+
+plain_help_types()
+for _command in (brain_cmd, parse_cmd, eval_cmd, chat_cmd, query_cmd, dump_cmd, replay_cmd):
+    _command.register(app)
 
 
 def _fail(message: str, status: ExitStatus) -> int:
@@ -49,9 +58,6 @@ def _fail(message: str, status: ExitStatus) -> int:
 
 def run(argv: list[str] | None = None) -> int:
     """Runs the CLI and returns its exit code; every error becomes one line on standard error."""
-    from brain_store.errors import BrainError, FormatError
-
-    _register()
     try:
         code = app(args=argv, prog_name="leolani", standalone_mode=False)
     except typer.Exit as exc:

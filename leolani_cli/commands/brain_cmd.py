@@ -8,13 +8,15 @@ from typing import Annotated, Optional
 
 import typer
 
+from leolani_cli.errors import InputError
 from leolani_cli.options import BrainOption
+from leolani_cli.render import print_table
 
 brain_app = typer.Typer(help="Inspect, export, import or reset the brain.", no_args_is_help=True)
 
 FormatOption = Annotated[
     Optional[str],
-    typer.Option("--format", "-f", help="trig, nquads, turtle (graphs merged) or jsonld. Default: from the file name, else trig."),
+    typer.Option("--format", "-f", metavar="FORMAT", help="trig, nquads, turtle (graphs merged) or jsonld. Default: from the file name, else trig."),
 ]
 
 
@@ -22,7 +24,6 @@ FormatOption = Annotated[
 def stats(brain: BrainOption = None) -> None:
     """How much the brain holds."""
     from brain_store import open_brain
-    from leolani_cli.render import print_table
 
     with open_brain(brain, create=brain is None) as b:
         s = b.stats()
@@ -36,7 +37,7 @@ def stats(brain: BrainOption = None) -> None:
 
 @brain_app.command("export")
 def export(
-    file: Annotated[Optional[Path], typer.Argument(help="Where to write; standard output by default.")] = None,
+    file: Annotated[Optional[Path], typer.Argument(metavar="FILE", help="Where to write; standard output by default.", show_default=False)] = None,
     fmt: FormatOption = None,
     brain: BrainOption = None,
 ) -> None:
@@ -67,14 +68,13 @@ def _write_file(file: Path, data: bytes) -> None:
 
 @brain_app.command("import")
 def import_(
-    file: Annotated[Path, typer.Argument(help="An RDF file (.trig, .nq, .ttl, .jsonld), or - for standard input.")],
+    file: Annotated[Path, typer.Argument(metavar="FILE", help="An RDF file (.trig, .nq, .ttl, .jsonld), or - for standard input.")],
     fmt: FormatOption = None,
     brain: BrainOption = None,
 ) -> None:
     """Add the triples of an RDF file to the brain (all or nothing)."""
     from brain_store import open_brain
     from brain_store.brain import format_for_path
-    from leolani_cli.app import InputError
 
     if str(file) == "-":
         data = sys.stdin.buffer.read()
@@ -101,7 +101,6 @@ def reset(
 ) -> None:
     """Forget everything the brain holds (the ontology stays)."""
     from brain_store import open_brain
-    from leolani_cli.app import InputError
 
     with open_brain(brain, create=brain is None) as b:
         if not yes:

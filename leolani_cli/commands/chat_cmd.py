@@ -1,4 +1,4 @@
-"""`leolani chat [--as NAME] [--brain PATH|URL]`: talk with Leolani (a REPL, or transcript lines piped in)."""
+"""`leolani chat [--as NAME] [--brain LOCATION]`: talk with Leolani (a REPL, or transcript lines piped in)."""
 
 from __future__ import annotations
 
@@ -7,22 +7,29 @@ from typing import Annotated
 
 import typer
 
-from leolani_cli.options import BrainOption  # noqa: E402  (honours LEOLANI_BRAIN)
-AsOption = Annotated[str | None, typer.Option("--as", help="Who is speaking plain text.")]
+from leolani_cli.exit_status import ExitStatus
+from leolani_cli.names import person_name
+from leolani_cli.options import BrainOption
+from leolani_cli.render import terminal_safe
+
+AsOption = Annotated[str | None, typer.Option("--as", metavar="NAME", help="Who is speaking plain text.")]
 
 
 def open_session(brain_location: str | None, speaker: str | None, source: str):
-    """A chat session over the brain at the location (the default brain when None)."""
+    """A chat session over the brain at the location (the default brain when None).
+
+    Raises:
+        InvalidName: the speaker is not a person's name.
+        BrainError: the brain cannot be opened.
+    """
     from brain_store import open_brain
 
     from leolani_cli.dialogue.clock import WallClock
     from leolani_cli.dialogue.controller import Controller
     from leolani_cli.dialogue.session import ChatSession, SessionClock
 
-    if speaker is not None and not all(w.isalpha() for w in speaker.replace("_", " ").split()):
-        from leolani_cli.app import InputError
-
-        raise InputError(f"--as needs a name of letters only, not {speaker!r}")
+    if speaker is not None:
+        speaker = person_name(speaker, "--as")
     brain = open_brain(brain_location)
     clock = SessionClock(WallClock())
     return ChatSession(Controller(brain, clock), clock, speaker, source)
@@ -35,12 +42,12 @@ def run_piped(session, lines, out=sys.stdout, err=sys.stderr) -> int:
         reply = session.feed(text.rstrip("\n"))
         if reply.error:
             errors += 1
-            print(f"leolani: error: {reply.error}", file=err)
+            print(f"leolani: error: {terminal_safe(reply.error)}", file=err)
         for line in reply.lines:
-            print(f"L: {line}", file=out, flush=True)
+            print(f"L: {terminal_safe(line)}", file=out, flush=True)
         if reply.quit:
             break
-    return 4 if errors else 0
+    return int(ExitStatus.INPUT if errors else ExitStatus.OK)
 
 
 def history_path():
@@ -55,52 +62,54 @@ def history_path():
 
 def why_tree(why: dict):
     """The /why answer as a Rich tree: intention, desire, reason; claims, mentions, perspectives."""
-    from rich.markup import escape
     from rich.tree import Tree
 
-    tree = Tree(f"[bold]{escape(why['intention'])}[/bold]")
+    tree = Tree(f"[bold]{_escape(why['intention'])}[/bold]")
     if why.get("desire"):
-        tree.add(f"desire: {escape(why['desire'])}")
+        tree.add(f"desire: {_escape(why['desire'])}")
     if why.get("reason"):
-        tree.add(f"because: {escape(why['reason'])}")
+        tree.add(f"because: {_escape(why['reason'])}")
     if why["claims"]:
         answer = tree.add("last answer")
         for claim in why["claims"]:
-            node = answer.add(f"claim: {escape(claim['claim'])}")
+            node = answer.add(f"claim: {_escape(claim['claim'])}")
             for m in claim["mentions"]:
                 perspective = ", ".join(v for v in (m["polarity"], m["certainty"], m["sentiment"], m["emotion"]) if v)
-                said = f' "{escape(m["utterance"])}"' if m.get("utterance") else ""
-                node.add(f"{escape(m['source'])} ({m['kind']}) at {m['time']}{said}: {perspective}")
+                said = f' "{_escape(m["utterance"])}"' if m.get("utterance") else ""
+                node.add(f"{_escape(m['source'])} ({m['kind']}) at {m['time']}{said}: {perspective}")
     return tree
 
 
 def run_repl(session, input=None, output=None, history=None) -> int:
-    """The prompt-toolkit REPL: completion of names and commands, a status line, history."""
+    """The prompt-toolkit REPL: Tab completion (see `chat_completion`), a status line, history.
+
+    Args:
+        session: the chat session lines are fed to.
+        input: a prompt-toolkit input; the terminal when None.
+        output: a prompt-toolkit output; the terminal when None. Replies are printed through it too.
+        history: the prompt's history; the chat history file when None and ``input`` is None.
+    """
     from prompt_toolkit import PromptSession
-    from prompt_toolkit.completion import WordCompleter
     from prompt_toolkit.history import FileHistory, InMemoryHistory
     from rich.console import Console
 
-    from leolani_cli.dialogue.session import SLASH_COMMANDS
+    from leolani_cli.commands.chat_completion import ChatCompleter
 
-    console = Console(file=output and _OutputWriter(output), force_terminal=output is None or None)
-    words = [c.split()[0] for c in SLASH_COMMANDS]
-
-    def completions():
-        return words + session.controller.brain.friends()
-
+    if output is None:
+        console = Console(force_terminal=True)
+    else:
+        # Through the prompt's own output, as wide as it says it is, so a test reads what a user sees.
+        console = Console(file=_OutputWriter(output), width=output.get_size().columns)
+    completer = ChatCompleter()
     def status():
         s = session.controller.status()
         view = ", ".join(s["in_view"]) or "nobody"
-        return f" in view: {view} | {s['intention']} | speaking: {session.speaker or '?'}"
+        return terminal_safe(f" in view: {view} | {s['intention']} | speaking: {session.speaker or '?'}")
 
-    prompt = PromptSession(
-        history=history if history is not None else (InMemoryHistory() if input is not None else FileHistory(str(history_path()))),
-        completer=WordCompleter(completions, ignore_case=True, sentence=True),
-        bottom_toolbar=status,
-        input=input,
-        output=output,
-    )
+    if history is None:
+        history = InMemoryHistory() if input is not None else FileHistory(str(history_path()))
+    prompt = PromptSession(history=history, completer=completer, bottom_toolbar=status, input=input, output=output)
+    completer.learn_from(session.controller.brain)
     while True:
         try:
             text = prompt.prompt(f"{session.speaker or 'you'}> ")
@@ -117,13 +126,15 @@ def run_repl(session, input=None, output=None, history=None) -> int:
             console.print(f"[bold cyan]L:[/bold cyan] {_escape(line)}")
         if reply.quit:
             break
+        completer.learn_from(session.controller.brain)
     return 0
 
 
 def _escape(text: str) -> str:
+    """Text from the brain or the user, printed by Rich: no markup, no terminal control sequences."""
     from rich.markup import escape
 
-    return escape(text)
+    return escape(terminal_safe(text))
 
 
 class _OutputWriter:

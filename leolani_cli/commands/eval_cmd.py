@@ -8,6 +8,8 @@ from typing import Annotated
 
 import typer
 
+from leolani_cli.errors import InputError
+
 eval_app = typer.Typer(help="Evaluate the language layer against gold data.", no_args_is_help=True)
 
 
@@ -16,11 +18,10 @@ def nlu(
     files: Annotated[list[Path], typer.Argument(help="Gold files: 'utterance: subject predicate object[: perspective]'.")],
     as_json: Annotated[bool, typer.Option("--json", help="One JSON object a file.")] = False,
     errors: Annotated[bool, typer.Option("--errors", help="List every miss with gold and produced.")] = False,
-    speaker: Annotated[str, typer.Option("--speaker", help="The gold's speaker.")] = "lenka",
-    robot: Annotated[str, typer.Option("--robot", help="The gold's robot.")] = "leolani",
+    speaker: Annotated[str, typer.Option("--speaker", metavar="NAME", help="The gold's speaker.")] = "lenka",
+    robot: Annotated[str, typer.Option("--robot", metavar="NAME", help="The gold's robot.")] = "leolani",
 ) -> None:
     """Triple accuracy (subject, predicate and object all right), per element, and perspective accuracy."""
-    from leolani_cli.app import InputError
     from leolani_cli.language.nlu_eval import GoldFormatError, evaluate
 
     try:

@@ -8,6 +8,10 @@ from typing import Annotated, Optional
 
 import typer
 
+from leolani_cli.errors import InputError
+from leolani_cli.names import person_name
+from leolani_cli.options import ContextBrainOption
+
 
 def analysis_record(analysis) -> dict:
     """One analysis as the JSON object `parse --json` prints (lab-convention strings, null = asked)."""
@@ -59,19 +63,36 @@ def _render(console, analysis) -> None:
         console.print("  ".join(f"{k} {v}" for k, v in extras.items()))
 
 
+def known_people(brain_location: str | None) -> tuple[str, ...]:
+    """The friends of the brain at the location, as the grammar's known people; none without a brain.
+
+    Raises:
+        BrainError: the brain cannot be opened.
+    """
+    if brain_location is None:
+        return ()
+    from brain_store import open_brain
+
+    with open_brain(brain_location) as brain:
+        return tuple(friend.casefold() for friend in brain.friends())
+
+
 def parse(
-    text: Annotated[Optional[str], typer.Argument(help="The utterance, or '-' for one utterance a line on stdin.")] = None,
-    speaker: Annotated[str, typer.Option("--speaker", help="Who says it ('I', 'me', 'my').")] = "lenka",
+    text: Annotated[Optional[str], typer.Argument(metavar="UTTERANCE", help="The utterance, or '-' for one utterance a line on stdin.")] = None,
+    speaker: Annotated[str, typer.Option("--speaker", metavar="NAME", help="Who says it ('I', 'me', 'my').")] = "lenka",
     as_json: Annotated[bool, typer.Option("--json", help="One JSON object a line.")] = False,
+    brain: ContextBrainOption = None,
 ) -> None:
     """Show the dialogue act, triples and perspective the grammar finds in an utterance."""
-    from leolani_cli.app import InputError
     from leolani_cli.language import Context, understand
 
     if text is None:
         raise InputError("give an utterance, or '-' to read utterances from standard input")
+    speaker = person_name(speaker, "--speaker")
+    # The grammar takes the people it has heard of as persons ("Bram" in "I like Bram"); a brain
+    # adds everyone it knows as a friend, as the chat does for the people mentioned in it.
+    context = Context(speaker=speaker.lower(), recent_people=known_people(brain))
     lines = sys.stdin.read().splitlines() if text == "-" else [text]
-    context = Context(speaker=speaker.lower())
     console = None
     if not as_json:
         from rich.console import Console

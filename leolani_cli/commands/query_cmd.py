@@ -1,4 +1,4 @@
-"""`leolani query "QUESTION" [--as NAME] [--json] [--brain]`: one question, answered with sources."""
+"""`leolani query "QUESTION" [--as NAME] [--json] [--brain LOCATION]`: one question, answered with sources."""
 
 from __future__ import annotations
 
@@ -6,20 +6,23 @@ from typing import Annotated
 
 import typer
 
+from leolani_cli.errors import InputError
+from leolani_cli.names import person_name
+from leolani_cli.options import BrainOption
+from leolani_cli.render import terminal_safe
+
 
 def query(question: str, speaker: str = "stranger", brain_location: str | None = None) -> dict:
     """Asks the brain one question; returns the English answer and the claims behind it.
 
     Raises:
-        InputError: the text is empty or not a question the grammar can analyse.
+        InputError: the text is empty or not a question the grammar can analyse, or the speaker
+            is not a name.
         BrainError: the brain cannot be opened.
     """
-    from leolani_cli.app import InputError
-
     if not question.strip():
         raise InputError("the question is empty")
-    if not all(w.isalpha() for w in speaker.replace("_", " ").split()):
-        raise InputError(f"--as needs a name of letters only, not {speaker!r}")
+    speaker = person_name(speaker, "--as")
     from brain_store import open_brain
 
     from leolani_cli.dialogue.clock import WallClock
@@ -29,7 +32,7 @@ def query(question: str, speaker: str = "stranger", brain_location: str | None =
     brain = open_brain(brain_location)
     try:
         controller = Controller(brain, WallClock())
-        lines, analysis = controller.ask(question, speaker.replace("_", " "))
+        lines, analysis = controller.ask(question, speaker)
         if not lines:
             raise InputError(f"cannot answer {question.strip()!r}: it is not a question I understand")
         why = ChatSession(controller, SessionClock(WallClock())).why()
@@ -43,16 +46,17 @@ def register(app: typer.Typer) -> None:
     @app.command("query")
     def query_command(
         question: Annotated[str, typer.Argument(help="The question, e.g. \"who likes rabbits\".")],
-        speaker: Annotated[str, typer.Option("--as", help="Who is asking.")] = "stranger",
+        speaker: Annotated[str, typer.Option("--as", metavar="NAME", help="Who is asking.")] = "stranger",
         as_json: Annotated[bool, typer.Option("--json", help="The structured results and the answer as JSON.")] = False,
-        brain: Annotated[str | None, typer.Option("--brain", help="Brain directory, memory:, or SPARQL URL.")] = None,
+        brain: BrainOption = None,
     ) -> None:
         """Ask Leolani one question; she answers from her brain, with her sources."""
         result = query(question, speaker, brain)
         if as_json:
             import json
 
+            # JSON escapes control characters itself (ESC is \u001b), so the data stays as stored.
             typer.echo(json.dumps(result, ensure_ascii=False, indent=2))
         else:
             for line in result["lines"]:
-                typer.echo(line)
+                typer.echo(terminal_safe(line))

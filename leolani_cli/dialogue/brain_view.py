@@ -1,47 +1,97 @@
 """The brain as rows and as a graph, for `leolani dump`: people, claims, perspectives, observations.
 
-Plain data out; the command renders it as Rich tables or a picture.
+Plain data out; the command renders it as tables (`leolani_cli.render`) or a picture.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from datetime import datetime
+
+from brain_store.model import MentionInfo
 
 
-def people_rows(brain) -> list[dict]:
+@dataclass(frozen=True)
+class BrainTable:
+    """One view of the brain as a table: its title, column headers and rows of cells."""
 
+    title: str
+    columns: tuple[str, ...]
+    rows: list[tuple[object, ...]]
+
+
+def people_table(brain) -> BrainTable:
+    """The friends with how often she chatted with them, how much they told her and her trust in them."""
     chats = brain.chats_per_partner()
-    return [{"person": f, "chats": chats.get(f, 0), "claims told": len(brain.told_by(f)),
-             "trust": brain.trust(f).value} for f in brain.friends()]
+    # Two decimals: the trust formula (docs/BRAIN.md) is a ratio of small counts, not a measurement.
+    rows = [(f, chats.get(f, 0), len(brain.told_by(f)), f"{brain.trust(f).value:.2f}") for f in brain.friends()]
+    return BrainTable("people", ("person", "chats", "claims told", "trust"), rows)
 
 
-def claim_rows(brain) -> list[dict]:
+def claim_table(brain) -> BrainTable:
+    """Every claim with its polarity and who said or saw it."""
     rows = []
     for a in brain.answer():
         sources = sorted({m.source for m in a.mentions})
-        rows.append({"subject": a.subject, "predicate": a.predicate, "object": a.object,
-                     "polarity": a.polarity.value, "sources": ", ".join(sources)})
-    return rows
+        rows.append((a.subject, a.predicate, a.object, a.polarity.value, ", ".join(sources)))
+    return BrainTable("claims", ("subject", "predicate", "object", "polarity", "sources"), rows)
 
 
-def perspective_rows(brain) -> list[dict]:
+def perspective_table(brain) -> BrainTable:
+    """Every mention of every claim with its source, time, perspective and the words said."""
     rows = []
     for a in brain.answer():
         for m in a.mentions:
             p = m.perspective
-            rows.append({"claim": f"{a.subject} {a.predicate} {a.object}", "source": m.source,
-                         "time": m.time.isoformat(sep=" ") if m.time else "",
-                         "polarity": p.polarity.value, "certainty": p.certainty.value,
-                         "sentiment": p.sentiment.value, "emotion": p.emotion.value if p.emotion else "",
-                         "utterance": m.utterance or ""})
-    return rows
+            rows.append((f"{a.subject} {a.predicate} {a.object}", m.source, _time(m.time), p.polarity.value,
+                         p.certainty.value, p.sentiment.value, p.emotion.value if p.emotion else "",
+                         m.utterance or ""))
+    return BrainTable("perspectives", ("claim", "source", "time", "polarity", "certainty", "sentiment", "emotion",
+                                       "utterance"), rows)
 
 
-def observation_rows(brain) -> list[dict]:
-    return [{"object": f"#{o.object_id}", "label": o.label, "label from": o.label_source,
-             "confidence": "" if o.confidence is None else o.confidence,
-             "first seen": o.first_seen.isoformat(sep=" ") if o.first_seen else "",
-             "last seen": o.last_seen.isoformat(sep=" ") if o.last_seen else ""} for o in brain.seen()]
+def observation_table(brain) -> BrainTable:
+    """What her sensors perceived: each face and each physical object, with how often it was seen.
+
+    The brain stores a face as the claim ``Leolani see NAME`` from the face recogniser and an
+    object as ``#ID be LABEL`` from the camera, one sensor mention per signal; `Brain.seen` gives
+    the objects only, so the faces come from the ``see`` claims. The sightings add up to the
+    observations `brain stats` counts.
+    """
+    claims = brain.answer()
+    rows = []
+    for a in claims:
+        faces = [m for m in a.mentions if m.source_kind == "sensor"] if a.predicate == "see" else []
+        if faces:
+            best = max((m.confidence for m in faces if m.confidence is not None), default=None)
+            rows.append(_observation_row("face", a.object, faces[0].source, best, faces))
+    by_object: dict[str, list[MentionInfo]] = {}
+    for a in claims:
+        if a.predicate == "be":
+            by_object.setdefault(a.subject, []).extend(m for m in a.mentions if m.source_kind == "sensor")
+    for o in brain.seen():
+        # The label that won (a person's correction outranks the camera) with the brain's confidence in it.
+        rows.append(_observation_row(f"#{o.object_id}", o.label, o.label_source, o.confidence,
+                                     by_object.get(f"#{o.object_id}", [])))
+    rows.sort(key=lambda r: (r[5], r[0]))
+    return BrainTable("observations", ("seen", "label", "label from", "confidence", "sightings", "first seen",
+                                       "last seen"), rows)
+
+
+def _observation_row(what: str, label: str, source: str, confidence: float | None,
+                     sightings: Sequence[MentionInfo]) -> tuple[object, ...]:
+    times = sorted(m.time for m in sightings if m.time)
+    return (what, label, source, "" if confidence is None else confidence, len(sightings),
+            _time(times[0]) if times else "", _time(times[-1]) if times else "")
+
+
+def _time(when: datetime | None) -> str:
+    return when.isoformat(sep=" ") if when else ""
+
+
+TABLES = {"people": people_table, "claims": claim_table, "perspectives": perspective_table,
+          "observations": observation_table}
 
 
 @dataclass(frozen=True)
