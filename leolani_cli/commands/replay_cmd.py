@@ -57,7 +57,7 @@ def replay(files: list[Path], update: bool = False, brain_location: str | None =
 def register(app: typer.Typer) -> None:
     @app.command("replay")
     def replay_command(
-        files: Annotated[list[Path], typer.Argument(metavar="FILE...", help="Transcript files (see TRANSCRIPTS.md).")],
+        files: Annotated[list[Path], typer.Argument(help="Transcript files (see TRANSCRIPTS.md).")],
         update: Annotated[bool, typer.Option("--update", help="Rewrite the robot lines from what she says now.")] = False,
         brain: ReplayBrainOption = None,
     ) -> None:

@@ -1,21 +1,27 @@
 """The chat, query and replay commands: real subprocesses and in-process runs; bad input."""
 
+import json
 import os
+import re
 import subprocess
 import sys
+from importlib import metadata
 from pathlib import Path
 
 import pytest
 
+from brain_store import open_brain
 from leolani_cli.app import run
+from tests.brain.helpers import say
 
 ROOT = Path(__file__).resolve().parents[2]
 LEOLANI = str(Path(sys.executable).with_name("leolani"))
 APPENDIX_1 = ROOT / "transcripts" / "appendix-1-meeting-a-new-person.txt"
 
 
-def leolani(*args, stdin="", env_brain=None):
-    env = dict(os.environ)
+def leolani(*args, stdin="", env_brain=None, env=None):
+    env = dict(os.environ, **(env or {}))
+    env.pop("LEOLANI_BRAIN", None)
     if env_brain:
         env["LEOLANI_BRAIN"] = env_brain
     return subprocess.run([LEOLANI, *args], input=stdin, capture_output=True, text=True, env=env, timeout=120)
@@ -65,8 +71,6 @@ def test_query_answers_with_sources_and_json(tmp_path, capsys):
     leolani("chat", "--brain", brain, stdin="@friend Lenka\n[Lenka arrives]\nLenka: Bram likes rabbits.\n")
     assert run(["query", "who likes rabbits", "--brain", brain]) == 0
     assert capsys.readouterr().out == "Bram likes rabbits, Lenka said.\n"
-    import json
-
     assert run(["query", "who likes rabbits", "--json", "--brain", brain]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["answer"] == "Bram likes rabbits, Lenka said."
@@ -77,12 +81,116 @@ def test_query_answers_with_sources_and_json(tmp_path, capsys):
     (["query", "   ", "--brain", "memory:"], "the question is empty"),
     (["query", "blorp zax", "--brain", "memory:"], "not a question I understand"),
     (["query", "who likes cats", "--as", "x'); DROP", "--brain", "memory:"], "--as needs a name"),
+    (["query", "who likes cats", "--as", "R2D2", "--brain", "memory:"], "--as needs a name"),
     (["chat", "--as", "<script>", "--brain", "memory:"], "--as needs a name"),
+    (["chat", "--as", "", "--brain", "memory:"], "--as needs a name"),
+    (["parse", "--speaker", "a;b", "hello"], "--speaker needs a name"),
 ])
 def test_bad_input_is_a_one_line_error(args, message, capsys):
     assert run(args) == 4
     err = capsys.readouterr().err
-    assert message in err and err.count("\n") == 1 and "Traceback" not in err
+    assert err.startswith("leolani: error: ") and message in err and err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_as_takes_names_with_spaces_hyphens_and_apostrophes(tmp_path, capsys):
+    brain = str(tmp_path / "brain")
+    leolani("chat", "--brain", brain, stdin="@friend Lenka\n[Lenka arrives]\nLenka: Bram likes rabbits.\n")
+    for typed, shown in (("Anna_Maria", "Anna Maria"), ("Anna Maria", "Anna Maria"), ("O'Neil", "O'Neil"),
+                         ("Jean-Luc", "Jean-Luc")):
+        assert run(["query", "who likes rabbits", "--as", typed, "--json", "--brain", brain]) == 0
+        assert json.loads(capsys.readouterr().out)["speaker"] == shown
+    done = leolani("chat", "--as", "Anna_Maria", "--brain", "memory:", stdin="@friend Anna_Maria\nI am from Peru.\n")
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines() == ["L: Hi Anna Maria, nice to see you.", "L: Anna Maria, where are you from?",
+                                        "L: Nice, I did not know anybody from Peru yet."]
+
+
+def test_version_comes_from_the_installed_package():
+    done = leolani("--version")
+    assert (done.returncode, done.stdout, done.stderr) == (0, "leolani 0.1.0\n", "")
+    assert done.stdout == f"leolani {metadata.version('leolani')}\n"
+
+
+COMMANDS = [[], ["chat"], ["query"], ["dump"], ["replay"], ["parse"], ["eval"], ["eval", "nlu"], ["brain"],
+            ["brain", "stats"], ["brain", "export"], ["brain", "import"], ["brain", "reset"]]
+
+
+@pytest.mark.parametrize("command", COMMANDS, ids=lambda c: " ".join(c) or "leolani")
+def test_help_shows_no_python_types_after_options(command):
+    done = leolani(*command, "--help", env={"COLUMNS": "120"})
+    assert done.returncode == 0, done.stderr
+    assert re.findall(r"<[\w\[\]|, .]+>", done.stdout) == []
+    assert re.search(r"│ --help +Show this message and exit\.", done.stdout)
+
+
+def test_dump_help_reads_like_typers_help():
+    done = leolani("dump", "--help", env={"COLUMNS": "120"})
+    assert "<bool>" not in done.stdout and "<str>" not in done.stdout
+    # A flag is followed by its help, a value by its metavar.
+    assert re.search(r"│ --people +The people she knows\.", done.stdout)
+    assert re.search(r"│ --format +FORMAT +table, trig, nquads or jsonld\.", done.stdout)
+    assert re.search(r"│ --brain +LOCATION +The brain to use\.", done.stdout)
+    assert "[env var: LEOLANI_BRAIN]" in done.stdout
+
+
+def test_replay_onto_a_brain_writes_the_transcript_into_it(tmp_path, capsys):
+    brain = str(tmp_path / "brain")
+    assert run(["replay", str(APPENDIX_1), "--brain", brain]) == 0
+    assert capsys.readouterr().out == f"PASS {APPENDIX_1}\n"
+    assert run(["query", "where is Selene from", "--brain", brain]) == 0
+    assert capsys.readouterr().out == "Selene is from Mexico, Selene said.\n"
+
+
+def test_replay_does_not_read_leolani_brain(tmp_path):
+    brain = tmp_path / "brain"
+    done = leolani("replay", str(APPENDIX_1), env_brain=str(brain))
+    assert done.stdout == f"PASS {APPENDIX_1}\n"
+    assert not brain.exists()
+
+
+def test_parse_with_a_brain_knows_its_friends_as_people(tmp_path, capsys):
+    brain = str(tmp_path / "brain")
+    leolani("chat", "--brain", brain, stdin="@friend Bram\n")
+    assert run(["parse", "--json", "I like bram"]) == 0
+    assert json.loads(capsys.readouterr().out)["triples"][0]["types"]["object"] == []
+    assert run(["parse", "--json", "--brain", brain, "I like bram"]) == 0
+    assert json.loads(capsys.readouterr().out)["triples"][0]["types"]["object"] == ["person"]
+
+
+def test_query_strips_terminal_control_sequences_from_stored_names(tmp_path, capsys):
+    brain = str(tmp_path / "brain")
+    with open_brain(brain) as b:
+        say(b, "Lenka", "Bo\x1b]0;owned\x07b\x1b[2J\u202e", "like", "rabbit", text="Bob likes rabbits")
+    assert run(["query", "who likes rabbits", "--brain", brain]) == 0
+    assert capsys.readouterr().out == "Bob likes rabbits, Lenka said.\n"
+    # JSON keeps the data as stored: its escapes are not terminal control sequences.
+    assert run(["query", "who likes rabbits", "--json", "--brain", brain]) == 0
+    out = capsys.readouterr().out
+    assert "\x1b" not in out and json.loads(out)["claims"][0]["claim"].startswith("Bo\x1b]0;owned")
+
+
+def test_no_module_imports_the_app_and_no_command_needs_it():
+    # The app imports the commands; a command importing the app back would be a circle.
+    importing_the_app = re.compile(r"^\s*(?:from leolani_cli\.app import|import leolani_cli\.app|from leolani_cli import .*\bapp\b)", re.M)
+    for module in (ROOT / "leolani_cli").rglob("*.py"):
+        assert not importing_the_app.search(module.read_text(encoding="utf-8")), module
+    script = ("import sys, importlib\n"
+              "for name in ('brain_cmd', 'chat_cmd', 'chat_completion', 'dump_cmd', 'eval_cmd', 'parse_cmd',"
+              " 'query_cmd', 'replay_cmd'):\n"
+              "    importlib.import_module('leolani_cli.commands.' + name)\n"
+              "print('leolani_cli.app' in sys.modules)\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert (done.returncode, done.stdout) == (0, "False\n"), done.stderr
+
+
+def test_a_query_loads_no_rich_prompt_toolkit_or_pyvis(tmp_path):
+    brain = str(tmp_path / "brain")
+    leolani("chat", "--brain", brain, stdin="@friend Lenka\n[Lenka arrives]\nLenka: Bram likes rabbits.\n")
+    script = ("import sys\nfrom leolani_cli.app import run\n"
+              f"assert run(['query', 'who likes rabbits', '--brain', {brain!r}]) == 0\n"
+              "print(sorted({m.split('.')[0] for m in sys.modules} & {'rich', 'prompt_toolkit', 'pyvis', 'jinja2'}))\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert (done.returncode, done.stdout) == (0, "Bram likes rabbits, Lenka said.\n[]\n"), done.stderr
 
 
 def test_a_brain_path_that_is_a_file_is_a_one_line_error(tmp_path):
