@@ -10,7 +10,10 @@ from __future__ import annotations
 import re
 import sys
 from collections.abc import Sequence
-from typing import TextIO
+from typing import TYPE_CHECKING, TextIO
+
+if TYPE_CHECKING:
+    from rich.text import Text
 
 # ECMA-48: CSI (ESC [ … final byte), OSC/DCS/SOS/PM/APC strings (up to BEL or ST), and two-byte
 # escapes; the 8-bit CSI and OSC too. Then every other control character, except tab and newline,
@@ -76,7 +79,7 @@ def print_table(
         stream.write("\t".join(_plain(v) for v in row) + "\n")
 
 
-def _markup_free(value: object):
+def _markup_free(value: object) -> Text:
     from rich.text import Text
 
     return Text(terminal_safe(value))

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import sys
-from typing import Annotated
+from collections.abc import Iterable
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, TextIO
 
 import typer
 
@@ -12,10 +14,18 @@ from leolani_cli.names import person_name
 from leolani_cli.options import BrainOption
 from leolani_cli.render import terminal_safe
 
+if TYPE_CHECKING:
+    from prompt_toolkit.history import History
+    from prompt_toolkit.input import Input
+    from prompt_toolkit.output import Output
+    from rich.tree import Tree
+
+    from leolani_cli.dialogue.session import ChatSession
+
 AsOption = Annotated[str | None, typer.Option("--as", metavar="NAME", help="Who is speaking plain text.")]
 
 
-def open_session(brain_location: str | None, speaker: str | None, source: str):
+def open_session(brain_location: str | None, speaker: str | None, source: str) -> ChatSession:
     """A chat session over the brain at the location (the default brain when None).
 
     Raises:
@@ -35,7 +45,7 @@ def open_session(brain_location: str | None, speaker: str | None, source: str):
     return ChatSession(Controller(brain, clock), clock, speaker, source)
 
 
-def run_piped(session, lines, out=sys.stdout, err=sys.stderr) -> int:
+def run_piped(session: ChatSession, lines: Iterable[str], out: TextIO = sys.stdout, err: TextIO = sys.stderr) -> int:
     """Feeds transcript lines; prints only the robot's lines as ``L: …``. Returns the exit code."""
     errors = 0
     for text in lines:
@@ -50,9 +60,7 @@ def run_piped(session, lines, out=sys.stdout, err=sys.stderr) -> int:
     return int(ExitStatus.INPUT if errors else ExitStatus.OK)
 
 
-def history_path():
-    from pathlib import Path
-
+def history_path() -> Path:
     from platformdirs import user_data_dir
 
     directory = Path(user_data_dir("leolani", appauthor=False))
@@ -60,7 +68,7 @@ def history_path():
     return directory / "chat_history"
 
 
-def why_tree(why: dict):
+def why_tree(why: dict) -> Tree:
     """The /why answer as a Rich tree: intention, desire, reason; claims, mentions, perspectives."""
     from rich.tree import Tree
 
@@ -80,7 +88,8 @@ def why_tree(why: dict):
     return tree
 
 
-def run_repl(session, input=None, output=None, history=None) -> int:
+def run_repl(session: ChatSession, input: Input | None = None, output: Output | None = None,
+             history: History | None = None) -> int:
     """The prompt-toolkit REPL: Tab completion (see `chat_completion`), a status line, history.
 
     Args:
@@ -101,7 +110,8 @@ def run_repl(session, input=None, output=None, history=None) -> int:
         # Through the prompt's own output, as wide as it says it is, so a test reads what a user sees.
         console = Console(file=_OutputWriter(output), width=output.get_size().columns)
     completer = ChatCompleter()
-    def status():
+
+    def status() -> str:
         s = session.controller.status()
         view = ", ".join(s["in_view"]) or "nobody"
         return terminal_safe(f" in view: {view} | {s['intention']} | speaking: {session.speaker or '?'}")
@@ -140,7 +150,7 @@ def _escape(text: str) -> str:
 class _OutputWriter:
     """A file-like view of a prompt-toolkit output, so Rich can print through it in tests."""
 
-    def __init__(self, output) -> None:
+    def __init__(self, output: Output) -> None:
         self.output = output
 
     def write(self, text: str) -> int:

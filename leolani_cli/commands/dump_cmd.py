@@ -4,17 +4,20 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from leolani_cli.errors import InputError
 from leolani_cli.options import BrainOption
 
+if TYPE_CHECKING:
+    from brain_store import Brain
+
 FORMATS = ("table", "trig", "nquads", "jsonld")
 
 
-def draw(brain, path: Path) -> None:
+def draw(brain: Brain, path: Path) -> None:
     """Draws entities, claims and their sources: ``.html`` with vis-network, ``.svg`` with Graphviz's dot.
 
     Raises:

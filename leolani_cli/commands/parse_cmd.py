@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
-from typing import Annotated, Optional
+from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
@@ -12,8 +12,13 @@ from leolani_cli.errors import InputError
 from leolani_cli.names import person_name
 from leolani_cli.options import ContextBrainOption
 
+if TYPE_CHECKING:
+    from rich.console import Console
 
-def analysis_record(analysis) -> dict:
+    from leolani_cli.language.analysis import Analysis
+
+
+def analysis_record(analysis: Analysis) -> dict:
     """One analysis as the JSON object `parse --json` prints (lab-convention strings, null = asked)."""
 
     def slot(text: str) -> str | None:
@@ -42,7 +47,7 @@ def analysis_record(analysis) -> dict:
     return record
 
 
-def _render(console, analysis) -> None:
+def _render(console: Console, analysis: Analysis) -> None:
     from rich.table import Table
 
     p = analysis.perspective
@@ -65,6 +70,9 @@ def _render(console, analysis) -> None:
 
 def known_people(brain_location: str | None) -> tuple[str, ...]:
     """The friends of the brain at the location, as the grammar's known people; none without a brain.
+
+    The grammar's `Context` has one list of people it knows of, ``recent_people``, which also
+    resolves he, she and they: with a brain, a pronoun may stand for one of its friends.
 
     Raises:
         BrainError: the brain cannot be opened.

@@ -9,7 +9,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from datetime import datetime
 
-from brain_store.model import MentionInfo
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from brain_store import Brain
+    from brain_store.model import MentionInfo
 
 
 @dataclass(frozen=True)
@@ -21,7 +25,7 @@ class BrainTable:
     rows: list[tuple[object, ...]]
 
 
-def people_table(brain) -> BrainTable:
+def people_table(brain: Brain) -> BrainTable:
     """The friends with how often she chatted with them, how much they told her and her trust in them."""
     chats = brain.chats_per_partner()
     # Two decimals: the trust formula (docs/BRAIN.md) is a ratio of small counts, not a measurement.
@@ -29,7 +33,7 @@ def people_table(brain) -> BrainTable:
     return BrainTable("people", ("person", "chats", "claims told", "trust"), rows)
 
 
-def claim_table(brain) -> BrainTable:
+def claim_table(brain: Brain) -> BrainTable:
     """Every claim with its polarity and who said or saw it."""
     rows = []
     for a in brain.answer():
@@ -38,7 +42,7 @@ def claim_table(brain) -> BrainTable:
     return BrainTable("claims", ("subject", "predicate", "object", "polarity", "sources"), rows)
 
 
-def perspective_table(brain) -> BrainTable:
+def perspective_table(brain: Brain) -> BrainTable:
     """Every mention of every claim with its source, time, perspective and the words said."""
     rows = []
     for a in brain.answer():
@@ -51,7 +55,7 @@ def perspective_table(brain) -> BrainTable:
                                        "utterance"), rows)
 
 
-def observation_table(brain) -> BrainTable:
+def observation_table(brain: Brain) -> BrainTable:
     """What her sensors perceived: each face and each physical object, with how often it was seen.
 
     The brain stores a face as the claim ``Leolani see NAME`` from the face recogniser and an
@@ -102,7 +106,7 @@ class Edge:
     kind: str  # "claim" (entity to entity) or "said" (source to claim)
 
 
-def graph_edges(brain) -> tuple[dict[str, str], list[Edge]]:
+def graph_edges(brain: Brain) -> tuple[dict[str, str], list[Edge]]:
     """Nodes (id to kind: entity, claim, source) and edges: claims between entities, and who said them."""
     nodes: dict[str, str] = {}
     edges: list[Edge] = []
