@@ -4,12 +4,21 @@ from __future__ import annotations
 
 import json
 import sys
-from typing import Annotated, Optional
+from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
+from leolani_cli.errors import InputError
+from leolani_cli.names import person_name
+from leolani_cli.options import ContextBrainOption
 
-def analysis_record(analysis) -> dict:
+if TYPE_CHECKING:
+    from rich.console import Console
+
+    from leolani_cli.language.analysis import Analysis
+
+
+def analysis_record(analysis: Analysis) -> dict:
     """One analysis as the JSON object `parse --json` prints (lab-convention strings, null = asked)."""
 
     def slot(text: str) -> str | None:
@@ -38,7 +47,7 @@ def analysis_record(analysis) -> dict:
     return record
 
 
-def _render(console, analysis) -> None:
+def _render(console: Console, analysis: Analysis) -> None:
     from rich.table import Table
 
     p = analysis.perspective
@@ -59,19 +68,39 @@ def _render(console, analysis) -> None:
         console.print("  ".join(f"{k} {v}" for k, v in extras.items()))
 
 
+def known_people(brain_location: str | None) -> tuple[str, ...]:
+    """The friends of the brain at the location, as the grammar's known people; none without a brain.
+
+    The grammar's `Context` has one list of people it knows of, ``recent_people``, which also
+    resolves he, she and they: with a brain, a pronoun may stand for one of its friends.
+
+    Raises:
+        BrainError: the brain cannot be opened.
+    """
+    if brain_location is None:
+        return ()
+    from brain_store import open_brain
+
+    with open_brain(brain_location) as brain:
+        return tuple(friend.casefold() for friend in brain.friends())
+
+
 def parse(
-    text: Annotated[Optional[str], typer.Argument(help="The utterance, or '-' for one utterance a line on stdin.")] = None,
-    speaker: Annotated[str, typer.Option("--speaker", help="Who says it ('I', 'me', 'my').")] = "lenka",
+    text: Annotated[Optional[str], typer.Argument(metavar="UTTERANCE", help="The utterance, or '-' for one utterance a line on stdin.")] = None,
+    speaker: Annotated[str, typer.Option("--speaker", metavar="NAME", help="Who says it ('I', 'me', 'my').")] = "lenka",
     as_json: Annotated[bool, typer.Option("--json", help="One JSON object a line.")] = False,
+    brain: ContextBrainOption = None,
 ) -> None:
     """Show the dialogue act, triples and perspective the grammar finds in an utterance."""
-    from leolani_cli.app import InputError
     from leolani_cli.language import Context, understand
 
     if text is None:
         raise InputError("give an utterance, or '-' to read utterances from standard input")
+    speaker = person_name(speaker, "--speaker")
+    # The grammar takes the people it has heard of as persons ("Bram" in "I like Bram"); a brain
+    # adds everyone it knows as a friend, as the chat does for the people mentioned in it.
+    context = Context(speaker=speaker.lower(), recent_people=known_people(brain))
     lines = sys.stdin.read().splitlines() if text == "-" else [text]
-    context = Context(speaker=speaker.lower())
     console = None
     if not as_json:
         from rich.console import Console
