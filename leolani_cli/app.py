@@ -14,6 +14,7 @@ import typer
 from brain_store.errors import BrainError, FormatError
 from leolani_cli.commands import brain_cmd, chat_cmd, dump_cmd, eval_cmd, parse_cmd, query_cmd, replay_cmd
 from leolani_cli.errors import InputError
+from leolani_cli.language.names import InvalidName
 from leolani_cli.exit_status import ExitStatus
 from leolani_cli.help_types import plain_help_types
 
@@ -68,7 +69,7 @@ def run(argv: list[str] | None = None) -> int:
         return _fail(str(exc), ExitStatus.INPUT)
     except BrainError as exc:
         return _fail(str(exc), ExitStatus.BRAIN)
-    except InputError as exc:
+    except (InputError, InvalidName) as exc:
         return _fail(str(exc), ExitStatus.INPUT)
     except BrokenPipeError:
         return int(ExitStatus.OK)

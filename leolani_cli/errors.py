@@ -7,7 +7,3 @@ these without importing the app.
 
 class InputError(Exception):
     """An input file or text given on the command line is missing or malformed."""
-
-
-class InvalidName(InputError):
-    """Text given as a person's name is not one (see `leolani_cli.names`)."""

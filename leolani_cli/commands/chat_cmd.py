@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Annotated, TextIO
 import typer
 
 from leolani_cli.exit_status import ExitStatus
-from leolani_cli.names import person_name
+from leolani_cli.language.names import person_name
 from leolani_cli.options import BrainOption
 from leolani_cli.render import terminal_safe
 

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Annotated, Optional
 import typer
 
 from leolani_cli.errors import InputError
-from leolani_cli.names import person_name
+from leolani_cli.language.names import person_name
 from leolani_cli.options import ContextBrainOption
 
 if TYPE_CHECKING:

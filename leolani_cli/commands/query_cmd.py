@@ -7,7 +7,7 @@ from typing import Annotated
 import typer
 
 from leolani_cli.errors import InputError
-from leolani_cli.names import person_name
+from leolani_cli.language.names import person_name
 from leolani_cli.options import BrainOption
 from leolani_cli.render import terminal_safe
 

@@ -8,11 +8,10 @@ from brain_store.model import Polarity
 
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
-from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, join_names, with_article
+from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, display_label, join_names, with_article
 from leolani_cli.dialogue.mentions import latest_by_source
+from leolani_cli.language.grammar import check_topics
 
-WH_BY_PREDICATE = {"be-from": "where", "live-in": "where", "born-in": "where", "work-at": "where"}
-PRONOUNS = {"female": ("she", "her"), "male": ("he", "him")}
 
 
 def _newest(answer) -> datetime:
@@ -41,6 +40,7 @@ class Answerer:
             "told-me": self._topic_told_me, "count-things": self._topic_count_things,
             "talked-to": self._topic_talked_to, "likes": self._topic_likes,
         }
+        check_topics(self.topics, self.speech.grammar)  # a topic the grammar asks with no answer here
 
     def say(self, template: str, /, **slots) -> str:
         return self.speech.say(template, **slots)
@@ -76,8 +76,12 @@ class Answerer:
         self.beliefs.last_answer = found
         return found
 
-    def claim_lines(self, answer, speaker: str, prefix: str = "") -> list[str]:
-        """One claim with its sources: a fact when several agree, else who said it."""
+    def claim_lines(self, answer, speaker: str, yes: bool | None = None) -> list[str]:
+        """One claim with its sources: a fact when several agree, else who said it.
+
+        Args:
+            yes: answer a yes/no question first ("Yes, …" when True, "No, …" when False).
+        """
         latest = latest_by_source(answer.mentions)
         by_polarity: dict[Polarity, list[str]] = {}
         for m in latest.values():
@@ -93,23 +97,17 @@ class Answerer:
                 lines.append(self.say("value_says", claim=claim(neg), source=self._who(m.source, speaker, answer.subject)))
             return lines
         polarity, sources = next(iter(by_polarity.items()))
-        text = prefix + self._lower_first(claim(polarity is Polarity.NEGATIVE)) if prefix else claim(polarity is Polarity.NEGATIVE)
+        text = claim(polarity is Polarity.NEGATIVE)
+        if yes is not None:
+            text = self.speech.yes_no(yes, text)
         if len(sources) > 1:
             return [self.say("answer_fact", claim=text)]
         return [self.say("answer_said", claim=text, source=self._who(sources[0], speaker, answer.subject))]
 
-    @staticmethod
-    def _lower_first(text: str) -> str:
-        if text.startswith(("You ", "Rabbits")) or text[:1].islower():
-            return text[:1].lower() + text[1:]
-        first = text.split(" ", 1)[0]
-        return text[:1].lower() + text[1:] if first in ("You",) else text
-
-    @staticmethod
-    def _who(source: str, speaker: str, subject: str | None = None) -> str:
+    def _who(self, source: str, speaker: str, subject: str | None = None) -> str:
         """The source as the listener hears it: "you" only when they spoke about themselves."""
         own = source.casefold() == speaker.casefold()
-        return "you" if own and (subject is None or subject.casefold() == speaker.casefold()) else source
+        return self.speech.listener if own and (subject is None or subject.casefold() == speaker.casefold()) else source
 
     def _wh(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
@@ -124,24 +122,18 @@ class Answerer:
         return lines
 
     def _embedded(self, analysis, speaker: str) -> str:
+        """The question as a clause for "I don't know …": the asked element left out."""
         t = analysis.triple
-        if t.subject.asked:
-            clause = self.voice.clause("somebody", t.predicate, self.voice.label(t.object) or NO_OBJECT, listener=speaker)
-            return "who" + clause[len("Somebody"):]
-        wh = analysis.wh or WH_BY_PREDICATE.get(t.predicate, "what")
-        clause = self.voice.clause(self.voice.label(t.subject), t.predicate if t.predicate != "do" else "do", NO_OBJECT,
-                                     listener=speaker)
-        return f"{wh} {self._lower_first(clause)}"
+        return self.voice.embedded_question(analysis.wh, self.voice.label(t.subject), t.predicate,
+                                            self.voice.label(t.object), listener=speaker)
 
     def _yes_no(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
         found = self._person_claims(self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
         if not found:
-            clause = self.voice.clause(self.voice.label(t.subject), t.predicate, self.voice.label(t.object), listener=speaker)
-            return [self.say("answer_unknown", question="whether " + self._lower_first(clause))]
+            return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
         answer = found[0]
-        yes = answer.polarity is Polarity.POSITIVE
-        return self.claim_lines(answer, speaker, prefix="Yes, " if yes else "No, ")
+        return self.claim_lines(answer, speaker, yes=answer.polarity is Polarity.POSITIVE)
 
     # --- perception --------------------------------------------------------------------------
 
@@ -164,7 +156,7 @@ class Answerer:
     # --- knowledge questions -----------------------------------------------------------------
 
     def _pronouns(self, name: str) -> tuple[str, str]:
-        return PRONOUNS.get(self.people.gender(name) or "", (name, name))
+        return self.speech.pronouns(self.people.gender(name), name)
 
     def _know_person(self, name: str) -> list[str]:
         subject, obj = self._pronouns(name)
@@ -180,8 +172,7 @@ class Answerer:
 
     def _person(self, analysis) -> str:
         name = analysis.person or (analysis.triple.object.label if analysis.triple else "")
-        known = self.people.known_name(name)
-        return known or " ".join(w[:1].upper() + w[1:] for w in name.split())
+        return self.people.known_name(name) or display_label(name, True)
 
     def _topic_trust(self, analysis, speaker: str) -> list[str]:
         name = self._person(analysis)
@@ -192,29 +183,26 @@ class Answerer:
             return [self.say("no_word_from", name=name)]
         if trust.value > 0.5 and not (trust.conflicts or trust.denied_by_others):
             return [self.say("believe", object=obj)]
-        reasons = []
-        if trust.denied_by_others:
-            reasons.append(f"others denied {self.speech.count(trust.denied_by_others, 'thing')} {subject} said")
-        if trust.conflicts:
-            reasons.append(f"{self.speech.count(trust.conflicts, 'claim')} conflict with what others said")
-        if trust.uncertain:
-            reasons.append(f"{subject} was not sure {trust.uncertain} times")
-        return [self.say("doubt", object=obj, reason=join_names(reasons) or "I do not know enough")]
+        reasons = self.speech.trust_reasons(subject, trust.denied_by_others, trust.conflicts, trust.uncertain)
+        return [self.say("doubt", object=obj, reason=reasons)]
 
     def _topic_count_people(self, analysis, speaker: str) -> list[str]:
-        return [self.say("count_people", count=self.speech.count(len(self.brain.friends()), "person"))]
+        return [self.say("count_people", count=len(self.brain.friends()))]
 
     def _topic_count_from(self, analysis, speaker: str) -> list[str]:
         place = analysis.place or ""
-        people = set(self.brain.people_from(place)) | set(self.brain.people_from("the " + place))
-        label = self.brain.entity_label(place) if self.brain.knows(place) else " ".join(w[:1].upper() + w[1:] for w in place.split())
+        people = set(self.brain.people_from(place))
+        for article in self.speech.grammar.words["kept_articles"]:
+            people |= set(self.brain.people_from(f"{article} {place}"))
+        label = self.brain.entity_label(place) if self.brain.knows(place) else display_label(place, True)
         if not people:
             return [self.say("count_from_none", place=label)]
-        return [self.say("count_from", count=self.speech.count(len(people), "person"), place=label)]
+        return [self.say("count_from", count=len(people), place=label)]
 
     def _topic_friends(self, analysis, speaker: str) -> list[str]:
-        friends = [("you" if f.casefold() == speaker.casefold() else f) for f in self.brain.friends()]
-        friends.sort(key=lambda f: (f == "you", f.casefold()))
+        you = self.speech.listener
+        friends = [(you if f.casefold() == speaker.casefold() else f) for f in self.brain.friends()]
+        friends.sort(key=lambda f: (f == you, f.casefold()))
         if not friends:
             return [self.say("friends_none")]
         return [self.say("friends_list", names=join_names(friends))]
@@ -242,15 +230,16 @@ class Answerer:
             latest = max(own, key=lambda m: m.time or datetime.min)
             negative = latest.perspective.polarity is Polarity.NEGATIVE
             text = self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative, listener=speaker)
-            lines.append(self.say("told_about_other", claim=self._lower_first(text)))
+            lines.append(self.say("told_about_other", claim=text))
         return lines or [self.say("told_me_nothing")]
 
     def _topic_count_things(self, analysis, speaker: str) -> list[str]:
-        return [self.say("count_things", count=self.speech.count(self.brain.claim_count(), "thing"))]
+        return [self.say("count_things", count=self.brain.claim_count())]
 
     def _topic_talked_to(self, analysis, speaker: str) -> list[str]:
-        names = [("you" if n.casefold() == speaker.casefold() else n) for n in self.brain.chats_per_partner()]
-        names.sort(key=lambda n: (n == "you", n.casefold()))
+        you = self.speech.listener
+        names = [(you if n.casefold() == speaker.casefold() else n) for n in self.brain.chats_per_partner()]
+        names.sort(key=lambda n: (n == you, n.casefold()))
         if not names:
             return [self.say("talked_to_nobody")]
         return [self.say("talked_to", names=join_names(names))]

@@ -70,6 +70,14 @@ class ClaimVoice:
 
     def clause(self, subject: str, predicate: str, obj: str, negative: bool = False,
                listener: str | None = None) -> str:
-        """A claim as English, relative to the listener ("you") and the robot ("I")."""
-        return self.speech.claim(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
-                                 kind=self.is_kind, proper=self.is_proper)
+        """A claim as an English clause relative to the listener ("you") and the robot ("I"); only
+        names are capitalised (a template says where it starts a sentence)."""
+        return self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
+                                  kind=self.is_kind, proper=self.is_proper)
+
+    def embedded_question(self, wh: str | None, subject: str | None, predicate: str, obj: str | None,
+                          listener: str | None = None) -> str:
+        """A question as a clause ("where you work", "who likes cats", "whether cats bite"); None
+        for the asked subject or object."""
+        return self.speech.embedded_question(wh, subject, predicate, obj, listener=listener, robot=ROBOT,
+                                             kind=self.is_kind, proper=self.is_proper)

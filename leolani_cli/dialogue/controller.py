@@ -48,7 +48,8 @@ class Controller:
         self.voice = ClaimVoice(brain, self.speech, self.people)
         self.answerer = Answerer(brain, self.voice, self.beliefs)
         self.reactions = Reactions(brain, self.voice, self.beliefs)
-        self.active = ActiveIntention(Intention.LOOK_FOR_PERSON, Desire.LEARN_ABOUT_PEOPLE, "nobody is in view")
+        self.active = ActiveIntention(Intention.LOOK_FOR_PERSON, Desire.LEARN_ABOUT_PEOPLE,
+                                      self.speech.say("why_nobody_in_view"))
         self._handlers: dict[type, Callable[[Event], list[Action]]] = {
             FaceAppears: self._face_appears,
             FaceLeaves: self._face_leaves,
@@ -90,8 +91,9 @@ class Controller:
 
     # --- faces ------------------------------------------------------------------------------
 
-    def _intend(self, intention: Intention, desire: Desire | None, reason: str) -> None:
-        self.active = ActiveIntention(intention, desire, reason)
+    def _intend(self, intention: Intention, desire: Desire | None, why: str, /, **slots) -> None:
+        """Makes an intention active, with the belief that triggered it (the template ``why``)."""
+        self.active = ActiveIntention(intention, desire, self.speech.say(why, **slots))
 
     def _say(self, template: str, /, **slots) -> Say:
         return Say(self.speech.say(template, **slots))
@@ -102,7 +104,7 @@ class Controller:
             return []
         face = b.in_view[event.track] = Face(event.track, event.identity)
         if event.identity is None:
-            self._intend(Intention.MEET_NEW_PERSON, Desire.LEARN_ABOUT_PEOPLE, "an unknown face is in view")
+            self._intend(Intention.MEET_NEW_PERSON, Desire.LEARN_ABOUT_PEOPLE, "why_unknown_face")
             return [LookAt(event.track), self._say("meet_hello"), self._say("meet_ask_name")]
         self.people.add(event.identity)
         return [LookAt(event.track), *self._greet(face)]
@@ -126,7 +128,7 @@ class Controller:
         b.mention(name, person=True)
         key = ("greet_known_again" if talked_before else "greet_known_first") if first_in_session else (
             "greet_next_again" if talked_before else "greet_next_first")
-        self._intend(Intention.GREET_KNOWN_PERSON, Desire.LEARN_ABOUT_PEOPLE, f"recognised {name}'s face")
+        self._intend(Intention.GREET_KNOWN_PERSON, Desire.LEARN_ABOUT_PEOPLE, "why_recognised_face", name=name)
         actions: list[Action] = [self._say(key, person=name)]
         shared = self._share_pending(name)
         if shared:
@@ -134,9 +136,9 @@ class Controller:
         if first_in_session and not self._known_about(name):
             question = self._gap_question(name)
             if question:
-                self._intend(Intention.ASK, Desire.LEARN_ABOUT_PEOPLE, f"knows nothing about {name} yet")
+                self._intend(Intention.ASK, Desire.LEARN_ABOUT_PEOPLE, "why_knows_nothing_about", name=name)
                 actions.append(self._say("ask_gap_vocative", person=name,
-                                         question=question[:1].lower() + question[1:]))
+                                         question=self.speech.lower_first(question)))
         return actions
 
     def _known_about(self, name: str) -> bool:
@@ -161,7 +163,7 @@ class Controller:
         if b.pending_name and b.pending_name.track == event.track:
             b.pending_name = None
         if not b.in_view:
-            self._intend(Intention.LOOK_FOR_PERSON, Desire.LEARN_ABOUT_PEOPLE, "nobody is in view")
+            self._intend(Intention.LOOK_FOR_PERSON, Desire.LEARN_ABOUT_PEOPLE, "why_nobody_in_view")
         return []
 
     # --- objects ----------------------------------------------------------------------------
@@ -172,7 +174,7 @@ class Controller:
             Observation(event.device, event.label, event.confidence, self.clock.now(), event.object_id))
         b.sightings.pop(seen.object_id, None)
         b.sightings[seen.object_id] = seen.label
-        self._intend(Intention.DETECT_OBJECTS, Desire.SHARE_PERCEPTIONS, f"the camera saw a {event.label}")
+        self._intend(Intention.DETECT_OBJECTS, Desire.SHARE_PERCEPTIONS, "why_camera_saw", label=event.label)
         people = b.people_in_view()
         if not people:
             if seen.object_id not in b.pending_sightings:
@@ -187,7 +189,7 @@ class Controller:
     def _share(self, seen) -> Say:
         self.beliefs.mention(seen.label, person=False)
         by_person = seen.label_source not in (CAMERA_DEVICE, FACE_DEVICE, "")
-        self._intend(Intention.STATE, Desire.SHARE_PERCEPTIONS, f"wants to share the {seen.label} she saw")
+        self._intend(Intention.STATE, Desire.SHARE_PERCEPTIONS, "why_share_seen", label=seen.label)
         return self._say("share_known_object" if by_person else "share_new_object", label=seen.label)
 
     def _share_pending(self, name: str) -> list[Action]:
@@ -229,7 +231,7 @@ class Controller:
             return faces[0], []
         if not faces:
             # Nobody is in view: whoever spoke is someone new, unseen; meet them by their voice.
-            track = f"{event.source.value} voice"
+            track = f"#{event.source.value}"  # not a transcript NAME, so no one's face
             return self._speaking_face(Utterance(event.text, track, None, event.source, event.time, event.confidence))
         return None, [self._say("ask_who_speaks")]
 
@@ -239,7 +241,10 @@ class Controller:
             return actions
         analysis = self.analyse(event.text, face.identity)
         act = analysis.act.value
-        self._intend(Intention.LISTEN, Desire.LEARN_ABOUT_PEOPLE, f"{face.identity or 'someone'} is talking")
+        if face.identity:
+            self._intend(Intention.LISTEN, Desire.LEARN_ABOUT_PEOPLE, "why_talking", name=face.identity)
+        else:
+            self._intend(Intention.LISTEN, Desire.LEARN_ABOUT_PEOPLE, "why_someone_talking")
         b = self.beliefs
         if b.pending_name and b.pending_name.track == face.track:
             return actions + self._confirm_name(face, analysis, event)
@@ -257,7 +262,7 @@ class Controller:
         face.turns += 1
         turn = face.turns
         if analysis.act.is_question:
-            self._intend(Intention.REPLY, Desire.ANSWER, f"{speaker} asked a question")
+            self._intend(Intention.REPLY, Desire.ANSWER, "why_asked", name=speaker)
             lines = self.answerer.reply(analysis, speaker)
             return [Say(line) for line in lines] or [self._say("not_understood")]
         if act == "introduction" and analysis.name:
@@ -283,8 +288,8 @@ class Controller:
         name = _name(name)
         if confidence < NAME_CONFIDENCE:
             self.beliefs.pending_name = PendingName(face.track, name)
-            self._intend(Intention.MEET_NEW_PERSON, Desire.LEARN_ABOUT_PEOPLE,
-                         f"heard the name {name} with confidence {confidence}")
+            self._intend(Intention.MEET_NEW_PERSON, Desire.LEARN_ABOUT_PEOPLE, "why_heard_name", name=name,
+                         confidence=confidence)
             return [self._say("meet_confirm_name", name=name)]
         return self._named(face, name)
 
@@ -319,7 +324,7 @@ class Controller:
         actions.append(self._say("meet_new_friend", name=name))
         question = self._gap_question(name)
         if question:
-            self._intend(Intention.ASK, Desire.LEARN_ABOUT_PEOPLE, f"just met {name} and knows nothing about them")
+            self._intend(Intention.ASK, Desire.LEARN_ABOUT_PEOPLE, "why_just_met", name=name)
             actions.append(Say(question))
         return actions
 
@@ -345,7 +350,7 @@ class Controller:
                 if ent.label != language.NO_OBJECT and ent.label.casefold() not in (speaker.casefold(), ROBOT):
                     self.beliefs.mention(ent.label, person=self.voice.is_person(ent))
         self.beliefs.last_statement = (statements[0], speaker)
-        self._intend(Intention.LISTEN, Desire.LEARN_ABOUT_PEOPLE, f"{speaker} told her something")
+        self._intend(Intention.LISTEN, Desire.LEARN_ABOUT_PEOPLE, "why_told", name=speaker)
         return [Say(line) for st, th in zip(statements, thoughts)
                 for line in self.reactions.to_statement(st, th, speaker)]
 
@@ -358,7 +363,8 @@ class Controller:
         self.brain.capture_statement(Statement(
             earlier.triple, face.identity, face.chat, turn, self.clock.now(), event.text,
             perspective=Perspective(polarity=polarity), confidence=event.confidence))
-        self._intend(Intention.LISTEN, Desire.RESOLVE_CONFLICTS, f"{face.identity} took a stance on {earlier_speaker}'s claim")
+        self._intend(Intention.LISTEN, Desire.RESOLVE_CONFLICTS, "why_stance", name=face.identity,
+                     other=earlier_speaker)
         return []
 
     def _correction(self, analysis, face: Face, turn: int, event: Utterance) -> list[Action]:
@@ -373,7 +379,7 @@ class Controller:
                                               self.clock.now(), event.text, old_label=old))
         b.sightings[object_id] = seen.label
         b.mention(seen.label, person=False)
-        self._intend(Intention.LISTEN, Desire.RESOLVE_CONFLICTS, f"{face.identity} corrected what she saw")
+        self._intend(Intention.LISTEN, Desire.RESOLVE_CONFLICTS, "why_corrected", name=face.identity)
         return []
 
     # --- introspection ----------------------------------------------------------------------
@@ -388,4 +394,4 @@ class Controller:
 
 
 def _name(name: str) -> str:
-    return " ".join(w[:1].upper() + w[1:] for w in name.split())
+    return language.display_label(name, True)

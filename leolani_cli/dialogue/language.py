@@ -96,6 +96,9 @@ class _Forms(string.Formatter):
             return with_article(str(value))
         if format_spec == "plural":
             return plural(str(value).replace("-", " "))
+        if format_spec == "sentence":  # a clause that starts the sentence: its first letter capital
+            text = str(value)
+            return text[:1].upper() + text[1:]
         kind, _, word = format_spec.partition(" ")
         if kind == "count":
             return morphology.count(int(value), word)
@@ -150,6 +153,11 @@ class Speech:
     def count(self, n: int, noun: str) -> str:
         """``1 person``, ``2 people``, ``3 things``."""
         return morphology.count(n, noun)
+
+    @property
+    def listener(self) -> str:
+        """The word for the person spoken to ("you"), as a source or in a list of names."""
+        return self._words["listener_subject"]
 
     def pronouns(self, gender: str | None, name: str = "") -> tuple[str, str]:
         """The subject and object pronoun for a gender (``("she", "her")``); the name twice when unknown."""

@@ -93,7 +93,7 @@ class Reactions:
             place = self.brain.entity_label(o)
             if len(people) == 1 and speaker not in self.beliefs.met:
                 return [say("first_from_place", place=place)]
-            return [say("know_from_place", count=self.speech.count(len(people), "person"), place=place)]
+            return [say("know_from_place", count=len(people), place=place)]
         if self.voice.is_person(triple.subject) and s.casefold() not in (speaker.casefold(), ROBOT):
             template = "told_about_other" if statement.perspective.certainty is Certainty.CERTAIN else "thinks_about_other"
             return [say(template, claim=clause(s, p, o, negative=negative, listener=speaker))]

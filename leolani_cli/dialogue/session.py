@@ -17,6 +17,8 @@ from leolani_cli.dialogue.transcript import TranscriptError, looks_like_transcri
 from leolani_cli.dialogue.transcript_lines import Comment, Expect, Says
 from leolani_cli.dialogue.transcript_source import transcript_source
 from leolani_cli.dialogue.why import explain
+from leolani_cli.language.names import InvalidName
+from leolani_cli.language.names import person_name
 
 SLASH_COMMANDS = {
     "/help": "show this help",
@@ -87,17 +89,18 @@ class ChatSession:
             return Reply(info=[f"{name:10} {what}" for name, what in SLASH_COMMANDS.items()]
                          + ["Anything else is said by the current speaker; transcript lines work as typed."])
         if command == "/as":
-            if not argument or not all(w.isalpha() for w in argument.replace("_", " ").split()):
-                return Reply(error="/as needs a name (letters only), e.g. /as Bram")
-            self.speaker = argument.replace("_", " ")
+            try:
+                self.speaker = person_name(argument, "/as")
+            except InvalidName as exc:
+                return Reply(error=str(exc))
             return Reply(info=[f"You are now {self.speaker}."])
         if command == "/why":
             return Reply(why=self.why())
         if command == "/brain":
             stats = self.controller.brain.stats()
-            return Reply(info=[f"brain: {stats.location} ({stats.backend})",
-                               f"{stats.claims} claims, {stats.mentions} mentions, {stats.people} people, "
-                               f"{stats.friends} friends, {stats.chats} chats, {stats.observations} observations"])
+            summary = self.controller.speech.brain_summary(stats.claims, stats.mentions, stats.people, stats.friends,
+                                                           stats.chats, stats.observations)
+            return Reply(info=[f"brain: {stats.location} ({stats.backend})", summary])
         if command in ("/quit", "/exit"):
             return Reply(quit=True)
         return Reply(error=f"unknown command {command}: try /help")

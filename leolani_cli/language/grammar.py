@@ -20,7 +20,7 @@ ACTS = {
     "knowledge-question", "statement", "wh-question", "verb-question", "other",
 }
 # The forms a template placeholder may ask for (see dialogue.toml): article, count, agreeing verb.
-TEMPLATE_FORM = re.compile(r"|a|plural|(?:count|verb) [a-z][a-z \-]*")
+TEMPLATE_FORM = re.compile(r"|a|plural|sentence|(?:count|verb) [a-z][a-z \-]*")
 EMOTIONS = {"ANGER", "DISGUST", "FEAR", "HAPPINESS", "SADNESS", "SURPRISE"}
 
 
@@ -263,7 +263,7 @@ def _load_templates(path: Path, data: dict, text: str) -> dict[str, Template]:
             for field, spec, conversion in fields:
                 if conversion or not TEMPLATE_FORM.fullmatch(spec or ""):
                     raise GrammarError(path, _line_of(text, alternative) or line, name,
-                                       f"{{{field}:{spec}}}: a placeholder's form is none, 'a', 'plural', 'count NOUN' or 'verb VERB'")
+                                       f"{{{field}:{spec}}}: a placeholder's form is none, 'a', 'plural', 'sentence', 'count NOUN' or 'verb VERB'")
             unknown = slots - set(params)
             if unknown:
                 raise GrammarError(path, _line_of(text, alternative) or line, name,
@@ -384,7 +384,7 @@ def load_grammar(directory: Path | None = None) -> Grammar:
         if not isinstance(lex.get(section), dict):
             raise GrammarError(path, _line_of(text, f"[{section}]"), section, "section missing")
     words = {key: _strings(path, text, lex["words"], key, "words") for key in lex["words"]}
-    for needed in ("drop_articles", "determiners", "auxiliaries", "copulas", "do_support", "perfect",
+    for needed in ("drop_articles", "kept_articles", "determiners", "auxiliaries", "copulas", "do_support", "perfect",
                    "negations", "conjunctions", "fillers", "interjections", "time_adverbs",
                    "prepositions", "wh_words", "keep_forms", "relational_nouns", "attribute_adjectives",
                    "complementisers", "either", "possessive_pronouns", "possessive_determiners",

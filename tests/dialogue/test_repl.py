@@ -74,9 +74,15 @@ def test_repl_why_prints_the_intention_and_the_sources_of_the_last_answer():
 
 
 def test_repl_prints_errors_and_command_output_and_goes_on():
-    _, lines = repl(session(), "hello\r/as Bram\r/frob\r")
-    assert lines == ["error: <terminal>:1: who is speaking? Use /as NAME or NAME: text".replace("<terminal>", "<input>"),
+    _, lines = repl(session(), "[Bram arrives\r/as Bram\r/frob\r")
+    # The output is 80 columns wide: the long error wraps onto a second line.
+    assert [lines[0] + " " + lines[1], *lines[2:]] == ["error: <input>:1: unknown event '[Bram arrives': use [NAME arrives], [NAME leaves] or [sees LABEL [CONF] [#ID]]",
                      "You are now Bram.", "error: unknown command /frob: try /help"]
+
+
+def test_repl_meets_the_person_at_the_keyboard_when_nobody_is_named():
+    _, lines = repl(session(), "hello\r")
+    assert lines == ["L: Hi there, I would like to know you.", "L: My name is Leolani, what is your name?"]
 
 
 def test_repl_quit_command_leaves_before_the_next_line():

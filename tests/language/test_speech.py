@@ -120,7 +120,7 @@ def test_articles_in_templates_go_by_sound(speech):
 @pytest.mark.parametrize("n, expected", [(0, "0 people"), (1, "1 person"), (2, "2 people")])
 def test_counts(speech, n, expected):
     assert speech.count(n, "person") == expected
-    assert speech.say("count_people", count=speech.count(n, "person")) == f"I know {expected}."
+    assert speech.say("count_people", count=n) == f"I know {expected}."
 
 
 def test_brain_summary_counts_each_noun(speech):

@@ -10,7 +10,10 @@ from __future__ import annotations
 import re
 import unicodedata
 
-from leolani_cli.errors import InvalidName
+
+
+class InvalidName(ValueError):
+    """Text given as a person's name is not one; the CLI maps it to a one-line input error."""
 
 # Letters only: Python's \w less digits and "_"; hyphens and apostrophes join letters within a word.
 _WORD = r"[^\W\d_]+(?:['-][^\W\d_]+)*"

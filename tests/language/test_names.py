@@ -1,11 +1,10 @@
-"""`leolani_cli.names`: the one check of a person's name, for --as, /as and --speaker."""
+"""`leolani_cli.language.names`: the one check of a person's name, for --as, /as and --speaker."""
 
 from __future__ import annotations
 
 import pytest
 
-from leolani_cli.errors import InputError, InvalidName
-from leolani_cli.names import person_name
+from leolani_cli.language.names import InvalidName, person_name
 
 
 @pytest.mark.parametrize("typed, shown", [
@@ -32,4 +31,3 @@ def test_anything_else_is_refused_with_where_it_was_given(typed):
     message = str(caught.value)
     assert message.startswith("--as needs a name of letters") and message.endswith(f"not {typed!r}")
     assert "\n" not in message and "\x1b" not in message
-    assert isinstance(caught.value, InputError)  # the app maps it to exit 4
