@@ -7,25 +7,29 @@ from dataclasses import dataclass, field
 
 
 class Intention(str, enum.Enum):
-    """The plan library (paper §4.II): what the robot can set out to do next."""
+    """The plan library (paper §4.II): what the robot can set out to do next.
 
-    LOOK_FOR_PERSON = "look for a person to talk to"
-    MEET_NEW_PERSON = "meet a new person"
-    GREET_KNOWN_PERSON = "greet a known person"
-    DETECT_OBJECTS = "detect objects"
-    ASK = "converse: ask a question"
-    STATE = "converse: state a fact"
-    LISTEN = "converse: listen to the talker"
-    REPLY = "converse: reply to a question"
+    The values name the plans; how they read in English is in ``grammars/en/dialogue.toml``
+    (``[intentions]``).
+    """
+
+    LOOK_FOR_PERSON = "look-for-person"
+    MEET_NEW_PERSON = "meet-new-person"
+    GREET_KNOWN_PERSON = "greet-known-person"
+    DETECT_OBJECTS = "detect-objects"
+    ASK = "ask"
+    STATE = "state"
+    LISTEN = "listen"
+    REPLY = "reply"
 
 
 class Desire(str, enum.Enum):
-    """What the robot wants: it is hungry for social knowledge."""
+    """What the robot wants: it is hungry for social knowledge (English in ``[desires]``)."""
 
-    LEARN_ABOUT_PEOPLE = "learn about the people she meets (name, origin, profession, interests)"
-    RESOLVE_CONFLICTS = "resolve conflicts and uncertainty in what she was told"
-    SHARE_PERCEPTIONS = "share what she perceived"
-    ANSWER = "answer what she is asked, with her sources"
+    LEARN_ABOUT_PEOPLE = "learn-about-people"
+    RESOLVE_CONFLICTS = "resolve-conflicts"
+    SHARE_PERCEPTIONS = "share-perceptions"
+    ANSWER = "answer"
 
 
 @dataclass

@@ -22,6 +22,7 @@ from leolani_cli.dialogue.port import (
     Utterance,
 )
 from leolani_cli.dialogue.reactions import Reactions
+from leolani_cli.language.grammar import check_words
 
 # Below this speech-recogniser confidence a heard name is confirmed before it is stored.
 NAME_CONFIDENCE = 0.6
@@ -50,6 +51,8 @@ class Controller:
         self.reactions = Reactions(brain, self.voice, self.beliefs)
         self.active = ActiveIntention(Intention.LOOK_FOR_PERSON, Desire.LEARN_ABOUT_PEOPLE,
                                       self.speech.say("why_nobody_in_view"))
+        check_words("intentions", [i.value for i in Intention], self.speech.grammar)
+        check_words("desires", [d.value for d in Desire], self.speech.grammar)
         self._handlers: dict[type, Callable[[Event], list[Action]]] = {
             FaceAppears: self._face_appears,
             FaceLeaves: self._face_leaves,
@@ -388,7 +391,7 @@ class Controller:
         """Who is in view and what the robot intends, for a status line."""
         return {
             "in_view": [f.identity or "unknown face" for f in self.beliefs.in_view.values()],
-            "intention": self.active.intention.value,
+            "intention": self.speech.plan("intentions", self.active.intention.value),
             "reason": self.active.reason,
         }
 

@@ -154,6 +154,10 @@ class Speech:
         """``1 person``, ``2 people``, ``3 things``."""
         return morphology.count(n, noun)
 
+    def plan(self, kind: str, name: str) -> str:
+        """A plan of the plan library or a desire as English (``kind``: ``intentions``, ``desires``)."""
+        return self.grammar.dialogue_words[kind][name]
+
     @property
     def listener(self) -> str:
         """The word for the person spoken to ("you"), as a source or in a list of names."""

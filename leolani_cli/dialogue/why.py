@@ -8,6 +8,7 @@ from leolani_cli.dialogue.controller import Controller
 def explain(controller: Controller) -> dict:
     """The active intention with its desire and reason, and the mentions behind the last answer."""
     active = controller.active
+    plan = controller.speech.plan
     claims = []
     for answer in controller.beliefs.last_answer:
         claims.append({
@@ -27,8 +28,8 @@ def explain(controller: Controller) -> dict:
             ],
         })
     return {
-        "intention": active.intention.value,
-        "desire": active.desire.value if active.desire else None,
+        "intention": plan("intentions", active.intention.value),
+        "desire": plan("desires", active.desire.value) if active.desire else None,
         "reason": active.reason,
         "claims": claims,
     }

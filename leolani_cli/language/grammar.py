@@ -111,6 +111,7 @@ class Grammar:
     phrases: dict[str, list[str]]  # word sequences with a grammatical job ("no longer")
     implicit_objects: dict[str, str]  # the understood object of eat, go... ("something")
     noise_symbols: frozenset[str] = frozenset()
+    directory: Path | None = None  # the language folder the files were read from
 
     def pronoun_kind(self, word: str) -> str | None:
         """The kind (``speaker``, ``robot``, ``male``...) of a personal pronoun, or None."""
@@ -282,7 +283,7 @@ def _load_dialogue(path: Path, acts: tuple[ActPattern, ...]) -> tuple[dict[str, 
     data, text = _read(path)
     templates = _load_templates(path, data, text)
     words: dict[str, dict[str, str]] = {}
-    for section in ("speech", "embedded", "wh_by_predicate", "dropped_particles"):
+    for section in ("speech", "embedded", "wh_by_predicate", "dropped_particles", "intentions", "desires"):
         table = data.get(section)
         if not isinstance(table, dict) or not all(isinstance(v, str) for v in table.values()):
             raise GrammarError(path, _line_of(text, f"[{section}]"), section, "must be a table of strings")
@@ -369,6 +370,20 @@ def check_topics(handled: Collection[str], grammar: Grammar | None = None) -> No
         raise GrammarError(first.path, first.line, first.rule, f"no handler for topic(s): {where}")
 
 
+def check_words(section: str, names: Collection[str], grammar: Grammar | None = None) -> None:
+    """Checks that a word table of dialogue.toml (``[intentions]``, ``[desires]``) says every name.
+
+    Raises:
+        GrammarError: naming the file and line of the table and the names it lacks.
+    """
+    grammar = grammar or load_grammar()
+    missing = sorted(set(names) - set(grammar.dialogue_words.get(section, {})))
+    if missing:
+        path = (grammar.directory or language_dir("en")) / "dialogue.toml"
+        text = path.read_text(encoding="utf-8")
+        raise GrammarError(path, _line_of(text, f"[{section}]"), section, f"no English for {missing}")
+
+
 @lru_cache(maxsize=4)
 def load_grammar(directory: Path | None = None) -> Grammar:
     """Reads and validates the grammar files of one language folder (English by default).
@@ -441,4 +456,5 @@ def load_grammar(directory: Path | None = None) -> Grammar:
                                                          ("negation", "negation_word", "future", "obligation")).items()},
         implicit_objects=_string_table(path, text, lex, "implicit_objects", ("thing", "place")),
         noise_symbols=_strings(path, text, lex.get("noise", {"symbols": []}), "symbols", "noise"),
+        directory=directory,
     )

@@ -132,3 +132,17 @@ def test_the_loop_hands_every_action_to_every_sink_in_order(controller):
 
     actions = Loop(controller, [Sink()]).step(FaceAppears("t1"))
     assert got == actions and isinstance(got[1], Say)
+
+
+def test_a_plan_without_english_in_the_grammar_stops_the_dialogue_from_starting(brain):
+    import dataclasses
+
+    from leolani_cli.dialogue.language import Speech
+    from leolani_cli.language.grammar import GrammarError, load_grammar
+
+    grammar = load_grammar()
+    words = dict(grammar.dialogue_words)
+    words["intentions"] = {k: v for k, v in words["intentions"].items() if k != "reply"}
+    speech = Speech(grammar=dataclasses.replace(grammar, dialogue_words=words))
+    with pytest.raises(GrammarError, match=r"dialogue\.toml:\d+: rule 'intentions': no English for \['reply'\]"):
+        Controller(brain, TranscriptClock(), speech)
