@@ -183,7 +183,8 @@ def _perceive(path: Path, annotate: Path | None, as_json: bool, no_store: bool, 
     except BrainNotFound:
         brain = None  # --no-store with no brain yet: no friends' faces to know
     try:
-        store = FaceStore(brain=None) if brain is None else _read_only_store(brain, no_store)
+        # The brain's friends' faces are known; perceiving enrols nobody.
+        store = FaceStore(brain=brain, write=False)
         make = _perceiver_factory(store, brain, no_objects, detector, min_confidence)
         with _progress(show_progress) as update:
             scenes = perceive_path(path, make, annotate, update)
@@ -210,11 +211,3 @@ def _perceive(path: Path, annotate: Path | None, as_json: bool, no_store: bool, 
     if not no_store:
         typer.echo(f"stored {stored} observation{'s' if stored != 1 else ''}")
 
-
-def _read_only_store(brain, no_store: bool):
-    from leolani_cli.senses.vision.face_store import FaceStore
-
-    # The brain's friends' faces are known; nothing is enrolled by perceiving.
-    store = FaceStore(brain=brain)
-    store.brain = None
-    return store

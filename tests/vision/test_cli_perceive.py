@@ -167,3 +167,23 @@ def test_bad_command_lines_are_one_line_errors(tmp_path, pictures, capsys, args,
     assert run(["perceive", *args, "--brain", str(tmp_path / "brain")]) == 4
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 1 and message in err[0]
+
+
+@pytest.mark.parametrize("target", ["out.avi", "missing-dir/out.png"])
+def test_an_annotation_that_cannot_be_written_is_one_line_error_and_nothing_stored(tmp_path, pictures, capsys, target):
+    brain = str(tmp_path / "brain")
+    assert run(["perceive", str(pictures["chelsea"]), "--annotate", str(tmp_path / target), "--brain", brain]) == 4
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and "cannot write an annotated image" in err[0]
+    with open_brain(brain) as b:
+        assert b.seen() == []
+
+
+def test_annotating_a_directory_into_a_file_is_one_line_error(tmp_path, pictures, capsys):
+    folder = tmp_path / "in"
+    folder.mkdir()
+    (folder / "chelsea.png").write_bytes(pictures["chelsea"].read_bytes())
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    assert run(["perceive", str(folder), "--annotate", str(blocker), "--brain", "memory:"]) == 4
+    assert "cannot write the annotated pictures there" in capsys.readouterr().err

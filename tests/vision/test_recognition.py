@@ -89,3 +89,12 @@ def test_faces_survive_an_export_and_an_import_once_each(astronaut_embedding):
     assert list(faces) == ["Selene"] and len(faces["Selene"]) == 1
     assert np.allclose(faces["Selene"][0], astronaut_embedding, atol=1e-6)
     assert FaceStore(brain=other).recognise(embed(flipped_rescaled_astronaut())).name == "Selene"
+
+
+def test_a_store_that_does_not_write_knows_the_brains_faces_and_stores_none(astronaut_embedding):
+    brain = open_brain("memory:")
+    FaceStore(brain=brain).enrol("Selene", [astronaut_embedding])
+    reader = FaceStore(brain=brain, write=False)
+    reader.enrol("Bram", [astronaut_embedding * 0.5])
+    assert reader.friends == ["Selene", "Bram"]
+    assert list(known_faces(brain)) == ["Selene"] and brain.friends() == ["Selene"]

@@ -42,7 +42,11 @@ def write_image(path: Path, image) -> None:
     """
     import cv2
 
-    if not cv2.imwrite(str(path), cv2.cvtColor(image, cv2.COLOR_RGB2BGR)):
+    try:
+        written = cv2.imwrite(str(path), cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
+    except cv2.error:  # OpenCV raises for a suffix it has no writer for
+        written = False
+    if not written:
         raise MediaError(f"{path}: cannot write an annotated image there (use .png or .jpg)")
 
 

@@ -37,13 +37,15 @@ class FaceStore:
         threshold: the largest distance at which a face is still taken for its nearest friend.
         brain: where enrolled faces are kept (None: in memory only).
         clock: what gives the time of an enrolment (``datetime.now`` by default).
+        write: whether enrolments go into the brain (False: its faces are read, nothing written).
     """
 
-    def __init__(self, threshold: float = UNKNOWN_DISTANCE, brain=None, clock=None) -> None:
+    def __init__(self, threshold: float = UNKNOWN_DISTANCE, brain=None, clock=None, write: bool = True) -> None:
         import numpy as np
 
         self.threshold = threshold
         self.brain = brain
+        self._write = write
         self._now = clock or datetime.now
         self._names: list[str] = []
         self._vectors = np.zeros((0, 128))
@@ -75,7 +77,7 @@ class FaceStore:
         """
         if not len(vectors) or any(len(v) != 128 for v in vectors):
             raise ValueError("a face is enrolled from 128-number embeddings, at least one")
-        if self.brain is not None:
+        if self.brain is not None and self._write:
             from brain_store.faces import enrol_face
 
             enrol_face(self.brain, name, [tuple(float(x) for x in v) for v in vectors], ENCODER_MODEL,

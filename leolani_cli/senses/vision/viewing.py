@@ -72,7 +72,10 @@ def perceive_path(path: Path, make_perceiver: Callable[[bool], Perceiver], annot
     """
     files = media.inputs(path)
     if annotate_to is not None and path.is_dir():
-        annotate_to.mkdir(parents=True, exist_ok=True)
+        try:
+            annotate_to.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise media.MediaError(f"{annotate_to}: cannot write the annotated pictures there: {exc.strerror}") from None
     scenes = []
     for file in files:
         target = annotate_to / file.name if annotate_to is not None and path.is_dir() else annotate_to
