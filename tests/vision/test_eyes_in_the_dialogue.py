@@ -74,7 +74,20 @@ def test_a_video_is_one_arrival_and_one_departure_per_face(astronaut_video):
     from leolani_cli.senses.vision.media import open_video, video_frames
 
     brain = open_brain("memory:")
-    eyes = Eyes.open(brain, objects=False)
+    eyes = Eyes.open(brain, objects=False, max_missing=10)
     events = list(eyes.watch(video_frames(open_video(astronaut_video))))
     assert [type(e) for e in events] == [FaceAppears, FaceLeaves]
     assert events[0].track == events[1].track
+
+
+def test_two_cats_in_a_video_are_two_sightings_with_their_own_object_ids(two_cats_video):
+    from leolani_cli.senses.vision.media import open_video, video_frames
+
+    brain, clock = open_brain("memory:"), TranscriptClock()
+    eyes = Eyes.open(brain, clock=clock.now, classify_every=3)
+    loop = Loop(Controller(brain, clock), [eyes])
+    events = list(eyes.watch(video_frames(open_video(two_cats_video))))
+    cats = [e for e in events if isinstance(e, ObjectSeen) and e.label == "cat"]
+    assert len(cats) == 2 and cats[0].object_id != cats[1].object_id
+    run(loop, events)
+    assert sorted(o.object_id for o in brain.seen("cat")) == sorted(e.object_id for e in cats)

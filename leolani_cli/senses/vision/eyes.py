@@ -50,6 +50,10 @@ class Eyes:
         """Eyes with the brain's face store, the default detector and classifier, and ids unique to
         this session (so the objects of two sessions never share an id in the brain).
 
+        ``options`` go to the `Perceiver`. By default a face not in a frame has left
+        (``max_missing=0``: each still is its own view); for a camera's video, pass e.g.
+        ``max_missing=10`` so a face missed in a frame or two does not leave and come back.
+
         Raises:
             VisionUnavailable: the ``vision`` extra is not installed.
         """
@@ -63,8 +67,8 @@ class Eyes:
             return f"{kind}-{session}-{counters[kind]}"
 
         store = FaceStore(brain=brain, clock=clock)
-        perceiver = Perceiver(store, classifier=object_classifier(), kinds=Kinds(brain.ontology), ids=ids,
-                              max_missing=0, **options)
+        options.setdefault("max_missing", 0)
+        perceiver = Perceiver(store, classifier=object_classifier(), kinds=Kinds(brain.ontology), ids=ids, **options)
         return cls(perceiver, clock, brain=brain)
 
     # --- an event source ----------------------------------------------------------------------
