@@ -12,7 +12,7 @@ from typing import Annotated
 import typer
 
 from brain_store.errors import BrainError, FormatError
-from leolani_cli.commands import brain_cmd, chat_cmd, dump_cmd, eval_cmd, parse_cmd, query_cmd, replay_cmd
+from leolani_cli.commands import brain_cmd, chat_cmd, dump_cmd, eval_cmd, parse_cmd, perceive_cmd, query_cmd, replay_cmd
 from leolani_cli.errors import InputError
 from leolani_cli.language.names import InvalidName
 from leolani_cli.exit_status import ExitStatus
@@ -47,7 +47,7 @@ def _leolani(
 
 
 plain_help_types()
-for _command in (brain_cmd, parse_cmd, eval_cmd, chat_cmd, query_cmd, dump_cmd, replay_cmd):
+for _command in (brain_cmd, parse_cmd, eval_cmd, chat_cmd, query_cmd, dump_cmd, replay_cmd, perceive_cmd):
     _command.register(app)
 
 
