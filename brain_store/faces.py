@@ -24,6 +24,7 @@ from datetime import datetime
 from pyoxigraph import Literal, NamedNode, Quad
 
 from brain_store.errors import FormatError
+from brain_store.grasp import person_source_quads, sensor_quads
 from brain_store.namespaces import LF, LI, LW, N2MU, PROV, RDF, SPARQL_PREFIXES, XSD, slug
 
 FACES = "http://cltl.nl/leolani/faces/"
@@ -69,8 +70,6 @@ def enrol_face(brain, name: str, vectors: Sequence[Sequence[float]], model: str,
     Raises:
         BrainError: the brain could not be written.
     """
-    from brain_store.grasp import person_source_quads, sensor_quads
-
     quads = person_source_quads(name, friend=True) + sensor_quads(sensor)
     for vector in vectors:
         quads += face_quads(name, vector, model, sensor, time)

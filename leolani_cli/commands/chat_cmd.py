@@ -42,7 +42,14 @@ def open_session(brain_location: str | None, speaker: str | None, source: str) -
         speaker = person_name(speaker, "--as")
     brain = open_brain(brain_location)
     clock = SessionClock(WallClock())
-    return ChatSession(Controller(brain, clock), clock, speaker, source)
+
+    def camera():
+        # Imported on the first /look: the vision libraries take seconds to load.
+        from leolani_cli.senses.vision.eyes import Eyes
+
+        return Eyes.open(brain, clock=clock.now)
+
+    return ChatSession(Controller(brain, clock), clock, speaker, source, camera=camera)
 
 
 def run_piped(session: ChatSession, lines: Iterable[str], out: TextIO = sys.stdout, err: TextIO = sys.stderr) -> int:

@@ -1,6 +1,6 @@
 """Tab completion in `leolani chat`: slash commands, the names she knows and the transcript's events.
 
-What a line starts with says what it is (TRANSCRIPTS.md): ``/`` a command (``/as`` takes a name),
+What a line starts with says what it is (TRANSCRIPTS.md): ``/`` a command (``/as`` takes a name, ``/look`` a file),
 ``[`` an event (``[NAME arrives]``, ``[NAME leaves]``, ``[sees LABEL]``), anything else words said,
 in which a name she knows is completed.
 """
@@ -10,7 +10,9 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Sequence
 
-from prompt_toolkit.completion import CompleteEvent, Completer, Completion, NestedCompleter, WordCompleter
+from prompt_toolkit.completion import (
+    CompleteEvent, Completer, Completion, NestedCompleter, PathCompleter, WordCompleter,
+)
 from prompt_toolkit.document import Document
 
 from leolani_cli.dialogue.session import SLASH_COMMANDS
@@ -37,7 +39,8 @@ class ChatCompleter(Completer):
         # first level splits "/a" into "/" and the word "a".
         self._commands = WordCompleter(commands, ignore_case=True, sentence=True)
         self._arguments = NestedCompleter(
-            {"/as": WordCompleter(lambda: self.names, ignore_case=True, sentence=True)}, ignore_case=True)
+            {"/as": WordCompleter(lambda: self.names, ignore_case=True, sentence=True),
+             "/look": PathCompleter(expanduser=True)}, ignore_case=True)
         self._events = WordCompleter(lambda: self.events, ignore_case=True, sentence=True,
                                      display_dict={_SEES: "[sees LABEL]"})
         self._names = WordCompleter(lambda: self.names, ignore_case=True, pattern=_NAME_BEFORE_CURSOR)

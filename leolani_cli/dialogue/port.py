@@ -135,6 +135,19 @@ class Gesture:
 Action = Say | LearnName | LookAt | Gesture
 
 
+class SensorError(Exception):
+    """A sensor could not report: its device, file or model is missing or unreadable (one line)."""
+
+
+class Camera(Protocol):
+    """Something that looks at a picture and reports what it sees as events, and enrols the faces
+    the dialogue names (`LearnName`): a sink as well as a source."""
+
+    def look(self, picture: str) -> list[Event]: ...
+
+    def act(self, action: Action) -> None: ...
+
+
 class ActionSink(Protocol):
     """Anything that carries out actions: a terminal, a speaker, a face store, a robot's motors.
 

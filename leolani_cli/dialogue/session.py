@@ -8,11 +8,12 @@ with nobody named it belongs to whoever is in view: the person at the keyboard, 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from leolani_cli.dialogue.clock import SessionClock
 from leolani_cli.dialogue.controller import Controller
-from leolani_cli.dialogue.port import Source, said
+from leolani_cli.dialogue.port import Camera, SensorError, Source, said
 from leolani_cli.dialogue.transcript import TranscriptError, looks_like_transcript_line, parse_line
 from leolani_cli.dialogue.transcript_lines import Comment, Expect, Says
 from leolani_cli.dialogue.transcript_source import transcript_source
@@ -25,6 +26,7 @@ SLASH_COMMANDS = {
     "/as NAME": "speak as NAME from now on",
     "/why": "what Leolani intends and why, and where her last answer came from",
     "/brain": "where the brain is and what it holds",
+    "/look IMAGE": "show her a picture: she sees who and what is in it",
     "/quit": "leave (Ctrl-D and Ctrl-C too)",
 }
 
@@ -48,16 +50,20 @@ class ChatSession:
         clock: the session's clock (the controller's).
         speaker: who plain text is said by, until ``/as``; None: whoever is in view.
         source: the name used in error messages (``<stdin>``).
+        camera: opens the camera that ``/look`` shows pictures to (None: ``/look`` is not available);
+            called once, on the first ``/look``.
     """
 
     def __init__(self, controller: Controller, clock: SessionClock, speaker: str | None = None,
-                 source: str = "<input>") -> None:
+                 source: str = "<input>", camera: Callable[[], Camera] | None = None) -> None:
         self.controller = controller
         self.clock = clock
         self.speaker = speaker
         self.source = source
         self.line_number = 0
         self.transcript = transcript_source(controller, clock, Source.KEYBOARD)
+        self._open_camera = camera
+        self._camera: Camera | None = None
 
     def feed(self, text: str) -> Reply:
         """Handles one typed line."""
@@ -101,9 +107,27 @@ class ChatSession:
             summary = self.controller.speech.brain_summary(stats.claims, stats.mentions, stats.people, stats.friends,
                                                            stats.chats, stats.observations)
             return Reply(info=[f"brain: {stats.location} ({stats.backend})", summary])
+        if command == "/look":
+            return self._look(argument)
         if command in ("/quit", "/exit"):
             return Reply(quit=True)
         return Reply(error=f"unknown command {command}: try /help")
+
+    def _look(self, picture: str) -> Reply:
+        """A picture through the camera: its faces and things as events, her replies to them."""
+        if not picture:
+            return Reply(error="/look needs a picture, e.g. /look photo.jpg")
+        if self._open_camera is None:
+            return Reply(error="/look needs a camera: install the vision extra (pip install 'leolani[vision]')")
+        loop = self.transcript.loop
+        try:
+            if self._camera is None:
+                self._camera = self._open_camera()
+                loop.sinks.append(self._camera)  # it enrols the faces the dialogue learns names for
+            events = self._camera.look(picture)
+        except SensorError as exc:
+            return Reply(error=f"/look: {exc}")
+        return Reply(lines=[line for event in events for line in said(loop.step(event))])
 
     def why(self) -> dict:
         """The active intention with its desire and reason, and the provenance of the last answer."""

@@ -127,11 +127,20 @@ def completions(completer: ChatCompleter, text: str, tab: bool = False) -> list[
 
 def test_tab_completes_slash_commands_and_the_names_for_as():
     completer = ChatCompleter(["Lenka", "Anna Maria", "Zoë"])
-    assert [word for word, _ in completions(completer, "/")] == ["/help", "/as", "/why", "/brain", "/quit"]
+    assert [word for word, _ in completions(completer, "/")] == ["/help", "/as", "/why", "/brain", "/look", "/quit"]
     assert completions(completer, "/a") == [("/as", "/as")]
     assert [word for word, _ in completions(completer, "/as ")] == ["/as Anna Maria", "/as Lenka", "/as Zoë"]
     assert completions(completer, "/as an") == [("/as Anna Maria", "Anna Maria")]
     assert completions(completer, "/why ") == []
+
+
+def test_tab_completes_the_file_to_look_at(tmp_path, monkeypatch):
+    (tmp_path / "cat.png").write_bytes(b"")
+    (tmp_path / "notes").mkdir()
+    monkeypatch.chdir(tmp_path)
+    completer = ChatCompleter()
+    assert sorted(word for word, _ in completions(completer, "/look ")) == ["/look cat.png", "/look notes"]
+    assert completions(completer, "/look ca") == [("/look cat.png", "cat.png")]
 
 
 def test_tab_completes_the_events_of_the_transcript_language():

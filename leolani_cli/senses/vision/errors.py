@@ -1,7 +1,9 @@
 """The errors of vision. Each message is one line that names the file concerned."""
 
+from leolani_cli.dialogue.port import SensorError
 
-class PerceptionError(Exception):
+
+class PerceptionError(SensorError):
     """Perception could not be done."""
 
 
