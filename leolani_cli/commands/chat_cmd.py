@@ -52,19 +52,42 @@ def open_session(brain_location: str | None, speaker: str | None, source: str) -
     return ChatSession(Controller(brain, clock), clock, speaker, source, camera=camera)
 
 
-def run_piped(session: ChatSession, lines: Iterable[str], out: TextIO = sys.stdout, err: TextIO = sys.stderr) -> int:
-    """Feeds transcript lines; prints only the robot's lines as ``L: …``. Returns the exit code."""
+def run_piped(session: ChatSession, lines: Iterable[str | bytes], out: TextIO = sys.stdout,
+              err: TextIO = sys.stderr) -> int:
+    """Feeds transcript lines; prints the robot's lines as ``L: …`` and what a slash command shows.
+
+    Lines given as bytes are decoded as UTF-8; one that is not UTF-8 is read with replacement
+    characters, and the chat says which line it was and goes on. Returns the exit code.
+    """
     errors = 0
-    for text in lines:
-        reply = session.feed(text.rstrip("\n"))
+    for number, raw in enumerate(lines, start=1):
+        if isinstance(raw, bytes):
+            try:
+                raw = raw.decode("utf-8")
+            except UnicodeDecodeError:
+                raw = raw.decode("utf-8", errors="replace")
+                errors += 1
+                print(f"leolani: error: {session.source}:{number}: not UTF-8; read with replacement characters",
+                      file=err)
+        reply = session.feed(raw.rstrip("\r\n"))
         if reply.error:
             errors += 1
             print(f"leolani: error: {terminal_safe(reply.error)}", file=err)
+        for line in reply.info:
+            print(terminal_safe(line), file=out)
+        if reply.why is not None:
+            _print_why(reply.why, out)
         for line in reply.lines:
             print(f"L: {terminal_safe(line)}", file=out, flush=True)
         if reply.quit:
             break
     return int(ExitStatus.INPUT if errors else ExitStatus.OK)
+
+
+def _print_why(why: dict, out: TextIO) -> None:
+    from rich.console import Console
+
+    Console(file=out, color_system=None, width=100, force_terminal=False).print(why_tree(why))
 
 
 def history_path() -> Path:
@@ -176,7 +199,7 @@ def register(app: typer.Typer) -> None:
         interactive = sys.stdin.isatty()
         session = open_session(brain, speaker, "<terminal>" if interactive else "<stdin>")
         try:
-            code = run_repl(session) if interactive else run_piped(session, sys.stdin)
+            code = run_repl(session) if interactive else run_piped(session, sys.stdin.buffer)
         finally:
             session.controller.brain.close()
         if code:

@@ -92,7 +92,8 @@ class ChatSession:
         command, _, argument = text.partition(" ")
         argument = argument.strip()
         if command == "/help":
-            return Reply(info=[f"{name:10} {what}" for name, what in SLASH_COMMANDS.items()]
+            width = max(map(len, SLASH_COMMANDS))
+            return Reply(info=[f"{name:{width}}  {what}" for name, what in SLASH_COMMANDS.items()]
                          + ["Anything else is said by the current speaker; transcript lines work as typed."])
         if command == "/as":
             try:

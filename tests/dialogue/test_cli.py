@@ -210,3 +210,21 @@ def test_piped_chat_reports_malformed_lines_and_keeps_the_rest(tmp_path):
     assert "Traceback" not in done.stderr
     again = leolani("query", "who likes cats", "--brain", brain)
     assert again.stdout == "Bram likes cats, Bram said.\n"
+
+
+def test_piped_chat_reads_a_line_that_is_not_utf8_with_replacements_and_goes_on():
+    done = subprocess.run([LEOLANI, "chat", "--brain", "memory:"], capture_output=True, timeout=120,
+                          input=b"@friend Bram\nBram: I like \xff\xfe cats.\nBram: I am from Italy.\nWhere is Bram from?\n")
+    assert done.returncode == 4
+    assert done.stderr.decode() == "leolani: error: <stdin>:2: not UTF-8; read with replacement characters\n"
+    assert done.stdout.decode().splitlines()[-1] == "L: You are from Italy, you said."
+
+
+def test_piped_chat_prints_what_help_brain_and_why_show():
+    done = leolani("chat", "--brain", "memory:", stdin="@friend Bram\nBram: I like cats.\nWho likes cats?\n/brain\n/why\n/help\n")
+    assert done.returncode == 0, done.stderr
+    out = done.stdout.splitlines()
+    assert "brain: memory: (memory)" in out
+    assert "2 claims, 2 mentions, 1 person, 1 friend, 1 chat, 1 observation" in out
+    assert "converse: reply to a question" in out
+    assert any(line.startswith("/look IMAGE  show her a picture") for line in out)
