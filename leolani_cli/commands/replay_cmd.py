@@ -21,7 +21,8 @@ def replay(files: list[Path], update: bool = False, brain_location: str | None =
             what they told her; None replays each on a fresh memory brain.
 
     Raises:
-        InputError: a transcript cannot be read or has a malformed line.
+        InputError: a transcript cannot be read, has a malformed line, or a pattern that takes too
+            long to match.
         BrainError: the brain cannot be opened or written.
     """
     from leolani_cli.dialogue.replay import run_transcript, updated_text
@@ -42,7 +43,10 @@ def replay(files: list[Path], update: bool = False, brain_location: str | None =
     results = []
     try:
         for path, transcript in transcripts:
-            result = run_transcript(transcript, brain)
+            try:
+                result = run_transcript(transcript, brain)
+            except TranscriptError as exc:  # an L~ pattern that took too long to match
+                raise InputError(str(exc)) from None
             rewritten = False
             if update and not result.passed:
                 path.write_text(updated_text(transcript, result), encoding="utf-8")

@@ -228,3 +228,13 @@ def test_piped_chat_prints_what_help_brain_and_why_show():
     assert "2 claims, 2 mentions, 1 person, 1 friend, 1 chat, 1 observation" in out
     assert "converse: reply to a question" in out
     assert any(line.startswith("/look IMAGE  show her a picture") for line in out)
+
+
+def test_replay_of_a_pattern_that_never_ends_matching_is_one_line_error(tmp_path, capsys):
+    name = "A" + "a" * 40
+    path = tmp_path / "slow.txt"
+    path.write_text(f"# t\n@lenient\n[{name} arrives]\n{name}: My name is {name}.\nL~ nice to meet you (a|aa)+b\n",
+                    encoding="utf-8")
+    assert run(["replay", str(path)]) == 4
+    err = capsys.readouterr().err
+    assert err.startswith(f"leolani: error: {path}:5: the pattern took longer than 1 s") and err.count("\n") == 1
