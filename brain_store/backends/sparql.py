@@ -131,7 +131,20 @@ class SparqlBackend:
 
 
 def open_sparql(location: str, create: bool = True) -> SparqlBackend:
+    """The endpoint at ``QUERY_URL`` or ``QUERY_URL|UPDATE_URL``, asked once to check it answers.
+
+    Raises:
+        EndpointError: a URL is malformed, or the endpoint does not answer.
+    """
     query_url, sep, update_url = location.partition("|")
+    for url in (query_url, update_url) if sep else (query_url,):
+        try:
+            parsed = urlparse(url)
+            parsed.port  # noqa: B018 - reading it checks the port
+        except ValueError as exc:
+            raise EndpointError(f"{url} is not a URL: {exc}") from None
+        if parsed.scheme not in ("http", "https") or not parsed.hostname:
+            raise EndpointError(f"{url} is not an http(s) URL with a host")
     backend = SparqlBackend(query_url, update_url if sep else update_url_for(query_url))
     # Fail now, with the URL, rather than at the first capture.
     backend.ask("ASK { ?s ?p ?o }")

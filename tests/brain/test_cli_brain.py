@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 
+import pytest
+
 from pyoxigraph import Dataset, RdfFormat, parse
 
 from brain_store import open_brain
@@ -103,3 +105,13 @@ def test_unknown_command_is_a_usage_error_without_traceback():
     result = leolani("brain", "frobnicate")
     assert result.returncode == 2
     assert "No such command" in result.stderr and "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("location, message", [
+    ("http://[::1/query", "http://[::1/query is not a URL: Invalid IPv6 URL"),
+    ("http://127.0.0.1:99999/query", "http://127.0.0.1:99999/query is not a URL: Port out of range 0-65535"),
+    ("http://127.0.0.1:9/query|ftp://x", "ftp://x is not an http(s) URL with a host"),
+])
+def test_a_malformed_endpoint_url_is_a_one_line_brain_error(location, message, capsys):
+    assert run(["brain", "stats", "--brain", location]) == 3
+    assert capsys.readouterr().err == f"leolani: error: {message}\n"
