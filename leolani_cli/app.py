@@ -35,9 +35,9 @@ def _register() -> None:
     if _registered:
         return
     _registered = True
-    from leolani_cli.commands import brain_cmd, chat_cmd, dump_cmd, eval_cmd, parse_cmd, query_cmd, replay_cmd
+    from leolani_cli.commands import brain_cmd, chat_cmd, dump_cmd, eval_cmd, listen_cmd, parse_cmd, query_cmd, replay_cmd
 
-    for module in (brain_cmd, parse_cmd, eval_cmd, chat_cmd, query_cmd, dump_cmd, replay_cmd):
+    for module in (brain_cmd, parse_cmd, eval_cmd, chat_cmd, query_cmd, dump_cmd, replay_cmd, listen_cmd):
         module.register(app)
 
 

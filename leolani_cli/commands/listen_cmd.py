@@ -1,0 +1,50 @@
+"""`leolani listen FILE.wav [--asr NAME[:MODEL]] [--json]`: what is said in an audio file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+AsrOption = Annotated[
+    str,
+    typer.Option("--asr", metavar="NAME[:MODEL]",
+                 help="The speech recogniser: whisper (the packaged tiny.en, or whisper:DIR) or vosk:DIR "
+                      "(a Vosk model directory, or vosk:LANG for a packaged model such as vosk:ko)."),
+]
+
+
+def listen(file: Path, asr: str = "whisper") -> dict:
+    """Recognises the speech in one WAV file; returns its transcript, confidences and timings.
+
+    Raises:
+        InputError: the file cannot be heard, or the recogniser cannot be had.
+    """
+    from leolani_cli.app import InputError
+    from leolani_cli.senses.errors import SenseError
+    from leolani_cli.senses.hearing.listening import listen_to_file
+
+    try:
+        return listen_to_file(file, asr).as_dict()
+    except SenseError as exc:
+        raise InputError(str(exc)) from None
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("listen")
+    def listen_command(
+        file: Annotated[Path, typer.Argument(help="A WAV file (any rate, mono or stereo) with someone speaking.",
+                                             metavar="FILE.wav")],
+        asr: AsrOption = "whisper",
+        as_json: Annotated[bool, typer.Option("--json", help="The confidence (per word too), speech times and "
+                                                             "timings as JSON.")] = False,
+    ) -> None:
+        """What is said in a WAV file: the transcript alone on standard output."""
+        heard = listen(file, asr)
+        if as_json:
+            import json
+
+            typer.echo(json.dumps(heard, ensure_ascii=False, indent=2))
+        else:
+            typer.echo(heard["text"])

@@ -1,0 +1,40 @@
+"""Fixtures of the speech tests: the WAV files in data/, and the real recognisers loaded once."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from leolani_cli.senses.hearing.audio import RATE, Audio, read_wav
+
+DATA = Path(__file__).parent / "data"
+SELENE = DATA / "my-name-is-selene.wav"
+YES = DATA / "yes-that-is-my-name.wav"
+MEXICO = DATA / "i-am-from-mexico.wav"
+
+
+@pytest.fixture(scope="session")
+def whisper():
+    from leolani_cli.senses.hearing.recognition import open_recogniser
+
+    return open_recogniser("whisper")
+
+
+@pytest.fixture(scope="session")
+def vosk_ko():
+    from leolani_cli.senses.hearing.recognition import open_recogniser
+
+    return open_recogniser("vosk:ko")
+
+
+def joined(*parts: Path | float) -> Audio:
+    """Audio files and pauses (seconds of silence) one after another, as one recording."""
+    pieces = [read_wav(p).samples if isinstance(p, Path) else np.zeros(int(p * RATE), np.float32) for p in parts]
+    return Audio(np.concatenate(pieces), "joined")
+
+
+def words(text: str) -> list[str]:
+    """A transcript's words, without case or punctuation."""
+    return "".join(c for c in text.casefold() if c.isalnum() or c.isspace()).split()
