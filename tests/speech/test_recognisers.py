@@ -1,0 +1,111 @@
+"""The recognisers: one contract over every registered one, chosen by name, and clear errors."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from leolani_cli.senses.errors import RecogniserError
+from leolani_cli.senses.hearing.audio import read_wav
+from leolani_cli.senses.hearing.listening import speech_of
+from leolani_cli.senses.hearing.recognition import RECOGNISERS, Transcript, open_recogniser, parse_spec, text_confidence
+
+from tests.speech.conftest import DATA, MEXICO, SELENE, YES, words
+
+
+@pytest.fixture(params=sorted(RECOGNISERS))
+def recogniser(request):
+    # Every registered recogniser keeps the same promises; vosk over the Korean model a package ships.
+    return request.getfixturevalue({"whisper": "whisper", "vosk": "vosk_ko"}[request.param])
+
+
+def test_every_recogniser_gives_words_with_confidences_inside_the_utterance(recogniser):
+    audio, _ = speech_of(read_wav(MEXICO))
+    transcript = recogniser.transcribe(audio)
+    assert isinstance(transcript, Transcript) and transcript.text
+    assert transcript.recogniser == recogniser.name
+    assert transcript.words
+    for word in transcript.words:
+        assert 0.0 <= word.confidence <= 1.0
+        assert 0.0 <= word.start <= word.end <= audio.seconds + 0.05
+    assert transcript.confidence == min(w.confidence for w in transcript.words)
+
+
+@pytest.mark.parametrize("path, expected", [(SELENE, "my name is selene"), (YES, "yes that is my name"),
+                                            (MEXICO, "i am from mexico")])
+def test_whisper_hears_the_appendix_sentences_exactly(whisper, path, expected):
+    audio, _ = speech_of(read_wav(path))
+    assert words(whisper.transcribe(audio).text) == expected.split()
+
+
+@pytest.mark.parametrize("name", ["i-am-from-mexico-8k.wav", "i-am-from-mexico-22k-stereo.wav"])
+def test_whisper_hears_resampled_audio_as_well(whisper, name):
+    audio, _ = speech_of(read_wav(DATA / name))
+    assert words(whisper.transcribe(audio).text) == ["i", "am", "from", "mexico"]
+
+
+def test_a_name_is_the_word_whisper_is_least_sure_of(whisper):
+    transcript = whisper.transcribe(speech_of(read_wav(SELENE))[0])
+    name = next(w for w in transcript.words if words(w.text) == ["selene"])
+    assert transcript.confidence == name.confidence < 0.6
+
+
+def test_vosk_streams_english_through_the_korean_model_into_hangul(vosk_ko):
+    # The Korean model cannot know English; what matters is that loading and streaming really run.
+    transcript = vosk_ko.transcribe(speech_of(read_wav(SELENE))[0])
+    assert vosk_ko.name == "vosk:ko"
+    assert any("\uac00" <= ch <= "\ud7a3" for ch in transcript.text)
+
+
+def test_a_text_is_as_confident_as_its_weakest_word():
+    assert text_confidence([0.9, 0.31, 0.99], fallback=0.8) == 0.31
+    assert text_confidence([], fallback=0.8) == 0.8
+
+
+@pytest.mark.parametrize("spec, message", [
+    ("", "unknown speech recogniser ''"),
+    ("google", "unknown speech recogniser 'google': choose one of vosk, whisper"),
+    ("vosk", "the vosk recogniser needs a model directory: download an English model"),
+    ("vosk:/no/such/model", "no vosk model directory /no/such/model"),
+    ("whisper:/no/such/model", "no whisper model directory /no/such/model"),
+])
+def test_a_bad_recogniser_spec_is_one_clear_error(spec, message):
+    with pytest.raises(RecogniserError) as error:
+        open_recogniser(spec)
+    assert str(error.value).startswith(message) and "\n" not in str(error.value)
+
+
+def test_a_directory_without_a_model_is_named(tmp_path):
+    with pytest.raises(RecogniserError, match="holds no whisper model"):
+        open_recogniser(f"whisper:{tmp_path}")
+    with pytest.raises(RecogniserError, match="is not a vosk model directory"):
+        open_recogniser(f"vosk:{tmp_path}")
+
+
+def test_a_broken_whisper_model_is_said_to_be_unloadable(tmp_path):
+    (tmp_path / "model.bin").write_bytes(b"not a model")
+    with pytest.raises(RecogniserError, match="cannot load the whisper model in"):
+        open_recogniser(f"whisper:{tmp_path}")
+
+
+def test_a_recogniser_whose_library_is_not_installed_says_what_to_install(monkeypatch):
+    monkeypatch.setitem(sys.modules, "faster_whisper", None)  # None in sys.modules: the import fails
+    with pytest.raises(RecogniserError, match=r"the whisper recogniser needs the faster-whisper package.*pip install"):
+        open_recogniser("whisper")
+
+
+def test_the_model_part_of_a_spec_keeps_its_colons():
+    assert parse_spec("Whisper:C:/models/small.en") == ("whisper", "C:/models/small.en")
+    assert parse_spec("vosk") == ("vosk", None)
+
+
+def test_vosk_is_imported_only_when_it_is_chosen():
+    # Imported before NAOqi's qi, vosk aborts the process: nothing else may import it.
+    code = ("import sys; from leolani_cli.app import _register; _register(); "
+            "import leolani_cli.senses.hearing.listening, leolani_cli.senses.hearing.microphone, "
+            "leolani_cli.senses.voice.sinks, leolani_cli.senses.hearing.recognisers.whisper; "
+            "print('vosk' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "False"
