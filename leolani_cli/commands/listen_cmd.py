@@ -7,13 +7,7 @@ from typing import Annotated
 
 import typer
 
-AsrOption = Annotated[
-    str,
-    typer.Option("--asr", metavar="NAME[:MODEL]",
-                 help="The speech recogniser: whisper (the packaged tiny.en, or whisper:DIR) or vosk:DIR "
-                      "(a Vosk model directory, or vosk:LANG for a packaged model such as vosk:ko)."),
-]
-
+from leolani_cli.speech_options import AsrOption
 
 def listen(file: Path, asr: str = "whisper") -> dict:
     """Recognises the speech in one WAV file; returns its transcript, confidences and timings.

@@ -1,6 +1,4 @@
-"""Leolani's senses as event sources and her voice as an action sink (paper §4.I).
+"""Leolani's senses (paper §4.I): what she sees and hears, turned into the port's events.
 
-``hearing`` turns sound into `Utterance` events (voice activity detection and speech recognisers);
-``voice`` says the `Say` actions aloud or writes them as WAV files. Both know nothing of terminals:
-the commands hand them files, devices and a clock.
+Importing this package does no work: the heavy libraries (dlib, OpenCV) load when first used.
 """

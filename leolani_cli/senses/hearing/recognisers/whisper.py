@@ -67,7 +67,9 @@ class WhisperRecogniser:
         segments, _ = self._model.transcribe(
             audio.samples, language="en", beam_size=BEAM_SIZE, word_timestamps=True,
             # Each utterance stands alone: what came before must not bend what is heard now.
-            condition_on_previous_text=False, vad_filter=False)
+            condition_on_previous_text=False, vad_filter=False,
+            # No fallback to sampling at higher temperatures: the same audio gives the same words.
+            temperature=0.0)
         words: list[Word] = []
         texts: list[str] = []
         logprobs: list[float] = []

@@ -1,0 +1,176 @@
+"""Speech recognition: real-time factor of each recogniser, and word error rate on the golden transcripts.
+
+The person lines of transcripts/*.txt are synthesised with espeak-ng in two voices (into a
+temporary directory, never committed), cut by WebRTC VAD as `leolani listen` does, and
+recognised. The word error rate counts names (the people of the transcripts, the hardest words
+for a recogniser) apart from the other words. The real-time factor is recognition time over audio
+time, the median of several runs over all the utterances.
+
+    python bench/bench_speech.py [--asr whisper vosk:ko] [--voices en-us en-gb-x-rp] [--runs 3] [--limit 40]
+
+Needs the speech extra and Debian's espeak-ng. Vosk has no English model on PyPI: with
+``vosk:ko`` (the Korean model) only its real-time factor means something.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+PERSON_LINE = re.compile(r"^(?P<name>[A-Z][\w ]*?)\s*(\((?P<conf>[0-9.]+)\))?:\s*(?P<text>.+)$")
+NUMBERS = {w: str(i) for i, w in enumerate("zero one two three four five six seven eight nine ten".split())}
+
+
+def person_lines(limit: int) -> tuple[list[str], set[str]]:
+    """The distinct person lines of the golden transcripts (up to ``limit``), and the people's names."""
+    lines: list[str] = []
+    names: set[str] = {"leolani"}  # the robot is named too ("Hello Leolani.")
+    for path in sorted((ROOT / "transcripts").glob("*.txt")):
+        for raw in path.read_text(encoding="utf-8").splitlines():
+            for m in re.finditer(r"\[(\w+) (?:arrives|leaves)\]|@(?:friend|told) (\w+)", raw):
+                names.add((m.group(1) or m.group(2)).casefold())
+            m = PERSON_LINE.match(raw.strip())
+            if m and not raw.startswith(("L:", "L~")) and m.group("name") != "L":
+                names.add(m.group("name").casefold())
+                text = m.group("text").strip()
+                if text not in lines and normalise(text):
+                    lines.append(text)
+    return lines[:limit], names
+
+
+def normalise(text: str) -> list[str]:
+    """Words as compared: case, punctuation and number spelling folded."""
+    words = re.sub(r"[^\w' ]+", " ", text.casefold().replace("-", " ")).split()
+    return [NUMBERS.get(w, w) for w in words]
+
+
+def align(ref: list[str], hyp: list[str]) -> list[tuple[str | None, str | None]]:
+    """A minimum edit alignment of two word lists: pairs (ref word or None, hyp word or None)."""
+    n, m = len(ref), len(hyp)
+    cost = [[0] * (m + 1) for _ in range(n + 1)]
+    for i in range(n + 1):
+        cost[i][0] = i
+    for j in range(m + 1):
+        cost[0][j] = j
+    for i in range(1, n + 1):
+        for j in range(1, m + 1):
+            cost[i][j] = min(cost[i - 1][j] + 1, cost[i][j - 1] + 1, cost[i - 1][j - 1] + (ref[i - 1] != hyp[j - 1]))
+    pairs: list[tuple[str | None, str | None]] = []
+    i, j = n, m
+    while i or j:
+        if i and j and cost[i][j] == cost[i - 1][j - 1] + (ref[i - 1] != hyp[j - 1]):
+            pairs.append((ref[i - 1], hyp[j - 1]))
+            i, j = i - 1, j - 1
+        elif i and cost[i][j] == cost[i - 1][j] + 1:
+            pairs.append((ref[i - 1], None))
+            i -= 1
+        else:
+            pairs.append((None, hyp[j - 1]))
+            j -= 1
+    return pairs[::-1]
+
+
+def errors(ref: list[str], hyp: list[str], names: set[str]) -> dict[str, int]:
+    """Errors of a hypothesis, split between names and other words (insertions count as other words)."""
+    counts = {"words": 0, "word_errors": 0, "names": 0, "name_errors": 0}
+    for r, h in align(ref, hyp):
+        kind = "name" if r in names else "word"
+        if r is not None:
+            counts[f"{kind}s"] += 1
+        if r != h:
+            counts[f"{kind}_errors"] += 1
+    return counts
+
+
+def synthesise(lines: list[str], voices: list[str], directory: Path) -> list[tuple[str, str, Path]]:
+    """One WAV per line and voice, made by espeak-ng."""
+    made = []
+    for voice in voices:
+        for index, text in enumerate(lines):
+            path = directory / f"{voice}-{index:03d}.wav"
+            subprocess.run(["espeak-ng", "-v", voice, "-w", str(path), text], check=True, capture_output=True)
+            made.append((voice, text, path))
+    return made
+
+
+def bench(spec: str, utterances, names: set[str], runs: int) -> dict:
+    from leolani_cli.senses.hearing.audio import read_wav
+    from leolani_cli.senses.hearing.listening import speech_of
+    from leolani_cli.senses.hearing.recognition import open_recogniser
+
+    started = time.perf_counter()
+    recogniser = open_recogniser(spec)
+    load = time.perf_counter() - started
+    prepared = []
+    for voice, text, path in utterances:
+        speech, _ = speech_of(read_wav(path))
+        prepared.append((voice, text, speech))
+    rtfs, per_voice, misheard = [], {}, []
+    for run in range(runs):
+        spent = audio = 0.0
+        for voice, text, speech in prepared:
+            t0 = time.perf_counter()
+            heard = recogniser.transcribe(speech)
+            spent += time.perf_counter() - t0
+            audio += speech.seconds
+            if run == 0:
+                counts = errors(normalise(text), normalise(heard.text), names)
+                total = per_voice.setdefault(voice, {"words": 0, "word_errors": 0, "names": 0, "name_errors": 0})
+                for key, value in counts.items():
+                    total[key] += value
+                if counts["word_errors"] or counts["name_errors"]:
+                    misheard.append((voice, text, heard.text))
+        rtfs.append(spent / audio)
+    return {"recogniser": recogniser.name, "load_seconds": load, "rtf_runs": rtfs, "voices": per_voice,
+            "misheard": misheard, "utterances": len(prepared), "audio_seconds": audio}
+
+
+def rate(errors_: int, total: int) -> str:
+    return f"{errors_ / total:.1%} ({errors_}/{total})" if total else "-"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--asr", nargs="+", default=["whisper", "vosk:ko"])
+    parser.add_argument("--voices", nargs="+", default=["en-us", "en-gb-x-rp"])
+    parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--limit", type=int, default=40, help="person lines at most (each in every voice)")
+    parser.add_argument("--show-errors", action="store_true", help="list the utterances misheard")
+    args = parser.parse_args()
+    lines, names = person_lines(args.limit)
+    with tempfile.TemporaryDirectory(prefix="bench-speech-") as tmp:
+        utterances = synthesise(lines, args.voices, Path(tmp))
+        print(f"{len(lines)} person lines x {len(args.voices)} voices = {len(utterances)} utterances; "
+              f"names: {', '.join(sorted(names))}")
+        print("| recogniser | voice | WER, words other than names | names misheard | all words |")
+        print("|---|---|---|---|---|")
+        results = [bench(spec, utterances, names, args.runs) for spec in args.asr]
+        for result in results:
+            for voice, c in result["voices"].items():
+                print(f"| {result['recogniser']} | {voice} | {rate(c['word_errors'], c['words'])} | "
+                      f"{rate(c['name_errors'], c['names'])} | "
+                      f"{rate(c['word_errors'] + c['name_errors'], c['words'] + c['names'])} |")
+        print()
+        print("| recogniser | real-time factor, median of runs | runs | model load |")
+        print("|---|---|---|---|")
+        for result in results:
+            runs = ", ".join(f"{r:.3f}" for r in result["rtf_runs"])
+            print(f"| {result['recogniser']} | {statistics.median(result['rtf_runs']):.3f} | {runs} | "
+                  f"{result['load_seconds']:.1f} s |")
+        if args.show_errors:
+            for result in results:
+                for voice, text, heard in result["misheard"]:
+                    print(f"{result['recogniser']} {voice}: {text!r} -> {heard!r}")
+
+
+if __name__ == "__main__":
+    main()
