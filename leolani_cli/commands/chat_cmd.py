@@ -1,4 +1,5 @@
-"""`leolani chat [--as NAME] [--brain LOCATION]`: talk with Leolani (a REPL, or transcript lines piped in)."""
+"""`leolani chat [--as NAME] [--brain LOCATION] [--mic | --audio FILE.wav...] [--speak] [--speak-to DIR]`:
+talk with Leolani (a REPL, transcript lines piped in, or speech)."""
 
 from __future__ import annotations
 
@@ -9,10 +10,13 @@ from typing import TYPE_CHECKING, Annotated, TextIO
 
 import typer
 
+from leolani_cli.dialogue.port import said
+from leolani_cli.errors import InputError
 from leolani_cli.exit_status import ExitStatus
 from leolani_cli.language.names import person_name
 from leolani_cli.options import BrainOption
 from leolani_cli.render import terminal_safe
+from leolani_cli.speech_options import AsrOption, AudioOption, MicOption, SpeakOption, SpeakToOption, VoiceOption
 
 if TYPE_CHECKING:
     from prompt_toolkit.history import History
@@ -192,14 +196,75 @@ class _OutputWriter:
         self.output.flush()
 
 
+def run_spoken(session: ChatSession, utterances: Iterable, out: TextIO = sys.stdout) -> int:
+    """A spoken conversation: each utterance heard is shown with its confidence, then her replies.
+
+    Returns:
+        The exit code (0; a file that could not be heard is counted by the caller).
+    """
+    loop = session.transcript.loop
+    for utterance in utterances:
+        session.clock.tick()
+        print(f"heard ({utterance.confidence:.2f}): {terminal_safe(utterance.text)}", file=out, flush=True)
+        for line in said(loop.step(utterance)):
+            print(f"L: {terminal_safe(line)}", file=out, flush=True)
+    return int(ExitStatus.OK)
+
+
+def _spoken(session: ChatSession, mic: bool, audio: list[Path] | None, asr: str, speak: bool,
+            speak_to: Path | None, voice: str, err: TextIO = sys.stderr) -> int | None:
+    """Sets up the speech of a chat; runs it when it is spoken (returns its exit code), else None.
+
+    Raises:
+        InputError: --mic with --audio, or a recogniser, voice or device that cannot be had.
+    """
+    from leolani_cli.dialogue.port import SensorError
+    from leolani_cli.senses.spoken import SpokenChat
+
+    if mic and audio:
+        raise InputError("--mic and --audio: choose one")
+    failed = []
+
+    def told(exc: Exception) -> None:
+        failed.append(exc)
+        print(f"leolani: error: {terminal_safe(str(exc))}", file=err)
+
+    try:
+        spoken = SpokenChat(asr=asr if (mic or audio) else None, speak=speak, speak_to=speak_to, voice=voice)
+        session.transcript.loop.sinks.extend(spoken.sinks)  # typed or heard, the replies are spoken
+        if not (mic or audio):
+            return None
+        if audio:
+            events = spoken.audio_events(audio, now=session.clock.now, on_error=told)
+        else:
+            events = spoken.microphone_events(now=session.clock.now)
+        code = run_spoken(session, events)
+    except SensorError as exc:
+        raise InputError(str(exc)) from None
+    return int(ExitStatus.INPUT) if failed else code
+
+
 def register(app: typer.Typer) -> None:
     @app.command("chat")
-    def chat(speaker: AsOption = None, brain: BrainOption = None) -> None:
-        """Talk with Leolani. Piped standard input is read as transcript lines."""
+    def chat(
+        speaker: AsOption = None,
+        brain: BrainOption = None,
+        mic: MicOption = False,
+        audio: AudioOption = None,
+        asr: AsrOption = "whisper",
+        speak: SpeakOption = False,
+        speak_to: SpeakToOption = None,
+        voice: VoiceOption = "espeak-ng",
+    ) -> None:
+        """Talk with Leolani. Piped standard input is read as transcript lines; --mic or --audio talk."""
         interactive = sys.stdin.isatty()
         session = open_session(brain, speaker, "<terminal>" if interactive else "<stdin>")
         try:
-            code = run_repl(session) if interactive else run_piped(session, sys.stdin.buffer)
+            code = None
+            if mic or audio or speak or speak_to is not None:
+                code = _spoken(session, mic, audio, asr, speak, speak_to, voice)
+            if code is None:
+                code = run_repl(session) if interactive else run_piped(session, sys.stdin.buffer)
         finally:
             session.controller.brain.close()
         if code:
