@@ -69,6 +69,7 @@ class Beliefs:
 
     Args:
         in_view: faces in view, by track, in order of arrival.
+        unseen: people who spoke without a face (known by name to the source), by case-folded name.
         sightings: objects seen in this session (object id to label), most recent last.
         pending_sightings: objects seen while nobody was there to tell.
         shared: which objects were shared with whom (person name to object ids).
@@ -83,6 +84,7 @@ class Beliefs:
     """
 
     in_view: dict[str, Face] = field(default_factory=dict)
+    unseen: dict[str, Face] = field(default_factory=dict)
     sightings: dict[str, str] = field(default_factory=dict)
     pending_sightings: list[str] = field(default_factory=list)
     shared: dict[str, set[str]] = field(default_factory=dict)

@@ -228,7 +228,8 @@ class Controller:
             arrival = self._face_appears(FaceAppears(event.track, None, event.source, time=event.time))
             return b.in_view[event.track], arrival
         if event.speaker is not None:
-            return Face(None, event.speaker), []
+            # Known by name without a face: one chat and one count of turns for all they say.
+            return b.unseen.setdefault(event.speaker.casefold(), Face(None, event.speaker)), []
         faces = list(b.in_view.values())
         if len(faces) == 1:
             return faces[0], []

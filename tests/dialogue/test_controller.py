@@ -146,3 +146,11 @@ def test_a_plan_without_english_in_the_grammar_stops_the_dialogue_from_starting(
     speech = Speech(grammar=dataclasses.replace(grammar, dialogue_words=words))
     with pytest.raises(GrammarError, match=r"dialogue\.toml:\d+: rule 'intentions': no English for \['reply'\]"):
         Controller(brain, TranscriptClock(), speech)
+
+
+def test_a_person_known_by_name_without_a_face_keeps_one_chat_for_what_they_say(controller, brain):
+    controller.handle(Utterance("I am from Peru.", speaker="Carla"))
+    controller.handle(Utterance("I like tea.", speaker="Carla"))
+    assert brain.chat_count("Carla") == 1
+    assert [m.utterance for a in brain.answer("Carla", None, None) for m in a.mentions] == [
+        "I am from Peru.", "I like tea."]
