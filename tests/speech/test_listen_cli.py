@@ -84,3 +84,12 @@ def test_a_bad_file_is_told_before_any_model_is_loaded():
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert done.stdout == "4 False\n"
     assert done.stderr == f"leolani: error: no speech heard in {DATA / 'silence.wav'} (it is silent or holds only noise)\n"
+
+
+def test_listen_without_the_speech_extra_says_which_extra_to_install():
+    # As on an install without leolani[speech]: the audio library cannot be imported.
+    blocked = [sys.executable, "-c", "import sys; sys.modules['soundfile'] = None; from leolani_cli.app import main; "
+                                     "sys.argv[0] = 'leolani'; main()"]
+    done = subprocess.run([*blocked, "listen", str(SELENE)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 4
+    assert done.stderr == "leolani: error: reading and writing audio needs soundfile: pip install 'leolani[speech]'\n"

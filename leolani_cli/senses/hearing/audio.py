@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from leolani_cli.senses.errors import AudioError
+from leolani_cli.senses.extras import need
 
 # WebRTC VAD and both recognisers work on 16 kHz mono: everything is brought to this rate on reading.
 RATE = 16000
@@ -68,7 +69,7 @@ def to_mono_16k(samples: np.ndarray, rate: int, name: str = "audio") -> Audio:
     if samples.size == 0:
         raise AudioError(f"{name} holds no audio samples")
     if rate != RATE:
-        import soxr
+        soxr = need("soxr", "speech", "resampling audio")
 
         samples = soxr.resample(samples, rate, RATE).astype(np.float32)
     return Audio(np.ascontiguousarray(samples), name)
@@ -95,7 +96,7 @@ def read_wav(path: Path | str) -> Audio:
         raise AudioError(f"{name} is empty")
     if len(head) < 12 or head[:4] not in (b"RIFF", b"RF64") or head[8:12] != b"WAVE":
         raise AudioError(f"{name} is not a WAV file (it has no RIFF/WAVE header)")
-    import soundfile
+    soundfile = need("soundfile", "speech", "reading and writing audio")
 
     try:
         samples, rate = soundfile.read(str(path), dtype="float32", always_2d=True)
@@ -110,7 +111,7 @@ def read_wav(path: Path | str) -> Audio:
 
 def write_wav(audio: Audio, path: Path | str) -> None:
     """Writes audio as a 16 kHz mono 16-bit WAV file."""
-    import soundfile
+    soundfile = need("soundfile", "speech", "reading and writing audio")
 
     soundfile.write(str(path), audio.samples, RATE, subtype="PCM_16")
 

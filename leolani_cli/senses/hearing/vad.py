@@ -10,6 +10,7 @@ from __future__ import annotations
 import collections
 from dataclasses import dataclass
 
+from leolani_cli.senses.extras import need
 from leolani_cli.senses.hearing.audio import RATE, Audio, from_pcm16
 
 FRAME_MS = 30  # WebRTC VAD judges frames of 10, 20 or 30 ms; 30 ms is the steadiest.
@@ -43,8 +44,7 @@ class UtteranceCutter:
     """
 
     def __init__(self, aggressiveness: int = 2, padding_ms: int = PADDING_MS, name: str = "audio") -> None:
-        import webrtcvad
-
+        webrtcvad = need("webrtcvad", "speech", "voice activity detection")
         self._vad = webrtcvad.Vad(aggressiveness)
         self._window: collections.deque[tuple[bytes, bool]] = collections.deque(maxlen=padding_ms // FRAME_MS)
         self._pending = b""

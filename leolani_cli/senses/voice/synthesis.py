@@ -14,6 +14,7 @@ import subprocess
 from typing import Protocol
 
 from leolani_cli.senses.errors import VoiceError
+from leolani_cli.senses.extras import need
 from leolani_cli.senses.hearing.audio import Audio, to_mono_16k
 
 DEFAULT_SYNTHESISER = "espeak-ng"
@@ -60,7 +61,7 @@ class EspeakNg:
 
     def synthesise(self, text: str) -> Audio:
         """espeak-ng's WAV for the text (given on standard input, so no text is read as an option)."""
-        import soundfile
+        soundfile = need("soundfile", "speech", "reading synthesised speech")
 
         try:
             done = subprocess.run([self.program, "-v", self.voice, "-s", str(self.words_per_minute), "--stdout"],
