@@ -37,7 +37,8 @@ class TranscriptSource:
         self.clock = clock
         self.faces = faces
         self.source = source
-        # Who is in front of the camera, as the transcript tells it (the world, not her beliefs).
+        # Who is in front of the camera, as the transcript tells it (the world, not her beliefs), by
+        # NAME as written: a NAME is a face track, and tracks are told apart exactly.
         self.present: set[str] = set()
         controller = loop.controller
         self._inputs: dict[type, Callable] = {Arrives: self._arrives, Leaves: self._leaves, Sees: self._sees,
@@ -66,14 +67,14 @@ class TranscriptSource:
         then(name)
 
     def _appears(self, name: str) -> list[Action]:
-        self.present.add(name.casefold())
+        self.present.add(name)
         return self.loop.step(FaceAppears(name, self.faces.identify(name), self.source, FACE_DEVICE, self.clock.now()))
 
     def _arrives(self, line: Arrives) -> list[Action]:
         return self._appears(line.name)
 
     def _leaves(self, line: Leaves) -> list[Action]:
-        self.present.discard(line.name.casefold())
+        self.present.discard(line.name)
         return self.loop.step(FaceLeaves(line.name, self.source, FACE_DEVICE, self.clock.now()))
 
     def _sees(self, line: Sees) -> list[Action]:
@@ -82,7 +83,7 @@ class TranscriptSource:
 
     def _says(self, line: Says) -> list[Action]:
         # TRANSCRIPTS.md: a person line from someone not in view implies [NAME arrives] first.
-        arrival = [] if line.name.casefold() in self.present else self._appears(line.name)
+        arrival = [] if line.name in self.present else self._appears(line.name)
         return arrival + self.loop.step(Utterance(line.text, line.name, None, self.source, self.clock.now(),
                                                   line.confidence))
 

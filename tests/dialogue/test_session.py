@@ -62,3 +62,14 @@ def test_plain_text_after_a_named_line_is_said_by_that_person():
     s.feed("I am from Italy.")
     assert brain.people_from("italy") == ["Bram"]
     brain.close()
+
+
+def test_a_person_line_whose_name_differs_in_case_is_still_the_friends_face():
+    brain = open_brain("memory:")
+    s = chat(brain)
+    s.feed("@friend Bram")
+    s.feed("[Bram arrives]")
+    lines = s.feed("bram: I am from Italy.").lines
+    assert "Hi there, I would like to know you." not in lines and lines[0].startswith("Hi Bram")
+    assert brain.people_from("italy") == ["Bram"]
+    brain.close()
