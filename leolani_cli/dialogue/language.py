@@ -88,6 +88,11 @@ def asked_kind(utterance: str, ontology) -> str | None:
     return None
 
 
+def _sentence_start(text: str) -> str:
+    """A clause that starts a sentence: its first letter capital ("Rabbits bite")."""
+    return text[:1].upper() + text[1:]
+
+
 class _Forms(string.Formatter):
     """Fills a template, realising the forms its placeholders ask for (see dialogue.toml)."""
 
@@ -96,9 +101,8 @@ class _Forms(string.Formatter):
             return with_article(str(value))
         if format_spec == "plural":
             return plural(str(value).replace("-", " "))
-        if format_spec == "sentence":  # a clause that starts the sentence: its first letter capital
-            text = str(value)
-            return text[:1].upper() + text[1:]
+        if format_spec == "sentence":
+            return _sentence_start(str(value))
         kind, _, word = format_spec.partition(" ")
         if kind == "count":
             return morphology.count(int(value), word)
@@ -240,9 +244,8 @@ class Speech:
             kind: tells whether a label names a kind of thing ("rabbit"), said in the plural.
             proper: tells whether a label is a name or a place, capitalised.
         """
-        text = self.clause(subject, predicate, obj, negative=negative, listener=listener, robot=robot,
-                           kind=kind, proper=proper)
-        return text[:1].upper() + text[1:]
+        return _sentence_start(self.clause(subject, predicate, obj, negative=negative, listener=listener,
+                                           robot=robot, kind=kind, proper=proper))
 
     def clause(
         self,

@@ -154,3 +154,12 @@ def test_a_person_known_by_name_without_a_face_keeps_one_chat_for_what_they_say(
     assert brain.chat_count("Carla") == 1
     assert [m.utterance for a in brain.answer("Carla", None, None) for m in a.mentions] == [
         "I am from Peru.", "I like tea."]
+
+
+def test_the_loop_runs_a_source_event_by_event_with_each_events_actions(controller, brain):
+    brain.add_friend("Bram")
+    events = [FaceAppears("f", identity="Bram"), Utterance("I am from Italy."), FaceLeaves("f")]
+    ran = list(Loop(controller).run(iter(events)))
+    assert [event for event, _ in ran] == events
+    assert said(ran[0][1])[0].startswith("Hi Bram") and ran[2][1] == []
+    assert brain.people_from("italy") == ["Bram"]
