@@ -86,6 +86,7 @@ class Answerer:
         by_polarity: dict[Polarity, list[str]] = {}
         for m in latest.values():
             by_polarity.setdefault(m.perspective.polarity, []).append(m.source)
+
         def claim(negative: bool) -> str:
             return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
                                      listener=speaker)
@@ -104,6 +105,9 @@ class Answerer:
             return [self.say("answer_fact", claim=text)]
         return [self.say("answer_said", claim=text, source=self._who(sources[0], speaker, answer.subject))]
 
+    def _all_claim_lines(self, answers, speaker: str) -> list[str]:
+        return [line for answer in answers for line in self.claim_lines(answer, speaker)]
+
     def _who(self, source: str, speaker: str, subject: str | None = None) -> str:
         """The source as the listener hears it: "you" only when they spoke about themselves."""
         own = source.casefold() == speaker.casefold()
@@ -116,10 +120,7 @@ class Answerer:
         found = self._person_claims(subject, predicate, obj)
         if not found:
             return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
-        lines = []
-        for answer in found:
-            lines += self.claim_lines(answer, speaker)
-        return lines
+        return self._all_claim_lines(found, speaker)
 
     def _embedded(self, analysis, speaker: str) -> str:
         """The question as a clause for "I don't know …": the asked element left out."""
@@ -212,10 +213,7 @@ class Answerer:
         found = self._person_claims(name, None, None)
         if not found:
             return [self.say("about_nothing", name=name)]
-        lines = []
-        for answer in found:
-            lines += self.claim_lines(answer, speaker)
-        return lines
+        return self._all_claim_lines(found, speaker)
 
     def _topic_told_me(self, analysis, speaker: str) -> list[str]:
         lines = []
@@ -248,7 +246,4 @@ class Answerer:
         found = self._person_claims(ROBOT, "like", None)
         if not found:
             return [self.say("likes_nothing")]
-        lines = []
-        for answer in found:
-            lines += self.claim_lines(answer, speaker)
-        return lines
+        return self._all_claim_lines(found, speaker)
