@@ -18,8 +18,7 @@ from leolani_cli.dialogue.transcript import TranscriptError, looks_like_transcri
 from leolani_cli.dialogue.transcript_lines import Comment, Expect, Says
 from leolani_cli.dialogue.transcript_source import transcript_source
 from leolani_cli.dialogue.why import explain
-from leolani_cli.language.names import InvalidName
-from leolani_cli.language.names import person_name
+from leolani_cli.language.names import InvalidName, person_name
 
 SLASH_COMMANDS = {
     "/help": "show this help",
