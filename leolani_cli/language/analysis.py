@@ -59,6 +59,10 @@ class TripleAnalysis:
     subject: Element
     predicate: str
     object: Element
+    # The clause's own stance and source when an utterance has several clauses ("I love pierogi
+    # but I hate beetroot"); None: the utterance's.
+    perspective: "PerspectiveAnalysis | None" = None
+    source: str | None = None
 
     def lab(self) -> tuple[str, str, str]:
         """The triple as the lab writes it (``?`` for the asked slot, ``""`` for no object)."""
@@ -125,6 +129,8 @@ class Analysis:
         topic: for knowledge questions, what is asked (``trust``, ``count-people``, ``friends``...).
         wh: the question word of a wh-question (``where``, ``who``...).
         place: the place a count question is about (``how many friends are from Amsterdam``).
+        source: for hearsay ("Carla told me that ..."), the original source as a triple element
+            (``carla``); None when the claims are the speaker's own.
     """
 
     utterance: str
@@ -140,6 +146,8 @@ class Analysis:
     topic: str | None = None
     wh: str | None = None
     place: str | None = None
+    source: str | None = None
+    retraction: str | None = None  # "retract" ("I was wrong, ...") or "replace" ("Actually, ...")
 
     @property
     def triple(self) -> TripleAnalysis | None:

@@ -6,7 +6,7 @@ slot as the placeholder ``?``. The rules read their word classes from `grammars/
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.analysis import ASKED, Context
@@ -78,7 +78,8 @@ class ClauseParser:
             if self.is_aux(word):
                 agreeing = [c for c in candidates if self._agrees(tokens, c)]
                 return agreeing[0] if agreeing else k
-            if word in self.w["negations"] or word in self.w["fillers"] or word in self.w["either"]:
+            if word in self.w["negations"] or word in self.w["fillers"] or word in self.w["either"] \
+                    or word in self.g.certainty_adverbs:
                 continue
             if (word in self.w["prepositions"] or word in self.w["conjunctions"] or self.is_determiner(word)
                     or word == POSSESSIVE or self.is_pronoun(word) or word in self.w["wh_words"]):
@@ -89,7 +90,7 @@ class ClauseParser:
             if not morph.can_be_verb(word) or not morph.is_known(word):
                 continue
             subject = [t for t in tokens[:k] if t not in self.w["fillers"] and t not in self.w["negations"]
-                       and t not in self.w["either"]]
+                       and t not in self.w["either"] and t not in self.g.certainty_adverbs]
             if not subject or not self._noun_like(subject[-1]):
                 continue
             candidates.append(k)
@@ -269,16 +270,29 @@ class ClauseParser:
         return words[0] in self.w["attribute_adjectives"] or words[-1] in self.w["relational_nouns"] \
             or "-".join(words) in self.w["relational_nouns"]
 
+    def _emotion(self, subjects: list[NounPhrase], word: str) -> list[RawTriple]:
+        """ "I am happy", "Piek is angry": an emotion of a person, not a claim about a thing."""
+        self.stance.emotion = self.g.emotions[word]
+        predicate = next(iter(self.w["emotion_predicate"]))
+        return [RawTriple(s, predicate, NounPhrase([self.g.emotions[word].lower()])) for s in subjects]
+
     def _copular(self, subjects: list[NounPhrase], complement: list[str], mode: Mode) -> list[RawTriple] | None:
         complement = [t for t in complement if t not in self.w["fillers"]]
+        rest = [t for t in complement[1:] if t not in self.w["time_adverbs"]]
+        if mode is Mode.STATEMENT and complement and complement[0] in self.g.emotions and not rest:
+            return self._emotion(subjects, complement[0])
         if complement and (complement[0] in self.g.emotions or complement[0] in self.g.certainty_adjectives) \
                 and len(complement) > 1 and complement[1] not in self.w["prepositions"]:
             word = complement[0]
             if word in self.g.emotions:
                 self.stance.emotion = self.g.emotions[word]
+            elif self.stance.polarity < 0 and self.g.certainty_adjectives[word] >= 1.0:
+                self.stance.undo_negation()  # "I am not sure that P": a hedge, P is not denied
+                self.stance.doubt(0.5, "not-sure")
             else:
                 self.stance.doubt(self.g.certainty_adjectives[word], word)
-            inner = complement[2:] if complement[1] in self.w["complementisers"] else complement[1:]
+            complementisers = self.w["complementisers"] | self.w["embedding_complementisers"]
+            inner = complement[2:] if complement[1] in complementisers else complement[1:]
             embedded = self.parse(inner, mode)
             if embedded:
                 return embedded
@@ -327,12 +341,28 @@ class ClauseParser:
         lemma = group.lemma
         self._feel(lemma)
         complement = [t for t in complement if t not in self.w["fillers"]]
+        if lemma in self.w["emotion_predicate"] and len(complement) == 1 and complement[0] in self.g.emotions:
+            return self._emotion(subjects, complement[0])  # "I feel disgusted"
+        # "I'd love to tell you that P", "I have to say that P": the telling is the speaker's own
+        if (len(complement) > 2 and complement[0] in self.w["infinitive_markers"]
+                and morph.verb_lemma(complement[1]) in self.g.saying):
+            embedded = self._embedded(complement[2:], mode)
+            if embedded:
+                self.stance.sentiment = 0.0
+                return embedded
+        # "Carla told me that P", "Carla says P", "I heard from Carla that P": hearsay, P is Carla's
+        if lemma in self.g.saying and mode is Mode.STATEMENT:
+            reported = self._reported(subjects, complement, mode)
+            if reported:
+                return reported
         # "I think (that) selene likes cheese": the embedded clause is the content
         if lemma in self.g.cognition or lemma in self.g.saying:
             embedded = self._embedded(complement, mode)
             if embedded:
                 if lemma in self.g.cognition:
                     self.stance.doubt(self.g.cognition[lemma], lemma)
+                    if lemma in self.g.verb_classes["negative_cognition"]:
+                        self.stance.negate()  # "I doubt that P": probably not P
                 return embedded
         if place_wh:
             complement = [t for t in complement if t not in self.w["time_adverbs"]]
@@ -364,13 +394,43 @@ class ClauseParser:
                     self._feel(word)
         return [RawTriple(s, predicate, o) for s in subjects for o in objects]
 
+    def _reported(self, subjects: list[NounPhrase], complement: list[str], mode: Mode) -> list[RawTriple] | None:
+        """Hearsay: the embedded clause with the person who said it as its source; "she" in it is
+        that person. None when the speaker reports their own words or nothing is embedded."""
+        if len(subjects) != 1:
+            return None
+        reporter = subjects[0]
+        source = reporter
+        if reporter.text() == self.context.speaker and complement[:1] and complement[0] in self.w["origin_prepositions"]:
+            ends = [i for i, t in enumerate(complement) if t in self.w["complementisers"]]
+            if not ends or ends[0] < 2:
+                return None
+            source = noun_phrase(complement[1:ends[0]], self.context, self.g)  # "I heard from Carla that P"
+            complement = complement[ends[0]:]
+        elif reporter.text() in (self.context.speaker, self.context.robot) or not reporter.text():
+            return None
+        return self.reported_clause(source.text(), complement, mode)
+
+    def reported_clause(self, source: str, complement: list[str], mode: Mode) -> list[RawTriple] | None:
+        """``complement`` as the words of ``source``: pronouns he/she in it stand for the source."""
+        saved = self.context
+        people = tuple(p for p in saved.recent_people if p != source) + (source,)
+        self.context = replace(saved, recent_people=people, genders={k: v for k, v in saved.genders.items() if k != source})
+        try:
+            embedded = self._embedded(complement, mode)
+        finally:
+            self.context = saved
+        if embedded:
+            self.stance.source = source
+        return embedded
+
     def _embedded(self, complement: list[str], mode: Mode) -> list[RawTriple] | None:
         if not complement:
             return None
         inner = complement
         if inner[0] in self.w["object_pronouns"] and len(inner) > 1:
             inner = inner[1:]
-        if inner[0] in self.w["complementisers"] and len(inner) > 1:
+        if (inner[0] in self.w["complementisers"] or inner[0] in self.w["embedding_complementisers"]) and len(inner) > 1:
             return self.parse(inner[1:], mode)
         if inner[0] in self.w["wh_words"]:
             return embedded_wh(self, inner)

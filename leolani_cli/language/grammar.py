@@ -437,7 +437,8 @@ def load_grammar(directory: Path | None = None) -> Grammar:
         saying=_strings(path, text, verbs, "saying", "verbs"),
         modal_verbs={str(k): str(v) for k, v in verbs.get("modal_verbs", {}).items()},
         verb_classes={k: _strings(path, text, verbs, k, "verbs")
-                      for k in ("implicit_thing", "implicit_place", "origin", "to_noun_phrase", "bare_place_nouns")},
+                      for k in ("implicit_thing", "implicit_place", "origin", "to_noun_phrase", "bare_place_nouns",
+                                "negative_cognition")},
         modals=modals,
         certainty_adverbs=_numbers(path, text, lex.get("certainty_adverbs", {}), "certainty_adverbs", 0.0, 1.0),
         certainty_adjectives=_numbers(path, text, lex.get("certainty_adjectives", {}), "certainty_adjectives", 0.0, 1.0),

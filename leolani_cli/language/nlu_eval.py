@@ -1,7 +1,9 @@
 """Scores the understanding against gold files in the Leolani lab's format.
 
 Format, one utterance a line: ``utterance: subject predicate object[: perspective]``, where the
-perspective is either cue words (``think not``) or three numbers (``certainty polarity sentiment``).
+perspective is either cue words (``think not``) or three numbers (``certainty polarity sentiment``),
+optionally followed by ``emotion=E`` (a graspe value, lower case) and ``source=S`` (the original
+source of hearsay as a triple element; absent: the speaker).
 A triple is right when subject, predicate and object all equal the gold, lower-cased (the lab's rule).
 """
 
@@ -27,6 +29,8 @@ class GoldItem:
     triple: tuple[str, str, str]
     cues: frozenset[str] | None = None
     numbers: tuple[float, float, float] | None = None
+    emotion: str | None = None
+    source: str | None = None
 
 
 @dataclass(frozen=True)
@@ -108,23 +112,34 @@ def read_gold(path: Path) -> list[GoldItem]:
         words = parts[1].split()
         extra = words[3:] + " ".join(parts[2:]).split()
         words = (words[:3] + ["", "", ""])[:3]
+        keys = dict(w.lower().split("=", 1) for w in extra if "=" in w)
+        extra = [w for w in extra if "=" not in w]
         numbers = None
         cues: frozenset[str] | None = frozenset(w.lower() for w in extra)
         if len(extra) == 3 and all(_is_number(w) for w in extra):
             numbers = tuple(float(w) for w in extra)  # type: ignore[assignment]
             cues = None
-        items.append(GoldItem(number, parts[0].strip(), tuple(w.lower() for w in words), cues, numbers))  # type: ignore[arg-type]
+        items.append(GoldItem(number, parts[0].strip(), tuple(w.lower() for w in words), cues, numbers,  # type: ignore[arg-type]
+                              keys.get("emotion"), keys.get("source")))
     return items
+
+
+def _keys(emotion: str | None, source: str | None) -> str:
+    return "".join(f" {k}={v}" for k, v in (("emotion", emotion), ("source", source)) if v)
 
 
 def _perspective_text(analysis: Analysis, numeric: bool) -> str:
     p = analysis.perspective
+    keys = _keys(p.emotion.lower() if p.emotion else None, analysis.source)
     if numeric:
-        return f"{p.certainty:g} {p.polarity} {p.sentiment:g}"
-    return " ".join(analysis.cues)
+        return f"{p.certainty:g} {p.polarity} {p.sentiment:g}{keys}"
+    return " ".join(analysis.cues) + keys
 
 
 def _perspective_ok(item: GoldItem, analysis: Analysis) -> bool:
+    emotion = analysis.perspective.emotion.lower() if analysis.perspective.emotion else None
+    if emotion != item.emotion or (analysis.source or None) != item.source:
+        return False
     if item.numbers is not None:
         p = analysis.perspective
         return (abs(p.certainty - item.numbers[0]) < 0.01 and p.polarity == int(item.numbers[1])
@@ -148,7 +163,8 @@ def score_file(path: Path, context: Context) -> FileScore:
         score.perspectives_right += perspective_ok
         if not (triple_ok and perspective_ok):
             numeric = item.numbers is not None
-            gold_p = " ".join(f"{n:g}" for n in item.numbers) if numeric else " ".join(sorted(item.cues or ()))
+            gold_p = (" ".join(f"{n:g}" for n in item.numbers) if numeric else " ".join(sorted(item.cues or ()))) \
+                + _keys(item.emotion, item.source)
             score.misses.append(Miss(item.line, item.utterance, item.triple, produced,  # type: ignore[arg-type]
                                      gold_p, _perspective_text(analysis, numeric), triple_ok, perspective_ok))
     return score

@@ -16,6 +16,15 @@ class Stance:
     sentiment: float = 0.0
     emotion: str | None = None
     cues: list[str] = field(default_factory=list)
+    source: str | None = None  # hearsay: the original source (a triple element), None for the speaker
+    intensified: bool = False  # "a lot", "really", "so much": a liking at its strongest
+    moderated: bool = False  # "not ... much": a denied liking is a mild dislike
+
+    def undo_negation(self) -> None:
+        """ "not sure" is a hedge, not a denial: the negation the copula took goes back."""
+        self.polarity = -self.polarity
+        if "not" in self.cues:
+            self.cues.remove("not")
 
     def cue(self, word: str) -> None:
         """Records a cue word once."""
@@ -41,6 +50,8 @@ class Stance:
     def result(self) -> PerspectiveAnalysis:
         """The perspective; a negated sentiment is negative (denying you hate it is no liking)."""
         sentiment = self.sentiment
+        if sentiment > 0 and self.intensified:
+            sentiment = 1.0
         if sentiment and self.polarity < 0:
-            sentiment = -1.0
+            sentiment = -0.5 if self.moderated and sentiment > 0 else -1.0
         return PerspectiveAnalysis(round(self.certainty, 2), self.polarity, sentiment, self.emotion)

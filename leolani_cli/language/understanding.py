@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.analysis import ASKED, Act, Analysis, Context, Element, TripleAnalysis
 from leolani_cli.language.clauses import ClauseParser
 from leolani_cli.language.grammar import Grammar, load_grammar
 from leolani_cli.language.perspective import Stance
-from leolani_cli.language.phrases import element
+from leolani_cli.language.phrases import element, noun_phrase
 from leolani_cli.language.questions import wh_question, yes_no_question
 from leolani_cli.language.syntax import Mode, RawTriple
 from leolani_cli.language.tokens import tokenize
@@ -86,6 +87,118 @@ def _strip_openers(tokens: list[str], grammar: Grammar, context: Context, stance
     return tokens
 
 
+def _phrase_at(tokens: list[str], i: int, phrases) -> int:
+    """The length of the longest of ``phrases`` (space-separated words) at ``tokens[i:]``, or 0."""
+    best = 0
+    for phrase in phrases:
+        words = phrase.split()
+        if tokens[i:i + len(words)] == words:
+            best = max(best, len(words))
+    return best
+
+
+def _drop_discourse(tokens: list[str], grammar: Grammar) -> list[str]:
+    """ "well, um, I work at the aquarium, you know": the discourse words go. One-word ones go
+    anywhere; phrases only at the end, or at the start when they cannot be a clause's own subject
+    and verb ("you know Elif" is a claim, "I'm not gonna lie, ..." is not)."""
+    phrases = grammar.words["discourse_phrases"]
+    single = {p for p in phrases if " " not in p}
+    tokens = [t for t in tokens if t not in single] or tokens
+    changed = True
+    while changed and len(tokens) > 2:
+        changed = False
+        for phrase in phrases:
+            words = phrase.split()
+            n = len(words)
+            if len(tokens) - n < 2 or n < 2:
+                continue
+            if tokens[-n:] == words and tokens[-n - 1] not in grammar.words["auxiliaries"]:
+                tokens, changed = tokens[:-n], True
+            elif tokens[:n] == words and (n > 2 or grammar.pronoun_kind(words[0]) is None):
+                tokens, changed = tokens[n:], True
+    return tokens
+
+
+def _hearsay_source(tokens: list[str], grammar: Grammar, context: Context) -> tuple[str | None, int]:
+    """The source named after "according to" at the start of ``tokens`` and how many tokens it
+    takes: one name, or a possessive and a noun ("according to my mother")."""
+    if len(tokens) < 2:
+        return None, 0
+    size = 2 if grammar.possessive_kind(tokens[0]) and tokens[0] in grammar.words["possessive_determiners"] else 1
+    return element(noun_phrase(tokens[:size], context, grammar), grammar, context).text, size
+
+
+def _strip_stance(tokens: list[str], grammar: Grammar, context: Context, stance: Stance) -> tuple[list[str], str | None]:
+    """Hedges, intensifiers, hearsay openers and retraction cues at either end of a clause.
+
+    Returns the clause without them, and "retract" or "replace" when it takes back the speaker's
+    own earlier claim ("I was wrong, ...", "Actually, ...")."""
+    words = grammar.words
+    retraction = None
+    question = tokens[0] in words["wh_words"] or tokens[0] in words["auxiliaries"] or tokens[0] in grammar.modals
+    changed = True
+    while changed and len(tokens) > 1:
+        changed = False
+        n = _phrase_at(tokens, 0, words["retraction_phrases"])
+        if n and len(tokens) > n + 1:
+            tokens, retraction, changed = tokens[n:], "retract", True
+            continue
+        n = _phrase_at(tokens, 0, words["replacement_phrases"])
+        if n and len(tokens) > n + 1:
+            tokens, retraction, changed = tokens[n:], retraction or "replace", True
+            continue
+        n = _phrase_at(tokens, 0, words["hearsay_openers"])
+        if n:
+            source, size = _hearsay_source(tokens[n:], grammar, context)
+            if source and len(tokens) > n + size + 1:
+                stance.source, tokens, changed = source, tokens[n + size:], True
+                continue
+        for i in range(1, len(tokens) - 1):  # "P, according to Faisal"
+            n = _phrase_at(tokens, i, words["hearsay_openers"])
+            if n:
+                source, size = _hearsay_source(tokens[i + n:], grammar, context)
+                if source and i + n + size == len(tokens):
+                    stance.source, tokens, changed = source, tokens[:i], True
+                break
+        last = tokens[-1]
+        if last in grammar.certainty_adverbs:  # "Ingrid speaks Sami, probably"
+            stance.doubt(grammar.certainty_adverbs[last], last)
+            tokens, changed = tokens[:-1], True
+        elif not question and len(tokens) > 3 and tokens[-2] in grammar.pronouns.get("speaker", ()) and morph.verb_lemma(last) in grammar.cognition:
+            stance.doubt(grammar.cognition[morph.verb_lemma(last)], morph.verb_lemma(last))  # "..., I guess"
+            tokens, changed = tokens[:-2], True
+        else:
+            for key in ("intensifiers", "moderators", "clause_end_fillers"):
+                for phrase in words[key]:
+                    size = len(phrase.split())
+                    if len(tokens) > size + 1 and tokens[-size:] == phrase.split():
+                        stance.intensified = stance.intensified or key == "intensifiers"
+                        stance.moderated = stance.moderated or key == "moderators"
+                        tokens, changed = tokens[:-size], True
+                        break
+                if changed:
+                    break
+    if any(_phrase_at(tokens, i, words["intensifiers"]) for i in range(len(tokens))):
+        stance.intensified = True  # "I really enjoy gardening"
+    return tokens, retraction
+
+
+def _split_clauses(tokens: list[str], parser: ClauseParser, grammar: Grammar) -> list[list[str]]:
+    """Coordinated and subordinate clauses, each with its own subject and verb ("I am from Peru and
+    I like tea, but I do not like snakes"); one clause when no conjunction starts a new one."""
+    for i in range(1, len(tokens) - 2):
+        if tokens[i] not in grammar.words["clause_conjunctions"]:
+            continue
+        left, right = tokens[:i], tokens[i + 1:]
+        k = parser.find_verb(right)
+        if k is None or k > 3 or any(t in grammar.words["conjunctions"] for t in right[:k]):
+            continue
+        if parser.find_verb(left) is None:
+            continue
+        return [left] + _split_clauses(right, parser, grammar)
+    return [tokens]
+
+
 def _repair(tokens: list[str], grammar: Grammar) -> list[str]:
     # "are your from ...": a typed "your" that cannot be a determiner is "you"
     robot_possessives = grammar.possessives.get("robot", frozenset())
@@ -109,8 +222,36 @@ def _elements(raw: RawTriple, grammar: Grammar, context: Context) -> TripleAnaly
     return TripleAnalysis(subject, raw.predicate, obj)
 
 
+_SENTENCE_END = re.compile(r"(?<=[.!;])\s+(?=\S)")
+
+
 def analyse(text: str, context: Context) -> Analysis:
-    """`understand` without the safety net (tests call it to see real errors)."""
+    """`understand` without the safety net (tests call it to see real errors).
+
+    Several sentences in one turn ("Sorry, I was wrong. Emeka is not from Kenya.") are analysed
+    one by one: their claims are one statement, a question among them is the act."""
+    if not isinstance(text, str):
+        return Analysis("", Act.OTHER, rule="not-text")
+    sentences = [s for s in _SENTENCE_END.split(text.strip()) if s.strip()]
+    if len(sentences) < 2:
+        return _analyse_sentence(text, context)
+    parts = [_analyse_sentence(s, context) for s in sentences]
+    questions = [a for a in parts if a.act.is_question]
+    if questions:
+        return replace(questions[-1], utterance=text)
+    statements = [a for a in parts if a.act is Act.STATEMENT and a.triples]
+    retraction = next((a.retraction for a in parts if a.retraction), None)
+    if any(a.act.value == "retraction" for a in parts):
+        retraction = "retract"
+    if not statements:
+        meaningful = [a for a in parts if a.act is not Act.OTHER]
+        return replace(meaningful[-1] if meaningful else parts[-1], utterance=text)
+    triples = tuple(t if t.perspective else replace(t, perspective=a.perspective, source=a.source)
+                    for a in statements for t in a.triples)
+    return replace(statements[0], utterance=text, triples=triples, retraction=retraction)
+
+
+def _analyse_sentence(text: str, context: Context) -> Analysis:
     grammar = load_grammar()
     if not isinstance(text, str):
         return Analysis("", Act.OTHER, rule="not-text")
@@ -140,7 +281,9 @@ def analyse(text: str, context: Context) -> Analysis:
                                           for i, w in enumerate(slots["new"].split()))
         if not pattern.parse:
             return Analysis(text, act, rule=pattern.rule, **extra)
+    tokens = _drop_discourse(tokens, grammar)
     tokens = _strip_openers(tokens, grammar, context, stance, text)
+    tokens, retraction = _strip_stance(tokens, grammar, context, stance)
     tokens = _repair(tokens, grammar)
     parser = ClauseParser(grammar, context, stance)
     first = tokens[0]
@@ -155,6 +298,8 @@ def analyse(text: str, context: Context) -> Analysis:
     elif parser.is_aux(first):
         raw = yes_no_question(parser, tokens)
         parsed_act = Act.VERB_QUESTION
+    elif not text.rstrip().endswith("?") and len(clauses := _split_clauses(tokens, parser, grammar)) > 1:
+        return _clauses(text, clauses, grammar, context, stance, retraction)
     else:
         raw = parser.parse(tokens, Mode.STATEMENT)
         parsed_act = Act.VERB_QUESTION if text.rstrip().endswith("?") else Act.STATEMENT
@@ -169,8 +314,31 @@ def analyse(text: str, context: Context) -> Analysis:
         return Analysis(text, act or Act.OTHER, rule=pattern.rule if pattern else "no-subject", **extra)
     return Analysis(
         text, act or parsed_act, triples=triples, perspective=stance.result(), cues=tuple(stance.cues),
-        rule=pattern.rule if pattern else parsed_act.value, wh=wh, **extra,
+        rule=pattern.rule if pattern else parsed_act.value, wh=wh, source=stance.source, retraction=retraction,
+        **extra,
     )
+
+
+def _clauses(text: str, clauses: list[list[str]], grammar: Grammar, context: Context, first: Stance,
+             retraction: str | None) -> Analysis:
+    """A statement of several clauses: each clause's triples with that clause's own stance."""
+    triples: list[TripleAnalysis] = []
+    stances: list[Stance] = []
+    for i, clause in enumerate(clauses):
+        stance = first if i == 0 else Stance()
+        clause = _strip_openers(clause, grammar, context, stance, " ".join(clause))
+        clause, _ = _strip_stance(clause, grammar, context, stance)
+        raw = ClauseParser(grammar, context, stance).parse(_repair(clause, grammar), Mode.STATEMENT)
+        for r in raw or ():
+            if r.subject.text():
+                t = _elements(r, grammar, context)
+                triples.append(replace(t, perspective=stance.result(), source=stance.source))
+        stances.append(stance)
+    if not triples:
+        return Analysis(text, Act.OTHER, rule="no-clause")
+    return Analysis(text, Act.STATEMENT, triples=tuple(triples), perspective=triples[0].perspective,
+                    cues=tuple(c for s in stances for c in s.cues), rule="clauses", source=triples[0].source,
+                    retraction=retraction)
 
 
 __all__ = ["understand", "analyse", "Context", "Analysis", "Act", "Element", "ASKED"]
