@@ -81,6 +81,7 @@ def digest_quads(
     text: str | None = None,
     confidence: Literal | None = None,
     chat: int | None = None,
+    reporter: str | None = None,
 ) -> list[Quad]:
     """The two digest quads of one mention. ``labels`` are the subject's and object's labels (an
     entity keeps the label it was first given, so they never change); ``time`` and ``confidence``
@@ -98,7 +99,7 @@ def digest_quads(
     # "o" is the object's IRI, "ot" a literal object's text; "sl" and "ol" the entities' labels.
     optional = {"ot": obj.value if not isinstance(obj, NamedNode) else None, "sl": labels[0], "ol": labels[1],
                 "t": time.value if time is not None else None, "x": text,
-                "cf": confidence.value if confidence is not None else None, "ch": chat}
+                "cf": confidence.value if confidence is not None else None, "ch": chat, "r": reporter}
     data.update((k, v) for k, v in optional.items() if v is not None)
     literal = Literal(json.dumps(data, ensure_ascii=False, separators=(",", ":"), sort_keys=True), datatype=JSON)
     return [Quad(claim, DIGEST, literal, DIGESTS_GRAPH), Quad(subject, ABOUT, literal, DIGESTS_GRAPH)]
@@ -123,6 +124,7 @@ def read_digest(text: str, fold) -> Digest | None:
             utterance=data.get("x"),
             confidence=float(conf) if conf is not None else None,
             chat=data.get("ch"),
+            reporter=data.get("r"),
         )
         is_iri = data["o"] is not None
         obj = _long(data["o"]) if is_iri else data["ot"]

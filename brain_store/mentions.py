@@ -42,6 +42,8 @@ class Capture:
         confidence: the recogniser's or detector's confidence (None: certain, not recorded).
         text: the utterance's text (None for a signal).
         chat: the chat's number (None for a signal).
+        reporter: hearsay: the person whose utterance reported the source's claim (the signal's
+            actor); None when the source said it themselves.
     """
 
     subject: NamedNode
@@ -59,6 +61,7 @@ class Capture:
     confidence: float | None = None
     text: str | None = None
     chat: int | None = None
+    reporter: str | None = None
 
 
 def capture_quads(capture: Capture, labels: dict[str, str]) -> tuple[NamedNode, list[Quad]]:
@@ -82,7 +85,7 @@ def capture_quads(capture: Capture, labels: dict[str, str]) -> tuple[NamedNode, 
         claim, (c.subject, c.predicate, c.obj), (labels.get(c.subject.value), labels.get(c.obj.value)), c.mention,
         c.source, labels.get(c.source.value, c.source_name), grasp.time_literal(c.time),
         grasp.perspective_values(c.perspective), c.text,
-        grasp.decimal_literal(c.confidence) if c.confidence is not None else None, c.chat,
+        grasp.decimal_literal(c.confidence) if c.confidence is not None else None, c.chat, c.reporter,
     )
     return claim, quads
 

@@ -129,6 +129,8 @@ class Statement:
         span: the character span of the claim in the utterance; the whole text by default.
         perspective: the speaker's stance.
         confidence: the speech recogniser's confidence in the text.
+        attributed_to: hearsay ("Carla told me that ..."): the original source, whose claim the
+            speaker (``source``) reports; None when the claim is the speaker's own.
     """
 
     triple: Triple
@@ -140,6 +142,12 @@ class Statement:
     span: tuple[int, int] | None = None
     perspective: Perspective = field(default_factory=Perspective)
     confidence: float = 1.0
+    attributed_to: str | None = None
+
+    @property
+    def holder(self) -> str:
+        """Whose claim it is: the original source of hearsay, else the speaker."""
+        return self.attributed_to or self.source
 
 
 @dataclass(frozen=True)
@@ -190,6 +198,7 @@ class MentionInfo:
     utterance: str | None = None
     confidence: float | None = None
     chat: int | None = None
+    reporter: str | None = None  # hearsay: who told the robot (the source is whose claim it is)
 
 
 @dataclass(frozen=True)

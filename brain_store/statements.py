@@ -37,12 +37,15 @@ def statement_quads(
     if with_utterance:
         said = grasp.person_source_quads(st.source)
         said += grasp.utterance_quads(st.chat, st.turn, st.source, st.time, st.utterance, st.confidence)
+    if st.attributed_to:
+        # Hearsay: the mention is the reporter's utterance's; its attribution names whose claim it is
+        said = [*said, *grasp.person_source_quads(st.attributed_to)]
     mention = grasp.mention_iri(utterance, span, index)
     capture = Capture(
         subject=s, predicate=p, obj=o, entity_quads=s_quads + o_quads, signal=utterance, signal_quads=said,
-        mention=mention, source=grasp.friend_iri(st.source), source_name=st.source, time=st.time,
+        mention=mention, source=grasp.friend_iri(st.holder), source_name=st.holder, time=st.time,
         perspective=st.perspective, span=span, confidence=st.confidence if st.confidence < 1.0 else None,
-        text=st.utterance, chat=st.chat,
+        text=st.utterance, chat=st.chat, reporter=st.source if st.attributed_to else None,
     )
     claim, quads = capture_quads(capture, {} if labels is None else labels)
     return claim, mention, quads
@@ -72,6 +75,8 @@ def capture_statements(backend: Backend, ontology: Ontology, statements: Sequenc
     for st in statements:
         iris += [grasp.entity_iri(st.triple.subject.label), grasp.entity_iri(st.triple.object.label)]
         iris += [grasp.friend_iri(st.source), grasp.entity_iri(st.source)]
+        if st.attributed_to:
+            iris += [grasp.friend_iri(st.attributed_to), grasp.entity_iri(st.attributed_to)]
     types, labels = reading.entity_facts(backend, iris)
     novelty = [
         thinking.entity_novelty(types, grasp.entity_iri(st.triple.subject.label), grasp.entity_iri(st.triple.object.label))
@@ -84,6 +89,6 @@ def capture_statements(backend: Backend, ontology: Ontology, statements: Sequenc
         if q.predicate == grasp.A and q.subject in types and q.graph_name == INSTANCES_GRAPH:
             types[q.subject].add(q.object.value)
     return [
-        thoughts.think(backend, ontology, st.triple, claim, mention, st.source, st.perspective, nov, types)
+        thoughts.think(backend, ontology, st.triple, claim, mention, st.holder, st.perspective, nov, types)
         for st, (claim, mention, _), nov in zip(statements, made, novelty)
     ]

@@ -103,6 +103,10 @@ class Answerer:
             text = self.speech.yes_no(yes, text)
         if len(sources) > 1:
             return [self.say("answer_fact", claim=text)]
+        reporter = latest[sources[0].casefold()].reporter
+        if reporter and reporter.casefold() != sources[0].casefold():  # hearsay: the source, then the reporter
+            return [self.say("answer_reported", claim=text, source=self._who(sources[0], speaker, answer.subject),
+                             reporter=self._who(reporter, speaker))]
         return [self.say("answer_said", claim=text, source=self._who(sources[0], speaker, answer.subject))]
 
     def _all_claim_lines(self, answers, speaker: str) -> list[str]:

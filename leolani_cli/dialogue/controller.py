@@ -335,13 +335,28 @@ class Controller:
     # --- statements -------------------------------------------------------------------------
 
     def _statements(self, analysis, speaker: str, chat: int, turn: int, text: str, confidence: float) -> list[Statement]:
-        perspective = analysis.perspective.to_model()
         entity = self.voice.entity
-        return [
-            Statement(Triple(entity(t.subject), t.predicate, entity(t.object)), speaker, chat, turn, self.clock.now(),
-                      text, perspective=perspective, confidence=confidence)
-            for t in analysis.triples if not (t.subject.asked or t.object.asked)
-        ]
+        statements = []
+        for t in analysis.triples:
+            if t.subject.asked or t.object.asked:
+                continue
+            perspective = (t.perspective or analysis.perspective).to_model()
+            source = t.source or analysis.source
+            reported = self._source_name(source) if source else None
+            if reported and reported.casefold() == speaker.casefold():
+                reported = None
+            statements.append(Statement(Triple(entity(t.subject), t.predicate, entity(t.object)), speaker, chat, turn,
+                                        self.clock.now(), text, perspective=perspective, confidence=confidence,
+                                        attributed_to=reported))
+        return statements
+
+    def _source_name(self, source: str) -> str:
+        """A hearsay source's name as the brain keeps people ("lenka-mother": "Lenka's mother")."""
+        known = self.people.known_name(source)
+        if known:
+            return known
+        return "'s ".join(language.display_label(part, True) if i == 0 else part
+                          for i, part in enumerate(source.split("-")))
 
     def _statement(self, analysis, face: Face, turn: int, event: Utterance) -> list[Action]:
         speaker = face.identity
