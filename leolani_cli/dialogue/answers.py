@@ -70,7 +70,7 @@ class Answerer:
         for answer in self.brain.answer(subject, predicate, obj):
             if answer.object == NO_OBJECT and obj is not None:
                 continue
-            if any(m.source_kind == "person" for m in answer.mentions):
+            if latest_by_source(answer.mentions):  # someone holds it (not taken back)
                 found.append(answer)
         found.sort(key=_newest, reverse=True)
         self.beliefs.last_answer = found

@@ -81,6 +81,9 @@ class Beliefs:
         last_answer: the claims behind the last answer (for /why).
         last_statement: the last statement captured (for "yes, you are right").
         met: the people met for the first time in this session.
+        pending_change: a change of mind she asked about: (who, the earlier value, the new
+            statement), until they say which holds.
+        recent_groups: groups of people mentioned together, most recent last (for they, them).
     """
 
     in_view: dict[str, Face] = field(default_factory=dict)
@@ -96,6 +99,8 @@ class Beliefs:
     last_answer: list = field(default_factory=list)
     last_statement: tuple | None = None
     met: list[str] = field(default_factory=list)
+    pending_change: tuple | None = None
+    recent_groups: list[tuple[str, ...]] = field(default_factory=list)
 
     def mention(self, label: str, person: bool) -> None:
         target = self.recent_people if person else self.recent_entities

@@ -9,7 +9,9 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from brain_store.model import Entity, Observation, Perspective, Relabelling, Statement, Triple
+from dataclasses import replace
+
+from brain_store.model import Certainty, Entity, Observation, Perspective, Relabelling, Statement, Triple
 
 from leolani_cli.dialogue import language
 from leolani_cli.dialogue.answers import Answerer
@@ -280,6 +282,11 @@ class Controller:
         self._open_chat(face)
         if act == "statement" and analysis.triples:
             return self._statement(analysis, face, turn, event)
+        if act in ("confirmation", "denial") and self.beliefs.pending_change \
+                and self.beliefs.pending_change[0].casefold() == speaker.casefold():
+            return self._change_answered(face, turn, event, keep_new=act == "confirmation")
+        if act == "retraction" or act == "denial" and self._own_last(speaker):
+            return self._retract_last(face, turn, event, deny=act == "denial" or analysis.rule == "own-denial")
         if act in ("confirmation", "denial") and self.beliefs.last_statement:
             return self._agree(face, turn, event, agree=act == "confirmation")
         if act == "correction" and analysis.new_label:
@@ -358,11 +365,86 @@ class Controller:
         return "'s ".join(language.display_label(part, True) if i == 0 else part
                           for i, part in enumerate(source.split("-")))
 
+    # --- changes of mind and retractions (issue 10) ------------------------------------------
+
+    def _own_last(self, speaker: str):
+        """The speaker's own last statement, if the last statement was theirs."""
+        last = self.beliefs.last_statement
+        return last[0] if last and last[1].casefold() == speaker.casefold() else None
+
+    def _retraction(self, st: Statement, speaker: str, chat: int, turn: int, text: str, deny: bool = False) -> Statement:
+        """A new mention by the same person that takes ``st``'s claim back, or denies it (nothing
+        is deleted: the earlier mention keeps its perspective)."""
+        perspective = (Perspective(polarity=st.perspective.polarity.opposite()) if deny
+                       else Perspective(certainty=Certainty.UNDERSPECIFIED))
+        return Statement(st.triple, speaker, chat, turn, self.clock.now(), text, perspective=perspective,
+                         attributed_to=st.attributed_to)
+
+    def _retract_last(self, face: Face, turn: int, event: Utterance, deny: bool) -> list[Action]:
+        last = self._own_last(face.identity)
+        if last is None:
+            return [self._say("not_understood")]
+        self._open_chat(face)
+        self.brain.capture_statement(self._retraction(last, face.identity, face.chat, turn, event.text, deny))
+        self.beliefs.last_statement = None
+        self._intend(Intention.LISTEN, Desire.RESOLVE_CONFLICTS, "why_corrected", name=face.identity)
+        return [self._say("retracted_denied" if deny else "retracted")]
+
+    def _change_answered(self, face: Face, turn: int, event: Utterance, keep_new: bool) -> list[Action]:
+        """ "Yes" (the new value holds) or "no" (the earlier one does) to her change-of-mind question."""
+        who, old, new = self.beliefs.pending_change
+        self.beliefs.pending_change = None
+        dropped = (Statement(Triple(new.triple.subject, new.triple.predicate, Entity(old)), who, face.chat, turn,
+                             self.clock.now(), event.text) if keep_new else new)
+        self.brain.capture_statement(self._retraction(dropped, face.identity, face.chat, turn, event.text))
+        return []
+
+    def _replaced(self, analysis, statements: list[Statement], speaker: str, chat: int, turn: int,
+                  text: str) -> list[Statement]:
+        """What a statement takes back: the speaker's last claim after "I was wrong, ...", their
+        earlier values of one-valued predicates after "Actually, ...", or the value they did not
+        keep after her change-of-mind question."""
+        gone: list[Statement] = []
+        new = {(s.triple.subject.label.casefold(), s.triple.predicate, s.triple.object.label.casefold())
+               for s in statements}
+        pending = self.beliefs.pending_change
+        if pending and pending[0].casefold() == speaker.casefold():
+            self.beliefs.pending_change = None
+            who, old, changed = pending
+            t = changed.triple
+            if (t.subject.label.casefold(), t.predicate, old.casefold()) in new:
+                gone.append(changed)  # "No, sorry, I still live in Kumasi"
+            elif any(k[:2] == (t.subject.label.casefold(), t.predicate) for k in new):
+                gone.append(Statement(Triple(t.subject, t.predicate, Entity(old)), speaker, chat, turn, self.clock.now()))
+        denied: list[Statement] = []
+        if analysis.retraction in ("retract", "deny"):
+            last = self._own_last(speaker)
+            if last is not None:
+                (denied if analysis.retraction == "deny" else gone).append(last)
+        if analysis.retraction or any(s.triple.predicate in self.speech.grammar.words["residence_moves"] for s in statements):
+            for st in statements:
+                predicate = st.triple.predicate
+                if predicate in self.speech.grammar.words["residence_moves"]:
+                    predicate = next(iter(self.speech.grammar.words["residence"]))
+                for value in self.reactions.own_earlier_values(st.triple.subject.label, predicate,
+                                                               st.triple.object.label, speaker):
+                    gone.append(Statement(Triple(st.triple.subject, predicate, Entity(value)), speaker, chat, turn,
+                                          self.clock.now()))
+                if predicate != st.triple.predicate:  # "I moved to Bergen": they live there now
+                    statements.append(replace(st, triple=Triple(st.triple.subject, predicate, st.triple.object)))
+        return [self._retraction(g, speaker, chat, turn, text, deny=g in denied) for g in gone + denied
+                if (g.triple.subject.label.casefold(), g.triple.predicate, g.triple.object.label.casefold()) not in new]
+
     def _statement(self, analysis, face: Face, turn: int, event: Utterance) -> list[Action]:
         speaker = face.identity
         statements = self._statements(analysis, speaker, face.chat, turn, event.text, event.confidence)
         if not statements:
             return [self._say("not_understood")]
+        retractions = self._replaced(analysis, statements, speaker, face.chat, turn, event.text)
+        if retractions:
+            self.brain.capture_statements(retractions)
+            turn = face.turns = face.turns + 1  # the new claims are mentions of their own
+            statements = [replace(s, turn=turn) for s in statements]
         thoughts = self.brain.capture_statements(statements)
         for st in statements:
             for ent in (st.triple.subject, st.triple.object):
@@ -379,12 +461,12 @@ class Controller:
         if earlier_speaker.casefold() == face.identity.casefold():
             return []
         polarity = earlier.perspective.polarity if agree else earlier.perspective.polarity.opposite()
-        self.brain.capture_statement(Statement(
-            earlier.triple, face.identity, face.chat, turn, self.clock.now(), event.text,
-            perspective=Perspective(polarity=polarity), confidence=event.confidence))
+        stance = Statement(earlier.triple, face.identity, face.chat, turn, self.clock.now(), event.text,
+                           perspective=Perspective(polarity=polarity), confidence=event.confidence)
+        thoughts = self.brain.capture_statement(stance)
         self._intend(Intention.LISTEN, Desire.RESOLVE_CONFLICTS, "why_stance", name=face.identity,
                      other=earlier_speaker)
-        return []
+        return [] if agree else [Say(line) for line in self.reactions.to_statement(stance, thoughts, face.identity)]
 
     def _correction(self, analysis, face: Face, turn: int, event: Utterance) -> list[Action]:
         b = self.beliefs

@@ -54,6 +54,19 @@ class Reactions:
         values.sort(key=lambda v: v[2])
         return values
 
+    def own_earlier_values(self, subject: str, predicate: str, obj: str, holder: str) -> list[str]:
+        """Other values of a one-valued predicate that ``holder`` still holds (a change of mind)."""
+        if not self.brain.ontology.is_functional(predicate):
+            return []
+        values = []
+        for answer in self.brain.answer(subject, predicate, None):
+            if answer.object.casefold() == obj.casefold() or answer.object == NO_OBJECT:
+                continue
+            m = latest_by_source(answer.mentions).get(holder.casefold())
+            if m is not None and m.perspective.polarity is Polarity.POSITIVE:
+                values.append(answer.object)
+        return values
+
     def to_statement(self, statement: Statement, thoughts: Thoughts, speaker: str) -> list[str]:
         """The lines Leolani says about one captured claim (often none: she listens)."""
         say = self.speech.say
@@ -61,6 +74,13 @@ class Reactions:
         triple = statement.triple
         s, p, o = triple.subject.label, triple.predicate, triple.object.label
         negative = statement.perspective.polarity is Polarity.NEGATIVE
+        reporter, speaker = speaker, statement.holder  # hearsay: the claim is its source's
+        if not negative and statement.attributed_to is None:
+            earlier = self.own_earlier_values(s, p, o, speaker)
+            if earlier:  # the same person, a second value: a change of mind, asked about
+                self.beliefs.pending_change = (speaker, earlier[-1], statement)
+                return [say("change_of_mind", old=clause(s, p, earlier[-1], listener=speaker),
+                            new=clause(s, p, o, listener=speaker))]
         if not negative:
             conflict = self.other_values(s, p, o, speaker)
             if conflict:
@@ -96,5 +116,7 @@ class Reactions:
             return [say("know_from_place", count=len(people), place=place)]
         if self.voice.is_person(triple.subject) and s.casefold() not in (speaker.casefold(), ROBOT):
             template = "told_about_other" if statement.perspective.certainty is Certainty.CERTAIN else "thinks_about_other"
+            if statement.attributed_to is not None:
+                return [say("told_by_other", claim=clause(s, p, o, negative=negative, listener=reporter), source=speaker)]
             return [say(template, claim=clause(s, p, o, negative=negative, listener=speaker))]
         return []

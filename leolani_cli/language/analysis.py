@@ -18,6 +18,7 @@ class Act(str, enum.Enum):
     CONFIRMATION = "confirmation"
     DENIAL = "denial"
     CORRECTION = "correction"
+    RETRACTION = "retraction"
     KNOWLEDGE_QUESTION = "knowledge-question"
     OTHER = "other"
 
@@ -147,7 +148,9 @@ class Analysis:
     wh: str | None = None
     place: str | None = None
     source: str | None = None
-    retraction: str | None = None  # "retract" ("I was wrong, ...") or "replace" ("Actually, ...")
+    # The speaker's own last claim: "deny" ("I was wrong, ..."), "retract" ("Forget that, ...") or
+    # "replace" ("Actually, ..."): see `leolani_cli.dialogue.controller`.
+    retraction: str | None = None
 
     @property
     def triple(self) -> TripleAnalysis | None:

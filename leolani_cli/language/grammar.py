@@ -16,7 +16,7 @@ from pathlib import Path
 from grammars import language_dir
 
 ACTS = {
-    "greeting", "farewell", "introduction", "confirmation", "denial", "correction",
+    "greeting", "farewell", "introduction", "confirmation", "denial", "correction", "retraction",
     "knowledge-question", "statement", "wh-question", "verb-question", "other",
 }
 # The forms a template placeholder may ask for (see dialogue.toml): article, count, agreeing verb.

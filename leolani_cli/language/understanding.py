@@ -139,9 +139,12 @@ def _strip_stance(tokens: list[str], grammar: Grammar, context: Context, stance:
     changed = True
     while changed and len(tokens) > 1:
         changed = False
-        n = _phrase_at(tokens, 0, words["retraction_phrases"])
-        if n and len(tokens) > n + 1:
-            tokens, retraction, changed = tokens[n:], "retract", True
+        for key, kind in (("denial_phrases", "deny"), ("retraction_phrases", "retract")):
+            n = _phrase_at(tokens, 0, words[key])
+            if n and len(tokens) > n + 1:
+                tokens, retraction, changed = tokens[n:], kind, True
+                break
+        if changed:
             continue
         n = _phrase_at(tokens, 0, words["replacement_phrases"])
         if n and len(tokens) > n + 1:
@@ -241,8 +244,9 @@ def analyse(text: str, context: Context) -> Analysis:
         return replace(questions[-1], utterance=text)
     statements = [a for a in parts if a.act is Act.STATEMENT and a.triples]
     retraction = next((a.retraction for a in parts if a.retraction), None)
-    if any(a.act.value == "retraction" for a in parts):
-        retraction = "retract"
+    for a in parts:
+        if a.act is Act.RETRACTION:
+            retraction = "deny" if a.rule == "own-denial" else "retract"
     if not statements:
         meaningful = [a for a in parts if a.act is not Act.OTHER]
         return replace(meaningful[-1] if meaningful else parts[-1], utterance=text)
