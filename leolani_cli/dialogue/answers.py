@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from datetime import datetime
 
-from brain_store.model import Polarity
+from brain_store.model import Certainty, Polarity
 
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
@@ -99,6 +99,9 @@ class Answerer:
             return lines
         polarity, sources = next(iter(by_polarity.items()))
         text = claim(polarity is Polarity.NEGATIVE)
+        certainties = {latest[s.casefold()].perspective.certainty for s in sources}
+        if Certainty.CERTAIN not in certainties:  # nobody was sure: the answer keeps the hedge
+            text = self.say("hedge_probable" if Certainty.PROBABLE in certainties else "hedge_possible", claim=text)
         if yes is not None:
             text = self.speech.yes_no(yes, text)
         if len(sources) > 1:
@@ -121,10 +124,19 @@ class Answerer:
         t = analysis.triple
         predicate = None if t.predicate in ("do", "") else t.predicate
         subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
-        found = self._person_claims(subject, predicate, obj)
+        found = self._person_claims(subject, predicate, obj) or self._with_particle(analysis, subject, predicate, obj)
         if not found:
             return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
         return self._all_claim_lines(found, speaker)
+
+    def _with_particle(self, analysis, subject, predicate, obj) -> list:
+        """ "Where does Kojo live?" asks for the place of live-in, work-at...: the claims whose
+        predicate is the verb with a preposition (the question's verb has none)."""
+        if predicate is None or "-" in predicate or analysis.wh not in self.speech.grammar.words["wh_place"]:
+            return []
+        found = [a for a in self._person_claims(subject, None, obj) if a.predicate.startswith(predicate + "-")]
+        self.beliefs.last_answer = found
+        return found
 
     def _embedded(self, analysis, speaker: str) -> str:
         """The question as a clause for "I don't know …": the asked element left out."""
