@@ -10,6 +10,7 @@ from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, display_label, join_names, with_article
 from leolani_cli.dialogue.mentions import latest_by_source
+from leolani_cli.language.analysis import ASKED
 from leolani_cli.language.grammar import check_topics
 
 
@@ -51,6 +52,8 @@ class Answerer:
         act = analysis.act.value
         if act == "knowledge-question" and analysis.topic in self.topics:
             return self.topics[analysis.topic](analysis, speaker)
+        if analysis.source == ASKED:
+            return self._who_said(analysis, speaker)
         triple = analysis.triple
         if triple is None:
             return []
@@ -129,6 +132,34 @@ class Answerer:
             return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
         return self._all_claim_lines(found, speaker)
 
+    def _who_said(self, analysis, speaker: str) -> list[str]:
+        """ "Who told you that (P)?": who holds P, or the last claim talked about (issue 10)."""
+        t = analysis.triple
+        if t is not None:
+            found = self._person_claims(self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
+        else:
+            last = self.beliefs.last_statement
+            found = list(self.beliefs.last_answer[:1]) or (
+                self._person_claims(last[0].triple.subject.label, last[0].triple.predicate, last[0].triple.object.label)
+                if last else [])
+        sources: list[str] = []
+        for answer in found[:1]:
+            sources = [self._who(m.source, speaker) for m in latest_by_source(answer.mentions).values()]
+        if not sources:
+            return [self.say("who_said_nobody")]
+        return [self.say("who_said", sources=join_names(sources))]
+
+    def _by_sentiment(self, analysis, subject, predicate, obj) -> tuple[list, bool]:
+        """ "Does Femi like pineapple?" when Femi hates it: another verb of liking on the same pair
+        answers, yes when its sentiment has the same sign."""
+        sentiment = self.speech.grammar.sentiment
+        if predicate not in sentiment or subject is None or obj is None:
+            return [], False
+        found = [a for a in self._person_claims(subject, None, obj) if a.predicate in sentiment]
+        if not found:
+            return [], False
+        return found, (sentiment[found[0].predicate] > 0) == (sentiment[predicate] > 0)
+
     def _with_particle(self, analysis, subject, predicate, obj) -> list:
         """ "Where does Kojo live?" asks for the place of live-in, work-at...: the claims whose
         predicate is the verb with a preposition (the question's verb has none)."""
@@ -147,10 +178,13 @@ class Answerer:
     def _yes_no(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
         found = self._person_claims(self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
+        same = True
+        if not found:
+            found, same = self._by_sentiment(analysis, self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
         if not found:
             return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
         answer = found[0]
-        return self.claim_lines(answer, speaker, yes=answer.polarity is Polarity.POSITIVE)
+        return self.claim_lines(answer, speaker, yes=(answer.polarity is Polarity.POSITIVE) == same)
 
     # --- perception --------------------------------------------------------------------------
 

@@ -440,6 +440,17 @@ class Controller:
         statements = self._statements(analysis, speaker, face.chat, turn, event.text, event.confidence)
         if not statements:
             return [self._say("not_understood")]
+        if analysis.retraction and len(statements) > 1:
+            # "Pavel lives in Brno. No wait, he lives in Ostrava.": the first value is said, then replaced
+            said = [st for i, st in enumerate(statements) if any(
+                _same_slot(st, later) and later.triple.object.label.casefold() != st.triple.object.label.casefold()
+                for later in statements[i + 1:])]
+            if said:
+                self.brain.capture_statements(said)
+                self.beliefs.last_statement = (said[-1], speaker)
+                statements = [st for st in statements if st not in said]
+                turn = face.turns = face.turns + 1
+                statements = [replace(s, turn=turn) for s in statements]
         retractions = self._replaced(analysis, statements, speaker, face.chat, turn, event.text)
         if retractions:
             self.brain.capture_statements(retractions)
@@ -492,6 +503,11 @@ class Controller:
             "intention": self.speech.plan("intentions", self.active.intention.value),
             "reason": self.active.reason,
         }
+
+
+def _same_slot(a: Statement, b: Statement) -> bool:
+    """Two claims about the same subject and predicate."""
+    return a.triple.subject.label.casefold() == b.triple.subject.label.casefold() and a.triple.predicate == b.triple.predicate
 
 
 def _name(name: str) -> str:

@@ -355,6 +355,13 @@ class ClauseParser:
             reported = self._reported(subjects, complement, mode)
             if reported:
                 return reported
+        if lemma in self.g.saying and len(subjects) == 1 and subjects[0].asked:
+            # "Who told you that P?", "Who says that P?": the source of P is asked
+            self.stance.source = ASKED
+            inner = complement[1:] if complement and self.is_pronoun(complement[0]) else complement
+            if inner and inner[0] in self.w["complementisers"] and len(inner) > 1:
+                return self._embedded(inner, Mode.STATEMENT) or []
+            return self._embedded(inner, Mode.STATEMENT) if len(inner) > 1 else []
         # "I think (that) selene likes cheese": the embedded clause is the content
         if lemma in self.g.cognition or lemma in self.g.saying:
             embedded = self._embedded(complement, mode)

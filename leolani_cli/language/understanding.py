@@ -10,7 +10,7 @@ from leolani_cli.language.analysis import ASKED, Act, Analysis, Context, Element
 from leolani_cli.language.clauses import ClauseParser
 from leolani_cli.language.grammar import Grammar, load_grammar
 from leolani_cli.language.perspective import Stance
-from leolani_cli.language.phrases import element, noun_phrase
+from leolani_cli.language.phrases import NounPhrase, element, noun_phrase
 from leolani_cli.language.questions import wh_question, yes_no_question
 from leolani_cli.language.syntax import Mode, RawTriple
 from leolani_cli.language.tokens import tokenize
@@ -186,6 +186,17 @@ def _strip_stance(tokens: list[str], grammar: Grammar, context: Context, stance:
     return tokens, retraction
 
 
+def _feeling_question(tokens: list[str], grammar: Grammar) -> RawTriple | None:
+    """ "Who is angry?", "Who is scared now?": the person who feels the emotion is asked."""
+    words = grammar.words
+    rest = [t for t in tokens[2:] if t not in words["fillers"] and t not in words["time_adverbs"]]
+    if (len(tokens) >= 3 and tokens[0] in words["wh_words"] and tokens[1] in words["copulas"] and len(rest) == 1
+            and rest[0] in grammar.emotions and tokens[0] not in words["manner_wh"]):
+        predicate = next(iter(words["emotion_predicate"]))
+        return RawTriple(NounPhrase([ASKED]), predicate, NounPhrase([grammar.emotions[rest[0]].lower()]))
+    return None
+
+
 def _split_clauses(tokens: list[str], parser: ClauseParser, grammar: Grammar) -> list[list[str]]:
     """Coordinated and subordinate clauses, each with its own subject and verb ("I am from Peru and
     I like tea, but I do not like snakes"); one clause when no conjunction starts a new one."""
@@ -238,7 +249,16 @@ def analyse(text: str, context: Context) -> Analysis:
     sentences = [s for s in _SENTENCE_END.split(text.strip()) if s.strip()]
     if len(sentences) < 2:
         return _analyse_sentence(text, context)
-    parts = [_analyse_sentence(s, context) for s in sentences]
+    parts = []
+    for sentence in sentences:
+        parts.append(_analyse_sentence(sentence, context))
+        # the people of one sentence are the antecedents of the next ("Pavel lives in Brno. No
+        # wait, he lives in Ostrava.")
+        people = [e.text for t in parts[-1].triples for e in (t.subject, t.object) if "person" in e.types
+                  and e.text not in (context.speaker, context.robot)]
+        if people:
+            context = replace(context, recent_people=tuple(p for p in context.recent_people if p not in people)
+                              + tuple(people))
     questions = [a for a in parts if a.act.is_question]
     if questions:
         return replace(questions[-1], utterance=text)
@@ -292,7 +312,14 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
     parser = ClauseParser(grammar, context, stance)
     first = tokens[0]
     wh = None
-    if first in grammar.words["manner_wh"] and not (len(tokens) > 2 and tokens[1] in grammar.words["quantity_words"]):
+    feeling = _feeling_question(tokens, grammar)
+    if feeling is not None:
+        wh, raw, parsed_act = first, [feeling] if feeling.subject.words or feeling.object.words else None, Act.WH_QUESTION
+    elif first in grammar.words["manner_wh"] and len(tokens) > 2 and morph.verb_lemma(tokens[-1]) in grammar.words["emotion_predicate"]:
+        wh = first  # "how do I feel": the emotion is asked
+        raw = wh_question(parser, ["what"] + tokens[1:])
+        parsed_act = Act.WH_QUESTION
+    elif first in grammar.words["manner_wh"] and not (len(tokens) > 2 and tokens[1] in grammar.words["quantity_words"]):
         raw = None  # "how old are you", "how are you": no triple in the lab's convention
         parsed_act = Act.WH_QUESTION
     elif first in grammar.words["wh_words"]:
@@ -309,6 +336,8 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
         parsed_act = Act.VERB_QUESTION if text.rstrip().endswith("?") else Act.STATEMENT
         if raw and parsed_act is Act.VERB_QUESTION:
             raw = [RawTriple(r.subject, r.predicate, r.object) for r in raw]
+    if not raw and stance.source == ASKED:  # "Who told you that?": the last claim's sources
+        return Analysis(text, Act.WH_QUESTION, rule="who-said", wh=wh, source=ASKED)
     if not raw:
         if act is not None:
             return Analysis(text, act, rule=pattern.rule, **extra)
