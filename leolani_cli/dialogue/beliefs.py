@@ -111,5 +111,12 @@ class Beliefs:
         target.append(label)
         del target[:-8]
 
+    def mention_group(self, members: tuple[str, ...]) -> None:
+        """People mentioned together ("Pavel and Radek are my colleagues"), for they and we."""
+        if members in self.recent_groups:
+            self.recent_groups.remove(members)
+        self.recent_groups.append(members)
+        del self.recent_groups[:-4]
+
     def people_in_view(self) -> list[str]:
         return [f.identity for f in self.in_view.values() if f.identity]

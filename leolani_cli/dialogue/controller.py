@@ -215,11 +215,15 @@ class Controller:
         return language.make_context(
             speaker=speaker or "stranger", robot=ROBOT, recent_people=tuple(p.casefold() for p in people),
             recent_entities=tuple(b.recent_entities), in_view=tuple(b.sightings.values()),
+            recent_groups=tuple(b.recent_groups),
             genders=self.people.genders(set(people) | set(b.people_in_view())))
 
     def analyse(self, text: str, speaker: str | None):
         """The grammar's analysis of what ``speaker`` said, in the dialogue's context."""
-        return self._understand(text, self.context(speaker))
+        analysis = self._understand(text, self.context(speaker))
+        for group in getattr(analysis, "groups", ()):
+            self.beliefs.mention_group(group)  # for "they" in the next turns
+        return analysis
 
     def _speaking_face(self, event: Utterance) -> tuple[Face | None, list[Action]]:
         """The face the words belong to, and what its coming into view calls for."""

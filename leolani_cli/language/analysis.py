@@ -102,6 +102,8 @@ class Context:
         recent_entities: other things mentioned recently, most recent last (for it, that, there).
         in_view: labels of objects in view, most salient last (for this, that, "this rabbit").
         genders: optional ``name -> "male" | "female"`` to choose between antecedents.
+        recent_groups: people mentioned together ("Pavel and Radek"), most recent last (for
+            they, them, and we when the speaker is one of them).
     """
 
     speaker: str = "lenka"
@@ -110,6 +112,7 @@ class Context:
     recent_entities: tuple[str, ...] = ()
     in_view: tuple[str, ...] = ()
     genders: dict[str, str] = field(default_factory=dict)
+    recent_groups: tuple[tuple[str, ...], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -151,6 +154,7 @@ class Analysis:
     # The speaker's own last claim: "deny" ("I was wrong, ..."), "retract" ("Forget that, ...") or
     # "replace" ("Actually, ..."): see `leolani_cli.dialogue.controller`.
     retraction: str | None = None
+    groups: tuple[tuple[str, ...], ...] = ()  # people mentioned together, as triple elements
 
     @property
     def triple(self) -> TripleAnalysis | None:

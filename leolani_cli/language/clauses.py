@@ -239,8 +239,21 @@ class ClauseParser:
             return self._copular(subjects, complement, mode)
         return self._verbal(subjects, group, complement, mode, place_wh)
 
+    def _group(self, word: str) -> list[NounPhrase] | None:
+        """ "they", "them": the last group of people mentioned together; "we", "us": the last group
+        the speaker was part of."""
+        if self.g.pronoun_kind(word) != "plural":
+            return None
+        first_person = word in self.w["first_person_plural"]
+        for group in reversed(self.context.recent_groups):
+            if (self.context.speaker in group) == first_person:
+                return [NounPhrase([m], person=True, resolved=m) for m in group]
+        return None
+
     def _coordinated(self, tokens: list[str]) -> list[NounPhrase]:
         tokens = [t for t in tokens if t not in self.w["fillers"] and t not in self.w["either"]]
+        if len(tokens) == 1 and (group := self._group(tokens[0])):
+            return group
         parts: list[list[str]] = [[]]
         for token in tokens:
             if token in self.w["conjunctions"] and parts[-1]:
@@ -249,15 +262,29 @@ class ClauseParser:
                 parts[-1].append(token)
         parts = [p for p in parts if p]
         if len(parts) > 1 and all(len(p) <= 3 for p in parts):
-            return [noun_phrase(p, self.context, self.g) for p in parts]
+            phrases = [noun_phrase(p, self.context, self.g) for p in parts]
+            if all(len(p) == 1 and (ph.person or not morph.is_known(p[0])) for p, ph in zip(parts, phrases)):
+                self.stance.groups.append(tuple(ph.text() for ph in phrases))  # "Pavel and Radek"
+            return phrases
         return [noun_phrase(tokens, self.context, self.g)]
 
     def _objects(self, tokens: list[str]) -> list[NounPhrase]:
+        if len(tokens) == 1 and (group := self._group(tokens[0])):
+            return group
         if any(t in self.w["either"] for t in tokens) and any(t in self.w["disjunctions"] for t in tokens):
             self.stance.doubt(0.5, "either")
         if tokens and (morph.is_gerund(tokens[0]) or tokens[0] in self.w["infinitive_markers"]):
             return [noun_phrase(tokens, self.context, self.g)]
         return self._coordinated(tokens)
+
+    def _without_time(self, tokens: list[str]) -> list[str]:
+        """ "I visit her every Sunday": a time phrase at the end is not part of the object."""
+        for i in range(1, len(tokens)):
+            if tokens[i] in self.w["time_quantifiers"] and all(
+                    t in self.w["time_nouns"] or morph.singular(t) in self.w["time_nouns"] for t in tokens[i + 1:]) \
+                    and i + 1 < len(tokens):
+                return tokens[:i]
+        return tokens
 
     def _feel(self, lemma: str) -> None:
         if lemma in self.g.sentiment:
@@ -373,7 +400,10 @@ class ClauseParser:
                 return embedded
         if place_wh:
             complement = [t for t in complement if t not in self.w["time_adverbs"]]
+        complement = self._without_time(complement)
         predicate = lemma
+        if len(complement) == 1 and complement[0] in self.w["anaphoric_places"] and lemma not in self.g.verb_classes["implicit_place"]:
+            predicate = f"{lemma}-{next(iter(self.w['place_preposition']))}"  # "I work there": in that place
         if complement and complement[0] in self.w["origin_prepositions"] and lemma in self.g.verb_classes["origin"] \
                 and not group.past:
             predicate, complement = "be-from", complement[1:]

@@ -19,6 +19,7 @@ class Stance:
     source: str | None = None  # hearsay: the original source (a triple element), None for the speaker
     intensified: bool = False  # "a lot", "really", "so much": a liking at its strongest
     moderated: bool = False  # "not ... much": a denied liking is a mild dislike
+    groups: list[tuple[str, ...]] = field(default_factory=list)  # people mentioned together
 
     def undo_negation(self) -> None:
         """ "not sure" is a hedge, not a denial: the negation the copula took goes back."""

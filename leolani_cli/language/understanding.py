@@ -272,7 +272,8 @@ def analyse(text: str, context: Context) -> Analysis:
         return replace(meaningful[-1] if meaningful else parts[-1], utterance=text)
     triples = tuple(t if t.perspective else replace(t, perspective=a.perspective, source=a.source)
                     for a in statements for t in a.triples)
-    return replace(statements[0], utterance=text, triples=triples, retraction=retraction)
+    return replace(statements[0], utterance=text, triples=triples, retraction=retraction,
+                   groups=tuple(g for a in parts for g in a.groups))
 
 
 def _analyse_sentence(text: str, context: Context) -> Analysis:
@@ -348,7 +349,7 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
     return Analysis(
         text, act or parsed_act, triples=triples, perspective=stance.result(), cues=tuple(stance.cues),
         rule=pattern.rule if pattern else parsed_act.value, wh=wh, source=stance.source, retraction=retraction,
-        **extra,
+        groups=tuple(stance.groups), **extra,
     )
 
 
@@ -371,7 +372,7 @@ def _clauses(text: str, clauses: list[list[str]], grammar: Grammar, context: Con
         return Analysis(text, Act.OTHER, rule="no-clause")
     return Analysis(text, Act.STATEMENT, triples=tuple(triples), perspective=triples[0].perspective,
                     cues=tuple(c for s in stances for c in s.cues), rule="clauses", source=triples[0].source,
-                    retraction=retraction)
+                    retraction=retraction, groups=tuple(g for s in stances for g in s.groups))
 
 
 __all__ = ["understand", "analyse", "Context", "Analysis", "Act", "Element", "ASKED"]
