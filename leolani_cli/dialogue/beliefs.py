@@ -83,6 +83,7 @@ class Beliefs:
         met: the people met for the first time in this session.
         pending_change: a change of mind she asked about: (who, the earlier value, the new
             statement), until they say which holds.
+        pending_spelling: a statement with a misspelt word she asked about ("Do you mean 'likes'?").
         recent_groups: groups of people mentioned together, most recent last (for they, them).
     """
 
@@ -100,6 +101,7 @@ class Beliefs:
     last_statement: tuple | None = None
     met: list[str] = field(default_factory=list)
     pending_change: tuple | None = None
+    pending_spelling: tuple | None = None  # (who, the analysis with a guessed correction)
     recent_groups: list[tuple[str, ...]] = field(default_factory=list)
 
     def mention(self, label: str, person: bool) -> None:

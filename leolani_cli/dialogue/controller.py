@@ -284,6 +284,16 @@ class Controller:
         if act == "farewell":
             return [self._say("farewell", person=speaker)]
         self._open_chat(face)
+        pending = self.beliefs.pending_spelling
+        if pending and pending[0].casefold() == speaker.casefold():
+            self.beliefs.pending_spelling = None
+            if act == "confirmation":
+                return self._statement(pending[1], face, turn, replace(event, text=pending[1].utterance))
+            if act == "denial":
+                return [self._say("spelling_dropped")]
+        if act == "statement" and analysis.triples and not all(c[2] for c in analysis.corrections):
+            self.beliefs.pending_spelling = (speaker, analysis)  # "Pavel liks reggae": likes?
+            return [self._say("confirm_spelling", word=next(c[1] for c in analysis.corrections if not c[2]))]
         if act == "statement" and analysis.triples:
             return self._statement(analysis, face, turn, event)
         if act in ("confirmation", "denial") and self.beliefs.pending_change \

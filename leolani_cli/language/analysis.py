@@ -155,6 +155,8 @@ class Analysis:
     # "replace" ("Actually, ..."): see `leolani_cli.dialogue.controller`.
     retraction: str | None = None
     groups: tuple[tuple[str, ...], ...] = ()  # people mentioned together, as triple elements
+    # Misspelt words taken for a verb of the lexicon: (typed, corrected, certain) each.
+    corrections: tuple[tuple[str, str, bool], ...] = ()
 
     @property
     def triple(self) -> TripleAnalysis | None:

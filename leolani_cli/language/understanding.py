@@ -11,6 +11,7 @@ from leolani_cli.language.clauses import ClauseParser
 from leolani_cli.language.grammar import Grammar, load_grammar
 from leolani_cli.language.perspective import Stance
 from leolani_cli.language.phrases import NounPhrase, element, noun_phrase
+from leolani_cli.language.spelling import correct
 from leolani_cli.language.questions import wh_question, yes_no_question
 from leolani_cli.language.syntax import Mode, RawTriple
 from leolani_cli.language.tokens import tokenize
@@ -186,6 +187,15 @@ def _strip_stance(tokens: list[str], grammar: Grammar, context: Context, stance:
     return tokens, retraction
 
 
+def _spelling(tokens: list[str], capitalised: set[str], grammar: Grammar, parser: ClauseParser):
+    """The tokens with their one misspelt verb corrected, when that gives the clause its verb."""
+    fixed, corrections = correct(tokens, capitalised, grammar)
+    if len(corrections) != 1 or parser.find_verb(fixed) is None:
+        return None
+    c = corrections[0]
+    return fixed, ((c.typed, c.corrected, c.certain),)
+
+
 def _feeling_question(tokens: list[str], grammar: Grammar) -> RawTriple | None:
     """ "Who is angry?", "Who is scared now?": the person who feels the emotion is asked."""
     words = grammar.words
@@ -330,6 +340,11 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
     elif parser.is_aux(first):
         raw = yes_no_question(parser, tokens)
         parsed_act = Act.VERB_QUESTION
+    elif parser.find_verb(tokens) is None and (fixed := _spelling(tokens, capitalised, grammar, parser)):
+        analysis = _analyse_sentence(" ".join(fixed[0]), context)  # "Pavel liks reggae": likes
+        if analysis.act is Act.STATEMENT and analysis.triples:
+            return replace(analysis, utterance=text, corrections=fixed[1])
+        raw, parsed_act = None, Act.STATEMENT
     elif not text.rstrip().endswith("?") and len(clauses := _split_clauses(tokens, parser, grammar)) > 1:
         return _clauses(text, clauses, grammar, context, stance, retraction)
     else:
