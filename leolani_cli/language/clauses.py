@@ -277,8 +277,12 @@ class ClauseParser:
             return [noun_phrase(tokens, self.context, self.g)]
         return self._coordinated(tokens)
 
-    def _without_time(self, tokens: list[str]) -> list[str]:
-        """ "I visit her every Sunday": a time phrase at the end is not part of the object."""
+    def _without_time(self, tokens: list[str], mode: Mode) -> list[str]:
+        """ "I visit her every Sunday", "I met Yara and Omar yesterday": a time phrase after the
+        object is not part of it (a question keeps it, as the lab's convention has it)."""
+        if mode is Mode.STATEMENT and len(tokens) > 1 and tokens[-1] in self.w["time_adverbs"] \
+                and tokens[-2] not in self.w["prepositions"]:
+            tokens = tokens[:-1]
         for i in range(1, len(tokens)):
             if tokens[i] in self.w["time_quantifiers"] and all(
                     t in self.w["time_nouns"] or morph.singular(t) in self.w["time_nouns"] for t in tokens[i + 1:]) \
@@ -373,9 +377,10 @@ class ClauseParser:
         # "I'd love to tell you that P", "I have to say that P": the telling is the speaker's own
         if (len(complement) > 2 and complement[0] in self.w["infinitive_markers"]
                 and morph.verb_lemma(complement[1]) in self.g.saying):
-            embedded = self._embedded(complement[2:], mode)
-            if embedded:
-                self.stance.sentiment = 0.0
+            inner = complement[3:] if self.g.pronoun_kind(complement[2]) else complement[2:]
+            embedded = self._embedded(inner, mode)
+            if embedded:  # a polite frame ("I would love to"): neither its liking nor its modal is the claim's
+                self.stance.sentiment, self.stance.certainty, self.stance.cues = 0.0, 1.0, []
                 return embedded
         # "Carla told me that P", "Carla says P", "I heard from Carla that P": hearsay, P is Carla's
         if lemma in self.g.saying and mode is Mode.STATEMENT:
@@ -400,7 +405,7 @@ class ClauseParser:
                 return embedded
         if place_wh:
             complement = [t for t in complement if t not in self.w["time_adverbs"]]
-        complement = self._without_time(complement)
+        complement = self._without_time(complement, mode)
         predicate = lemma
         if len(complement) == 1 and complement[0] in self.w["anaphoric_places"] and lemma not in self.g.verb_classes["implicit_place"]:
             predicate = f"{lemma}-{next(iter(self.w['place_preposition']))}"  # "I work there": in that place

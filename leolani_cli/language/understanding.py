@@ -14,7 +14,7 @@ from leolani_cli.language.phrases import NounPhrase, element, noun_phrase
 from leolani_cli.language.spelling import correct
 from leolani_cli.language.questions import wh_question, yes_no_question
 from leolani_cli.language.syntax import Mode, RawTriple
-from leolani_cli.language.tokens import tokenize
+from leolani_cli.language.tokens import POSSESSIVE, tokenize
 
 _TRAILING_VOCATIVE = re.compile(r",\s*(\w+)\W*$")
 
@@ -48,7 +48,16 @@ def _looks_like_name(word: str, capitalised: set[str], context: Context) -> bool
 
 
 def _display_name(word: str) -> str:
-    return "-".join(part.capitalize() for part in word.split("-"))
+    return " ".join("-".join(part.capitalize() for part in w.split("-")) for w in word.split())
+
+
+_CLOSED_CLASSES = ("name_particles", "prepositions", "determiners", "negations", "conjunctions", "auxiliaries",
+                   "wh_words", "fillers", "interjections", "time_adverbs", "possessive_determiners")
+
+
+def _closed_class(word: str, grammar: Grammar) -> bool:
+    """A function word, never part of a name ("from" in "I am from Italy")."""
+    return any(word in grammar.words[key] for key in _CLOSED_CLASSES) or grammar.pronoun_kind(word) is not None
 
 
 def _match_act(tokens: list[str], capitalised: set[str], grammar: Grammar, context: Context):
@@ -60,6 +69,11 @@ def _match_act(tokens: list[str], capitalised: set[str], grammar: Grammar, conte
         slots = {k: v.strip() for k, v in match.groupdict().items() if v}
         if any(not _looks_like_name(slots[s], capitalised, context) for s in pattern.name_slots
                if s in slots and " " not in slots[s]):
+            continue
+        # a name of several words ("Mei Ling") must be all name-like words
+        if "name" in slots and " " in slots["name"] and not all(
+                _looks_like_name(w, capitalised, context) and not _closed_class(w, grammar)
+                for w in slots["name"].split()):
             continue
         return pattern, slots
     return None, {}
@@ -233,6 +247,12 @@ def _repair(tokens: list[str], grammar: Grammar) -> list[str]:
         else:
             out.append(token)
     for i, token in enumerate(out):
+        # "Liesel's from Austria", "Tariq's a cook": the 's of a name before no noun is "is"
+        if token == POSSESSIVE and 0 < i < len(out) - 1 and (
+                out[i + 1] in grammar.words["prepositions"] or out[i + 1] in grammar.words["determiners"]
+                or out[i + 1] in grammar.words["negations"] or out[i + 1] in grammar.emotions
+                or morph.is_gerund(out[i + 1])):
+            out[i] = grammar.phrases["copula_third"][0]
         if token == "your" and (i + 1 == len(out) or out[i + 1] in grammar.words["prepositions"]
                                 or out[i + 1] in grammar.words["auxiliaries"]) and "you" not in robot_possessives:
             out[i] = "you"
