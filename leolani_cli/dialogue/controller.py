@@ -381,6 +381,17 @@ class Controller:
 
     # --- changes of mind and retractions (issue 10) ------------------------------------------
 
+    def _mention_possession(self, st: Statement) -> None:
+        """ "I have a tortoise. It is called Shelly.": what someone has is theirs when it is
+        spoken of again ("it" is Thabo's tortoise, "her" is Anjali's sister)."""
+        words = self.speech.grammar.words
+        t = st.triple
+        if t.predicate not in words["possession_verbs"] or t.object.label == language.NO_OBJECT \
+                or not self.voice.is_person(t.subject) or " " in t.object.label:
+            return
+        relative = t.object.label.casefold() in words["relational_nouns"]
+        self.beliefs.mention(f"{t.subject.label}'s {t.object.label}", person=relative)
+
     def _own_last(self, speaker: str):
         """The speaker's own last statement, if the last statement was theirs."""
         last = self.beliefs.last_statement
@@ -475,6 +486,7 @@ class Controller:
             for ent in (st.triple.subject, st.triple.object):
                 if ent.label != language.NO_OBJECT and ent.label.casefold() not in (speaker.casefold(), ROBOT):
                     self.beliefs.mention(ent.label, person=self.voice.is_person(ent))
+            self._mention_possession(st)
         self.beliefs.last_statement = (statements[0], speaker)
         self._intend(Intention.LISTEN, Desire.LEARN_ABOUT_PEOPLE, "why_told", name=speaker)
         return [Say(line) for st, th in zip(statements, thoughts)

@@ -67,6 +67,17 @@ class Reactions:
                 values.append(answer.object)
         return values
 
+    def _relative_without_name(self, s: str, p: str, o: str, listener: str, negative: bool) -> str | None:
+        """ "I have a sister.": she asks the relative's name (a gap of the family relation)."""
+        words = self.speech.grammar.words
+        if negative or p not in words["possession_verbs"] or o.casefold() not in words["relational_nouns"] \
+                or self.brain.ontology.predicate(o.casefold()) is None:
+            return None
+        if self.brain.answer(s, o.casefold(), None) or self.brain.answer(f"{s}'s {o}", "name", None):
+            return None
+        own = s.casefold() == listener.casefold()
+        return self.speech.say("gap_relative_name" if own else "gap_relative_name_of", relative=o, owner=s)
+
     def to_statement(self, statement: Statement, thoughts: Thoughts, speaker: str) -> list[str]:
         """The lines Leolani says about one captured claim (often none: she listens)."""
         say = self.speech.say
@@ -108,6 +119,9 @@ class Reactions:
             if others and len(others) == len({m.source.casefold() for m in same}):
                 return [say("heard_before_from", sources=join_names(others))]
             return [say("heard_before_self")]
+        relative = self._relative_without_name(s, p, o, reporter, negative)
+        if relative:
+            return [relative]
         if p == "be-from" and not negative and s.casefold() == speaker.casefold():
             people = self.brain.people_from(o)
             place = self.brain.entity_label(o)

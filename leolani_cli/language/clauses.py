@@ -67,7 +67,10 @@ class ClauseParser:
             return None
         first, second = tokens[0], tokens[1]
         demonstrative = first in self.g.pronouns.get("demonstrative", ())
-        if first == ASKED or self.is_pronoun(first) or (
+        # "her name is Kavya": "her" is a determiner here, not the subject
+        determiner = first in self.w["possessive_determiners"] and n > 2 and morph.can_be_noun(second) \
+            and not self.is_aux(second) and (self.is_aux(tokens[2]) or tokens[2] == POSSESSIVE)
+        if not determiner and (first == ASKED or self.is_pronoun(first)) or (
                 demonstrative and (self.is_aux(second) or second in self.w["negations"]
                                    or morph.verb_form(second) in ("third", "past") and morph.can_be_verb(second)
                                    and not morph.can_be_noun(second))):
@@ -113,6 +116,8 @@ class ClauseParser:
             word = tokens[k]
             if tokens[k - 1] == POSSESSIVE:
                 continue
+            if word in self.w["of_prepositions"] and tokens[k - 1] in self.w["relational_nouns"]:
+                continue  # "the name of Anjali's sister": one noun phrase
             if (word in self.w["prepositions"] or morph.is_gerund(word) or word in self.w["keep_forms"]
                     or (morph.is_participle(word) and not morph.is_adjective(word))):
                 return k
@@ -166,6 +171,8 @@ class ClauseParser:
                 elif j < n and tokens[j:j + len(self.g.phrases["obligation"])] == self.g.phrases["obligation"]:
                     self._semi_modal(tokens[j])  # "have got to": a must
                     i = j + len(self.g.phrases["obligation"])
+                elif j < n and tokens[j] in self.w["possession_participles"]:
+                    return _VerbGroup("have", False, False, j + 1, False)  # "I've got two sisters": have
                 else:
                     return _VerbGroup("have", False, False, i + 1, word in self.w["past_auxiliaries"])
             elif word in self.w["copulas"]:
@@ -277,6 +284,31 @@ class ClauseParser:
             return [noun_phrase(tokens, self.context, self.g)]
         return self._coordinated(tokens)
 
+    def _named(self, subjects: list[NounPhrase], complement: list[str]) -> list[RawTriple]:
+        """ "X is called Y": Y is X's name; for "my sister is called Pua" also the relation (the
+        speaker's sister is Pua, as "Pua is my sister" has it)."""
+        name = next(iter(self.w["name_predicate"]))
+        triples = []
+        for subject in subjects:
+            for obj in self._objects(complement):
+                if subject.owner and self._is_attribute(subject):
+                    triples.append(RawTriple(NounPhrase([subject.owner]), self._relation(subject.words), obj))
+                triples.append(RawTriple(subject, name, obj))
+        return triples
+
+    def _relative_named(self, subjects: list[NounPhrase], complement: list[str]) -> list[RawTriple] | None:
+        """ "I have a brother called Ren": Ren is my brother, and is called Ren."""
+        for i, word in enumerate(complement):
+            if i and morph.verb_lemma(word) in self.w["naming_verbs"] and morph.is_participle(word) and i + 1 < len(complement):
+                noun = [t for t in complement[:i] if t not in self.w["determiners"]]
+                if len(noun) != 1 or noun[0] not in self.w["relational_nouns"] or len(subjects) != 1:
+                    return None
+                owner = subjects[0].text()
+                relative = NounPhrase([noun[0]], owner=owner)
+                return [RawTriple(NounPhrase([owner]), noun[0], obj) for obj in self._objects(complement[i + 1:])] + \
+                    [RawTriple(relative, next(iter(self.w["name_predicate"])), obj) for obj in self._objects(complement[i + 1:])]
+        return None
+
     def _without_time(self, tokens: list[str], mode: Mode) -> list[str]:
         """ "I visit her every Sunday", "I met Yara and Omar yesterday": a time phrase after the
         object is not part of it (a question keeps it, as the lab's convention has it)."""
@@ -299,7 +331,11 @@ class ClauseParser:
         if not words:
             return False
         return words[0] in self.w["attribute_adjectives"] or words[-1] in self.w["relational_nouns"] \
-            or "-".join(words) in self.w["relational_nouns"]
+            or "-".join(words) in self.w["relational_nouns"] or morph.singular(words[-1]) in self.w["relational_nouns"]
+
+    def _relation(self, words: list[str]) -> str:
+        """The relation a relational noun names, singular ("my children's names": name)."""
+        return "-".join(words[:-1] + [morph.singular(words[-1]) if words[-1] not in self.w["relational_nouns"] else words[-1]])
 
     def _emotion(self, subjects: list[NounPhrase], word: str) -> list[RawTriple]:
         """ "I am happy", "Piek is angry": an emotion of a person, not a claim about a thing."""
@@ -327,6 +363,10 @@ class ClauseParser:
             embedded = self.parse(inner, mode)
             if embedded:
                 return embedded
+        if mode is Mode.STATEMENT and complement and complement[0].isdigit() and (
+                len(complement) == 1 or " ".join(complement[1:]) in self.w["age_units"]):
+            age = next(iter(self.w["age_predicate"]))  # "My grandmother is 90": her age
+            return [RawTriple(s, age, NounPhrase([complement[0]])) for s in subjects]
         predicate = "be"
         if complement and complement[0] in self.w["prepositions"]:
             predicate, complement = f"be-{complement[0]}", complement[1:]
@@ -352,7 +392,7 @@ class ClauseParser:
         if subject.owner and self._is_attribute(subject):
             for word in subject.words:
                 self._feel(word)
-            return RawTriple(NounPhrase([subject.owner]), "-".join(subject.words), obj)
+            return RawTriple(NounPhrase([subject.owner]), self._relation(subject.words), obj)
         if obj.possessed_pronoun:
             return RawTriple(NounPhrase([obj.owner or ""]), "own", subject)
         if obj.owner and not subject.owner:
@@ -403,6 +443,12 @@ class ClauseParser:
                     if lemma in self.g.verb_classes["negative_cognition"]:
                         self.stance.negate()  # "I doubt that P": probably not P
                 return embedded
+        if group.passive and lemma in self.w["naming_verbs"] and complement and mode is Mode.STATEMENT:
+            return self._named(subjects, complement)  # "My sister is called Pua"
+        if lemma in self.w["possession_verbs"] and mode is Mode.STATEMENT:
+            named = self._relative_named(subjects, complement)  # "I have a brother called Ren"
+            if named:
+                return named
         if place_wh:
             complement = [t for t in complement if t not in self.w["time_adverbs"]]
         complement = self._without_time(complement, mode)

@@ -82,6 +82,11 @@ def noun_phrase(tokens: list[str], context: Context, grammar: Grammar) -> NounPh
         if kind and word in words["possessive_pronouns"]:
             owner = resolve_pronoun(kind, word, context, grammar) or word
             return NounPhrase([], owner=owner, possessed_pronoun=True)
+    # "the name of Anjali's sister" is "Anjali's sister's name"
+    for i in (1, 2):
+        if len(tokens) > i + 1 and tokens[i] in words["of_prepositions"] and tokens[i - 1] in words["relational_nouns"] \
+                and (i == 1 or tokens[0] in words["determiners"]):
+            return noun_phrase(tokens[i + 1:] + [POSSESSIVE, tokens[i - 1]], context, grammar)
     phrase = NounPhrase()
     start = 0
     first = tokens[0]

@@ -346,6 +346,12 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
     feeling = _feeling_question(tokens, grammar)
     if feeling is not None:
         wh, raw, parsed_act = first, [feeling] if feeling.subject.words or feeling.object.words else None, Act.WH_QUESTION
+    elif first in grammar.words["manner_wh"] and len(tokens) > 3 and tokens[1] in grammar.words["age_adjectives"] \
+            and tokens[2] in grammar.words["copulas"]:
+        wh = first  # "how old is Mele": the age is asked
+        raw = [RawTriple(noun_phrase(tokens[3:], context, grammar), next(iter(grammar.words["age_predicate"])),
+                         NounPhrase([ASKED]))]
+        parsed_act = Act.WH_QUESTION
     elif first in grammar.words["manner_wh"] and len(tokens) > 2 and morph.verb_lemma(tokens[-1]) in grammar.words["emotion_predicate"]:
         wh = first  # "how do I feel": the emotion is asked
         raw = wh_question(parser, ["what"] + tokens[1:])
