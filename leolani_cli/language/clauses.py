@@ -18,6 +18,12 @@ from leolani_cli.language.syntax import Mode, RawTriple
 from leolani_cli.language.tokens import POSSESSIVE
 
 
+def _owner(owner: str) -> NounPhrase:
+    """The owner of an attribute as a phrase: "koa-sister" (of "my sister's name") stays an owner
+    chain, so its label is "koa's sister" as when the sister is named herself."""
+    return NounPhrase([], owner=owner) if "-" in owner else NounPhrase([owner])
+
+
 @dataclass
 class _VerbGroup:
     lemma: str
@@ -292,7 +298,7 @@ class ClauseParser:
         for subject in subjects:
             for obj in self._objects(complement):
                 if subject.owner and self._is_attribute(subject):
-                    triples.append(RawTriple(NounPhrase([subject.owner]), self._relation(subject.words), obj))
+                    triples.append(RawTriple(_owner(subject.owner), self._relation(subject.words), obj))
                 triples.append(RawTriple(subject, name, obj))
         return triples
 
@@ -392,7 +398,7 @@ class ClauseParser:
         if subject.owner and self._is_attribute(subject):
             for word in subject.words:
                 self._feel(word)
-            return RawTriple(NounPhrase([subject.owner]), self._relation(subject.words), obj)
+            return RawTriple(_owner(subject.owner), self._relation(subject.words), obj)
         if obj.possessed_pronoun:
             return RawTriple(NounPhrase([obj.owner or ""]), "own", subject)
         if obj.owner and not subject.owner:
