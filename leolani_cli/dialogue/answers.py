@@ -40,6 +40,7 @@ class Answerer:
             "count-from": self._topic_count_from, "friends": self._topic_friends, "about": self._topic_about,
             "told-me": self._topic_told_me, "count-things": self._topic_count_things,
             "talked-to": self._topic_talked_to, "likes": self._topic_likes,
+            "last-claim": self._topic_last_claim,
         }
         check_topics(self.topics, self.speech.grammar)  # a topic the grammar asks with no answer here
 
@@ -77,6 +78,8 @@ class Answerer:
                 found.append(answer)
         found.sort(key=_newest, reverse=True)
         self.beliefs.last_answer = found
+        if found:
+            self.beliefs.last_claim = (found[0].subject, found[0].predicate, found[0].object)
         return found
 
     def claim_lines(self, answer, speaker: str, yes: bool | None = None) -> list[str]:
@@ -131,6 +134,14 @@ class Answerer:
         if not found:
             return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
         return self._all_claim_lines(found, speaker)
+
+    def _topic_last_claim(self, analysis, speaker: str) -> list[str]:
+        """ "Is that true?", "Do you believe that?": the last claim talked about, with its sources."""
+        last = self.beliefs.last_claim
+        found = self._person_claims(*last) if last else []
+        if not found:
+            return [self.say("who_said_nobody")]
+        return self.claim_lines(found[0], speaker, yes=found[0].polarity is Polarity.POSITIVE)
 
     def _who_said(self, analysis, speaker: str) -> list[str]:
         """ "Who told you that (P)?": who holds P, or the last claim talked about (issue 10)."""

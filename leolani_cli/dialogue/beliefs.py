@@ -101,7 +101,8 @@ class Beliefs:
     last_statement: tuple | None = None
     met: list[str] = field(default_factory=list)
     pending_change: tuple | None = None
-    pending_spelling: tuple | None = None  # (who, the analysis with a guessed correction)
+    pending_spelling: tuple | None = None
+    last_claim: tuple[str, str, str] | None = None  # the claim "that" stands for: last said or answered  # (who, the analysis with a guessed correction)
     recent_groups: list[tuple[str, ...]] = field(default_factory=list)
 
     def mention(self, label: str, person: bool) -> None:

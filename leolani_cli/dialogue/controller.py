@@ -488,6 +488,8 @@ class Controller:
                     self.beliefs.mention(ent.label, person=self.voice.is_person(ent))
             self._mention_possession(st)
         self.beliefs.last_statement = (statements[0], speaker)
+        t = statements[0].triple
+        self.beliefs.last_claim = (t.subject.label, t.predicate, t.object.label)
         self._intend(Intention.LISTEN, Desire.LEARN_ABOUT_PEOPLE, "why_told", name=speaker)
         return [Say(line) for st, th in zip(statements, thoughts)
                 for line in self.reactions.to_statement(st, th, speaker)]

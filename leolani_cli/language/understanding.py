@@ -10,7 +10,7 @@ from leolani_cli.language.analysis import ASKED, Act, Analysis, Context, Element
 from leolani_cli.language.clauses import ClauseParser
 from leolani_cli.language.grammar import Grammar, load_grammar
 from leolani_cli.language.perspective import Stance
-from leolani_cli.language.phrases import NounPhrase, element, noun_phrase
+from leolani_cli.language.phrases import NounPhrase, element, noun_phrase, resolve_pronoun
 from leolani_cli.language.spelling import correct
 from leolani_cli.language.questions import wh_question, yes_no_question
 from leolani_cli.language.syntax import Mode, RawTriple
@@ -51,6 +51,12 @@ def _display_name(word: str) -> str:
     return " ".join("-".join(part.capitalize() for part in w.split("-")) for w in word.split())
 
 
+def _person_pronoun(word: str, grammar: Grammar, context: Context) -> str | None:
+    """The person "him" or "her" stands for in a name slot ("What do you know about her?")."""
+    kind = grammar.pronoun_kind(word)
+    return resolve_pronoun(kind, word, context, grammar) if kind in ("male", "female") else None
+
+
 _CLOSED_CLASSES = ("name_particles", "prepositions", "determiners", "negations", "conjunctions", "auxiliaries",
                    "wh_words", "fillers", "interjections", "time_adverbs", "possessive_determiners")
 
@@ -67,8 +73,8 @@ def _match_act(tokens: list[str], capitalised: set[str], grammar: Grammar, conte
         if not match:
             continue
         slots = {k: v.strip() for k, v in match.groupdict().items() if v}
-        if any(not _looks_like_name(slots[s], capitalised, context) for s in pattern.name_slots
-               if s in slots and " " not in slots[s]):
+        if any(not _looks_like_name(slots[s], capitalised, context) and _person_pronoun(slots[s], grammar, context) is None
+               for s in pattern.name_slots if s in slots and " " not in slots[s]):
             continue
         # a name of several words ("Mei Ling") must be all name-like words
         if "name" in slots and " " in slots["name"] and not all(
@@ -325,7 +331,8 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
         if "name" in slots:
             extra["name"] = _display_name(slots["name"])
         if "person" in slots:
-            extra["person"] = _display_name(slots["person"]) if " " not in slots["person"] else slots["person"]
+            person = _person_pronoun(slots["person"], grammar, context) or slots["person"]  # "about her"
+            extra["person"] = _display_name(person) if " " not in person else person
         if "place" in slots:
             extra["place"] = slots["place"]
         if "old" in slots:
