@@ -131,9 +131,32 @@ class Answerer:
         predicate = None if t.predicate in ("do", "") else t.predicate
         subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
         found = self._person_claims(subject, predicate, obj) or self._with_particle(analysis, subject, predicate, obj)
+        if not found and predicate == "be" and subject and obj is None:
+            relations = self._relations_of(subject, speaker)  # "Who is Takumi?": Kenji's brother
+            if relations:
+                return relations
         if not found:
             return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
         return self._all_claim_lines(found, speaker)
+
+    def _relations_of(self, person: str, speaker: str) -> list[str]:
+        """Who someone is to the people the brain knows: the family and work relations (ontology
+        sub-properties) that have them as their object."""
+        ontology = self.brain.ontology
+        lines = []
+        for answer in self._person_claims(None, None, person):
+            info = ontology.predicate(answer.predicate)
+            if info is None or info.parent is None:
+                continue
+            latest = latest_by_source(answer.mentions)
+            if not latest:
+                continue
+            source = next(iter(latest.values())).source
+            owner = (self.speech.grammar.dialogue_words["speech"]["listener_possessive"]
+                     if answer.subject.casefold() == speaker.casefold() else f"{answer.subject}'s")
+            lines.append(self.say("relation_of", person=person, owner=owner, relation=answer.predicate,
+                                  source=self._who(source, speaker)))
+        return lines
 
     def _topic_last_claim(self, analysis, speaker: str) -> list[str]:
         """ "Is that true?", "Do you believe that?": the last claim talked about, with its sources."""

@@ -299,7 +299,8 @@ class ClauseParser:
             for obj in self._objects(complement):
                 if subject.owner and self._is_attribute(subject):
                     triples.append(RawTriple(_owner(subject.owner), self._relation(subject.words), obj))
-                triples.append(RawTriple(subject, name, obj))
+                named = _owner(subject.text()) if subject.owner and self._is_attribute(subject) else subject
+                triples.append(RawTriple(named, name, obj))
         return triples
 
     def _relative_named(self, subjects: list[NounPhrase], complement: list[str]) -> list[RawTriple] | None:
@@ -310,7 +311,7 @@ class ClauseParser:
                 if len(noun) != 1 or noun[0] not in self.w["relational_nouns"] or len(subjects) != 1:
                     return None
                 owner = subjects[0].text()
-                relative = NounPhrase([noun[0]], owner=owner)
+                relative = _owner(f"{owner}-{noun[0]}")
                 return [RawTriple(NounPhrase([owner]), noun[0], obj) for obj in self._objects(complement[i + 1:])] + \
                     [RawTriple(relative, next(iter(self.w["name_predicate"])), obj) for obj in self._objects(complement[i + 1:])]
         return None
