@@ -15,6 +15,7 @@ from brain_store.errors import BrainError, FormatError
 from leolani_cli.commands import (
     brain_cmd, chat_cmd, dump_cmd, eval_cmd, listen_cmd, parse_cmd, perceive_cmd, query_cmd, replay_cmd,
 )
+from leolani_cli.commands import run_cmd  # the robot loop (docs/ROBOT.md)
 from leolani_cli.errors import InputError
 from leolani_cli.language.names import InvalidName
 from leolani_cli.exit_status import ExitStatus
@@ -51,6 +52,7 @@ def _leolani(
 plain_help_types()
 for _command in (brain_cmd, parse_cmd, eval_cmd, chat_cmd, query_cmd, dump_cmd, replay_cmd, perceive_cmd, listen_cmd):
     _command.register(app)
+run_cmd.register(app)
 
 
 def _fail(message: str, status: ExitStatus) -> int:

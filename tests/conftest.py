@@ -13,6 +13,13 @@ from pathlib import Path
 
 import pytest
 
+try:
+    # qi first: in one process, loading vosk and then qi aborts it (the robot tests and the Vosk
+    # tests may share a worker). qi is the robot extra's; without it the robot tests say so.
+    import qi  # noqa: F401
+except ImportError:
+    pass
+
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 BACKENDS = ["memory", "embedded", "remote", "rdflib"]

@@ -20,6 +20,7 @@ LAYERS = [
     ("leolani_cli.language", 1),
     ("leolani_cli.lexicon", 1),  # WordNet's kinds of things, read by the language and the senses
     ("leolani_cli.dialogue", 2),
+    ("leolani_cli.senses.robot", 3),  # robot adapters (pepper, local, scene) and the robot loop
     ("leolani_cli.senses", 3),  # event sources and action sinks around the dialogue's port
     ("leolani_cli.app", 4),
     ("leolani_cli", 3),  # the commands and what they share (options, rendering, errors)

@@ -108,10 +108,15 @@ class Eyes:
             picture = read_image(Path(picture))
         return self._events(self.perceiver.frame(picture), leave_unseen=True)
 
+    def frame(self, image) -> list[Event]:
+        """One frame of a camera's video (an RGB array) as events: a face leaves only once the
+        perceiver has missed it for ``max_missing`` frames (a robot's camera, frame by frame)."""
+        return self._events(self.perceiver.frame(image), leave_unseen=False)
+
     def watch(self, frames: Iterable) -> Iterator[Event]:
         """The frames of a video as events, as they happen; every face leaves at the end."""
         for image in frames:
-            yield from self._events(self.perceiver.frame(image), leave_unseen=False)
+            yield from self.frame(image)
         for track in sorted(self._in_view):
             yield FaceLeaves(track, time=self._now())
         self._in_view.clear()

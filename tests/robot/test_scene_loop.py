@@ -1,0 +1,60 @@
+"""The whole loop on a recorded scene: camera and microphone through perception and speech into the
+controller, her replies out, the session written as a transcript that replays to the same lines."""
+
+from __future__ import annotations
+
+import io
+
+import pytest
+
+from brain_store import open_brain
+from leolani_cli.commands.run_cmd import run_robot
+from leolani_cli.dialogue.replay import replay_file
+from leolani_cli.errors import InputError
+
+from .conftest import CONFIRM, FRIEND, HELLO, meeting_scene, write_scene
+
+
+def said_lines(out: str) -> list[str]:
+    return [line[3:] for line in out.splitlines() if line.startswith("L: ")]
+
+
+def test_she_meets_a_face_learns_its_name_from_audio_and_greets_it_by_name_with_the_cat_she_saw(tmp_path):
+    scene = meeting_scene(tmp_path / "scene")
+    transcript = tmp_path / "session.txt"
+    brain_dir = tmp_path / "brain"
+    out, err = io.StringIO(), io.StringIO()
+    code = run_robot(f"scene:{scene}", None, str(brain_dir), "whisper", transcript, out=out, err=err, live=False)
+    assert code == 0, err.getvalue()
+    lines = said_lines(out.getvalue())
+    assert lines[:5] == HELLO + CONFIRM + FRIEND
+    back = lines[5:]
+    assert back[0].startswith("Hi Selene"), out.getvalue()  # the same face, flipped and smaller, by name
+    assert "Guess what? I just saw a cat!" in back
+    assert "heard (" in out.getvalue()
+    # Everything learned is in the brain after the run.
+    brain = open_brain(str(brain_dir))
+    try:
+        assert brain.is_friend("Selene")
+        assert [o.label for o in brain.seen("animal")] == ["cat"]
+    finally:
+        brain.close()
+    # The session replays to the same lines on a fresh brain.
+    text = transcript.read_text(encoding="utf-8")
+    assert "[Selene arrives]" in text and "[Selene leaves]" in text and "[sees cat " in text
+    result = replay_file(str(transcript))
+    assert result.passed, "\n".join(result.diff())
+    assert f"session saved in {transcript}" in err.getvalue()
+
+
+def test_a_scene_that_is_not_there_or_malformed_is_one_line(tmp_path):
+    with pytest.raises(InputError, match="no such scene directory"):
+        run_robot(f"scene:{tmp_path / 'nowhere'}", None, "memory:", "whisper", None)
+    bad = tmp_path / "bad"
+    bad.mkdir()
+    (bad / "scene.txt").write_text("soon astronaut.png\n", encoding="utf-8")
+    with pytest.raises(InputError, match=r"scene.txt:1: a line is SECONDS FILE"):
+        run_robot(f"scene:{bad}", None, "memory:", "whisper", None)
+    missing = write_scene(tmp_path / "missing", [(0, "no-such-picture.png")])
+    with pytest.raises(InputError, match=r"scene.txt:2: .*no-such-picture.png"):
+        run_robot(f"scene:{missing}", None, "memory:", "whisper", None)
