@@ -58,3 +58,43 @@ def test_a_scene_that_is_not_there_or_malformed_is_one_line(tmp_path):
     missing = write_scene(tmp_path / "missing", [(0, "no-such-picture.png")])
     with pytest.raises(InputError, match=r"scene.txt:2: .*no-such-picture.png"):
         run_robot(f"scene:{missing}", None, "memory:", "whisper", None)
+
+
+def test_ctrl_c_stops_cleanly_with_the_session_and_what_she_learned_stored(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    from .conftest import SELENE, YES_CORRECT, picture
+
+    scene = write_scene(tmp_path / "scene", [(0, picture("astronaut")), (1.5, SELENE), (5.5, YES_CORRECT),
+                                            (120, "end")])
+    transcript, brain_dir = tmp_path / "session.txt", tmp_path / "brain"
+    leolani = str(Path(sys.executable).parent / "leolani")
+    process = subprocess.Popen([leolani, "run", "--robot", f"scene:{scene}", "--brain", str(brain_dir),
+                                "--transcript", str(transcript)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True)
+    lines: list[str] = []
+    deadline = time.monotonic() + 90
+    while time.monotonic() < deadline:
+        line = process.stdout.readline()
+        if not line:
+            break
+        lines.append(line.rstrip("\n"))
+        if line.startswith("L: " + FRIEND[-1]):
+            break
+    process.send_signal(signal.SIGINT)
+    out, err = process.communicate(timeout=60)
+    assert process.returncode == 0, err
+    assert said_lines("\n".join(lines)) == HELLO + CONFIRM + FRIEND
+    assert err.splitlines() == ["leolani: stopped (Ctrl-C)",
+                                f"leolani: session saved in {transcript} (leolani replay {transcript})"]
+    brain = open_brain(str(brain_dir))  # closed cleanly: it opens again, with what she learned
+    try:
+        assert brain.is_friend("Selene")
+    finally:
+        brain.close()
+    replayed = subprocess.run([leolani, "replay", str(transcript)], capture_output=True, text=True, timeout=120)
+    assert replayed.returncode == 0, replayed.stdout + replayed.stderr

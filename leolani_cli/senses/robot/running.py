@@ -150,7 +150,10 @@ class RobotRun:
                 if item.lost:
                     running = self._reconnect()
                 continue
-            self.step(item)
+            try:
+                self.step(item)
+            except ConnectionLost:
+                running = self._reconnect()
         if failures and not self.status.events:
             raise SensorError(failures[0])
 
@@ -163,24 +166,30 @@ class RobotRun:
                 continue
 
     def step(self, event: Event) -> list[Action]:
-        """One event through the dialogue: the robot acts, the transcript and the status are updated."""
+        """One event through the dialogue: the transcript and the status are updated, the robot acts.
+
+        Raises:
+            ConnectionLost: the robot went away while acting (every other sink has acted: a name
+                learned is enrolled even when the robot could not say so).
+        """
         if isinstance(event, Utterance):
             self.heard_at.append(time.monotonic())
-        actions = self._timed(event)
-        self.transcript.record(event, actions)
-        self._update(event, actions)
-        return actions
-
-    def _timed(self, event: Event) -> list[Action]:
-        controller = self.loop.controller
-        actions = controller.handle(event)
-        first = True
+        actions = self.loop.controller.handle(event)
+        self.transcript.record(event, actions)  # what she did, written before the robot tries it
+        lost: ConnectionLost | None = None
         for action in actions:
-            if isinstance(action, Say) and first:
+            if isinstance(action, Say) and action is next(a for a in actions if isinstance(a, Say)):
                 self.replies_started.append(time.monotonic())
-                first = False
             for sink in self.loop.sinks:
-                sink.act(action)
+                if lost is not None and sink is self.robot:
+                    continue
+                try:
+                    sink.act(action)
+                except ConnectionLost as exc:
+                    lost = exc
+        self._update(event, actions)
+        if lost is not None:
+            raise lost
         return actions
 
     def _update(self, event: Event, actions: list[Action]) -> None:
@@ -229,7 +238,10 @@ class RobotRun:
             except queue.Empty:
                 return
             if not isinstance(item, _Ended):
-                self.step(item)
+                try:
+                    self.step(item)
+                except ConnectionLost:
+                    pass  # already reconnecting
 
     def stop(self) -> None:
         """Stops the senses and writes the transcript (the caller closes the robot and the brain)."""
