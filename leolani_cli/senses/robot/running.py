@@ -58,6 +58,24 @@ class _Locked:
             self.sink.act(action)
 
 
+class _Hearing:
+    """The recogniser, telling while it works: the camera lets frames go by meanwhile, so that on a
+    small computer the words she is hearing are not kept waiting by pictures (a reply's delay is
+    mostly recognition)."""
+
+    def __init__(self, recogniser) -> None:
+        self.recogniser = recogniser
+        self.name = getattr(recogniser, "name", "recogniser")
+        self.busy = threading.Event()
+
+    def transcribe(self, audio):
+        self.busy.set()
+        try:
+            return self.recogniser.transcribe(audio)
+        finally:
+            self.busy.clear()
+
+
 class RobotRun:
     """One live session of a robot.
 
@@ -76,7 +94,8 @@ class RobotRun:
     def __init__(self, robot: Robot, loop: Loop, eyes, recogniser, transcript: SessionTranscript, gate,
                  now: Callable | None = None, on_change: Callable[[Status, Event, list[Action]], None] | None = None,
                  backoff: Sequence[float] = BACKOFF) -> None:
-        self.robot, self.loop, self.eyes, self.recogniser = robot, loop, eyes, recogniser
+        self.robot, self.loop, self.eyes = robot, loop, eyes
+        self.recogniser = _Hearing(recogniser) if recogniser is not None else None
         self.transcript, self.gate, self.now = transcript, gate, now
         self.on_change = on_change
         self.backoff = tuple(backoff)
@@ -96,6 +115,8 @@ class RobotRun:
     def _camera(self) -> None:
         try:
             for image in self.robot.frames(self._stop):
+                if self.recogniser is not None and self.recogniser.busy.is_set():
+                    continue  # words first: this frame goes by while the recogniser works
                 with self._lock:
                     events = self.eyes.frame(image)
                 for event in events:

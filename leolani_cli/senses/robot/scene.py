@@ -118,6 +118,14 @@ def read_scene(directory: str | Path) -> Scene:
     return scene
 
 
+def _speech_end(audio: Audio) -> float:
+    """Where the speech in a sound ends (voice activity detection), in seconds: the end of the utterance."""
+    from leolani_cli.senses.hearing.vad import speech_segments
+
+    segments = list(speech_segments(audio))
+    return segments[-1].end if segments else audio.seconds
+
+
 class _SceneStream:
     """The scene's sound as a sounddevice-like input stream: blocks at real-time pace into the callback."""
 
@@ -139,7 +147,7 @@ class _SceneStream:
             at = int(cue.second * RATE)
             piece = cue.audio.samples[: max(0, total - at)]
             track[at:at + len(piece)] = piece
-            ends.append(at + len(piece))
+            ends.append(at + int(_speech_end(cue.audio) * RATE))
         samples = (np.clip(track, -1.0, 1.0) * 32767).astype(np.int16)
         for index, offset in enumerate(range(0, total, self.blocksize)):
             if robot.stopped.is_set():
@@ -149,7 +157,7 @@ class _SceneStream:
                 block = np.pad(block, (0, self.blocksize - len(block)))
             self.callback(block.reshape(-1, 1), len(block), None, None)
             while ends and ends[0] <= offset + self.blocksize:
-                robot.speech_ended.append(time.monotonic())  # the last of an utterance was just heard
+                robot.speech_ended.append(time.monotonic())  # the end of an utterance was just heard
                 ends.pop(0)
             due = started + (index + 1) * self.blocksize / RATE
             robot.stopped.wait(max(0.0, due - time.monotonic()))
@@ -173,7 +181,7 @@ class SceneRobot:
     The clock of the scene starts on the first call to `frames` or the microphone, whichever is first.
 
     Attributes:
-        speech_ended: when (``time.monotonic``) the last sample of each sound was heard, for timing replies.
+        speech_ended: when (``time.monotonic``) the speech of each sound ended, for timing the replies.
     """
 
     parts = frozenset({Part.CAMERA, Part.MICROPHONE})
