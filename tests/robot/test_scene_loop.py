@@ -98,3 +98,29 @@ def test_ctrl_c_stops_cleanly_with_the_session_and_what_she_learned_stored(tmp_p
         brain.close()
     replayed = subprocess.run([leolani, "replay", str(transcript)], capture_output=True, text=True, timeout=120)
     assert replayed.returncode == 0, replayed.stdout + replayed.stderr
+
+
+def test_the_live_status_shows_who_is_in_view_the_intention_and_what_was_heard_and_said(tmp_path):
+    from rich.console import Console
+
+    from leolani_cli.commands.run_cmd import status_table
+    from leolani_cli.senses.robot.running import Status
+
+    from .conftest import SELENE, picture
+
+    status = Status(in_view=["unknown face"], intention="meet the person in view",
+                    heard="My name is Selene. (0.36)", said="I hope I am correct and your name is: Selene.")
+    console = Console(file=io.StringIO(), width=100, color_system=None)
+    console.print(status_table(status, "scene demo"))
+    shown = console.file.getvalue()
+    for text in ("Leolani on scene demo", "in view", "unknown face", "intention", "meet the person in view",
+                 "last heard", "My name is Selene. (0.36)", "last said", "your name is: Selene."):
+        assert text in shown
+    # The command draws it live: at the end the last status stays on the screen.
+    scene = write_scene(tmp_path / "scene", [(0, picture("astronaut")), (1, SELENE), (5, "end")])
+    out = io.StringIO()
+    code = run_robot(f"scene:{scene}", None, "memory:", "whisper", tmp_path / "s.txt", out=out,
+                     err=io.StringIO(), live=True)
+    assert code == 0
+    final = out.getvalue()
+    assert "unknown face" in final and "My name is Selene." in final and "your name is: Selene." in final

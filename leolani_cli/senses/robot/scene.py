@@ -212,7 +212,9 @@ class SceneRobot:
             return self._started
 
     def elapsed(self) -> float:
-        return time.monotonic() - self.started
+        """Seconds since the scene started (starting it now if it had not)."""
+        started = self.started  # first: on the first call the clock starts here, never after now
+        return time.monotonic() - started
 
     def frames(self, stop: threading.Event) -> Iterator[np.ndarray]:
         """The picture of each moment, a few times a second; none while nothing is in view."""
