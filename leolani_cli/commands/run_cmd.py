@@ -134,7 +134,9 @@ def run_robot(spec: str, url: str | None, brain_location: str | None, asr: str, 
             from rich.live import Live
 
             display = Live(status_table(_blank_status(), robot.name), console=Console(file=out), auto_refresh=False)
-            on_change = lambda status, event, actions: display.update(status_table(status, robot.name), refresh=True)
+
+            def on_change(status, event, actions) -> None:
+                display.update(status_table(status, robot.name), refresh=True)
         else:
             on_change = _Printer(out)
         run = RobotRun(robot, Loop(Controller(brain, clock)), eyes, recogniser, record, gate, clock.now, on_change)

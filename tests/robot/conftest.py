@@ -49,10 +49,12 @@ def meeting_scene(folder: Path) -> Path:
         (0, picture("astronaut")),
         (1.5, SELENE),
         (5.5, YES_CORRECT),
-        (9, "-"),
-        (11, picture("chelsea")),
-        (13.5, astronaut_again()),
-        (17, "end"),
+        # Room for a slow recogniser: the "yes" must be answered before she leaves (at ~2 s a reply
+        # on a crowded machine, see docs/PERFORMANCE.md), and she must be gone before the cat comes.
+        (10, "-"),
+        (12, picture("chelsea")),
+        (14.5, astronaut_again()),
+        (18.5, "end"),
     ])
 
 

@@ -3,7 +3,6 @@ its frames, sound, speech, head and gestures go through qi's real calls."""
 
 from __future__ import annotations
 
-import io
 import subprocess
 import sys
 import threading
@@ -21,7 +20,7 @@ from leolani_cli.dialogue.port import Gesture, LookAt, Say
 from leolani_cli.dialogue.replay import replay_file
 from leolani_cli.senses.gate import SpeakingGate
 from leolani_cli.senses.hearing.microphone import Microphone
-from leolani_cli.senses.robot.body import ConnectionLost, Part, RobotError
+from leolani_cli.senses.robot.body import ConnectionLost, Part
 from leolani_cli.senses.robot.pepper import PepperRobot
 from leolani_cli.senses.robot.recording import SessionTranscript
 from leolani_cli.senses.robot.running import RobotRun

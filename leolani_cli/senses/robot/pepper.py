@@ -136,6 +136,7 @@ class PepperRobot:
         self.session = None
         self.parts: frozenset[Part] = frozenset()
         self._services: dict[str, object] = {}
+        self._offered: set[str] = set()
         self._listener = _bind_listener(self.qi)()
         self._listener_id: int | None = None
         self._finished: Callable[[], None] | None = None

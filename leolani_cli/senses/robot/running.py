@@ -18,8 +18,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from leolani_cli.dialogue.loop import Loop
-from leolani_cli.dialogue.port import Action, Event, FaceAppears, LearnName, Say, Utterance
-from leolani_cli.dialogue.port import SensorError
+from leolani_cli.dialogue.port import Action, Event, Say, SensorError, Utterance
 from leolani_cli.senses.robot.body import ConnectionLost, Part, Robot
 from leolani_cli.senses.robot.recording import SessionTranscript
 
@@ -198,9 +197,11 @@ class RobotRun:
         actions = self.loop.controller.handle(event)
         self.transcript.record(event, actions)  # what she did, written before the robot tries it
         lost: ConnectionLost | None = None
+        replying = False
         for action in actions:
-            if isinstance(action, Say) and action is next(a for a in actions if isinstance(a, Say)):
-                self.replies_started.append(time.monotonic())
+            if isinstance(action, Say) and not replying:
+                replying = True
+                self.replies_started.append(time.monotonic())  # the reply starts with its first line
             for sink in self.loop.sinks:
                 if lost is not None and sink is self.robot:
                     continue
