@@ -11,6 +11,7 @@ after every event.
 
 from __future__ import annotations
 
+import collections
 import queue
 import threading
 import time
@@ -99,8 +100,10 @@ class RobotRun:
         self.on_change = on_change
         self.backoff = tuple(backoff)
         self.status = Status()
-        self.replies_started: list[float] = []   # time.monotonic() of each reply's first Say
-        self.heard_at: list[float] = []          # ... of each utterance's arrival at the controller
+        # For timing replies (bench/bench_robot.py): time.monotonic() of each reply's first Say and of
+        # each utterance's arrival at the controller; the last thousand, so a day-long session stays small.
+        self.replies_started: collections.deque[float] = collections.deque(maxlen=1000)
+        self.heard_at: collections.deque[float] = collections.deque(maxlen=1000)
         self._events: queue.Queue = queue.Queue()
         self._stop = threading.Event()
         self._lock = threading.Lock()
