@@ -55,6 +55,69 @@ def nlu(
                               markup=False)
 
 
+def dialogue_group(path: Path) -> str:
+    """The group a transcript belongs to: its name without the last ``-`` segment.
+
+    ``b1-any-predicate-live-town.txt`` is in ``b1-any-predicate-live``; a name without ``-``
+    is its own group. The generalisation sets name files ``<set>-<point>-<topic>``, so topics of
+    several words share the group of their first words (see tests/dialogue/generalisation).
+    """
+    stem = path.stem
+    return stem.rsplit("-", 1)[0] if "-" in stem else stem
+
+
+def point_group(path: Path) -> str:
+    """The coarser group: the name's first two ``-`` segments, the set and the point of its issue
+    (``b1-any-predicate-live-town.txt`` is in ``b1-any``, ``b1-self-who-am-i.txt`` in ``b1-self``)."""
+    parts = path.stem.split("-")
+    return "-".join(parts[:2]) if len(parts) > 2 else path.stem
+
+
+@eval_app.command("dialogue")
+def dialogue(
+    directory: Annotated[Path, typer.Argument(help="A directory of transcripts (*.txt), lenient or strict.")],
+    as_json: Annotated[bool, typer.Option("--json", help="One JSON object: groups and files.")] = False,
+    by: Annotated[str, typer.Option("--by", help="Group by 'point' (the name's first two '-' segments) "
+                                                 "or 'topic' (the name up to its last '-').")] = "point",
+    prefix: Annotated[str, typer.Option("--prefix", help="Only the files whose name starts so (e.g. 'b1-').")] = "",
+) -> None:
+    """Pass rate of every transcript in DIRECTORY, per file group and in all (each on a fresh brain)."""
+    from leolani_cli.commands.replay_cmd import replay
+
+    if not directory.is_dir():
+        raise InputError(f"{directory}: not a directory")
+    if by not in ("topic", "point"):
+        raise InputError(f"--by {by!r}: expected 'point' or 'topic'")
+    files = sorted(p for p in directory.glob("*.txt") if p.name.startswith(prefix))
+    if not files:
+        raise InputError(f"{directory}: no *.txt transcripts")
+    group_of = dialogue_group if by == "topic" else point_group
+    groups: dict[str, list[tuple[str, bool]]] = {}
+    for path, passed, _, _ in replay(files):
+        groups.setdefault(group_of(Path(path)), []).append((Path(path).name, passed))
+    total = sum(len(v) for v in groups.values())
+    passed_total = sum(p for v in groups.values() for _, p in v)
+    if as_json:
+        typer.echo(json.dumps({
+            "passed": passed_total, "files": total, "rate": round(100 * passed_total / total, 1),
+            "groups": {g: {"passed": sum(p for _, p in v), "files": len(v),
+                           "rate": round(100 * sum(p for _, p in v) / len(v), 1),
+                           "failed": [n for n, p in v if not p]} for g, v in sorted(groups.items())},
+        }, ensure_ascii=False))
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title=f"Dialogue transcripts in {directory}")
+    for column in ("group", "passed", "files", "rate"):
+        table.add_column(column, justify="left" if column == "group" else "right")
+    for group, results in sorted(groups.items()):
+        ok = sum(p for _, p in results)
+        table.add_row(group, str(ok), str(len(results)), f"{100 * ok / len(results):.1f}")
+    table.add_row("all", str(passed_total), str(total), f"{100 * passed_total / total:.1f}")
+    Console(highlight=False).print(table)
+
+
 def register(app: typer.Typer) -> None:
     """Adds the `eval` sub-app (with `nlu`) to the app."""
     app.add_typer(eval_app, name="eval")
