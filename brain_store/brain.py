@@ -199,6 +199,10 @@ class Brain:
         """Every claim matching the pattern (None is unknown), each with every mention of it."""
         return reading.answer(self.backend, subject, predicate, obj)
 
+    def answer_any(self, predicates: list[str], subject: str | None = None, obj: str | None = None) -> list[ClaimAnswer]:
+        """Every claim with one of these predicates (and this subject and object when given)."""
+        return reading.answer_any(self.backend, subject, predicates, obj) if predicates else []
+
     def told_by(self, source: str) -> list[ClaimAnswer]:
         """Everything one person told the robot (each claim with all its mentions, by anyone)."""
         return reading.answers(self.backend, self.backend.select(queries.CLAIMS_TOLD_BY, {"src": grasp.friend_iri(source)}))

@@ -164,6 +164,17 @@ def answer(backend: Backend, subject: str | None, predicate: str | None, obj: st
     return answers(backend, backend.select(queries.MATCHING_CLAIMS, bindings))
 
 
+def answer_any(backend: Backend, subject: str | None, predicates: list[str], obj: str | None) -> list[ClaimAnswer]:
+    """Every claim with one of these predicates (and this subject, this object, when given): the
+    claims a question may reach when it says less than the statement did ("live" for "live-in")."""
+    bindings: dict[str, object] = {"p": [grasp.predicate_iri(p) for p in predicates]}
+    if subject is not None:
+        bindings["s"] = grasp.entity_iri(subject)
+    if obj is not None:
+        bindings["o"] = grasp.entity_iri(obj)
+    return answers(backend, backend.select(queries.MATCHING_CLAIMS, bindings))
+
+
 def answers_about(backend: Backend, s: NamedNode, o: NamedNode | None = None) -> list[ClaimAnswer] | None:
     """Claims about one subject (with this object, when given) read from its digests, in one
     lookup for all of them; None when the subject has none to read (data that came without)."""

@@ -6,6 +6,7 @@ from datetime import datetime
 
 from brain_store.model import Polarity
 
+from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, display_label, join_names, with_article
@@ -65,13 +66,32 @@ class Answerer:
 
     # --- claims ------------------------------------------------------------------------------
 
-    def _person_claims(self, subject, predicate, obj):
-        found = []
-        for answer in self.brain.answer(subject, predicate, obj):
-            if answer.object == NO_OBJECT and obj is not None:
-                continue
-            if any(m.source_kind == "person" for m in answer.mentions):
-                found.append(answer)
+    def _person_claims(self, subject, predicate, obj, wh: str | None = None, object_asked: bool = False,
+                       kind: str | None = None):
+        """The claims people made that answer a question (newest first).
+
+        The exact pattern first; when it finds nothing, the claims the question reaches by the
+        grammar's rules (`matching`): a predicate without its particle, an object said in fewer
+        words, a relation such as job.
+        """
+        found = [a for a in self.brain.answer(subject, predicate, obj)
+                 if not (a.object == NO_OBJECT and obj is not None)] \
+            if predicate not in matching.asked_relations() else []
+        if not found and (subject is not None or obj is not None or predicate is not None):
+            candidates = matching.candidate_predicates(predicate)
+            if candidates is None:
+                pool = self.brain.answer(subject, None, None) if subject is not None else []
+            elif subject is not None:
+                pool = self.brain.answer(subject, None, None)
+            else:
+                pool = self.brain.answer_any(candidates)
+            pool = [a for a in pool if obj is None or matching.object_matches(obj, a.object)]
+            found = [a for a in pool if matching.predicate_matches(predicate, wh, a.predicate, a.object, object_asked)]
+            if not found and matching.ANY in matching.asked_relations().get(predicate or "", []):
+                found = pool
+        if kind:
+            found = [a for a in found if not matching.knows_kind_of(a.object) or matching.is_a(a.object, kind)]
+        found = [a for a in found if any(m.source_kind == "person" for m in a.mentions)]
         found.sort(key=_newest, reverse=True)
         self.beliefs.last_answer = found
         return found
@@ -115,9 +135,11 @@ class Answerer:
 
     def _wh(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
-        predicate = None if t.predicate in ("do", "") else t.predicate
+        predicate = None if t.predicate == "" or (t.predicate == "do" and "do" not in matching.asked_relations()) \
+            else t.predicate
         subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
-        found = self._person_claims(subject, predicate, obj)
+        found = self._person_claims(subject, predicate, obj, wh=analysis.wh, object_asked=t.object.asked,
+                                    kind=matching.asked_noun(analysis.utterance))
         if not found:
             return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
         return self._all_claim_lines(found, speaker)

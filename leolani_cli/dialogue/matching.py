@@ -1,0 +1,154 @@
+"""Which stored claims answer a question: one rule for every predicate (issue 9, point 1).
+
+A statement and a question about it are parsed by the same clause grammar, but a question often
+says less than the statement did: "Where does Priya live?" asks ``live`` where "Priya lives in
+Pune" stored ``live-in``; "Who cooks paella?" asks for ``paella`` where "Lucía cooks paella on
+Sundays" stored ``paella on sundays``; "What is my job?" asks for a relation that "I am a nurse"
+and "I work as a nurse" both state. The rules here are the grammar's, read from
+``grammars/en/dialogue.toml``:
+
+- ``[asked_relations]``: a noun or verb a question asks with, and the stored predicates that
+  answer it (``be:person`` is "be" with an object WordNet files under person: a job, not "tall").
+- ``[wh_particles]``: the particles of a stored predicate that a wh-word asks for ("where" asks
+  for in/at/from…, so "Where does Kofi work?" reaches ``work-in`` and not ``work-as``).
+
+No predicate or word of a test is named in code.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from leolani_cli.language.grammar import load_grammar
+from leolani_cli.language import morphology as morph
+
+# In [asked_relations]: when no relation answers, any predicate does ("What does a rabbit do?").
+ANY = "*"
+
+# Words of a label that say nothing of what it names ("the market" is the market).
+_ARTICLES = frozenset({"a", "an", "the", "some", "any"})
+
+
+def _table(section: str) -> dict[str, list[str]]:
+    return {k: v.split() for k, v in load_grammar().dialogue_words.get(section, {}).items()}
+
+
+@lru_cache(maxsize=1)
+def asked_relations() -> dict[str, list[str]]:
+    """``[asked_relations]``: question word -> the stored predicates (``pred`` or ``pred:kind``)."""
+    return _table("asked_relations")
+
+
+@lru_cache(maxsize=1)
+def wh_particles() -> dict[str, list[str]]:
+    """``[wh_particles]``: wh-word -> the particles of the stored predicates it asks for."""
+    return _table("wh_particles")
+
+
+def content_words(label: str | None) -> list[str]:
+    """A label's words, case-folded and singular, without articles: "the old Stamps" -> old stamp."""
+    if not label:
+        return []
+    words = label.replace("-", " ").casefold().split()
+    return [morph.singular(w) for w in words if w not in _ARTICLES]
+
+
+def object_matches(asked: str | None, stored: str) -> bool:
+    """The stored object names what the question says: every word the question has is in it
+    ("stamps" reaches "old stamps", "paella" reaches "paella on sundays")."""
+    if asked is None:
+        return True
+    want, have = content_words(asked), content_words(stored)
+    return bool(want) and all(w in have for w in want)
+
+
+def is_a(label: str, kind: str) -> bool:
+    """Whether WordNet files some noun sense of the label's head word under ``kind``."""
+    from leolani_cli.lexicon.kinds import noun_is_a
+
+    from leolani_cli.lexicon.kinds import known_noun
+
+    words = content_words(label)
+    if not words:
+        return False
+    # The whole phrase when WordNet has it ("teddy bear" is a toy, not a bear), else its head.
+    phrase = " ".join(words)
+    return noun_is_a(phrase, kind) if known_noun(phrase) else noun_is_a(words[-1], kind)
+
+
+def _verb(predicate: str) -> tuple[str, str]:
+    verb, _, particle = predicate.partition("-")
+    return verb, particle
+
+
+def predicate_matches(asked: str | None, wh: str | None, stored: str, stored_object: str,
+                      object_asked: bool) -> bool:
+    """Whether a stored predicate (with its object) answers the question's predicate.
+
+    Args:
+        asked: the question's predicate (None or ``do`` for any).
+        wh: the question word (None for a yes/no question).
+        stored: the stored claim's predicate.
+        stored_object: the stored claim's object label (a relation may restrict its kind).
+        object_asked: the question asks for the object (what/which/where…), not the subject.
+    """
+    relations = asked_relations()
+    if asked in relations:
+        for entry in relations[asked]:
+            predicate, _, kind = entry.partition(":")
+            if predicate == stored and (not kind or is_a(stored_object, kind)):
+                return True
+        return False
+    if asked is None or asked == stored:
+        return True
+    verb, particle = _verb(asked)
+    stored_verb, stored_particle = _verb(stored)
+    if verb != stored_verb or particle:
+        return False
+    # The question leaves the particle out: "where" asks for a place particle, "when" for a
+    # time (a date has digits); a yes/no or who question reaches any ("Does Priya sing?").
+    if wh in wh_particles():
+        if stored_particle not in wh_particles()[wh]:
+            return False
+        if wh in load_grammar().words["wh_place"] and wh not in load_grammar().words["wh_location"]:
+            return any(c.isdigit() for c in stored_object)
+        return not any(c.isdigit() for c in stored_object)
+    return not object_asked
+
+
+def candidate_predicates(asked: str | None) -> list[str] | None:
+    """The stored predicates a question with this predicate can reach (None: any)."""
+    if asked is None:
+        return None
+    if asked in asked_relations():
+        if ANY in asked_relations()[asked]:
+            return None
+        return sorted({entry.partition(":")[0] for entry in asked_relations()[asked]})
+    verb, particle = _verb(asked)
+    if particle:
+        return [asked]
+    return [asked] + [f"{verb}-{p}" for p in load_grammar().words["prepositions"]]
+
+
+def knows_kind_of(label: str) -> bool:
+    """Whether WordNet has the label (or its head) as a noun: only then can a kind rule it out."""
+    from leolani_cli.lexicon.kinds import known_noun
+
+    words = content_words(label)
+    return bool(words) and (known_noun(" ".join(words)) or known_noun(words[-1]))
+
+
+def asked_noun(utterance: str) -> str | None:
+    """The kind a which/what question names ("Which animal does Sven have?": animal), or None.
+
+    The noun right after a wh-determiner, when the word after it is not a verb group (what does):
+    the question asks for a thing of that kind.
+    """
+    grammar = load_grammar()
+    words = [w.strip("?!.,").casefold() for w in utterance.split()]
+    if len(words) < 3 or words[0] not in grammar.words["wh_determiners"] or words[0] == "whose":
+        return None
+    noun = words[1]
+    if noun in grammar.words["auxiliaries"] or noun in grammar.modals or noun in grammar.words["copulas"]:
+        return None
+    return morph.singular(noun)

@@ -1,0 +1,50 @@
+"""Kinds of things from WordNet's hypernyms: a heron is a bird, Lisbon a city, a teddy bear a toy.
+
+What counts as an animal, a fruit, a country or a job is WordNet 3.0's hierarchy (the packaged
+table of `leolani_cli.lexicon.wordnet`), not a list: a word is of a kind when some noun sense of
+it has the kind's most frequent noun sense among its hypernyms (instances included: Lisbon is an
+instance of city). The kind's first sense only (or those ``data/kind_senses.tsv`` names): "country" is then a nation, not the countryside
+that every city is part of.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from leolani_cli.lexicon.wordnet import DATA, load_wordnet
+
+KIND_SENSES = DATA / "kind_senses.tsv"
+
+
+@lru_cache(maxsize=1)
+def kind_senses() -> dict[str, frozenset[str]]:
+    """``kind_senses.tsv``: the kinds meant in another sense than their first (kind -> offsets)."""
+    senses: dict[str, set[str]] = {}
+    for line in KIND_SENSES.read_text(encoding="utf-8").splitlines():
+        fields = line.split("\t")
+        if line.startswith("#") or len(fields) < 2:
+            continue
+        senses.setdefault(fields[0], set()).add(fields[1])
+    return {k: frozenset(v) for k, v in senses.items()}
+
+
+def known_noun(word: str) -> bool:
+    """Whether WordNet has the word (or phrase: "teddy bear") as a noun."""
+    return bool(load_wordnet().senses(word))
+
+
+@lru_cache(maxsize=4096)
+def noun_is_a(word: str, kind: str) -> bool:
+    """Whether some noun sense of ``word`` falls under the first noun sense of ``kind``.
+
+    >>> noun_is_a("heron", "bird"), noun_is_a("teddy bear", "animal")
+    (True, False)
+    """
+    wordnet = load_wordnet()
+    kinds = kind_senses().get(kind) or {s.offset for s in wordnet.senses(kind)[:1]}
+    if not kinds:
+        return False
+    for sense in wordnet.senses(word):
+        if any(s.offset in kinds for _, s in wordnet.hypernym_closure(sense.offset)):
+            return True
+    return False
