@@ -12,9 +12,19 @@ def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | N
     w = parser.w
     wh = tokens[0]
     rest = tokens[1:]
-    # "what day is ...", "which colour do you like": the wh phrase takes its noun
-    if wh in w["wh_determiners"] and rest and not parser.is_aux(rest[0]) and not morph.can_be_verb(rest[0]):
-        rest = rest[1:]
+    # "Who is Aiko married to?": a stranded preposition's object is the asked one
+    if len(rest) > 2 and rest[-1] in w["prepositions"]:
+        rest = rest + [ASKED]
+    if wh == "whose":
+        return _whose(parser, rest)
+    # "what day is ...", "which colour do you like", "which language does she speak": the wh
+    # phrase takes its noun phrase, up to the verb group that follows it
+    if wh in w["wh_determiners"] and rest and not parser.is_aux(rest[0]):
+        end = _noun_phrase_end(parser, rest)
+        if end is not None:
+            rest = rest[end:]
+        elif not morph.can_be_verb(rest[0]):
+            rest = rest[1:]
     if not rest:
         return None
     mode = Mode.WH_PLACE if wh in w["wh_location"] else Mode.WH
@@ -29,7 +39,11 @@ def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | N
     if first in w["copulas"]:
         if not inverted or inverted[0] in w["prepositions"] or morph.is_gerund(inverted[0]):
             return parser.parse([ASKED] + rest, mode)  # "who is from mexico", "who is reading"
-        end = 1 if parser.is_pronoun(inverted[0]) and len(inverted) > 1 else parser.copular_subject_end(inverted)
+        if _predicative(parser, inverted):
+            return parser.parse([ASKED] + rest, mode)  # "who was born in enugu", "who is afraid of wasps"
+        if wh in w["wh_person"] and inverted[0] in w["indefinite_articles"]:
+            return parser.parse([ASKED] + rest, mode)  # "who is a pharmacist": the asked one is the subject
+        end = 1 if parser.is_pronoun(inverted[0]) and len(inverted) > 1 else _predicate_start(parser, inverted)
         if end is None:
             # "what is a cat", "what is my favorite food": identity or attribute
             return parser.parse(inverted + [first, ASKED], mode)
@@ -44,6 +58,49 @@ def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | N
             return parser.parse([ASKED] + rest, mode)  # "who has a cat": have is the main verb
         return None
     return parser.parse(inverted[:end] + [first] + inverted[end:], mode, place_wh=place)
+
+
+def _noun_phrase_end(parser: ClauseGrammar, tokens: list[str]) -> int | None:
+    """Where the noun phrase after a wh-determiner ends: at the first auxiliary or modal
+    ("language | does she speak", "kinds of fruit | do I eat"), None when none follows."""
+    for i, token in enumerate(tokens[:5]):
+        if i > 0 and parser.is_aux(token):
+            return i
+    return None
+
+
+def _predicative(parser: ClauseGrammar, tokens: list[str]) -> bool:
+    """A fronted copula followed by a participle or adjective and its preposition ("born in",
+    "married to", "afraid of"): nothing there is a subject, so the wh-word is."""
+    if len(tokens) < 2 or tokens[1] not in parser.w["prepositions"]:
+        return False
+    word = tokens[0]
+    if parser.is_pronoun(word) or parser.is_determiner(word) or morph.can_be_noun(word) and not (
+            morph.is_participle(word) or morph.is_adjective(word)):
+        return False
+    return morph.is_participle(word) or morph.is_adjective(word)
+
+
+def _predicate_start(parser: ClauseGrammar, tokens: list[str]) -> int | None:
+    """After a fronted copula: where the subject ends. "is Aiko | married to", "is Yusuf |
+    afraid of": a participle or adjective with its preposition starts the predicate."""
+    for k in range(1, len(tokens) - 1):
+        if _predicative(parser, tokens[k:]):
+            return k
+    return parser.copular_subject_end(tokens)
+
+
+def _whose(parser: ClauseGrammar, rest: list[str]) -> list[RawTriple] | None:
+    """"Whose bike is it?", "whose favourite colour is orange?", "whose sister is Priya?": the
+    owner is asked; in declarative order "it is ?'s bike", which the copula's rules read."""
+    w = parser.w
+    for i, token in enumerate(rest):
+        if i > 0 and token in w["copulas"] and i + 1 < len(rest):
+            owned, subject = rest[:i], rest[i + 1:]
+            if len(subject) == 1 and parser.is_pronoun(subject[0]):
+                subject = [min(parser.g.pronouns["demonstrative"])]  # "whose bike is it": this is ?'s bike
+            return parser.parse(subject + [token, ASKED, POSSESSIVE] + owned, Mode.WH)
+    return None
 
 
 def embedded_wh(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | None:
