@@ -4,13 +4,14 @@ from __future__ import annotations
 
 from datetime import datetime
 
-from brain_store.model import Polarity
+from brain_store.model import Certainty, Polarity
 
 from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, display_label, join_names, with_article
 from leolani_cli.dialogue.mentions import latest_by_source
+from leolani_cli.language import morphology as morph
 from leolani_cli.language.grammar import check_topics
 
 
@@ -97,33 +98,57 @@ class Answerer:
         return found
 
     def claim_lines(self, answer, speaker: str, yes: bool | None = None) -> list[str]:
-        """One claim with its sources: a fact when several agree, else who said it.
+        """One claim with all its sources: who said it, together when they agree; a hedged claim
+        reported hedged ("Tunde thinks that Amara works at a bank, but he is not sure").
 
         Args:
             yes: answer a yes/no question first ("Yes, …" when True, "No, …" when False).
         """
         latest = latest_by_source(answer.mentions)
-        by_polarity: dict[Polarity, list[str]] = {}
-        for m in latest.values():
-            by_polarity.setdefault(m.perspective.polarity, []).append(m.source)
+        groups: dict[tuple[Polarity, bool], list] = {}
+        for m in sorted(latest.values(), key=lambda m: m.time or datetime.min):
+            hedged = m.perspective.certainty is not Certainty.CERTAIN
+            groups.setdefault((m.perspective.polarity, hedged), []).append(m)
+        said = matching.object_as_said(answer.object, [m.utterance for m in sorted(
+            answer.mentions, key=lambda m: m.time or datetime.min, reverse=True) if m.utterance])
 
         def claim(negative: bool) -> str:
             return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
-                                     listener=speaker)
+                                     listener=speaker, said=said)
 
-        if len(by_polarity) > 1:
-            lines = []
-            for m in sorted(latest.values(), key=lambda m: m.time or datetime.min):
-                neg = m.perspective.polarity is Polarity.NEGATIVE
-                lines.append(self.say("value_says", claim=claim(neg), source=self._who(m.source, speaker, answer.subject)))
-            return lines
-        polarity, sources = next(iter(by_polarity.items()))
-        text = claim(polarity is Polarity.NEGATIVE)
-        if yes is not None:
-            text = self.speech.yes_no(yes, text)
-        if len(sources) > 1:
-            return [self.say("answer_fact", claim=text)]
-        return [self.say("answer_said", claim=text, source=self._who(sources[0], speaker, answer.subject))]
+        lines = []
+        for (polarity, hedged), mentions in groups.items():
+            sources = [self._who(m.source, speaker, answer.subject) for m in mentions]
+            text = claim(polarity is Polarity.NEGATIVE)
+            if hedged:
+                lines.append(self._hedged(text, sources, speaker))
+                continue
+            if len(groups) > 1:
+                lines.append(self.say("value_says", claim=text, source=join_names(sources)))
+                continue
+            if yes is not None:
+                text = self.speech.yes_no(yes, text)
+            # Several who agree, among them the listener or the one it is about: a fact, known
+            # first-hand; else every source is named ("…, Ama and Sven said").
+            first_hand = {speaker.casefold(), answer.subject.casefold()}
+            if len(mentions) > 1 and any(m.source.casefold() in first_hand for m in mentions):
+                lines.append(self.say("answer_fact", claim=text))
+            else:
+                lines.append(self.say("answer_said", claim=text, source=join_names(sources)))
+        return lines
+
+    def _hedged(self, claim: str, sources: list[str], speaker: str) -> str:
+        """ "Tunde thinks that …, but he is not sure", "you think that …, but you are not sure"."""
+        w = self.speech.grammar.dialogue_words["speech"]
+        listener = self.speech.listener
+        if len(sources) > 1 or sources[0] == listener:
+            pronoun = listener if sources == [listener] else w["plural_subject"]
+            think, be = w["think"], w["be_plural"]
+        else:
+            pronoun = self._pronouns(sources[0])[0]
+            think, be = morph.third_person(w["think"]), w["be_third"]
+        return self.say("answer_hedged", source=join_names(sources), think=think, claim=claim,
+                        pronoun=pronoun, be=be)
 
     def _all_claim_lines(self, answers, speaker: str) -> list[str]:
         return [line for answer in answers for line in self.claim_lines(answer, speaker)]

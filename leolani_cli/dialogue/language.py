@@ -258,13 +258,16 @@ class Speech:
         robot: str = "leolani",
         kind: Test = _never,
         proper: Test = _never,
+        said: str | None = None,
     ) -> str:
         """`claim` as a clause inside a sentence: only names are capitalised ("rabbits bite").
 
-        Arguments as for `claim`.
+        Arguments as for `claim`; ``said`` is the object as its source said it ("a taxi", "the
+        cello"), used for a common noun instead of the label's default form.
         """
         subject_text, verb, particles, object_text = self._parts(
-            subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper)
+            subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper,
+            said=said)
         return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
 
     def embedded_question(
@@ -307,7 +310,7 @@ class Speech:
 
     def _parts(self, subject: str, predicate: str, obj: str, *, negative: bool = False,
                listener: str | None = None, robot: str = "leolani", kind: Test = _never,
-               proper: Test = _never) -> tuple[str, str, list[str], str]:
+               proper: Test = _never, said: str | None = None) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
         person, is_plural = 3, False
@@ -334,6 +337,8 @@ class Speech:
             object_text = morphology.plural(noun) if is_plural else morphology.with_article(noun)
         elif kind(obj) and verb != w["be"]:
             object_text = morphology.plural(display_label(obj, False))
+        elif said and not proper(obj) and POSSESSIVE not in obj:
+            object_text = said  # as the source said it: "a taxi", "the cello", "old stamps"
         else:
             object_text = self._noun(obj, listener, robot, proper)
         return subject_text, verb_text, particles, object_text

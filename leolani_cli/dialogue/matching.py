@@ -152,3 +152,30 @@ def asked_noun(utterance: str) -> str | None:
     if noun in grammar.words["auxiliaries"] or noun in grammar.modals or noun in grammar.words["copulas"]:
         return None
     return morph.singular(noun)
+
+
+def object_as_said(label: str, utterances: list[str]) -> str | None:
+    """The object as its source said it: its article and number ("a taxi", "the cello", "old
+    stamps"), found by the label's words in what was said (newest first); None when not found.
+
+    The brain keeps an object's lemma ("stamp"); English says it with the determiner and number
+    the speaker used, which only the utterance still has.
+    """
+    from leolani_cli.language.tokens import tokenize
+
+    grammar = load_grammar()
+    want = content_words(label)
+    if not want:
+        return None
+    for text in utterances:
+        tokens, _ = tokenize(text, grammar)
+        n = len(want)
+        for i in range(len(tokens) - n + 1):
+            span = tokens[i:i + n]
+            if [morph.singular(t) for t in span] != want:
+                continue
+            before = tokens[i - 1] if i > 0 else ""
+            if before in grammar.words["determiners"] and before not in grammar.pronouns.get("demonstrative", ()):
+                return " ".join([before, *span])
+            return " ".join(span)
+    return None
