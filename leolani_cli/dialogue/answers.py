@@ -9,11 +9,18 @@ from brain_store.model import Certainty, Polarity
 from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
+from leolani_cli.dialogue.identity import load_self
+from leolani_cli.language.tokens import POSSESSIVE
 from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, display_label, join_names, with_article
 from leolani_cli.dialogue.mentions import latest_by_source
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.grammar import check_topics
 
+
+
+def _robot(label: str | None) -> bool:
+    """Whether a label is hers (the grammar's "you" for the robot; a name keeps its capital)."""
+    return (label or "").casefold() == ROBOT
 
 
 def _newest(answer) -> datetime:
@@ -35,6 +42,7 @@ class Answerer:
         self.speech = voice.speech
         self.people = voice.people
         self.beliefs = beliefs
+        self.own = load_self(ROBOT)
         # The knowledge questions the grammar can ask (its topics), each with its answer.
         self.topics = {
             "person": self._topic_person, "trust": self._topic_trust, "count-people": self._topic_count_people,
@@ -57,6 +65,9 @@ class Answerer:
         if triple is None:
             return []
         s, p, o = triple.subject, triple.predicate, triple.object
+        identity = self._identity(analysis, speaker)
+        if identity:
+            return identity
         if not s.asked and s.label == ROBOT and p == "see":
             return self._seen(analysis, o)
         if not s.asked and s.label == ROBOT and p == "know" and not o.asked:
@@ -128,10 +139,11 @@ class Answerer:
                 continue
             if yes is not None:
                 text = self.speech.yes_no(yes, text)
-            # Several who agree, among them the listener or the one it is about: a fact, known
-            # first-hand; else every source is named ("…, Ama and Sven said").
-            first_hand = {speaker.casefold(), answer.subject.casefold()}
-            if len(mentions) > 1 and any(m.source.casefold() in first_hand for m in mentions):
+            # Several who agree, the one it is about among them, or all of them heard here in this
+            # session: a fact, known first-hand; else every source is named ("…, Ama and Sven said").
+            here = {c for chats in self.beliefs.session_chats.values() for c in chats}
+            if len(mentions) > 1 and (any(m.source.casefold() == answer.subject.casefold() for m in mentions)
+                                      or all(m.chat in here for m in mentions)):
                 lines.append(self.say("answer_fact", claim=text))
             else:
                 lines.append(self.say("answer_said", claim=text, source=join_names(sources)))
@@ -166,7 +178,8 @@ class Answerer:
         found = self._person_claims(subject, predicate, obj, wh=analysis.wh, object_asked=t.object.asked,
                                     kind=matching.asked_noun(analysis.utterance))
         if not found:
-            return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
+            return self._own_lines(analysis, speaker, yes_no=False) or \
+                [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
         return self._all_claim_lines(found, speaker)
 
     def _embedded(self, analysis, speaker: str) -> str:
@@ -179,9 +192,93 @@ class Answerer:
         t = analysis.triple
         found = self._person_claims(self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
         if not found:
-            return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
+            return self._own_lines(analysis, speaker, yes_no=True) or \
+                [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
         answer = found[0]
         return self.claim_lines(answer, speaker, yes=answer.polarity is Polarity.POSITIVE)
+
+    # --- who she is and who is speaking ----------------------------------------------------------
+
+    def _owner(self, label: str, speaker: str) -> str:
+        """Whose name it is, as the listener hears it: "your", "my", "Mei's"."""
+        w = self.speech.grammar.dialogue_words["speech"]
+        if label.casefold() == speaker.casefold():
+            return w["listener_possessive"]
+        if label.casefold() == ROBOT:
+            return w["robot_possessive"]
+        return f"{self.people.known_name(label) or display_label(label, True)}{POSSESSIVE}"
+
+    def _name_of(self, label: str, speaker: str) -> str | None:
+        """The name of the one a label stands for: hers, the speaker's, a person she knows."""
+        if label.casefold() == ROBOT:
+            return self.own.name
+        if label.casefold() == speaker.casefold():
+            return speaker
+        return self.people.known_name(label) or (label if self.brain.is_friend(label) else None)
+
+    def _identity(self, analysis, speaker: str) -> list[str] | None:
+        """Names and who someone is: "What is my name?", "Is your name Leolani?", "Are you called
+        Sophia?", "Do you know my name?", "Who am I?", "Who are you?", "Do you remember me?"."""
+        t = analysis.triple
+        names = matching.name_predicates()
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        owner, asked_name = None, None
+        if t.predicate in names and subject:
+            owner, asked_name = subject, obj  # "what is my name", "are you called sophia"
+        elif t.predicate == "be" and subject and subject.casefold().endswith(f"{POSSESSIVE} {names[0]}"):
+            owner, asked_name = subject.rsplit(POSSESSIVE, 1)[0], obj  # "is my name priya"
+        elif _robot(subject) and t.predicate in matching.knowing_predicates() and obj \
+                and obj.casefold().endswith(f"{POSSESSIVE} {names[0]}"):
+            owner = obj.rsplit(POSSESSIVE, 1)[0]  # "do you know my name"
+        if owner is not None:
+            name = self._name_of(owner, speaker)
+            if name is None:
+                return None
+            line = self.say("name_is", owner=self._owner(owner, speaker), name=name)
+            if asked_name is None:
+                return [line]
+            return [self.speech.yes_no(asked_name.casefold() == name.casefold(), line[:1].lower() + line[1:])]
+        if t.predicate == "be" and t.object.asked and subject and analysis.wh in (None, *self._person_wh()):
+            if subject.casefold() == speaker.casefold():
+                return [self.say("you_are", name=speaker)]  # "who am I", "do you know who I am"
+            if _robot(subject) and not self._person_claims(ROBOT, "be", None):
+                kinds = [f.object for f in self.own.about(ROBOT, "be", None)]
+                return [self.say("i_am", name=self.own.name, kind=kinds[0] if kinds else "robot")]
+        if _robot(subject) and t.predicate in matching.remembering_predicates() and obj \
+                and obj.casefold() == speaker.casefold():
+            if self.brain.chat_count(speaker) > 1 or self.brain.is_friend(speaker):
+                line = self.say("you_are", name=speaker)
+                return [self.speech.yes_no(True, line[:1].lower() + line[1:])]
+            return [self.say("not_met", name=speaker)]
+        return None
+
+    def _person_wh(self) -> list[str]:
+        return list(self.speech.grammar.words.get("wh_person", []))
+
+    def _own_lines(self, analysis, speaker: str, yes_no: bool) -> list[str]:
+        """Her own facts (self.toml) answering a question about her, when the brain has none."""
+        t = analysis.triple
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        if not (_robot(subject) or _robot(obj)):
+            return []
+        found = [f for f in self.own.about(subject, None, None)
+                 if (obj is None or matching.object_matches(obj, f.object))
+                 and matching.predicate_matches(t.predicate, analysis.wh, f.predicate, f.object, t.object.asked)]
+        lines = [self.voice.clause(f.subject, f.predicate, f.object, negative=f.negative, listener=speaker,
+                                   said=matching.object_as_said(f.object, [f.text]))
+                 for f in found]
+        if yes_no:
+            if lines:
+                return [self.speech.yes_no(not found[0].negative, lines[0]) + "."]
+            kinds = self.own.about(subject, t.predicate, None) if t.predicate == "be" and _robot(subject) else []
+            if kinds:
+                denied = self.voice.clause(subject, "be", (obj or "").casefold(), negative=True, listener=speaker,
+                                           said=matching.object_as_said(obj or "", [analysis.utterance]))
+                what = self.voice.clause(kinds[0].subject, "be", kinds[0].object, listener=speaker,
+                                         said=matching.object_as_said(kinds[0].object, [kinds[0].text]))
+                return [self.speech.yes_no(False, f"{denied}, {what}") + "."]
+            return []
+        return [self.say("answer_fact", claim=line) for line in lines]
 
     # --- perception --------------------------------------------------------------------------
 

@@ -179,3 +179,22 @@ def object_as_said(label: str, utterances: list[str]) -> str | None:
                 return " ".join([before, *span])
             return " ".join(span)
     return None
+
+
+def _words(key: str) -> list[str]:
+    return load_grammar().dialogue_words.get("identity", {}).get(key, "").split()
+
+
+def name_predicates() -> list[str]:
+    """``[identity] name``: the predicates that ask a name ("what is my name", "are you called")."""
+    return _words("name")
+
+
+def knowing_predicates() -> list[str]:
+    """``[identity] know``: "do you know my name"."""
+    return _words("know")
+
+
+def remembering_predicates() -> list[str]:
+    """``[identity] remember``: "do you remember me"."""
+    return _words("remember")
