@@ -125,6 +125,11 @@ class Brain:
         """How many chats the robot had with each person, by the person's name."""
         return people.chats_per_partner(self.backend)
 
+    def chat_times(self, name: str) -> list[datetime]:
+        """When each chat with this person began, oldest first."""
+        rows = self.backend.select(queries.CHAT_TIMES_WITH, {"f": grasp.friend_iri(name)})
+        return sorted(t for t in (reading.time_of(r["t"]) for r in rows) if t is not None)
+
     def chat_count(self, name: str) -> int:
         """How many chats the robot had with this person."""
         return people.chat_count(self.backend, name)

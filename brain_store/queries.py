@@ -152,6 +152,11 @@ CHAT_PARTNERS = (
 } GROUP BY ?f"""
 )
 
+# When each chat with a person began (``?f`` bound): when the robot met them, talked to them last.
+CHAT_TIMES_WITH = P + """SELECT ?c ?t WHERE {
+    GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f ; sem:hasBeginTimeStamp ?t }
+}"""
+
 CHATS_WITH = P + "SELECT (COUNT(DISTINCT ?c) AS ?n) WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
 
 IS_CHAT = P + "ASK { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat } }"

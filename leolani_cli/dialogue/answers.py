@@ -8,10 +8,12 @@ from brain_store.model import Certainty, Polarity
 
 from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
+from leolani_cli.dialogue import when
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
+from leolani_cli.dialogue.clock import Clock, WallClock
 from leolani_cli.dialogue.identity import load_self
 from leolani_cli.language.tokens import POSSESSIVE
-from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, display_label, join_names, with_article
+from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, display_label, join_names, make_context, understand, with_article
 from leolani_cli.dialogue.mentions import latest_by_source
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.grammar import check_topics
@@ -36,19 +38,23 @@ class Answerer:
         beliefs: the dialogue's beliefs (what was mentioned; the claims behind the last answer).
     """
 
-    def __init__(self, brain, voice: ClaimVoice, beliefs: Beliefs) -> None:
+    def __init__(self, brain, voice: ClaimVoice, beliefs: Beliefs, clock: Clock | None = None) -> None:
         self.brain = brain
         self.voice = voice
         self.speech = voice.speech
         self.people = voice.people
         self.beliefs = beliefs
         self.own = load_self(ROBOT)
+        self.clock = clock or WallClock()
         # The knowledge questions the grammar can ask (its topics), each with its answer.
         self.topics = {
             "person": self._topic_person, "trust": self._topic_trust, "count-people": self._topic_count_people,
             "count-from": self._topic_count_from, "friends": self._topic_friends, "about": self._topic_about,
             "told-me": self._topic_told_me, "count-things": self._topic_count_things,
             "talked-to": self._topic_talked_to, "likes": self._topic_likes,
+            "thanks": self._topic_thanks, "time": self._topic_time, "date": self._topic_date,
+            "who-told": self._topic_who_told, "when-told": self._topic_when_told,
+            "why-believe": self._topic_why_believe, "when-met": self._topic_when_met,
         }
         check_topics(self.topics, self.speech.grammar)  # a topic the grammar asks with no answer here
 
@@ -391,3 +397,91 @@ class Answerer:
         if not found:
             return [self.say("likes_nothing")]
         return self._all_claim_lines(found, speaker)
+
+    # --- small talk, her clock, her sources, her memory of people ----------------------------
+
+    def _topic_thanks(self, analysis, speaker: str) -> list[str]:
+        return [self.say("thanks_reply")]
+
+    def _topic_time(self, analysis, speaker: str) -> list[str]:
+        return [self.say("time_now", time=when.clock_time(self.clock.now()))]
+
+    def _topic_date(self, analysis, speaker: str) -> list[str]:
+        return [self.say("date_today", date=when.date_said(self.clock.now()))]
+
+    def _spelled_claims(self, analysis, speaker: str) -> tuple[list, bool]:
+        """The claims a "that" stands for: the clause spelled out after it ("who told you that
+        Mei plays the harp"), else the claims behind her last answer. Also whether it was spelled."""
+        words = analysis.utterance.rstrip("?!. ").split()
+        lowered = [w.casefold() for w in words]
+        complementisers = self.speech.grammar.words["complementisers"]
+        starts = [i for i, w in enumerate(lowered) if w in complementisers and i + 2 < len(words)]
+        if starts:
+            inner = understand(" ".join(words[starts[0] + 1:]), make_context(speaker=speaker, robot=ROBOT))
+            found = []
+            for t in inner.triples:
+                found += self._person_claims(self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
+            return found, True
+        return list(self.beliefs.last_answer), False
+
+    def _claim_text(self, answer, speaker: str, negative: bool = False) -> str:
+        said = matching.object_as_said(answer.object, [m.utterance for m in answer.mentions if m.utterance])
+        return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
+                                 listener=speaker, said=said)
+
+    def _topic_who_told(self, analysis, speaker: str) -> list[str]:
+        found, _ = self._spelled_claims(analysis, speaker)
+        if not found:
+            return [self.say("answer_unknown", question=self.speech.grammar.dialogue_words["embedded"]["asked_subject"]
+                             + " " + analysis.utterance.rstrip("?!. ").split(None, 1)[-1].casefold())]
+        lines = []
+        for answer in found[:3]:
+            latest = latest_by_source(answer.mentions)
+            for negative in (False, True):
+                sources = [self._who(m.source, speaker) for m in latest.values()
+                           if (m.perspective.polarity is Polarity.NEGATIVE) == negative]
+                if sources:
+                    lines.append(self.say("told_by", sources=join_names(sources),
+                                          claim=self._claim_text(answer, speaker, negative)))
+        return lines
+
+    def _topic_when_told(self, analysis, speaker: str) -> list[str]:
+        source = self.people.known_name(analysis.person) if analysis.person else None
+        source = source or (analysis.person if analysis.person else speaker)
+        found, _ = self._spelled_claims(analysis, speaker)
+        lines = []
+        for answer in found[:3]:
+            own = [m for m in answer.mentions if m.source.casefold() == source.casefold() and m.time]
+            text = self._claim_text(answer, speaker)
+            who = self._who(source, speaker)
+            if not own:
+                lines.append(self.say("told_when_never", source=who, claim=text))
+                continue
+            first = min(own, key=lambda m: m.time)
+            lines.append(self.say("told_when", source=who, when=when.when_said(self.speech, first.time, self.clock.now()),
+                                  claim=text))
+        return lines or [self.say("no_word_from", name=source)]
+
+    def _topic_why_believe(self, analysis, speaker: str) -> list[str]:
+        name = self._person(analysis) if analysis.person else (self.beliefs.recent_people[-1]
+                                                                if self.beliefs.recent_people else "")
+        if not name:
+            return []
+        trust = self.brain.trust(name)
+        subject, obj = self._pronouns(name)
+        if trust.claims == 0:
+            return [self.say("no_word_from", name=name)]
+        if trust.value > 0.5 and not (trust.conflicts or trust.denied_by_others):
+            return [self.say("believe_because", object=obj)]
+        reasons = self.speech.trust_reasons(subject, trust.denied_by_others, trust.conflicts, trust.uncertain)
+        return [self.say("doubt", object=obj, reason=reasons)]
+
+    def _topic_when_met(self, analysis, speaker: str) -> list[str]:
+        name = self._person(analysis) if analysis.person else speaker
+        obj = self.speech.listener if name.casefold() == speaker.casefold() else name
+        times = self.brain.chat_times(name)
+        if times:
+            return [self.say("met_when", object=obj, when=when.when_said(self.speech, times[0], self.clock.now()))]
+        if self.brain.is_friend(name):
+            return [self.say("met_when_unknown", object=obj)]
+        return [self.say("know_not", name=name)]

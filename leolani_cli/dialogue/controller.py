@@ -47,7 +47,7 @@ class Controller:
         self.beliefs = Beliefs()
         self.people = People(brain.friends())
         self.voice = ClaimVoice(brain, self.speech, self.people)
-        self.answerer = Answerer(brain, self.voice, self.beliefs)
+        self.answerer = Answerer(brain, self.voice, self.beliefs, clock)
         self.reactions = Reactions(brain, self.voice, self.beliefs)
         self.active = ActiveIntention(Intention.LOOK_FOR_PERSON, Desire.LEARN_ABOUT_PEOPLE,
                                       self.speech.say("why_nobody_in_view"))
