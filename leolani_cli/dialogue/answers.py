@@ -71,7 +71,7 @@ class Answerer:
         if triple is None:
             return []
         s, p, o = triple.subject, triple.predicate, triple.object
-        identity = self._identity(analysis, speaker)
+        identity = self._identity(analysis, speaker) or self._count(analysis, speaker)
         if identity:
             return identity
         if not s.asked and s.label == ROBOT and p == "see":
@@ -288,21 +288,103 @@ class Answerer:
 
     # --- perception --------------------------------------------------------------------------
 
+    def _seen_of_kind(self, noun: str | None) -> list:
+        """The objects she saw that are ``noun``s: by label, or by WordNet's kinds (a heron is a
+        bird), newest first; every object she saw for None."""
+        objects = self.brain.seen()
+        if noun:
+            want = matching.content_words(noun)
+            objects = [o for o in objects if matching.content_words(o.label) == want or matching.is_a(o.label, noun)]
+        objects.sort(key=lambda o: o.last_seen or datetime.min, reverse=True)
+        return objects
+
+    def _things(self, objects) -> str:
+        """Objects as a list, each label once with how many there were: "two goats and a hen"."""
+        counts: dict[str, int] = {}
+        for o in objects:
+            key = o.label.casefold()
+            counts[key] = counts.get(key, 0) + 1
+        labels: list[str] = []
+        for o in objects:
+            if o.label.casefold() in {l.casefold() for l in labels}:
+                continue
+            labels.append(o.label)
+        return join_names([with_article(l) if counts[l.casefold()] == 1
+                           else f"{when.number_word(counts[l.casefold()])} {morph.plural(display_label(l, False))}"
+                           for l in labels])
+
     def _seen(self, analysis, obj) -> list[str]:
         if not obj.asked:
             label = obj.label
-            found = self.brain.seen(label)
+            found = self._seen_of_kind(label)
+            if analysis.wh in self.speech.grammar.words["wh_place"] and found and found[0].last_seen:
+                return [self.say("last_saw", label=label,
+                                 when=when.when_said(self.speech, found[0].last_seen, self.clock.now()))]
             return [self.say("have_seen" if found else "never_seen", label=label)]
-        kind = asked_kind(analysis.utterance, self.brain.ontology)
-        objects = self.brain.seen(kind) if kind else self.brain.seen()
-        objects.sort(key=lambda o: o.last_seen or datetime.min, reverse=True)
-        labels: list[str] = []
-        for o in objects:
-            if o.label.casefold() not in {l.casefold() for l in labels}:
-                labels.append(o.label)
-        if not labels:
-            return [self.say("saw_nothing", kind=kind or "thing")]
-        return [self.say("saw_list", things=join_names([with_article(l) for l in labels]))]
+        noun = matching.asked_noun(analysis.utterance) or asked_kind(analysis.utterance, self.brain.ontology)
+        objects = self._seen_of_kind(noun)
+        if not objects:
+            return [self.say("saw_nothing", kind=noun or "thing")]
+        return [self.say("saw_list", things=self._things(objects))]
+
+    # --- counting ------------------------------------------------------------------------------
+
+    def _count(self, analysis, speaker: str) -> list[str] | None:
+        """ "How many X …?": things seen (each object once), people who …, things someone …."""
+        words = [w.strip("?!.,").casefold() for w in analysis.utterance.split()]
+        g = self.speech.grammar.words
+        if len(words) < 3 or words[0] not in g["manner_wh"] or words[1] not in g["quantity_words"]:
+            return None
+        t = analysis.triple
+        noun = morph.singular(words[2])
+        phrase = words[2:]
+        end = next((i for i, w in enumerate(phrase) if i > 0 and (w in g["auxiliaries"] or w in self.speech.grammar.modals)),
+                   len(phrase))
+        extra = phrase[1:end]  # "people | from ghana"
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        if _robot(subject) and t.predicate == "see":
+            objects = self._seen_of_kind(noun)
+            if not objects:
+                return [self.say("saw_nothing", kind=noun)]
+            return [self.say("saw_count", things=self.speech.count(len(objects), noun))]
+        people = matching.is_a(noun, "person")
+        if extra and extra[0] in g["prepositions"] and people:
+            names = self.brain.subjects_with(f"be-{extra[0]}", " ".join(extra[1:]))
+            return [self._count_line(names, noun)]
+        rest = phrase[end:]
+        if "who" in rest and people:  # "how many people do you know who live in tromsø"
+            inner = understand(" ".join(rest[rest.index("who"):]), make_context(speaker=speaker, robot=ROBOT))
+            if inner.triple is not None:
+                it = inner.triple
+                found = self._person_claims(None, it.predicate, self.voice.label(it.object))
+                return [self._count_line(sorted({a.subject for a in found if a.polarity is Polarity.POSITIVE}), noun)]
+        if _robot(subject) and people and t.predicate not in ("know", "have"):
+            return [self._count_line(list(self.brain.chats_per_partner()), noun)]  # "have you talked to"
+        if t.subject.asked:
+            found = self._person_claims(None, t.predicate, obj)
+            names = sorted({a.subject for a in found if a.polarity is Polarity.POSITIVE}, key=str.casefold)
+            return [self._count_line(names, noun)]
+        if subject and t.object.asked:
+            found = [a for a in self._person_claims(subject, t.predicate, None, object_asked=True,
+                                                    kind=None if matching.content_words(noun)[0] in matching.part_words() else noun)
+                     if a.polarity is Polarity.POSITIVE]
+            if len(found) == 1 and matching.counted(found[0].object):
+                return self.claim_lines(found[0], speaker)  # "I have three sisters"
+            if not found:
+                return [self.say("count_none", claim=self.voice.clause(subject, t.predicate, morph.plural(noun),
+                                                                         negative=True, listener=speaker))]
+            objects = join_names([matching.object_as_said(a.object, [m.utterance for m in a.mentions if m.utterance])
+                                  or a.object for a in found])
+            claim = self.voice.clause(subject, t.predicate, self.speech.count(len(found), noun), listener=speaker)
+            return [self.say("count_claims", claim=claim, items=objects)]
+        if _robot(subject) and people:
+            return [self._count_line(self.brain.friends(), noun)]
+        return None
+
+    def _count_line(self, names: list[str], noun: str) -> str:
+        if not names:
+            return self.say("count_known_none", kind=noun)
+        return self.say("count_known", things=self.speech.count(len(names), noun), names=join_names(names))
 
     # --- knowledge questions -----------------------------------------------------------------
 

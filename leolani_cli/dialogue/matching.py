@@ -146,9 +146,16 @@ def asked_noun(utterance: str) -> str | None:
     """
     grammar = load_grammar()
     words = [w.strip("?!.,").casefold() for w in utterance.split()]
-    if len(words) < 3 or words[0] not in grammar.words["wh_determiners"] or words[0] == "whose":
+    if len(words) > 3 and words[0] in grammar.words["manner_wh"] and words[1] in grammar.words["quantity_words"]:
+        words = words[1:]  # "how many birds": many is the determiner
+    if len(words) < 3 or words[0] not in grammar.words["wh_determiners"] | grammar.words["quantity_words"] \
+            or words[0] == "whose":
         return None
     noun = words[1]
+    # "kinds of fruit", "pieces of furniture": the kind is after "of"
+    if noun in part_words() or morph.singular(noun) in part_words():
+        if len(words) > 3 and words[2] in grammar.words["prepositions"]:
+            noun = words[3]
     if noun in grammar.words["auxiliaries"] or noun in grammar.modals or noun in grammar.words["copulas"]:
         return None
     return morph.singular(noun)
@@ -198,3 +205,15 @@ def knowing_predicates() -> list[str]:
 def remembering_predicates() -> list[str]:
     """``[identity] remember``: "do you remember me"."""
     return _words("remember")
+
+
+def part_words() -> list[str]:
+    """``[counting] parts``: nouns that count pieces or kinds of something ("pieces of furniture")."""
+    return load_grammar().dialogue_words.get("counting", {}).get("parts", "").split()
+
+
+def counted(label: str) -> bool:
+    """Whether an object says how many it is ("three sister", "2 cats")."""
+    words = content_words(label)
+    numbers = load_grammar().dialogue_words.get("calendar", {}).get("numbers", "").split()
+    return bool(words) and (words[0].isdigit() or words[0] in numbers)

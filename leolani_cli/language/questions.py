@@ -17,6 +17,16 @@ def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | N
         rest = rest + [ASKED]
     if wh == "whose":
         return _whose(parser, rest)
+    # "how many birds did you see": "many" determines the noun phrase, as "which" does
+    if wh in w["manner_wh"] and rest and rest[0] in w["quantity_words"]:
+        wh, rest = rest[0], rest[1:]
+        end = _noun_phrase_end(parser, rest)
+        if end is None:
+            return parser.parse([ASKED] + rest[1:], Mode.WH)  # "how many people live in bergen"
+        rest = rest[end:]
+        if rest and rest[0] in w["copulas"] and len(rest) > 1:
+            return parser.parse([ASKED] + rest, Mode.WH)  # "how many people are from jordan"
+        return _inverted(parser, rest, Mode.WH)
     # "what day is ...", "which colour do you like", "which language does she speak": the wh
     # phrase takes its noun phrase, up to the verb group that follows it
     if wh in w["wh_determiners"] and rest and not parser.is_aux(rest[0]):
@@ -58,6 +68,15 @@ def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | N
             return parser.parse([ASKED] + rest, mode)  # "who has a cat": have is the main verb
         return None
     return parser.parse(inverted[:end] + [first] + inverted[end:], mode, place_wh=place)
+
+
+def _inverted(parser: ClauseGrammar, rest: list[str], mode: Mode) -> list[RawTriple] | None:
+    """An auxiliary, the subject and the rest: "did you see ?", "does yusuf have ?"."""
+    first, inverted = rest[0], rest[1:]
+    end = parser.find_verb(inverted)
+    if end is None:
+        return parser.parse([ASKED] + rest, mode)
+    return parser.parse(inverted[:end] + [first] + inverted[end:], mode)
 
 
 def _noun_phrase_end(parser: ClauseGrammar, tokens: list[str]) -> int | None:
