@@ -46,6 +46,7 @@ class Answerer:
         self.beliefs = beliefs
         self.own = load_self(ROBOT)
         self.clock = clock or WallClock()
+        self.previous_answer: list = []
         # The knowledge questions the grammar can ask (its topics), each with its answer.
         self.topics = {
             "person": self._topic_person, "trust": self._topic_trust, "count-people": self._topic_count_people,
@@ -63,6 +64,7 @@ class Answerer:
 
     def reply(self, analysis, speaker: str) -> list[str]:
         """The lines answering a question; empty when it cannot be answered at all."""
+        self.previous_answer = self.beliefs.last_answer  # what "that" refers to in "who told you that"
         self.beliefs.last_answer = []
         act = analysis.act.value
         if act == "knowledge-question" and analysis.topic in self.topics:
@@ -103,11 +105,13 @@ class Answerer:
                 pool = self.brain.answer(subject, None, None)
             else:
                 pool = self.brain.answer_any(candidates)
+            if predicate in matching.asked_relations():
+                obj = None  # "what do I do for a living": the object is part of the relation's words
             pool = [a for a in pool if obj is None or matching.object_matches(obj, a.object)]
             found = [a for a in pool if matching.predicate_matches(predicate, wh, a.predicate, a.object, object_asked)]
             if not found and matching.ANY in matching.asked_relations().get(predicate or "", []):
                 found = pool
-        if kind:
+        if kind and predicate not in matching.asked_relations():
             found = [a for a in found if not matching.knows_kind_of(a.object) or matching.is_a(a.object, kind)]
         found = [a for a in found if any(m.source_kind == "person" for m in a.mentions)]
         found.sort(key=_newest, reverse=True)
@@ -135,7 +139,10 @@ class Answerer:
 
         lines = []
         for (polarity, hedged), mentions in groups.items():
-            sources = [self._who(m.source, speaker, answer.subject) for m in mentions]
+            # The listener is "you" among several sources and in a doubt of their own ("you think
+            # that …"); alone, as before ("Bram likes cats, Selene said" to Selene).
+            mine = len(mentions) > 1 or hedged
+            sources = [self._who(m.source, speaker, speaker if mine else answer.subject) for m in mentions]
             text = claim(polarity is Polarity.NEGATIVE)
             if hedged:
                 lines.append(self._hedged(text, sources, speaker))
@@ -347,7 +354,8 @@ class Answerer:
             if not objects:
                 return [self.say("saw_nothing", kind=noun)]
             return [self.say("saw_count", things=self.speech.count(len(objects), noun))]
-        people = matching.is_a(noun, "person")
+        noun = matching.asked_noun(analysis.utterance) or noun
+        people = matching.is_a(noun, "person") or matching.is_a(noun, "people")
         if extra and extra[0] in g["prepositions"] and people:
             names = self.brain.subjects_with(f"be-{extra[0]}", " ".join(extra[1:]))
             return [self._count_line(names, noun)]
@@ -504,7 +512,7 @@ class Answerer:
             for t in inner.triples:
                 found += self._person_claims(self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
             return found, True
-        return list(self.beliefs.last_answer), False
+        return list(self.previous_answer), False
 
     def _claim_text(self, answer, speaker: str, negative: bool = False) -> str:
         said = matching.object_as_said(answer.object, [m.utterance for m in answer.mentions if m.utterance])

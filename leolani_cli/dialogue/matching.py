@@ -59,7 +59,10 @@ def object_matches(asked: str | None, stored: str) -> bool:
     if asked is None:
         return True
     want, have = content_words(asked), content_words(stored)
-    return bool(want) and all(w in have for w in want)
+    if bool(want) and all(w in have for w in want):
+        return True
+    # A kind reaches its members: "Who has a bird?" finds a parrot, "Who is a musician?" a violinist.
+    return len(want) <= 2 and knows_kind_of(stored) and is_a(stored, " ".join(want))
 
 
 def is_a(label: str, kind: str) -> bool:
