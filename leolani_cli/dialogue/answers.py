@@ -80,6 +80,8 @@ class Answerer:
             return self._seen(analysis, o)
         if not s.asked and s.label == ROBOT and p == "know" and not o.asked:
             return self._know_person(self.voice.entity(o).label)
+        if o.asked and analysis.act.value == "verb-question" and not s.asked and self._do_question(analysis):
+            return self._yes_no(analysis, speaker)  # "does priya sing": anything she sings
         if s.asked or o.asked:
             return self._wh(analysis, speaker)
         return self._yes_no(analysis, speaker)
@@ -130,12 +132,14 @@ class Answerer:
         for m in sorted(latest.values(), key=lambda m: m.time or datetime.min):
             hedged = m.perspective.certainty is not Certainty.CERTAIN
             groups.setdefault((m.perspective.polarity, hedged), []).append(m)
-        said = matching.object_as_said(answer.object, [m.utterance for m in sorted(
-            answer.mentions, key=lambda m: m.time or datetime.min, reverse=True) if m.utterance])
+        utterances = [m.utterance for m in sorted(answer.mentions, key=lambda m: m.time or datetime.min, reverse=True)
+                      if m.utterance]
+        said = matching.object_as_said(answer.object, utterances)
+        past = matching.past_as_said(answer.predicate, utterances[:1])
 
         def claim(negative: bool) -> str:
             return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
-                                     listener=speaker, said=said)
+                                     listener=speaker, said=said, past=past)
 
         lines = []
         for (polarity, hedged), mentions in groups.items():
@@ -193,7 +197,17 @@ class Answerer:
         if not found:
             return self._own_lines(analysis, speaker, yes_no=False) or \
                 [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
+        if analysis.wh == "whose" and t.predicate == "own":
+            return [self._whose_line(a, speaker) for a in found if a.polarity is Polarity.POSITIVE] \
+                or self._all_claim_lines(found, speaker)
         return self._all_claim_lines(found, speaker)
+
+    def _whose_line(self, answer, speaker: str) -> str:
+        """ "It is your bike, you said.", "It is Aiko's bike, Aiko said."."""
+        latest = latest_by_source(answer.mentions)
+        sources = join_names([self._who(m.source, speaker, answer.subject) for m in latest.values()])
+        return self.say("whose", owner=self._owner(answer.subject, speaker), thing=display_label(answer.object, False),
+                        source=sources)
 
     def _embedded(self, analysis, speaker: str) -> str:
         """The question as a clause for "I don't know …": the asked element left out."""
@@ -201,14 +215,40 @@ class Answerer:
         return self.voice.embedded_question(analysis.wh, self.voice.label(t.subject), t.predicate,
                                             self.voice.label(t.object), listener=speaker)
 
+    def _do_question(self, analysis) -> bool:
+        """A yes/no question with "do" and no wh-word in it ("does Priya sing", not "do you know
+        where I am from")."""
+        words = [w.strip("?!.,").casefold() for w in analysis.utterance.split()]
+        g = self.speech.grammar.words
+        return bool(words) and words[0] in g["do_support"] and not any(w in g["wh_words"] for w in words)
+
     def _yes_no(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
-        found = self._person_claims(self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
-        if not found:
-            return self._own_lines(analysis, speaker, yes_no=True) or \
-                [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
-        answer = found[0]
-        return self.claim_lines(answer, speaker, yes=answer.polarity is Polarity.POSITIVE)
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        found = self._person_claims(subject, t.predicate, obj)
+        if found:
+            answer = found[0]
+            return self.claim_lines(answer, speaker, yes=answer.polarity is Polarity.POSITIVE)
+        stronger, opposite = matching.feeling_predicates(t.predicate)
+        for predicates, yes in ((stronger, True), (opposite, False)):
+            felt = [a for p in predicates for a in self._person_claims(subject, p, obj)]
+            if felt:
+                answer = felt[0]
+                return self.claim_lines(answer, speaker, yes=(answer.polarity is Polarity.POSITIVE) == yes)
+        return self._own_lines(analysis, speaker, yes_no=True) or self._kind_answer(analysis, speaker) or \
+            [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
+
+    def _kind_answer(self, analysis, speaker: str) -> list[str]:
+        """ "Is a wombat an animal?", "Is Lisbon a country?": what WordNet says kinds are."""
+        t = analysis.triple
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        if t.predicate != "be" or not subject or not obj or not matching.knows_kind_of(subject) \
+                or not matching.knows_kind_of(obj) or self.people.known_name(subject) or self.brain.is_friend(subject):
+            return []
+        yes = matching.is_a(subject, obj)
+        said = matching.object_as_said(obj, [analysis.utterance])
+        clause = self.voice.clause(subject, "be", obj.casefold(), negative=not yes, listener=speaker, said=said)
+        return [self.say("kind_yes" if yes else "kind_no", claim=clause)]
 
     # --- who she is and who is speaking ----------------------------------------------------------
 
@@ -327,6 +367,8 @@ class Answerer:
             if analysis.wh in self.speech.grammar.words["wh_place"] and found and found[0].last_seen:
                 return [self.say("last_saw", label=label,
                                  when=when.when_said(self.speech, found[0].last_seen, self.clock.now()))]
+            if found and any(matching.content_words(o.label) != matching.content_words(label) for o in found):
+                return [self.say("have_seen_things", things=self._things(found))]  # "any fruit": a banana
             return [self.say("have_seen" if found else "never_seen", label=label)]
         noun = matching.asked_noun(analysis.utterance) or asked_kind(analysis.utterance, self.brain.ontology)
         objects = self._seen_of_kind(noun)
@@ -349,6 +391,7 @@ class Answerer:
                    len(phrase))
         extra = phrase[1:end]  # "people | from ghana"
         subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        noun = matching.asked_noun(analysis.utterance) or noun
         if _robot(subject) and t.predicate == "see":
             objects = self._seen_of_kind(noun)
             if not objects:

@@ -259,15 +259,17 @@ class Speech:
         kind: Test = _never,
         proper: Test = _never,
         said: str | None = None,
+        past: bool = False,
     ) -> str:
         """`claim` as a clause inside a sentence: only names are capitalised ("rabbits bite").
 
         Arguments as for `claim`; ``said`` is the object as its source said it ("a taxi", "the
-        cello"), used for a common noun instead of the label's default form.
+        cello"), used for a common noun instead of the label's default form; ``past`` says the
+        verb in the past, as its source did ("Mateus grew up in Porto").
         """
         subject_text, verb, particles, object_text = self._parts(
             subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper,
-            said=said)
+            said=said, past=past)
         return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
 
     def embedded_question(
@@ -310,7 +312,7 @@ class Speech:
 
     def _parts(self, subject: str, predicate: str, obj: str, *, negative: bool = False,
                listener: str | None = None, robot: str = "leolani", kind: Test = _never,
-               proper: Test = _never, said: str | None = None) -> tuple[str, str, list[str], str]:
+               proper: Test = _never, said: str | None = None, past: bool = False) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
         person, is_plural = 3, False
@@ -324,7 +326,7 @@ class Speech:
         else:
             subject_text = self._noun(subject, listener, robot, proper)
         verb, *particles = predicate.split("-") if predicate else [w["be"]]
-        verb_text = self._verb(verb, person, is_plural, negative)
+        verb_text = self._past(verb, person, is_plural, negative) if past else self._verb(verb, person, is_plural, negative)
         if obj == NO_OBJECT or not obj:
             object_text = ""
         elif listener and obj.casefold() == listener.casefold():
@@ -335,10 +337,12 @@ class Speech:
             # "cats are pets", "I am a robot"; an adjective stays bare ("the shirt is lovely")
             noun = display_label(obj, False)
             object_text = morphology.plural(noun) if is_plural else morphology.with_article(noun)
+        elif said and said.split()[0] in self._determiners and not proper(obj) and POSSESSIVE not in obj:
+            object_text = said  # as the source said it: "a taxi", "the cello"
         elif kind(obj) and verb != w["be"]:
             object_text = morphology.plural(display_label(obj, False))
         elif said and not proper(obj) and POSSESSIVE not in obj:
-            object_text = said  # as the source said it: "a taxi", "the cello", "old stamps"
+            object_text = said  # "old stamps", "green tea"
         else:
             object_text = self._noun(obj, listener, robot, proper)
         return subject_text, verb_text, particles, object_text
@@ -362,6 +366,21 @@ class Speech:
         if owner.casefold() == robot.casefold():
             return f"{self._words['robot_possessive']} {owned.lower()}"
         return f"{display_label(owner, True)}{POSSESSIVE} {owned.lower()}"
+
+    @property
+    def _determiners(self) -> frozenset[str]:
+        return frozenset(self.grammar.words["determiners"])
+
+    def _past(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
+        """The verb in the past: "grew", "did not eat", "was", "were not"."""
+        w = self._words
+        negation = f" {w['negation']}" if negative else ""
+        if verb == w["be"]:
+            return (w["be_past_singular"] if person in (1, 3) and not is_plural else w["be_past_plural"]) + negation
+        if negative:
+            return f"{w['did']}{negation} {verb}"
+        forms = morphology.inflections(verb, "VBD")
+        return forms[0] if forms else verb
 
     def _verb(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
         w = self._words

@@ -102,7 +102,7 @@ def predicate_matches(asked: str | None, wh: str | None, stored: str, stored_obj
             if predicate == stored and (not kind or is_a(stored_object, kind)):
                 return True
         return False
-    if asked is None or asked == stored:
+    if asked is None or asked == stored or stored in _table("equivalent_predicates").get(asked, []):
         return True
     verb, particle = _verb(asked)
     stored_verb, stored_particle = _verb(stored)
@@ -128,9 +128,33 @@ def candidate_predicates(asked: str | None) -> list[str] | None:
             return None
         return sorted({entry.partition(":")[0] for entry in asked_relations()[asked]})
     verb, particle = _verb(asked)
+    same = _table("equivalent_predicates").get(asked, [])
     if particle:
-        return [asked]
-    return [asked] + [f"{verb}-{p}" for p in load_grammar().words["prepositions"]]
+        return [asked, *same]
+    return [asked, *same] + [f"{verb}-{p}" for p in load_grammar().words["prepositions"]]
+
+
+def feeling_predicates(asked: str) -> tuple[list[str], list[str]]:
+    """The stored predicates that answer a yes/no question on a feeling yes, and those that answer
+    it no (``[stronger_predicates]``, ``[opposite_predicates]``)."""
+    return _table("stronger_predicates").get(asked, []), _table("opposite_predicates").get(asked, [])
+
+
+def past_as_said(predicate: str, utterances: list[str]) -> bool:
+    """Whether the source said the claim's verb in the past ("I grew up in Porto")."""
+    from leolani_cli.language.tokens import tokenize
+
+    verb = predicate.partition("-")[0]
+    grammar = load_grammar()
+    for text in utterances:
+        tokens, _ = tokenize(text, grammar)
+        for i, token in enumerate(tokens):
+            if morph.verb_lemma(token) == verb and token != verb and morph.verb_form(token) == "past":
+                return True
+            # "did not eat", "was born": a past auxiliary before the verb
+            if token in grammar.words["past_auxiliaries"] and verb in tokens[i + 1:i + 4] and verb != "be":
+                return True
+    return False
 
 
 def knows_kind_of(label: str) -> bool:

@@ -284,8 +284,11 @@ def _load_dialogue(path: Path, acts: tuple[ActPattern, ...]) -> tuple[dict[str, 
     templates = _load_templates(path, data, text)
     words: dict[str, dict[str, str]] = {}
     for section in ("speech", "embedded", "wh_by_predicate", "dropped_particles", "intentions", "desires",
-                    "asked_relations", "wh_particles", "identity", "calendar", "counting"):
-        table = data.get(section, {} if section in ("asked_relations", "wh_particles", "identity", "counting") else None)
+                    "asked_relations", "wh_particles", "identity", "calendar", "counting",
+                    "equivalent_predicates", "stronger_predicates", "opposite_predicates"):
+        table = data.get(section, {} if section in ("asked_relations", "wh_particles", "identity", "counting",
+                                                    "equivalent_predicates", "stronger_predicates",
+                                                    "opposite_predicates") else None)
         if not isinstance(table, dict) or not all(isinstance(v, str) for v in table.values()):
             raise GrammarError(path, _line_of(text, f"[{section}]"), section, "must be a table of strings")
         words[section] = dict(table)

@@ -4,14 +4,22 @@ from __future__ import annotations
 
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.analysis import ASKED
+from leolani_cli.language.phrases import NounPhrase
 from leolani_cli.language.syntax import ClauseGrammar, Mode, RawTriple
 from leolani_cli.language.tokens import POSSESSIVE
+
+def _without_adverbs(parser: ClauseGrammar, tokens: list[str]) -> list[str]:
+    """The tokens without the adverbs a question puts before its verb ("did you last see")."""
+    adverbs = parser.w.get("question_adverbs", ())
+    return [t for i, t in enumerate(tokens)
+            if not (t in adverbs and 0 < i < len(tokens) - 1 and morph.can_be_verb(tokens[i + 1]))]
+
 
 def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | None:
     """Parses "what do I like", "who likes me", "where is selene from"... (``?`` for the asked slot)."""
     w = parser.w
     wh = tokens[0]
-    rest = tokens[1:]
+    rest = _without_adverbs(parser, tokens[1:])
     # "Who is Aiko married to?": a stranded preposition's object is the asked one
     if len(rest) > 2 and rest[-1] in w["prepositions"]:
         rest = rest + [ASKED]
@@ -100,6 +108,20 @@ def _predicative(parser: ClauseGrammar, tokens: list[str]) -> bool:
     return morph.is_participle(word) or morph.is_adjective(word)
 
 
+def _owned(parser: ClauseGrammar, triples: list[RawTriple] | None) -> list[RawTriple] | None:
+    """"Is that Aiko's bike?": asks whether Aiko owns it, as "That is Aiko's bike" states."""
+    if not triples:
+        return triples
+    demonstratives = parser.g.pronouns.get("demonstrative", ())
+    out = []
+    for t in triples:
+        if t.predicate == "be" and t.subject.owner and t.object.words and t.object.words[0] in demonstratives \
+                and not parser._is_attribute(t.subject):
+            t = RawTriple(NounPhrase([t.subject.owner]), "own", NounPhrase(list(t.subject.words)))
+        out.append(t)
+    return out
+
+
 def _predicate_start(parser: ClauseGrammar, tokens: list[str]) -> int | None:
     """After a fronted copula: where the subject ends. "is Aiko | married to", "is Yusuf |
     afraid of": a participle or adjective with its preposition starts the predicate."""
@@ -150,7 +172,7 @@ def _possessed_end(parser: ClauseGrammar, tokens: list[str]) -> int:
 def yes_no_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | None:
     """Parses "do you like cats", "is your best friend Selene", "can a bird sing a song"."""
     w = parser.w
-    first, inverted = tokens[0], tokens[1:]
+    first, inverted = tokens[0], _without_adverbs(parser, tokens[1:])
     if inverted and inverted[0] == "not":
         parser.stance.negate()
         inverted = inverted[1:]
@@ -168,7 +190,7 @@ def yes_no_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple]
                     later = [i for i, t in enumerate(inverted) if i > 0 and (
                         parser.g.possessive_kind(t) or t in w["determiners"])]
                     end = later[0] if later else 1
-        return parser.parse(inverted[:end] + [first] + inverted[end:], Mode.YES_NO)
+        return _owned(parser, parser.parse(inverted[:end] + [first] + inverted[end:], Mode.YES_NO))
     end = parser.find_verb(inverted)
     if end is None:
         return None
