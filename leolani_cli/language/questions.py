@@ -108,6 +108,20 @@ def _predicative(parser: ClauseGrammar, tokens: list[str]) -> bool:
     return morph.is_participle(word) or morph.is_adjective(word)
 
 
+def _base_verb(parser: ClauseGrammar, tokens: list[str]) -> int | None:
+    """After "do"/"does"/"did" the verb is in its base form: the first word that can be one,
+    after a subject ("does Miquidi | love clocks", not "does Miquidi love | clocks")."""
+    for k in range(1, len(tokens)):
+        word, previous = tokens[k], tokens[k - 1]
+        if previous in parser.w["prepositions"] or parser.is_determiner(previous) or previous == POSSESSIVE:
+            continue
+        if parser.is_determiner(word) or parser.is_pronoun(word) or word in parser.w["prepositions"]:
+            continue
+        if morph.is_known(word) and morph.can_be_verb(word) and morph.verb_lemma(word) == word:
+            return k
+    return None
+
+
 def _owned(parser: ClauseGrammar, triples: list[RawTriple] | None) -> list[RawTriple] | None:
     """"Is that Aiko's bike?": asks whether Aiko owns it, as "That is Aiko's bike" states."""
     if not triples:
@@ -191,7 +205,8 @@ def yes_no_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple]
                         parser.g.possessive_kind(t) or t in w["determiners"])]
                     end = later[0] if later else 1
         return _owned(parser, parser.parse(inverted[:end] + [first] + inverted[end:], Mode.YES_NO))
-    end = parser.find_verb(inverted)
+    end = _base_verb(parser, inverted) if first in w["do_support"] else None
+    end = end if end is not None else parser.find_verb(inverted)
     if end is None:
         return None
     return parser.parse(inverted[:end] + [first] + inverted[end:], Mode.YES_NO)
