@@ -73,7 +73,8 @@ class Answerer:
         if triple is None:
             return []
         s, p, o = triple.subject, triple.predicate, triple.object
-        identity = self._identity(analysis, speaker) or self._count(analysis, speaker)
+        identity = self._identity(analysis, speaker) or self._count(analysis, speaker) \
+            or self._knows_kind(analysis, speaker)
         if identity:
             return identity
         if not s.asked and s.label == ROBOT and p == "see":
@@ -114,7 +115,11 @@ class Answerer:
             if not found and matching.ANY in matching.asked_relations().get(predicate or "", []):
                 found = pool
         if kind and predicate not in matching.asked_relations():
-            found = [a for a in found if not matching.knows_kind_of(a.object) or matching.is_a(a.object, kind)]
+            # The kind narrows the asked element ("which animal does Sven have", "which people are
+            # from Jordan"); when nothing known is of that kind, what is known is the answer.
+            side = (lambda a: a.subject) if subject is None and obj is not None else (lambda a: a.object)
+            narrowed = [a for a in found if not matching.knows_kind_of(side(a)) or matching.is_a(side(a), kind)]
+            found = narrowed or found
         found = [a for a in found if any(m.source_kind == "person" for m in a.mentions)]
         found.sort(key=_newest, reverse=True)
         self.beliefs.last_answer = found
@@ -195,8 +200,7 @@ class Answerer:
         found = self._person_claims(subject, predicate, obj, wh=analysis.wh, object_asked=t.object.asked,
                                     kind=matching.asked_noun(analysis.utterance))
         if not found:
-            return self._own_lines(analysis, speaker, yes_no=False) or \
-                [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
+            return self._own_lines(analysis, speaker, yes_no=False) or self._unknown(analysis, speaker)
         if analysis.wh == "whose" and t.predicate == "own":
             return [self._whose_line(a, speaker) for a in found if a.polarity is Polarity.POSITIVE] \
                 or self._all_claim_lines(found, speaker)
@@ -208,6 +212,22 @@ class Answerer:
         sources = join_names([self._who(m.source, speaker, answer.subject) for m in latest.values()])
         return self.say("whose", owner=self._owner(answer.subject, speaker), thing=display_label(answer.object, False),
                         source=sources)
+
+    def _unknown(self, analysis, speaker: str) -> list[str]:
+        """Nothing to answer with: "I don't know where Priya lives" when the question is about
+        what she knows of, else an honest "I cannot answer 'why is the sky blue' yet" (never a
+        template filled with a parse she is not sure of)."""
+        t = analysis.triple
+        g = self.speech.grammar.words
+        modal = any(w.strip("?!.,").casefold() in self.speech.grammar.modals for w in analysis.utterance.split()[:1])
+        labels = [self.voice.label(e) for e in (t.subject, t.object) if not e.asked]
+        labels = [l for l in labels if l and l != NO_OBJECT]
+        named = {w.strip("?!.,'") for w in analysis.utterance.split()[1:] if w[:1].isupper()}
+        about_known = all(_robot(l) or self.people.known_name(l) or self.brain.is_friend(l) or self.brain.knows(l)
+                          or l.casefold() == speaker.casefold() or l.split()[0] in named for l in labels[:1])
+        if modal or analysis.wh in g["manner_wh"] or analysis.wh in matching.unanswerable_wh() or not about_known:
+            return [self.say("cannot_answer", question=analysis.utterance.strip().rstrip("?!.").strip())]
+        return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
 
     def _embedded(self, analysis, speaker: str) -> str:
         """The question as a clause for "I don't know …": the asked element left out."""
@@ -236,7 +256,46 @@ class Answerer:
                 answer = felt[0]
                 return self.claim_lines(answer, speaker, yes=(answer.polarity is Polarity.POSITIVE) == yes)
         return self._own_lines(analysis, speaker, yes_no=True) or self._kind_answer(analysis, speaker) or \
-            [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
+            self._unknown(analysis, speaker)
+
+    def _known_of_kind(self, noun: str) -> list[str]:
+        """The things of a kind (WordNet's) that people told her of: subjects and objects of claims."""
+        labels: dict[str, str] = {}
+        for answer in self.brain.answer(None, None, None):
+            if not any(m.source_kind == "person" for m in answer.mentions):
+                continue
+            for label in (answer.subject, answer.object):
+                if label and label != NO_OBJECT and matching.knows_kind_of(label) and matching.is_a(label, noun):
+                    labels.setdefault(label.casefold(), label)
+        return sorted(labels.values(), key=str.casefold)
+
+    def _knows_kind(self, analysis, speaker: str) -> list[str] | None:
+        """ "Do you know any cities?", "Which animals do you know about?", "Do you know anyone
+        from Togo?": what she heard of, of that kind or from that place."""
+        t = analysis.triple
+        if not _robot(self.voice.label(t.subject)) or t.predicate.partition("-")[0] not in matching.knowing_predicates():
+            return None
+        words = matching.content_words(self.voice.label(t.object)) if not t.object.asked else []
+        g = self.speech.grammar.words
+        if words and words[0] in matching.anyone_words():
+            if len(words) > 2 and words[1] in g["prepositions"]:
+                names = self.brain.subjects_with(f"be-{words[1]}", " ".join(words[2:]))
+                if names:
+                    return [self.say("know_people", names=join_names(names))]
+                return [self.say("count_known_none", kind=words[0])]
+            return None
+        noun = (matching.asked_noun(analysis.utterance) if t.object.asked else " ".join(words)) or ""
+        if not noun or not matching.knows_kind_of(noun):
+            return None
+        if self.people.known_name(noun) or self.brain.is_friend(noun):
+            return None
+        known = self._known_of_kind(noun)
+        if not known:
+            return [self.say("count_known_none", kind=noun)]
+        return [self.say("know_things", things=join_names([self._label_text(k) for k in known]))]
+
+    def _label_text(self, label: str) -> str:
+        return display_label(label, self.voice.is_proper(label))
 
     def _kind_answer(self, analysis, speaker: str) -> list[str]:
         """ "Is a wombat an animal?", "Is Lisbon a country?": what WordNet says kinds are."""
@@ -297,6 +356,9 @@ class Answerer:
             if _robot(subject) and not self._person_claims(ROBOT, "be", None):
                 kinds = [f.object for f in self.own.about(ROBOT, "be", None)]
                 return [self.say("i_am", name=self.own.name, kind=kinds[0] if kinds else "robot")]
+            known = self.people.known_name(subject)
+            if known and analysis.wh and not self._person_claims(known, "be", None):
+                return self._know_person(known)  # "who is Mei": whom she knows her as
         if _robot(subject) and t.predicate in matching.remembering_predicates() and obj \
                 and obj.casefold() == speaker.casefold():
             if self.brain.chat_count(speaker) > 1 or self.brain.is_friend(speaker):

@@ -244,3 +244,13 @@ def counted(label: str) -> bool:
     words = content_words(label)
     numbers = load_grammar().dialogue_words.get("calendar", {}).get("numbers", "").split()
     return bool(words) and (words[0].isdigit() or words[0] in numbers)
+
+
+def anyone_words() -> list[str]:
+    """``[identity] anyone``: "do you know anyone from Togo"."""
+    return _words("anyone")
+
+
+def unanswerable_wh() -> list[str]:
+    """``[identity] cannot``: wh-words whose answers are not claims ("why is the sky blue")."""
+    return _words("cannot")
