@@ -246,6 +246,11 @@ class Answerer:
         t = analysis.triple
         subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
         found = self._person_claims(subject, t.predicate, obj)
+        if not found and t.predicate == "be" and subject and POSSESSIVE in subject and obj:
+            # "is your best friend Selene", "is Priya Ravi's sister": the owner's attribute, as
+            # "Priya is Ravi's sister" stored it (ravi sister priya)
+            owner, _, attribute = subject.rpartition(POSSESSIVE)
+            found = self._person_claims(owner.strip(), attribute.strip().replace(" ", "-"), obj)
         if found:
             answer = found[0]
             return self.claim_lines(answer, speaker, yes=answer.polarity is Polarity.POSITIVE)

@@ -337,12 +337,15 @@ class Speech:
             # "cats are pets", "I am a robot"; an adjective stays bare ("the shirt is lovely")
             noun = display_label(obj, False)
             object_text = morphology.plural(noun) if is_plural else morphology.with_article(noun)
+        elif said and said.split()[0] in self._indefinite and POSSESSIVE not in obj:
+            object_text = said  # "a university": an indefinite article says it is no name
         elif said and said.split()[0] in self._determiners and not proper(obj) and POSSESSIVE not in obj:
             object_text = said  # as the source said it: "a taxi", "the cello"
+        elif said and not proper(obj) and POSSESSIVE not in obj and (not kind(obj) or said != obj.casefold()
+                                                                     or negative):
+            object_text = said  # "old stamps", "green tea", "does not eat meat"
         elif kind(obj) and verb != w["be"]:
             object_text = morphology.plural(display_label(obj, False))
-        elif said and not proper(obj) and POSSESSIVE not in obj:
-            object_text = said  # "old stamps", "green tea"
         else:
             object_text = self._noun(obj, listener, robot, proper)
         return subject_text, verb_text, particles, object_text
@@ -366,6 +369,10 @@ class Speech:
         if owner.casefold() == robot.casefold():
             return f"{self._words['robot_possessive']} {owned.lower()}"
         return f"{display_label(owner, True)}{POSSESSIVE} {owned.lower()}"
+
+    @property
+    def _indefinite(self) -> frozenset[str]:
+        return frozenset(self.grammar.words.get("indefinite_articles", ()))
 
     @property
     def _determiners(self) -> frozenset[str]:

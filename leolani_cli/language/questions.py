@@ -196,7 +196,7 @@ def yes_no_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple]
         if parser.is_pronoun(inverted[0]):
             end = 1
         else:
-            end = parser.copular_subject_end(inverted)
+            end = _predicate_start(parser, inverted)
             if end is None:
                 if inverted[0] in w["possessive_determiners"]:
                     end = _possessed_end(parser, inverted)
