@@ -60,6 +60,14 @@ class ClaimVoice:
                    | ontology.ancestors(head))
         return bool(classes & KIND_CLASSES) and "person" not in classes
 
+    @staticmethod
+    def is_mass(label: str) -> bool:
+        """True for a substance ("meat", "snow"), which English leaves bare in the singular:
+        WordNet files it under matter."""
+        from leolani_cli.dialogue.matching import is_a
+
+        return is_a(label, "matter")
+
     def is_proper(self, label: str) -> bool:
         """True for names of people and places."""
         classes = self.brain.entity_classes(label)
@@ -74,7 +82,8 @@ class ClaimVoice:
         names are capitalised (a template says where it starts a sentence). ``said``: the object
         as its source said it ("a taxi"), see `matching.object_as_said`."""
         return self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
-                                  kind=self.is_kind, proper=self.is_proper, said=said, past=past)
+                                  kind=self.is_kind, proper=self.is_proper, said=said, past=past,
+                                  mass=self.is_mass)
 
     def embedded_question(self, wh: str | None, subject: str | None, predicate: str, obj: str | None,
                           listener: str | None = None) -> str:

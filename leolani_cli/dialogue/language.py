@@ -260,16 +260,18 @@ class Speech:
         proper: Test = _never,
         said: str | None = None,
         past: bool = False,
+        mass: Test = _never,
     ) -> str:
         """`claim` as a clause inside a sentence: only names are capitalised ("rabbits bite").
 
         Arguments as for `claim`; ``said`` is the object as its source said it ("a taxi", "the
         cello"), used for a common noun instead of the label's default form; ``past`` says the
-        verb in the past, as its source did ("Mateus grew up in Porto").
+        verb in the past, as its source did ("Mateus grew up in Porto"); ``mass`` tells a noun
+        said bare in the singular that stays so ("eats meat", not "meats").
         """
         subject_text, verb, particles, object_text = self._parts(
             subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper,
-            said=said, past=past)
+            said=said, past=past, mass=mass)
         return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
 
     def embedded_question(
@@ -312,7 +314,8 @@ class Speech:
 
     def _parts(self, subject: str, predicate: str, obj: str, *, negative: bool = False,
                listener: str | None = None, robot: str = "leolani", kind: Test = _never,
-               proper: Test = _never, said: str | None = None, past: bool = False) -> tuple[str, str, list[str], str]:
+               proper: Test = _never, said: str | None = None, past: bool = False,
+               mass: Test = _never) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
         person, is_plural = 3, False
@@ -342,7 +345,7 @@ class Speech:
         elif said and said.split()[0] in self._determiners and not proper(obj) and POSSESSIVE not in obj:
             object_text = said  # as the source said it: "a taxi", "the cello"
         elif said and not proper(obj) and POSSESSIVE not in obj and (not kind(obj) or said != obj.casefold()
-                                                                     or negative):
+                                                                     or mass(obj)):
             object_text = said  # "old stamps", "green tea", "does not eat meat"
         elif kind(obj) and verb != w["be"]:
             object_text = morphology.plural(display_label(obj, False))
