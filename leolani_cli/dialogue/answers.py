@@ -222,9 +222,9 @@ class Answerer:
         modal = any(w.strip("?!.,").casefold() in self.speech.grammar.modals for w in analysis.utterance.split()[:1])
         labels = [self.voice.label(e) for e in (t.subject, t.object) if not e.asked]
         labels = [l for l in labels if l and l != NO_OBJECT]
-        named = {w.strip("?!.,'") for w in analysis.utterance.split()[1:] if w[:1].isupper()}
+        named = {w.strip("?!.,'").casefold() for w in analysis.utterance.split()[1:] if w[:1].isupper()}
         about_known = all(_robot(l) or self.people.known_name(l) or self.brain.is_friend(l) or self.brain.knows(l)
-                          or l.casefold() == speaker.casefold() or l.split()[0] in named for l in labels[:1])
+                          or l.casefold() == speaker.casefold() or l.split()[0].casefold() in named for l in labels[:1])
         if modal or analysis.wh in g["manner_wh"] or analysis.wh in matching.unanswerable_wh() or not about_known:
             return [self.say("cannot_answer", question=analysis.utterance.strip().rstrip("?!.").strip())]
         return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]

@@ -63,10 +63,11 @@ class ClaimVoice:
     @staticmethod
     def is_mass(label: str) -> bool:
         """True for a substance ("meat", "snow"), which English leaves bare in the singular:
-        WordNet files it under matter."""
-        from leolani_cli.dialogue.matching import is_a
+        WordNet files its first sense under matter."""
+        from leolani_cli.lexicon.kinds import noun_is_a
 
-        return is_a(label, "matter")
+        words = label.casefold().split()
+        return bool(words) and noun_is_a(words[-1], "matter", first_sense=True)
 
     def is_proper(self, label: str) -> bool:
         """True for names of people and places."""

@@ -34,8 +34,11 @@ def known_noun(word: str) -> bool:
 
 
 @lru_cache(maxsize=4096)
-def noun_is_a(word: str, kind: str) -> bool:
+def noun_is_a(word: str, kind: str, first_sense: bool = False) -> bool:
     """Whether some noun sense of ``word`` falls under the first noun sense of ``kind``.
+
+    ``first_sense``: only the word's most frequent sense counts (a rabbit is first an animal,
+    though WordNet also knows it as meat).
 
     >>> noun_is_a("heron", "bird"), noun_is_a("teddy bear", "animal")
     (True, False)
@@ -44,7 +47,8 @@ def noun_is_a(word: str, kind: str) -> bool:
     kinds = kind_senses().get(kind) or {s.offset for s in wordnet.senses(kind)[:1]}
     if not kinds:
         return False
-    for sense in wordnet.senses(word):
+    senses = wordnet.senses(word)
+    for sense in senses[:1] if first_sense else senses:
         if any(s.offset in kinds for _, s in wordnet.hypernym_closure(sense.offset)):
             return True
     return False
