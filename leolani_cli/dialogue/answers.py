@@ -47,6 +47,7 @@ class Answerer:
         self.own = load_self(ROBOT)
         self.clock = clock or WallClock()
         self.previous_answer: list = []
+        self._about_cache: dict[str, list] = {}
         # The knowledge questions the grammar can ask (its topics), each with its answer.
         self.topics = {
             "person": self._topic_person, "trust": self._topic_trust, "count-people": self._topic_count_people,
@@ -65,6 +66,7 @@ class Answerer:
     def reply(self, analysis, speaker: str) -> list[str]:
         """The lines answering a question; empty when it cannot be answered at all."""
         self.previous_answer = self.beliefs.last_answer  # what "that" refers to in "who told you that"
+        self._about_cache: dict[str, list] = {}  # a subject's claims, read once a reply
         self.beliefs.last_answer = []
         act = analysis.act.value
         if act == "knowledge-question" and analysis.topic in self.topics:
@@ -102,10 +104,10 @@ class Answerer:
             if predicate not in matching.asked_relations() else []
         if not found and (subject is not None or obj is not None or predicate is not None):
             candidates = matching.candidate_predicates(predicate)
-            if candidates is None:
-                pool = self.brain.answer(subject, None, None) if subject is not None else []
-            elif subject is not None:
-                pool = self.brain.answer(subject, None, None)
+            if subject is not None:
+                pool = self._about(subject)
+            elif candidates is None:
+                pool = []
             else:
                 pool = self.brain.answer_any(candidates)
             if predicate in matching.asked_relations():
@@ -124,6 +126,14 @@ class Answerer:
         found.sort(key=_newest, reverse=True)
         self.beliefs.last_answer = found
         return found
+
+    def _about(self, subject: str) -> list:
+        """Everything said about a subject, read from the brain once per reply (the rules of
+        `matching` then choose among them, for each predicate a question may reach)."""
+        key = subject.casefold()
+        if key not in self._about_cache:
+            self._about_cache[key] = self.brain.answer(subject, None, None)
+        return self._about_cache[key]
 
     def claim_lines(self, answer, speaker: str, yes: bool | None = None) -> list[str]:
         """One claim with all its sources: who said it, together when they agree; a hedged claim
@@ -256,7 +266,9 @@ class Answerer:
             return self.claim_lines(answer, speaker, yes=answer.polarity is Polarity.POSITIVE)
         stronger, opposite = matching.feeling_predicates(t.predicate)
         for predicates, yes in ((stronger, True), (opposite, False)):
-            felt = [a for p in predicates for a in self._person_claims(subject, p, obj)]
+            felt = [a for a in (self._about(subject) if subject and predicates else [])
+                    if a.predicate in predicates and matching.object_matches(obj, a.object)
+                    and any(m.source_kind == "person" for m in a.mentions)]
             if felt:
                 answer = felt[0]
                 return self.claim_lines(answer, speaker, yes=(answer.polarity is Polarity.POSITIVE) == yes)
@@ -290,9 +302,8 @@ class Answerer:
                 return [self.say("count_known_none", kind=words[0])]
             return None
         noun = (matching.asked_noun(analysis.utterance) if t.object.asked else " ".join(words)) or ""
-        if not noun or not matching.knows_kind_of(noun):
-            return None
-        if self.people.known_name(noun) or self.brain.is_friend(noun):
+        if not noun or self.people.known_name(noun) or self.brain.is_friend(noun) \
+                or not matching.knows_kind_of(noun):
             return None
         known = self._known_of_kind(noun)
         if not known:
