@@ -150,11 +150,12 @@ class Answerer:
         utterances = [m.utterance for m in sorted(answer.mentions, key=lambda m: m.time or datetime.min, reverse=True)
                       if m.utterance]
         said = matching.object_as_said(answer.object, utterances)
-        past = matching.past_as_said(answer.predicate, utterances[:1])
+        perfect = matching.perfect_as_said(answer.predicate, utterances[:1])
+        past = not perfect and matching.past_as_said(answer.predicate, utterances[:1])
 
         def claim(negative: bool) -> str:
             return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
-                                     listener=speaker, said=said, past=past)
+                                     listener=speaker, said=said, past=past, perfect=perfect)
 
         lines = []
         for (polarity, hedged), mentions in groups.items():

@@ -78,13 +78,14 @@ class ClaimVoice:
         return "person" in entity.types or self.brain.is_friend(entity.label)
 
     def clause(self, subject: str, predicate: str, obj: str, negative: bool = False,
-               listener: str | None = None, said: str | None = None, past: bool = False) -> str:
+               listener: str | None = None, said: str | None = None, past: bool = False,
+               perfect: bool = False) -> str:
         """A claim as an English clause relative to the listener ("you") and the robot ("I"); only
         names are capitalised (a template says where it starts a sentence). ``said``: the object
         as its source said it ("a taxi"), see `matching.object_as_said`."""
         return self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
                                   kind=self.is_kind, proper=self.is_proper, said=said, past=past,
-                                  mass=self.is_mass)
+                                  mass=self.is_mass, perfect=perfect)
 
     def embedded_question(self, wh: str | None, subject: str | None, predicate: str, obj: str | None,
                           listener: str | None = None) -> str:

@@ -261,6 +261,7 @@ class Speech:
         said: str | None = None,
         past: bool = False,
         mass: Test = _never,
+        perfect: bool = False,
     ) -> str:
         """`claim` as a clause inside a sentence: only names are capitalised ("rabbits bite").
 
@@ -271,7 +272,7 @@ class Speech:
         """
         subject_text, verb, particles, object_text = self._parts(
             subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper,
-            said=said, past=past, mass=mass)
+            said=said, past=past, mass=mass, perfect=perfect)
         return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
 
     def embedded_question(
@@ -315,7 +316,7 @@ class Speech:
     def _parts(self, subject: str, predicate: str, obj: str, *, negative: bool = False,
                listener: str | None = None, robot: str = "leolani", kind: Test = _never,
                proper: Test = _never, said: str | None = None, past: bool = False,
-               mass: Test = _never) -> tuple[str, str, list[str], str]:
+               mass: Test = _never, perfect: bool = False) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
         person, is_plural = 3, False
@@ -329,7 +330,12 @@ class Speech:
         else:
             subject_text = self._noun(subject, listener, robot, proper)
         verb, *particles = predicate.split("-") if predicate else [w["be"]]
-        verb_text = self._past(verb, person, is_plural, negative) if past else self._verb(verb, person, is_plural, negative)
+        if perfect:
+            verb_text = self._perfect(verb, person, is_plural, negative)
+        elif past:
+            verb_text = self._past(verb, person, is_plural, negative)
+        else:
+            verb_text = self._verb(verb, person, is_plural, negative)
         if obj == NO_OBJECT or not obj:
             object_text = ""
         elif listener and obj.casefold() == listener.casefold():
@@ -340,8 +346,9 @@ class Speech:
             # "cats are pets", "I am a robot"; an adjective stays bare ("the shirt is lovely")
             noun = display_label(obj, False)
             object_text = morphology.plural(noun) if is_plural else morphology.with_article(noun)
-        elif said and said.split()[0] in self._indefinite and POSSESSIVE not in obj:
-            object_text = said  # "a university": an indefinite article says it is no name
+        elif said and (said.split()[0] in self._indefinite or said.split()[0].isdigit()
+                       or said.split()[0] in self._number_words) and POSSESSIVE not in obj:
+            object_text = said  # "a university", "three sisters": an article or a number says it is no name
         elif said and said.split()[0] in self._determiners and not proper(obj) and POSSESSIVE not in obj:
             object_text = said  # as the source said it: "a taxi", "the cello"
         elif said and not proper(obj) and POSSESSIVE not in obj and (not kind(obj) or said != obj.casefold()
@@ -380,6 +387,18 @@ class Speech:
     @property
     def _determiners(self) -> frozenset[str]:
         return frozenset(self.grammar.words["determiners"])
+
+    @property
+    def _number_words(self) -> frozenset[str]:
+        return frozenset(self.grammar.dialogue_words.get("calendar", {}).get("numbers", "").split())
+
+    def _perfect(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
+        """The present perfect: "have been", "has not visited"."""
+        w = self._words
+        have = w["have_third"] if person == 3 and not is_plural else w["have"]
+        forms = morphology.inflections(verb, "VBN")
+        participle = forms[0] if forms else verb
+        return f"{have} {w['negation']} {participle}" if negative else f"{have} {participle}"
 
     def _past(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
         """The verb in the past: "grew", "did not eat", "was", "were not"."""

@@ -140,6 +140,21 @@ def feeling_predicates(asked: str) -> tuple[list[str], list[str]]:
     return _table("stronger_predicates").get(asked, []), _table("opposite_predicates").get(asked, [])
 
 
+def perfect_as_said(predicate: str, utterances: list[str]) -> bool:
+    """Whether the source said the claim in the present perfect ("I have never been to Cairo")."""
+    from leolani_cli.language.tokens import tokenize
+
+    verb = predicate.partition("-")[0]
+    grammar = load_grammar()
+    for text in utterances:
+        tokens, _ = tokenize(text, grammar)
+        for i, token in enumerate(tokens):
+            if token in grammar.words["perfect"] and any(
+                    morph.verb_lemma(t) == verb and morph.is_participle(t) for t in tokens[i + 1:i + 4]):
+                return True
+    return False
+
+
 def past_as_said(predicate: str, utterances: list[str]) -> bool:
     """Whether the source said the claim's verb in the past ("I grew up in Porto")."""
     from leolani_cli.language.tokens import tokenize
@@ -203,10 +218,14 @@ def object_as_said(label: str, utterances: list[str]) -> str | None:
         return None
     for text in utterances:
         tokens, _ = tokenize(text, grammar)
+        # Names keep the capitals they were written with ("to Cairo"): the word as written.
+        written = {w.strip(".,!?;:\"'").casefold(): w.strip(".,!?;:\"'") for w in text.split()[1:]
+                   if w[:1].isupper()}
+        tokens = [written.get(t, t) for t in tokens]
         n = len(want)
         for i in range(len(tokens) - n + 1):
             span = tokens[i:i + n]
-            if [morph.singular(t) for t in span] != want:
+            if [morph.singular(t.casefold()) for t in span] != want:
                 continue
             before = tokens[i - 1] if i > 0 else ""
             if before in grammar.words["determiners"] and before not in grammar.pronouns.get("demonstrative", ()):
