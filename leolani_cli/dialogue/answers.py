@@ -230,7 +230,17 @@ class Answerer:
         template filled with a parse she is not sure of)."""
         t = analysis.triple
         g = self.speech.grammar.words
-        modal = any(w.strip("?!.,").casefold() in self.speech.grammar.modals for w in analysis.utterance.split()[:1])
+        first = analysis.utterance.split()[0].strip("?!.,").casefold() if analysis.utterance.split() else ""
+        modal = first in self.speech.grammar.modals
+        subject = self.voice.label(t.subject)
+        if modal and analysis.wh is None and subject:
+            # "Can you juggle?": I don't know whether I can juggle (the modal kept, its verb bare)
+            obj = self.voice.label(t.object) or NO_OBJECT
+            clause = self.speech.modal_clause(subject, first, t.predicate, obj, listener=speaker, robot=ROBOT,
+                                              kind=self.voice.is_kind, proper=self.voice.is_proper,
+                                              said=matching.object_as_said(obj, [analysis.utterance]))
+            return [self.say("answer_unknown",
+                             question=f"{self.speech.grammar.dialogue_words['embedded']['whether']} {clause}")]
         labels = [self.voice.label(e) for e in (t.subject, t.object) if not e.asked]
         labels = [l for l in labels if l and l != NO_OBJECT]
         named = {w.strip("?!.,'").casefold() for w in analysis.utterance.split()[1:] if w[:1].isupper()}

@@ -275,6 +275,15 @@ class Speech:
             said=said, past=past, mass=mass, perfect=perfect)
         return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
 
+    def modal_clause(self, subject: str, modal: str, predicate: str, obj: str, *, listener: str | None = None,
+                     robot: str = "leolani", kind: Test = _never, proper: Test = _never,
+                     said: str | None = None) -> str:
+        """A clause with a modal, its verb bare: "I can juggle", "Bram can sing songs"."""
+        subject_text, _, particles, object_text = self._parts(subject, predicate, obj, listener=listener, robot=robot,
+                                                              kind=kind, proper=proper, said=said)
+        verb = predicate.split("-")[0] if predicate else self._words["be"]
+        return " ".join(w for w in (subject_text, modal, verb, *particles, object_text) if w)
+
     def embedded_question(
         self,
         wh: str | None,
