@@ -253,8 +253,16 @@ class Answerer:
     def _embedded(self, analysis, speaker: str) -> str:
         """The question as a clause for "I don't know …": the asked element left out."""
         t = analysis.triple
-        return self.voice.embedded_question(analysis.wh, self.voice.label(t.subject), t.predicate,
-                                            self.voice.label(t.object), listener=speaker)
+        obj = self.voice.label(t.object)
+        subject = self.voice.label(t.subject)
+        if subject and not t.subject.asked:
+            # a name keeps the capitals the question wrote it with
+            subject = matching.object_as_said(subject, [analysis.utterance]) or subject
+            subject = subject if subject[:1].isupper() else self.voice.label(t.subject)
+        return self.voice.embedded_question(
+            analysis.wh, subject, t.predicate, obj, listener=speaker,
+            past=matching.past_as_said(t.predicate, [analysis.utterance]),
+            said=matching.object_as_said(obj, [analysis.utterance]) if obj and obj != NO_OBJECT else None)
 
     def _do_question(self, analysis) -> bool:
         """A yes/no question with "do" and no wh-word in it ("does Priya sing", not "do you know
@@ -383,7 +391,9 @@ class Answerer:
             if _robot(subject) and not self._person_claims(ROBOT, "be", None):
                 kinds = [f.object for f in self.own.about(ROBOT, "be", None)]
                 return [self.say("i_am", name=self.own.name, kind=kinds[0] if kinds else "robot")]
-            known = self.people.known_name(subject)
+            known = self.people.known_name(subject) or (display_label(subject, True) if self.brain.knows(subject)
+                                                         and not _robot(subject) and analysis.wh in self._person_wh()
+                                                         else None)
             if known and analysis.wh and not self._person_claims(known, "be", None):
                 return self._know_person(known)  # "who is Mei": whom she knows her as
         if _robot(subject) and t.predicate in matching.remembering_predicates() and obj \
@@ -702,6 +712,13 @@ class Answerer:
         name = self._person(analysis) if analysis.person else speaker
         obj = self.speech.listener if name.casefold() == speaker.casefold() else name
         times = self.brain.chat_times(name)
+        last = any(w.strip("?!.,").casefold() in matching.last_words() for w in analysis.utterance.split())
+        if last and times:
+            return [self.say("saw_last", object=obj, when=when.when_said(self.speech, times[-1], self.clock.now()))]
+        here = set(self.beliefs.session_chats.get(name.casefold(), []))
+        met_here = name.casefold() in {m.casefold() for m in self.beliefs.met}
+        if times and len(times) <= len(here) and not met_here and self.brain.is_friend(name):
+            return [self.say("met_when_unknown", object=obj)]  # a friend from before any chat she recorded
         if times:
             return [self.say("met_when", object=obj, when=when.when_said(self.speech, times[0], self.clock.now()))]
         if self.brain.is_friend(name):

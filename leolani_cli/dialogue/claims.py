@@ -88,8 +88,8 @@ class ClaimVoice:
                                   mass=self.is_mass, perfect=perfect)
 
     def embedded_question(self, wh: str | None, subject: str | None, predicate: str, obj: str | None,
-                          listener: str | None = None) -> str:
+                          listener: str | None = None, past: bool = False, said: str | None = None) -> str:
         """A question as a clause ("where you work", "who likes cats", "whether cats bite"); None
         for the asked subject or object."""
         return self.speech.embedded_question(wh, subject, predicate, obj, listener=listener, robot=ROBOT,
-                                             kind=self.is_kind, proper=self.is_proper)
+                                             kind=self.is_kind, proper=self.is_proper, past=past, said=said)

@@ -295,6 +295,8 @@ class Speech:
         robot: str = "leolani",
         kind: Test = _never,
         proper: Test = _never,
+        past: bool = False,
+        said: str | None = None,
     ) -> str:
         """A question as a clause ("I don't know {it}"): in declarative order, its wh-word first.
 
@@ -307,20 +309,42 @@ class Speech:
             predicate: the predicate in the lab's convention.
             obj: the object's label; None when the question asks for the object, `NO_OBJECT` for none.
             listener, robot, kind, proper: as for `claim`.
+            past: the question was asked in the past ("who made you": "who made me").
+            said: the object as the question said it ("a teacher").
         """
         words = self.grammar.dialogue_words
         relative = dict(listener=listener, robot=robot, kind=kind, proper=proper)
+        tense = dict(past=past, said=said)
+        if subject is not None and obj is None and self._is_attribute(predicate):
+            # "what my favourite colour is", "who your sister is": an attribute is said as a noun
+            wh = wh or words["embedded"]["asked_object"]
+            return f"{wh} {self._owner(subject, listener, robot, proper)} {predicate.replace('-', ' ')} {self._words['be_third']}"
         if subject is None:
             # The asked subject agrees as a third person singular ("who likes cats").
-            _, verb, particles, object_text = self._parts("", predicate, obj or NO_OBJECT, **relative)
+            _, verb, particles, object_text = self._parts("", predicate, obj or NO_OBJECT, **relative, **tense)
             return " ".join(w for w in (wh or words["embedded"]["asked_subject"], verb, *particles, object_text) if w)
         if obj is None:
             wh = wh or words["wh_by_predicate"].get(predicate) or words["embedded"]["asked_object"]
-            subject_text, verb, particles, _ = self._parts(subject, predicate, NO_OBJECT, **relative)
+            subject_text, verb, particles, _ = self._parts(subject, predicate, NO_OBJECT, **relative, past=past)
             dropped = set(words["dropped_particles"].get(wh, "").split())
             particles = [p for p in particles if p not in dropped]
             return " ".join(w for w in (wh, subject_text, verb, *particles) if w)
-        return f"{wh or words['embedded']['whether']} {self.clause(subject, predicate, obj, **relative)}"
+        return f"{wh or words['embedded']['whether']} {self.clause(subject, predicate, obj, **relative, **tense)}"
+
+    def _is_attribute(self, predicate: str) -> bool:
+        """A predicate that is a noun of its subject ("name", "favourite-colour", "sister")."""
+        w = self.grammar.words
+        first = predicate.split("-")[0]
+        return predicate in w["relational_nouns"] or first in w["attribute_adjectives"] \
+            or (first in w["relational_nouns"] and not morphology.can_be_verb(first))
+
+    def _owner(self, subject: str, listener: str | None, robot: str, proper: Test) -> str:
+        """The subject as an owner: "my", "your", "Bram's"."""
+        if listener and subject.casefold() == listener.casefold():
+            return self._words["listener_possessive"]
+        if subject.casefold() == robot.casefold():
+            return self._words["robot_possessive"]
+        return f"{display_label(subject, proper(subject))}{POSSESSIVE}"
 
     def _parts(self, subject: str, predicate: str, obj: str, *, negative: bool = False,
                listener: str | None = None, robot: str = "leolani", kind: Test = _never,
@@ -351,6 +375,8 @@ class Speech:
             object_text = w["listener_object"]
         elif obj.casefold() == robot.casefold():
             object_text = w["robot_object"]
+        elif said and verb == w["be"] and not particles and not is_plural and said.split()[0] in self._indefinite:
+            object_text = said  # "Omar is a teacher", as said
         elif verb == w["be"] and not particles and self._predicate_noun(obj, kind, proper):
             # "cats are pets", "I am a robot"; an adjective stays bare ("the shirt is lovely")
             noun = display_label(obj, False)

@@ -273,3 +273,8 @@ def anyone_words() -> list[str]:
 def unanswerable_wh() -> list[str]:
     """``[identity] cannot``: wh-words whose answers are not claims ("why is the sky blue")."""
     return _words("cannot")
+
+
+def last_words() -> list[str]:
+    """``[identity] last``: "when did you last see Kwame" asks for the latest time, not the first."""
+    return _words("last")
