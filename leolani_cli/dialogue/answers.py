@@ -292,7 +292,20 @@ class Answerer:
                 answer = felt[0]
                 return self.claim_lines(answer, speaker, yes=(answer.polarity is Polarity.POSITIVE) == yes)
         return self._own_lines(analysis, speaker, yes_no=True) or self._kind_answer(analysis, speaker) or \
-            self._unknown(analysis, speaker)
+            self._other_value(analysis, speaker) or self._unknown(analysis, speaker)
+
+    def _other_value(self, analysis, speaker: str) -> list[str]:
+        """ "Does Omar live in Haarlem?" when he lives in Leiden: a one-valued predicate (the
+        ontology's functional ones) with another value is a no, with that value and its source."""
+        t = analysis.triple
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        if not subject or not obj or t.object.asked:
+            return []
+        others = [a for a in self._about(subject) if self.brain.ontology.is_functional(a.predicate)
+                  and matching.predicate_matches(t.predicate, None, a.predicate, a.object, False)
+                  and a.polarity is Polarity.POSITIVE and not matching.object_matches(obj, a.object)
+                  and any(m.source_kind == "person" for m in a.mentions)]
+        return [line for a in others[:1] for line in self.claim_lines(a, speaker, yes=False)]
 
     def _known_of_kind(self, noun: str) -> list[str]:
         """The things of a kind (WordNet's) that people told her of: subjects and objects of claims."""

@@ -435,10 +435,16 @@ class Speech:
         participle = forms[0] if forms else verb
         return f"{have} {w['negation']} {participle}" if negative else f"{have} {participle}"
 
+    def _passive(self, verb: str) -> bool:
+        """A participle kept as the predicate's verb ("born"): said with "be" ("was born")."""
+        return verb != self._words["be"] and morphology.is_participle(verb) and morphology.verb_lemma(verb) != verb
+
     def _past(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
-        """The verb in the past: "grew", "did not eat", "was", "were not"."""
+        """The verb in the past: "grew", "did not eat", "was", "were not", "was born"."""
         w = self._words
         negation = f" {w['negation']}" if negative else ""
+        if self._passive(verb):
+            return f"{self._past(w['be'], person, is_plural, negative)} {verb}"
         if verb == w["be"]:
             return (w["be_past_singular"] if person in (1, 3) and not is_plural else w["be_past_plural"]) + negation
         if negative:
@@ -449,6 +455,8 @@ class Speech:
     def _verb(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
         w = self._words
         negation = f" {w['negation']}" if negative else ""
+        if self._passive(verb):
+            return f"{self._verb(w['be'], person, is_plural, negative)} {verb}"  # "is born"
         if verb == w["be"]:
             form = w["be_first"] if person == 1 else w["be_plural"] if person == 2 or is_plural else w["be_third"]
             return form + negation

@@ -102,8 +102,9 @@ def predicate_matches(asked: str | None, wh: str | None, stored: str, stored_obj
             if predicate == stored and (not kind or is_a(stored_object, kind)):
                 return True
         return False
-    if asked is None or asked == stored or stored in _table("equivalent_predicates").get(asked, []):
-        return True
+    if asked is None or asked == stored or stored in _table("equivalent_predicates").get(asked, []) \
+            or stored in _table("stronger_predicates").get(asked, []):
+        return True  # "who likes jazz" reaches "Noor loves jazz"
     verb, particle = _verb(asked)
     stored_verb, stored_particle = _verb(stored)
     if verb != stored_verb or particle:
@@ -128,7 +129,7 @@ def candidate_predicates(asked: str | None) -> list[str] | None:
             return None
         return sorted({entry.partition(":")[0] for entry in asked_relations()[asked]})
     verb, particle = _verb(asked)
-    same = _table("equivalent_predicates").get(asked, [])
+    same = _table("equivalent_predicates").get(asked, []) + _table("stronger_predicates").get(asked, [])
     if particle:
         return [asked, *same]
     return [asked, *same] + [f"{verb}-{p}" for p in load_grammar().words["prepositions"]]
