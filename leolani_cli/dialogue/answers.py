@@ -508,7 +508,7 @@ class Answerer:
             objects = self._seen_of_kind(noun)
             if not objects:
                 return [self.say("saw_nothing", kind=noun)]
-            return [self.say("saw_count", things=self.speech.count(len(objects), noun))]
+            return [self.say("saw_count", things=self._counted(len(objects), noun))]
         noun = matching.asked_noun(analysis.utterance) or noun
         people = matching.is_a(noun, "person") or matching.is_a(noun, "people")
         if extra and extra[0] in g["prepositions"] and people:
@@ -538,16 +538,20 @@ class Answerer:
                                                                          negative=True, listener=speaker))]
             objects = join_names([matching.object_as_said(a.object, [m.utterance for m in a.mentions if m.utterance])
                                   or a.object for a in found])
-            claim = self.voice.clause(subject, t.predicate, self.speech.count(len(found), noun), listener=speaker)
+            claim = self.voice.clause(subject, t.predicate, self._counted(len(found), noun), listener=speaker)
             return [self.say("count_claims", claim=claim, items=objects)]
         if _robot(subject) and people:
             return [self._count_line(self.brain.friends(), noun)]
         return None
 
+    def _counted(self, n: int, noun: str) -> str:
+        """ "two goats", "one language", "15 people": small numbers in words, the noun agreeing."""
+        return f"{when.number_word(n)} {morph.plural(noun, n)}"
+
     def _count_line(self, names: list[str], noun: str) -> str:
         if not names:
             return self.say("count_known_none", kind=noun)
-        return self.say("count_known", things=self.speech.count(len(names), noun), names=join_names(names))
+        return self.say("count_known", things=self._counted(len(names), noun), names=join_names(names))
 
     # --- knowledge questions -----------------------------------------------------------------
 
