@@ -11,7 +11,7 @@ moves data in and out.
 from __future__ import annotations
 
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from datetime import datetime
 from pathlib import Path
 
@@ -204,9 +204,11 @@ class Brain:
         """Every claim matching the pattern (None is unknown), each with every mention of it."""
         return reading.answer(self.backend, subject, predicate, obj)
 
-    def answer_any(self, predicates: list[str], subject: str | None = None, obj: str | None = None) -> list[ClaimAnswer]:
-        """Every claim with one of these predicates (and this subject and object when given)."""
-        return reading.answer_any(self.backend, subject, predicates, obj) if predicates else []
+    def answer_any(self, predicates: list[str], subject: str | None = None, obj: str | None = None,
+                   keep: Callable[[str, str, str], bool] | None = None) -> list[ClaimAnswer]:
+        """Every claim with one of these predicates (and this subject and object when given), only
+        those ``keep(subject label, predicate, object label)`` wants when given."""
+        return reading.answer_any(self.backend, subject, predicates, obj, keep) if predicates else []
 
     def told_by(self, source: str) -> list[ClaimAnswer]:
         """Everything one person told the robot (each claim with all its mentions, by anyone)."""

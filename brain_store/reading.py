@@ -9,7 +9,7 @@ Labels are looked up once for all the rows of an answer and shown by the one rul
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from datetime import datetime
 
 from pyoxigraph import Literal, NamedNode
@@ -164,15 +164,22 @@ def answer(backend: Backend, subject: str | None, predicate: str | None, obj: st
     return answers(backend, backend.select(queries.MATCHING_CLAIMS, bindings))
 
 
-def answer_any(backend: Backend, subject: str | None, predicates: list[str], obj: str | None) -> list[ClaimAnswer]:
+def answer_any(backend: Backend, subject: str | None, predicates: list[str], obj: str | None,
+               keep: Callable[[str, str, str], bool] | None = None) -> list[ClaimAnswer]:
     """Every claim with one of these predicates (and this subject, this object, when given): the
-    claims a question may reach when it says less than the statement did ("live" for "live-in")."""
+    claims a question may reach when it says less than the statement did ("live" for "live-in").
+
+    Args:
+        keep: given the subject's label, the predicate and the object's label, whether a claim is
+            wanted; the others are left before their mentions are read (a popular predicate has
+            many claims, and reading mentions is the cost of an answer).
+    """
     bindings: dict[str, object] = {"p": [grasp.predicate_iri(p) for p in predicates]}
     if subject is not None:
         bindings["s"] = grasp.entity_iri(subject)
     if obj is not None:
         bindings["o"] = grasp.entity_iri(obj)
-    return answers(backend, backend.select(queries.MATCHING_CLAIMS, bindings))
+    return answers(backend, backend.select(queries.MATCHING_CLAIMS, bindings), keep)
 
 
 def answers_about(backend: Backend, s: NamedNode, o: NamedNode | None = None) -> list[ClaimAnswer] | None:
@@ -203,12 +210,20 @@ def answers_about(backend: Backend, s: NamedNode, o: NamedNode | None = None) ->
     return by_first_mention(found)
 
 
-def answers(backend: Backend, claims: list[Row]) -> list[ClaimAnswer]:
-    """Claim rows (``?claim ?s ?p ?o``) as answers, each with every mention of the claim."""
+def answers(backend: Backend, claims: list[Row],
+            keep: Callable[[str, str, str], bool] | None = None) -> list[ClaimAnswer]:
+    """Claim rows (``?claim ?s ?p ?o``) as answers, each with every mention of the claim (only
+    those ``keep`` wants, when given: see `answer_any`)."""
     if not claims:
         return []
     heads = {r["claim"].value: r for r in claims}
     labels = labels_of(backend, (t for r in heads.values() for t in (r["s"], r["o"])))
+    if keep is not None:
+        heads = {c: r for c, r in heads.items()
+                 if keep(label_text(r["s"], labels.get(r["s"].value)), local_name(r["p"].value),
+                         label_text(r["o"], labels.get(r["o"].value)))}
+        if not heads:
+            return []
     found = mentions(backend, [r["claim"] for r in heads.values()], labels)
     return by_first_mention([
         ClaimAnswer(

@@ -109,7 +109,10 @@ class Answerer:
             elif candidates is None:
                 pool = []
             else:
-                pool = self.brain.answer_any(candidates)
+                wanted = obj
+                pool = self.brain.answer_any(
+                    candidates, keep=lambda _s, p, o: (wanted is None or matching.object_matches(wanted, o))
+                    and matching.predicate_matches(predicate, wh, p, o, object_asked))
             if predicate in matching.asked_relations():
                 obj = None  # "what do I do for a living": the object is part of the relation's words
             pool = [a for a in pool if obj is None or matching.object_matches(obj, a.object)]

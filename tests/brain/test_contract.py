@@ -264,3 +264,25 @@ def test_chats_are_counted_per_partner(brain):
     brain.start_chat("Lenka", at(20))
     assert brain.chats_per_partner() == {"Lenka": 2, "Bram": 1}
     assert (brain.chat_count("lenka"), brain.chat_count("Bram"), brain.chat_count("Selene")) == (2, 1, 0)
+
+
+def test_answer_any_reaches_several_predicates_and_keeps_only_the_wanted_claims(brain):
+    say(brain, "Lenka", "Priya", "live-in", "Pune", turn=1)
+    say(brain, "Lenka", "Kofi", "work-in", "Kumasi", turn=2)
+    say(brain, "Lenka", "Kofi", "like", "tea", turn=3)
+    found = brain.answer_any(["live-in", "work-in", "work-at"])
+    assert {(a.subject, a.predicate, a.object) for a in found} == {("Priya", "live-in", "Pune"),
+                                                                   ("Kofi", "work-in", "Kumasi")}
+    kept = brain.answer_any(["live-in", "work-in"], keep=lambda s, p, o: o == "Kumasi")
+    assert [(a.subject, a.object) for a in kept] == [("Kofi", "Kumasi")]
+    assert kept[0].mentions[0].source == "Lenka"
+    assert brain.answer_any([]) == []
+
+
+def test_chat_times_are_when_each_chat_with_a_person_began(brain):
+    brain.add_friend("Femke")
+    brain.start_chat("Femke", at(30))
+    brain.start_chat("Bram", at(10))
+    brain.start_chat("Femke", at(20))
+    assert brain.chat_times("femke") == [at(20), at(30)]
+    assert brain.chat_times("Nobody") == []
