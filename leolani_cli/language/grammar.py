@@ -129,10 +129,10 @@ class Grammar:
 
 
 def _line_of(text: str, needle: str) -> int | None:
-    for number, line in enumerate(text.splitlines(), start=1):
-        if needle in line:
-            return number
-    return None
+    # A find and a count of newlines, not a split per call: every rule and template asks (the
+    # load grows with the grammar, and a split of the whole file each time made it quadratic).
+    at = text.find(needle)
+    return None if at < 0 else text.count("\n", 0, at) + 1
 
 
 def _read(path: Path) -> tuple[dict, str]:
