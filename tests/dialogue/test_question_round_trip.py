@@ -95,6 +95,8 @@ def round_trip_rate(samples: int, seed: int, tmp: Path) -> tuple[float, list[str
         lines += [f"@friend {teller}", f"[{teller} arrives]"]
         for _ in range(min(BATCH, samples - start)):
             subject, predicate, obj, place = _sample(rng, vocabulary)
+            while subject == teller:  # the teller's own claims are "you", not a third person
+                subject, predicate, obj, place = _sample(rng, vocabulary)
             lines.append(f"@friend {subject}")
             statement = speech.claim(subject, predicate, obj, kind=lambda label: label == obj and not place,
                                      proper=lambda label: label in (subject, obj) and (label == subject or place))
