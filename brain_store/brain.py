@@ -11,7 +11,7 @@ moves data in and out.
 from __future__ import annotations
 
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from datetime import datetime
 from pathlib import Path
 
@@ -125,6 +125,11 @@ class Brain:
         """How many chats the robot had with each person, by the person's name."""
         return people.chats_per_partner(self.backend)
 
+    def chat_times(self, name: str) -> list[datetime]:
+        """When each chat with this person began, oldest first."""
+        rows = self.backend.select(queries.CHAT_TIMES_WITH, {"f": grasp.friend_iri(name)})
+        return sorted(t for t in (reading.time_of(r["t"]) for r in rows) if t is not None)
+
     def chat_count(self, name: str) -> int:
         """How many chats the robot had with this person."""
         return people.chat_count(self.backend, name)
@@ -198,6 +203,12 @@ class Brain:
     def answer(self, subject: str | None = None, predicate: str | None = None, obj: str | None = None) -> list[ClaimAnswer]:
         """Every claim matching the pattern (None is unknown), each with every mention of it."""
         return reading.answer(self.backend, subject, predicate, obj)
+
+    def answer_any(self, predicates: list[str], subject: str | None = None, obj: str | None = None,
+                   keep: Callable[[str, str, str], bool] | None = None) -> list[ClaimAnswer]:
+        """Every claim with one of these predicates (and this subject and object when given), only
+        those ``keep(subject label, predicate, object label)`` wants when given."""
+        return reading.answer_any(self.backend, subject, predicates, obj, keep) if predicates else []
 
     def told_by(self, source: str) -> list[ClaimAnswer]:
         """Everything one person told the robot (each claim with all its mentions, by anyone)."""

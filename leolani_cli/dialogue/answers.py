@@ -6,13 +6,24 @@ from datetime import datetime
 
 from brain_store.model import Certainty, Polarity
 
+from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
+from leolani_cli.dialogue import when
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
-from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, display_label, join_names, with_article
+from leolani_cli.dialogue.clock import Clock, WallClock
+from leolani_cli.dialogue.identity import load_self
+from leolani_cli.language.tokens import POSSESSIVE
+from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, display_label, join_names, make_context, understand, with_article
 from leolani_cli.dialogue.mentions import latest_by_source
 from leolani_cli.language.analysis import ASKED
+from leolani_cli.language import morphology as morph
 from leolani_cli.language.grammar import check_topics
 
+
+
+def _robot(label: str | None) -> bool:
+    """Whether a label is hers (the grammar's "you" for the robot; a name keeps its capital)."""
+    return (label or "").casefold() == ROBOT
 
 
 def _newest(answer) -> datetime:
@@ -28,18 +39,25 @@ class Answerer:
         beliefs: the dialogue's beliefs (what was mentioned; the claims behind the last answer).
     """
 
-    def __init__(self, brain, voice: ClaimVoice, beliefs: Beliefs) -> None:
+    def __init__(self, brain, voice: ClaimVoice, beliefs: Beliefs, clock: Clock | None = None) -> None:
         self.brain = brain
         self.voice = voice
         self.speech = voice.speech
         self.people = voice.people
         self.beliefs = beliefs
+        self.own = load_self(ROBOT)
+        self.clock = clock or WallClock()
+        self.previous_answer: list = []
+        self._about_cache: dict[str, list] = {}
         # The knowledge questions the grammar can ask (its topics), each with its answer.
         self.topics = {
             "person": self._topic_person, "trust": self._topic_trust, "count-people": self._topic_count_people,
             "count-from": self._topic_count_from, "friends": self._topic_friends, "about": self._topic_about,
             "told-me": self._topic_told_me, "count-things": self._topic_count_things,
             "talked-to": self._topic_talked_to, "likes": self._topic_likes,
+            "thanks": self._topic_thanks, "time": self._topic_time, "date": self._topic_date,
+            "who-told": self._topic_who_told, "when-told": self._topic_when_told,
+            "why-believe": self._topic_why_believe, "when-met": self._topic_when_met,
             "last-claim": self._topic_last_claim,
         }
         check_topics(self.topics, self.speech.grammar)  # a topic the grammar asks with no answer here
@@ -49,6 +67,8 @@ class Answerer:
 
     def reply(self, analysis, speaker: str) -> list[str]:
         """The lines answering a question; empty when it cannot be answered at all."""
+        self.previous_answer = self.beliefs.last_answer  # what "that" refers to in "who told you that"
+        self._about_cache: dict[str, list] = {}  # a subject's claims, read once a reply
         self.beliefs.last_answer = []
         act = analysis.act.value
         if act == "knowledge-question" and analysis.topic in self.topics:
@@ -59,64 +79,135 @@ class Answerer:
         if triple is None:
             return []
         s, p, o = triple.subject, triple.predicate, triple.object
+        identity = self._identity(analysis, speaker) or self._count(analysis, speaker) \
+            or self._knows_kind(analysis, speaker)
+        if identity:
+            return identity
         if not s.asked and s.label == ROBOT and p == "see":
             return self._seen(analysis, o)
         if not s.asked and s.label == ROBOT and p == "know" and not o.asked:
             return self._know_person(self.voice.entity(o).label)
+        if o.asked and analysis.act.value == "verb-question" and not s.asked and self._do_question(analysis):
+            return self._yes_no(analysis, speaker)  # "does priya sing": anything she sings
         if s.asked or o.asked:
             return self._wh(analysis, speaker)
         return self._yes_no(analysis, speaker)
 
     # --- claims ------------------------------------------------------------------------------
 
-    def _person_claims(self, subject, predicate, obj):
-        found = []
-        for answer in self.brain.answer(subject, predicate, obj):
-            if answer.object == NO_OBJECT and obj is not None:
-                continue
-            if latest_by_source(answer.mentions):  # someone holds it (not taken back)
-                found.append(answer)
+    def _person_claims(self, subject, predicate, obj, wh: str | None = None, object_asked: bool = False,
+                       kind: str | None = None):
+        """The claims people made that answer a question (newest first).
+
+        The exact pattern first; when it finds nothing, the claims the question reaches by the
+        grammar's rules (`matching`): a predicate without its particle, an object said in fewer
+        words, a relation such as job.
+        """
+        found = [a for a in self.brain.answer(subject, predicate, obj)
+                 if not (a.object == NO_OBJECT and obj is not None)] \
+            if predicate not in matching.asked_relations() else []
+        if not found and (subject is not None or obj is not None or predicate is not None):
+            candidates = matching.candidate_predicates(predicate)
+            if subject is not None:
+                pool = self._about(subject)
+            elif candidates is None:
+                pool = []
+            else:
+                wanted = obj
+                pool = self.brain.answer_any(
+                    candidates, keep=lambda _s, p, o: (wanted is None or matching.object_matches(wanted, o))
+                    and matching.predicate_matches(predicate, wh, p, o, object_asked))
+            if predicate in matching.asked_relations():
+                obj = None  # "what do I do for a living": the object is part of the relation's words
+            pool = [a for a in pool if obj is None or matching.object_matches(obj, a.object)]
+            found = [a for a in pool if matching.predicate_matches(predicate, wh, a.predicate, a.object, object_asked)]
+            if not found and matching.ANY in matching.asked_relations().get(predicate or "", []):
+                found = pool
+        if kind and predicate not in matching.asked_relations():
+            # The kind narrows the asked element ("which animal does Sven have", "which people are
+            # from Jordan"); when nothing known is of that kind, what is known is the answer.
+            side = (lambda a: a.subject) if subject is None and obj is not None else (lambda a: a.object)
+            narrowed = [a for a in found if not matching.knows_kind_of(side(a)) or matching.is_a(side(a), kind)]
+            found = narrowed or found
+        found = [a for a in found if latest_by_source(a.mentions)]  # a person holds it (not taken back)
         found.sort(key=_newest, reverse=True)
         self.beliefs.last_answer = found
         if found:
             self.beliefs.last_claim = (found[0].subject, found[0].predicate, found[0].object)
         return found
 
+    def _about(self, subject: str) -> list:
+        """Everything said about a subject, read from the brain once per reply (the rules of
+        `matching` then choose among them, for each predicate a question may reach)."""
+        key = subject.casefold()
+        if key not in self._about_cache:
+            self._about_cache[key] = self.brain.answer(subject, None, None)
+        return self._about_cache[key]
+
     def claim_lines(self, answer, speaker: str, yes: bool | None = None) -> list[str]:
-        """One claim with its sources: a fact when several agree, else who said it.
+        """One claim with all its sources: who said it, together when they agree; a hedged claim
+        reported hedged ("Tunde thinks that Amara works at a bank, but he is not sure").
 
         Args:
             yes: answer a yes/no question first ("Yes, …" when True, "No, …" when False).
         """
         latest = latest_by_source(answer.mentions)
-        by_polarity: dict[Polarity, list[str]] = {}
-        for m in latest.values():
-            by_polarity.setdefault(m.perspective.polarity, []).append(m.source)
+        groups: dict[tuple[Polarity, bool], list] = {}
+        for m in sorted(latest.values(), key=lambda m: m.time or datetime.min):
+            hedged = m.perspective.certainty is not Certainty.CERTAIN
+            groups.setdefault((m.perspective.polarity, hedged), []).append(m)
+        utterances = [m.utterance for m in sorted(answer.mentions, key=lambda m: m.time or datetime.min, reverse=True)
+                      if m.utterance]
+        said = matching.object_as_said(answer.object, utterances)
+        perfect = matching.perfect_as_said(answer.predicate, utterances[:1])
+        past = not perfect and matching.past_as_said(answer.predicate, utterances[:1])
 
         def claim(negative: bool) -> str:
             return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
-                                     listener=speaker)
+                                     listener=speaker, said=said, past=past, perfect=perfect)
 
-        if len(by_polarity) > 1:
-            lines = []
-            for m in sorted(latest.values(), key=lambda m: m.time or datetime.min):
-                neg = m.perspective.polarity is Polarity.NEGATIVE
-                lines.append(self.say("value_says", claim=claim(neg), source=self._who(m.source, speaker, answer.subject)))
-            return lines
-        polarity, sources = next(iter(by_polarity.items()))
-        text = claim(polarity is Polarity.NEGATIVE)
-        certainties = {latest[s.casefold()].perspective.certainty for s in sources}
-        if Certainty.CERTAIN not in certainties:  # nobody was sure: the answer keeps the hedge
-            text = self.say("hedge_probable" if Certainty.PROBABLE in certainties else "hedge_possible", claim=text)
-        if yes is not None:
-            text = self.speech.yes_no(yes, text)
-        if len(sources) > 1:
-            return [self.say("answer_fact", claim=text)]
-        reporter = latest[sources[0].casefold()].reporter
-        if reporter and reporter.casefold() != sources[0].casefold():  # hearsay: the source, then the reporter
-            return [self.say("answer_reported", claim=text, source=self._who(sources[0], speaker, answer.subject),
-                             reporter=self._who(reporter, speaker))]
-        return [self.say("answer_said", claim=text, source=self._who(sources[0], speaker, answer.subject))]
+        lines = []
+        for (polarity, hedged), mentions in groups.items():
+            # The listener is "you" among several sources and in a doubt of their own ("you think
+            # that …"); alone, as before ("Bram likes cats, Selene said" to Selene).
+            mine = len(mentions) > 1 or hedged
+            sources = [self._who(m.source, speaker, speaker if mine else answer.subject) for m in mentions]
+            text = claim(polarity is Polarity.NEGATIVE)
+            if hedged:
+                lines.append(self._hedged(text, sources, speaker))
+                continue
+            if len(groups) > 1:
+                lines.append(self.say("value_says", claim=text, source=join_names(sources)))
+                continue
+            if yes is not None:
+                text = self.speech.yes_no(yes, text)
+            # Several who agree, the one it is about among them, or all of them heard here in this
+            # session: a fact, known first-hand; else every source is named ("…, Ama and Sven said").
+            here = {c for chats in self.beliefs.session_chats.values() for c in chats}
+            if len(mentions) > 1 and (any(m.source.casefold() == answer.subject.casefold() for m in mentions)
+                                      or all(m.chat in here for m in mentions)):
+                lines.append(self.say("answer_fact", claim=text))
+            elif len(mentions) == 1 and mentions[0].reporter \
+                    and mentions[0].reporter.casefold() != mentions[0].source.casefold():
+                # hearsay: the source, then who reported it ("…, Carla said, Lenka told me")
+                lines.append(self.say("answer_reported", claim=text, source=sources[0],
+                                      reporter=self._who(mentions[0].reporter, speaker)))
+            else:
+                lines.append(self.say("answer_said", claim=text, source=join_names(sources)))
+        return lines
+
+    def _hedged(self, claim: str, sources: list[str], speaker: str) -> str:
+        """ "Tunde thinks that …, but he is not sure", "you think that …, but you are not sure"."""
+        w = self.speech.grammar.dialogue_words["speech"]
+        listener = self.speech.listener
+        if len(sources) > 1 or sources[0] == listener:
+            pronoun = listener if sources == [listener] else w["plural_subject"]
+            think, be = w["think"], w["be_plural"]
+        else:
+            pronoun = self._pronouns(sources[0])[0]
+            think, be = morph.third_person(w["think"]), w["be_third"]
+        return self.say("answer_hedged", source=join_names(sources), think=think, claim=claim,
+                        pronoun=pronoun, be=be)
 
     def _all_claim_lines(self, answers, speaker: str) -> list[str]:
         return [line for answer in answers for line in self.claim_lines(answer, speaker)]
@@ -128,15 +219,20 @@ class Answerer:
 
     def _wh(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
-        predicate = None if t.predicate in ("do", "") else t.predicate
+        predicate = None if t.predicate == "" or (t.predicate == "do" and "do" not in matching.asked_relations()) \
+            else t.predicate
         subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
-        found = self._person_claims(subject, predicate, obj) or self._with_particle(analysis, subject, predicate, obj)
+        found = self._person_claims(subject, predicate, obj, wh=analysis.wh, object_asked=t.object.asked,
+                                    kind=matching.asked_noun(analysis.utterance))
         if not found and predicate == "be" and subject and obj is None:
             relations = self._relations_of(subject, speaker)  # "Who is Takumi?": Kenji's brother
             if relations:
                 return relations
         if not found:
-            return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
+            return self._own_lines(analysis, speaker, yes_no=False) or self._unknown(analysis, speaker)
+        if analysis.wh == "whose" and t.predicate == "own":
+            return [self._whose_line(a, speaker) for a in found if a.polarity is Polarity.POSITIVE] \
+                or self._all_claim_lines(found, speaker)
         return self._all_claim_lines(found, speaker)
 
     def _relations_of(self, person: str, speaker: str) -> list[str]:
@@ -144,7 +240,7 @@ class Answerer:
         sub-properties) that have them as their object."""
         ontology = self.brain.ontology
         lines = []
-        for answer in self._person_claims(None, None, person):
+        for answer in self.brain.answer(None, None, person):
             info = ontology.predicate(answer.predicate)
             if info is None or info.parent is None:
                 continue
@@ -167,13 +263,13 @@ class Answerer:
         return self.claim_lines(found[0], speaker, yes=found[0].polarity is Polarity.POSITIVE)
 
     def _who_said(self, analysis, speaker: str) -> list[str]:
-        """ "Who told you that (P)?": who holds P, or the last claim talked about (issue 10)."""
+        """ "Who told you that (P)?": who holds P, or the last claim talked about."""
         t = analysis.triple
         if t is not None:
             found = self._person_claims(self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
         else:
             last = self.beliefs.last_statement
-            found = list(self.beliefs.last_answer[:1]) or (
+            found = list(self.previous_answer[:1]) or (
                 self._person_claims(last[0].triple.subject.label, last[0].triple.predicate, last[0].triple.object.label)
                 if last else [])
         sources: list[str] = []
@@ -183,60 +279,341 @@ class Answerer:
             return [self.say("who_said_nobody")]
         return [self.say("who_said", sources=join_names(sources))]
 
-    def _by_sentiment(self, analysis, subject, predicate, obj) -> tuple[list, bool]:
-        """ "Does Femi like pineapple?" when Femi hates it: another verb of liking on the same pair
-        answers, yes when its sentiment has the same sign."""
-        sentiment = self.speech.grammar.sentiment
-        if predicate not in sentiment or subject is None or obj is None:
-            return [], False
-        found = [a for a in self._person_claims(subject, None, obj) if a.predicate in sentiment]
-        if not found:
-            return [], False
-        return found, (sentiment[found[0].predicate] > 0) == (sentiment[predicate] > 0)
+    def _whose_line(self, answer, speaker: str) -> str:
+        """ "It is your bike, you said.", "It is Aiko's bike, Aiko said."."""
+        latest = latest_by_source(answer.mentions)
+        sources = join_names([self._who(m.source, speaker, answer.subject) for m in latest.values()])
+        return self.say("whose", owner=self._owner(answer.subject, speaker), thing=display_label(answer.object, False),
+                        source=sources)
 
-    def _with_particle(self, analysis, subject, predicate, obj) -> list:
-        """ "Where does Kojo live?" asks for the place of live-in, work-at...: the claims whose
-        predicate is the verb with a preposition (the question's verb has none)."""
-        if predicate is None or "-" in predicate or analysis.wh not in self.speech.grammar.words["wh_place"]:
-            return []
-        found = [a for a in self._person_claims(subject, None, obj) if a.predicate.startswith(predicate + "-")]
-        self.beliefs.last_answer = found
-        return found
+    def _unknown(self, analysis, speaker: str) -> list[str]:
+        """Nothing to answer with: "I don't know where Priya lives" when the question is about
+        what she knows of, else an honest "I cannot answer 'why is the sky blue' yet" (never a
+        template filled with a parse she is not sure of)."""
+        t = analysis.triple
+        g = self.speech.grammar.words
+        first = analysis.utterance.split()[0].strip("?!.,").casefold() if analysis.utterance.split() else ""
+        modal = first in self.speech.grammar.modals
+        subject = self.voice.label(t.subject)
+        if modal and analysis.wh is None and subject:
+            # "Can you juggle?": I don't know whether I can juggle (the modal kept, its verb bare)
+            obj = self.voice.label(t.object) or NO_OBJECT
+            clause = self.speech.modal_clause(subject, first, t.predicate, obj, listener=speaker, robot=ROBOT,
+                                              kind=self.voice.is_kind, proper=self.voice.is_proper,
+                                              said=matching.object_as_said(obj, [analysis.utterance]))
+            return [self.say("answer_unknown",
+                             question=f"{self.speech.grammar.dialogue_words['embedded']['whether']} {clause}")]
+        labels = [self.voice.label(e) for e in (t.subject, t.object) if not e.asked]
+        labels = [l for l in labels if l and l != NO_OBJECT]
+        named = {w.strip("?!.,'").casefold() for w in analysis.utterance.split()[1:] if w[:1].isupper()}
+        about_known = all(_robot(l) or self.people.known_name(l) or self.brain.is_friend(l) or self.brain.knows(l)
+                          or l.casefold() == speaker.casefold() or l.split()[0].casefold() in named for l in labels[:1])
+        if modal or analysis.wh in g["manner_wh"] or analysis.wh in matching.unanswerable_wh() or not about_known:
+            return [self.say("cannot_answer", question=analysis.utterance.strip().rstrip("?!.").strip())]
+        return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
 
     def _embedded(self, analysis, speaker: str) -> str:
         """The question as a clause for "I don't know …": the asked element left out."""
         t = analysis.triple
-        return self.voice.embedded_question(analysis.wh, self.voice.label(t.subject), t.predicate,
-                                            self.voice.label(t.object), listener=speaker)
+        obj = self.voice.label(t.object)
+        subject = self.voice.label(t.subject)
+        if subject and not t.subject.asked:
+            # a name keeps the capitals the question wrote it with
+            subject = matching.object_as_said(subject, [analysis.utterance]) or subject
+            subject = subject if subject[:1].isupper() else self.voice.label(t.subject)
+        return self.voice.embedded_question(
+            analysis.wh, subject, t.predicate, obj, listener=speaker,
+            past=matching.past_as_said(t.predicate, [analysis.utterance]),
+            said=matching.object_as_said(obj, [analysis.utterance]) if obj and obj != NO_OBJECT else None)
+
+    def _do_question(self, analysis) -> bool:
+        """A yes/no question with "do" and no wh-word in it ("does Priya sing", not "do you know
+        where I am from")."""
+        words = [w.strip("?!.,").casefold() for w in analysis.utterance.split()]
+        g = self.speech.grammar.words
+        return bool(words) and words[0] in g["do_support"] and not any(w in g["wh_words"] for w in words)
 
     def _yes_no(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
-        found = self._person_claims(self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
-        same = True
-        if not found:
-            found, same = self._by_sentiment(analysis, self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
-        if not found:
-            return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
-        answer = found[0]
-        return self.claim_lines(answer, speaker, yes=(answer.polarity is Polarity.POSITIVE) == same)
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        found = self._person_claims(subject, t.predicate, obj)
+        if not found and t.predicate == "be" and subject and POSSESSIVE in subject and obj:
+            # "is your best friend Selene", "is Priya Ravi's sister": the owner's attribute, as
+            # "Priya is Ravi's sister" stored it (ravi sister priya)
+            owner, _, attribute = subject.rpartition(POSSESSIVE)
+            found = self._person_claims(owner.strip(), attribute.strip().replace(" ", "-"), obj)
+        if found:
+            answer = found[0]
+            return self.claim_lines(answer, speaker, yes=answer.polarity is Polarity.POSITIVE)
+        stronger, opposite = matching.feeling_predicates(t.predicate)
+        for predicates, yes in ((stronger, True), (opposite, False)):
+            felt = [a for a in (self._about(subject) if subject and predicates else [])
+                    if a.predicate in predicates and matching.object_matches(obj, a.object)
+                    and any(m.source_kind == "person" for m in a.mentions)]
+            if felt:
+                answer = felt[0]
+                return self.claim_lines(answer, speaker, yes=(answer.polarity is Polarity.POSITIVE) == yes)
+        return self._own_lines(analysis, speaker, yes_no=True) or self._kind_answer(analysis, speaker) or \
+            self._other_value(analysis, speaker) or self._unknown(analysis, speaker)
+
+    def _other_value(self, analysis, speaker: str) -> list[str]:
+        """ "Does Omar live in Haarlem?" when he lives in Leiden: a one-valued predicate (the
+        ontology's functional ones) with another value is a no, with that value and its source."""
+        t = analysis.triple
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        if not subject or not obj or t.object.asked:
+            return []
+        others = [a for a in self._about(subject) if self.brain.ontology.is_functional(a.predicate)
+                  and matching.predicate_matches(t.predicate, None, a.predicate, a.object, False)
+                  and a.polarity is Polarity.POSITIVE and not matching.object_matches(obj, a.object)
+                  and any(m.source_kind == "person" for m in a.mentions)]
+        return [line for a in others[:1] for line in self.claim_lines(a, speaker, yes=False)]
+
+    def _known_of_kind(self, noun: str) -> list[str]:
+        """The things of a kind (WordNet's) that people told her of: subjects and objects of claims."""
+        labels: dict[str, str] = {}
+        for answer in self.brain.answer(None, None, None):
+            if not any(m.source_kind == "person" for m in answer.mentions):
+                continue
+            for label in (answer.subject, answer.object):
+                if label and label != NO_OBJECT and matching.knows_kind_of(label) and matching.is_a(label, noun):
+                    labels.setdefault(label.casefold(), label)
+        return sorted(labels.values(), key=str.casefold)
+
+    def _knows_kind(self, analysis, speaker: str) -> list[str] | None:
+        """ "Do you know any cities?", "Which animals do you know about?", "Do you know anyone
+        from Togo?": what she heard of, of that kind or from that place."""
+        t = analysis.triple
+        if not _robot(self.voice.label(t.subject)) or t.predicate.partition("-")[0] not in matching.knowing_predicates():
+            return None
+        words = matching.content_words(self.voice.label(t.object)) if not t.object.asked else []
+        g = self.speech.grammar.words
+        if words and words[0] in matching.anyone_words():
+            if len(words) > 2 and words[1] in g["prepositions"]:
+                names = self.brain.subjects_with(f"be-{words[1]}", " ".join(words[2:]))
+                if names:
+                    return [self.say("know_people", names=join_names(names))]
+                return [self.say("count_known_none", kind=words[0])]
+            return None
+        noun = (matching.asked_noun(analysis.utterance) if t.object.asked else " ".join(words)) or ""
+        if not noun or self.people.known_name(noun) or self.brain.is_friend(noun) \
+                or not matching.knows_kind_of(noun):
+            return None
+        known = self._known_of_kind(noun)
+        if not known:
+            return [self.say("count_known_none", kind=noun)]
+        return [self.say("know_things", things=join_names([self._label_text(k) for k in known]))]
+
+    def _label_text(self, label: str) -> str:
+        return display_label(label, self.voice.is_proper(label))
+
+    def _kind_answer(self, analysis, speaker: str) -> list[str]:
+        """ "Is a wombat an animal?", "Is Lisbon a country?": what WordNet says kinds are."""
+        t = analysis.triple
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        if t.predicate != "be" or not subject or not obj or not matching.knows_kind_of(subject) \
+                or not matching.knows_kind_of(obj) or self.people.known_name(subject) or self.brain.is_friend(subject):
+            return []
+        yes = matching.is_a(subject, obj)
+        said = matching.object_as_said(obj, [analysis.utterance])
+        clause = self.voice.clause(subject, "be", obj.casefold(), negative=not yes, listener=speaker, said=said)
+        return [self.say("kind_yes" if yes else "kind_no", claim=clause)]
+
+    # --- who she is and who is speaking ----------------------------------------------------------
+
+    def _owner(self, label: str, speaker: str) -> str:
+        """Whose name it is, as the listener hears it: "your", "my", "Mei's"."""
+        w = self.speech.grammar.dialogue_words["speech"]
+        if label.casefold() == speaker.casefold():
+            return w["listener_possessive"]
+        if label.casefold() == ROBOT:
+            return w["robot_possessive"]
+        return f"{self.people.known_name(label) or display_label(label, True)}{POSSESSIVE}"
+
+    def _name_of(self, label: str, speaker: str) -> str | None:
+        """The name of the one a label stands for: hers, the speaker's, a person she knows."""
+        if label.casefold() == ROBOT:
+            return self.own.name
+        if label.casefold() == speaker.casefold():
+            return speaker
+        return self.people.known_name(label) or (label if self.brain.is_friend(label) else None)
+
+    def _identity(self, analysis, speaker: str) -> list[str] | None:
+        """Names and who someone is: "What is my name?", "Is your name Leolani?", "Are you called
+        Sophia?", "Do you know my name?", "Who am I?", "Who are you?", "Do you remember me?"."""
+        t = analysis.triple
+        names = matching.name_predicates()
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        owner, asked_name = None, None
+        if t.predicate in names and subject:
+            owner, asked_name = subject, obj  # "what is my name", "are you called sophia"
+        elif t.predicate == "be" and subject and subject.casefold().endswith(f"{POSSESSIVE} {names[0]}"):
+            owner, asked_name = subject.rsplit(POSSESSIVE, 1)[0], obj  # "is my name priya"
+        elif _robot(subject) and t.predicate in matching.knowing_predicates() and obj \
+                and obj.casefold().endswith(f"{POSSESSIVE} {names[0]}"):
+            owner = obj.rsplit(POSSESSIVE, 1)[0]  # "do you know my name"
+        if owner is not None:
+            name = self._name_of(owner, speaker)
+            if name is None:
+                return None
+            line = self.say("name_is", owner=self._owner(owner, speaker), name=name)
+            if asked_name is None:
+                return [line]
+            return [self.speech.yes_no(asked_name.casefold() == name.casefold(), line[:1].lower() + line[1:])]
+        if t.predicate == "be" and t.object.asked and subject and analysis.wh in (None, *self._person_wh()):
+            if subject.casefold() == speaker.casefold():
+                return [self.say("you_are", name=speaker)]  # "who am I", "do you know who I am"
+            if _robot(subject) and not self._person_claims(ROBOT, "be", None):
+                kinds = [f.object for f in self.own.about(ROBOT, "be", None)]
+                return [self.say("i_am", name=self.own.name, kind=kinds[0] if kinds else "robot")]
+            known = self.people.known_name(subject) or (display_label(subject, True) if self.brain.knows(subject)
+                                                         and not _robot(subject) and analysis.wh in self._person_wh()
+                                                         else None)
+            if known and analysis.wh and not self._person_claims(known, "be", None):
+                return self._know_person(known)  # "who is Mei": whom she knows her as
+        if _robot(subject) and t.predicate in matching.remembering_predicates() and obj \
+                and obj.casefold() == speaker.casefold():
+            if self.brain.chat_count(speaker) > 1 or self.brain.is_friend(speaker):
+                line = self.say("you_are", name=speaker)
+                return [self.speech.yes_no(True, line[:1].lower() + line[1:])]
+            return [self.say("not_met", name=speaker)]
+        return None
+
+    def _person_wh(self) -> list[str]:
+        return list(self.speech.grammar.words.get("wh_person", []))
+
+    def _own_lines(self, analysis, speaker: str, yes_no: bool) -> list[str]:
+        """Her own facts (self.toml) answering a question about her, when the brain has none."""
+        t = analysis.triple
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        if not (_robot(subject) or _robot(obj)):
+            return []
+        found = [f for f in self.own.about(subject, None, None)
+                 if (obj is None or matching.object_matches(obj, f.object))
+                 and matching.predicate_matches(t.predicate, analysis.wh, f.predicate, f.object, t.object.asked)]
+        lines = [self.voice.clause(f.subject, f.predicate, f.object, negative=f.negative, listener=speaker,
+                                   said=matching.object_as_said(f.object, [f.text]))
+                 for f in found]
+        if yes_no:
+            if lines:
+                return [self.speech.yes_no(not found[0].negative, lines[0]) + "."]
+            kinds = self.own.about(subject, t.predicate, None) if t.predicate == "be" and _robot(subject) else []
+            if kinds:
+                denied = self.voice.clause(subject, "be", (obj or "").casefold(), negative=True, listener=speaker,
+                                           said=matching.object_as_said(obj or "", [analysis.utterance]))
+                what = self.voice.clause(kinds[0].subject, "be", kinds[0].object, listener=speaker,
+                                         said=matching.object_as_said(kinds[0].object, [kinds[0].text]))
+                return [self.speech.yes_no(False, f"{denied}, {what}") + "."]
+            return []
+        return [self.say("answer_fact", claim=line) for line in lines]
 
     # --- perception --------------------------------------------------------------------------
+
+    def _seen_of_kind(self, noun: str | None) -> list:
+        """The objects she saw that are ``noun``s: by label, or by WordNet's kinds (a heron is a
+        bird), newest first; every object she saw for None."""
+        objects = self.brain.seen()
+        if noun:
+            want = matching.content_words(noun)
+            objects = [o for o in objects if matching.content_words(o.label) == want or matching.is_a(o.label, noun)]
+        objects.sort(key=lambda o: o.last_seen or datetime.min, reverse=True)
+        return objects
+
+    def _things(self, objects) -> str:
+        """Objects as a list, each label once with how many there were: "two goats and a hen"."""
+        counts: dict[str, int] = {}
+        for o in objects:
+            key = o.label.casefold()
+            counts[key] = counts.get(key, 0) + 1
+        labels: list[str] = []
+        for o in objects:
+            if o.label.casefold() in {l.casefold() for l in labels}:
+                continue
+            labels.append(o.label)
+        return join_names([with_article(l) if counts[l.casefold()] == 1
+                           else f"{when.number_word(counts[l.casefold()])} {morph.plural(display_label(l, False))}"
+                           for l in labels])
 
     def _seen(self, analysis, obj) -> list[str]:
         if not obj.asked:
             label = obj.label
-            found = self.brain.seen(label)
+            found = self._seen_of_kind(label)
+            if analysis.wh in self.speech.grammar.words["wh_place"] and found and found[0].last_seen:
+                return [self.say("last_saw", label=label,
+                                 when=when.when_said(self.speech, found[0].last_seen, self.clock.now()))]
+            if found and any(matching.content_words(o.label) != matching.content_words(label) for o in found):
+                return [self.say("have_seen_things", things=self._things(found))]  # "any fruit": a banana
             return [self.say("have_seen" if found else "never_seen", label=label)]
-        kind = asked_kind(analysis.utterance, self.brain.ontology)
-        objects = self.brain.seen(kind) if kind else self.brain.seen()
-        objects.sort(key=lambda o: o.last_seen or datetime.min, reverse=True)
-        labels: list[str] = []
-        for o in objects:
-            if o.label.casefold() not in {l.casefold() for l in labels}:
-                labels.append(o.label)
-        if not labels:
-            return [self.say("saw_nothing", kind=kind or "thing")]
-        return [self.say("saw_list", things=join_names([with_article(l) for l in labels]))]
+        noun = matching.asked_noun(analysis.utterance) or asked_kind(analysis.utterance, self.brain.ontology)
+        objects = self._seen_of_kind(noun)
+        if not objects:
+            return [self.say("saw_nothing", kind=noun or "thing")]
+        return [self.say("saw_list", things=self._things(objects))]
+
+    # --- counting ------------------------------------------------------------------------------
+
+    def _count(self, analysis, speaker: str) -> list[str] | None:
+        """ "How many X …?": things seen (each object once), people who …, things someone …."""
+        words = [w.strip("?!.,").casefold() for w in analysis.utterance.split()]
+        g = self.speech.grammar.words
+        if len(words) < 3 or words[0] not in g["manner_wh"] or words[1] not in g["quantity_words"]:
+            return None
+        t = analysis.triple
+        noun = morph.singular(words[2])
+        phrase = words[2:]
+        end = next((i for i, w in enumerate(phrase) if i > 0 and (w in g["auxiliaries"] or w in self.speech.grammar.modals)),
+                   len(phrase))
+        extra = phrase[1:end]  # "people | from ghana"
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        noun = matching.asked_noun(analysis.utterance) or noun
+        if _robot(subject) and t.predicate == "see":
+            objects = self._seen_of_kind(noun)
+            if not objects:
+                return [self.say("saw_nothing", kind=noun)]
+            return [self.say("saw_count", things=self._counted(len(objects), noun))]
+        noun = matching.asked_noun(analysis.utterance) or noun
+        people = matching.is_a(noun, "person") or matching.is_a(noun, "people")
+        if extra and extra[0] in g["prepositions"] and people:
+            names = self.brain.subjects_with(f"be-{extra[0]}", " ".join(extra[1:]))
+            return [self._count_line(names, noun)]
+        rest = phrase[end:]
+        if "who" in rest and people:  # "how many people do you know who live in tromsø"
+            inner = understand(" ".join(rest[rest.index("who"):]), make_context(speaker=speaker, robot=ROBOT))
+            if inner.triple is not None:
+                it = inner.triple
+                found = self._person_claims(None, it.predicate, self.voice.label(it.object))
+                return [self._count_line(sorted({a.subject for a in found if a.polarity is Polarity.POSITIVE}), noun)]
+        if _robot(subject) and people and t.predicate not in ("know", "have"):
+            return [self._count_line(list(self.brain.chats_per_partner()), noun)]  # "have you talked to"
+        if t.subject.asked:
+            found = self._person_claims(None, t.predicate, obj)
+            names = sorted({a.subject for a in found if a.polarity is Polarity.POSITIVE}, key=str.casefold)
+            return [self._count_line(names, noun)]
+        if subject and t.object.asked:
+            found = [a for a in self._person_claims(subject, t.predicate, None, object_asked=True,
+                                                    kind=None if matching.content_words(noun)[0] in matching.part_words() else noun)
+                     if a.polarity is Polarity.POSITIVE]
+            if len(found) == 1 and matching.counted(found[0].object):
+                return self.claim_lines(found[0], speaker)  # "I have three sisters"
+            if not found:
+                return [self.say("count_none", claim=self.voice.clause(subject, t.predicate, morph.plural(noun),
+                                                                         negative=True, listener=speaker))]
+            objects = join_names([matching.object_as_said(a.object, [m.utterance for m in a.mentions if m.utterance])
+                                  or a.object for a in found])
+            claim = self.voice.clause(subject, t.predicate, self._counted(len(found), noun), listener=speaker)
+            return [self.say("count_claims", claim=claim, items=objects)]
+        if _robot(subject) and people:
+            return [self._count_line(self.brain.friends(), noun)]
+        return None
+
+    def _counted(self, n: int, noun: str) -> str:
+        """ "two goats", "one language", "15 people": small numbers in words, the noun agreeing."""
+        return f"{when.number_word(n)} {morph.plural(noun, n)}"
+
+    def _count_line(self, names: list[str], noun: str) -> str:
+        if not names:
+            return self.say("count_known_none", kind=noun)
+        return self.say("count_known", things=self._counted(len(names), noun), names=join_names(names))
 
     # --- knowledge questions -----------------------------------------------------------------
 
@@ -331,3 +708,98 @@ class Answerer:
         if not found:
             return [self.say("likes_nothing")]
         return self._all_claim_lines(found, speaker)
+
+    # --- small talk, her clock, her sources, her memory of people ----------------------------
+
+    def _topic_thanks(self, analysis, speaker: str) -> list[str]:
+        return [self.say("thanks_reply")]
+
+    def _topic_time(self, analysis, speaker: str) -> list[str]:
+        return [self.say("time_now", time=when.clock_time(self.clock.now()))]
+
+    def _topic_date(self, analysis, speaker: str) -> list[str]:
+        return [self.say("date_today", date=when.date_said(self.clock.now()))]
+
+    def _spelled_claims(self, analysis, speaker: str) -> tuple[list, bool]:
+        """The claims a "that" stands for: the clause spelled out after it ("who told you that
+        Mei plays the harp"), else the claims behind her last answer. Also whether it was spelled."""
+        words = analysis.utterance.rstrip("?!. ").split()
+        lowered = [w.casefold() for w in words]
+        complementisers = self.speech.grammar.words["complementisers"]
+        starts = [i for i, w in enumerate(lowered) if w in complementisers and i + 2 < len(words)]
+        if starts:
+            inner = understand(" ".join(words[starts[0] + 1:]), make_context(speaker=speaker, robot=ROBOT))
+            found = []
+            for t in inner.triples:
+                found += self._person_claims(self.voice.label(t.subject), t.predicate, self.voice.label(t.object))
+            return found, True
+        return list(self.previous_answer), False
+
+    def _claim_text(self, answer, speaker: str, negative: bool = False) -> str:
+        said = matching.object_as_said(answer.object, [m.utterance for m in answer.mentions if m.utterance])
+        return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
+                                 listener=speaker, said=said)
+
+    def _topic_who_told(self, analysis, speaker: str) -> list[str]:
+        found, _ = self._spelled_claims(analysis, speaker)
+        if not found:
+            return [self.say("answer_unknown", question=self.speech.grammar.dialogue_words["embedded"]["asked_subject"]
+                             + " " + analysis.utterance.rstrip("?!. ").split(None, 1)[-1].casefold())]
+        lines = []
+        for answer in found[:3]:
+            latest = latest_by_source(answer.mentions)
+            for negative in (False, True):
+                sources = [self._who(m.source, speaker) for m in latest.values()
+                           if (m.perspective.polarity is Polarity.NEGATIVE) == negative]
+                if sources:
+                    lines.append(self.say("told_by", sources=join_names(sources),
+                                          claim=self._claim_text(answer, speaker, negative)))
+        return lines
+
+    def _topic_when_told(self, analysis, speaker: str) -> list[str]:
+        source = self.people.known_name(analysis.person) if analysis.person else None
+        source = source or (analysis.person if analysis.person else speaker)
+        found, _ = self._spelled_claims(analysis, speaker)
+        lines = []
+        for answer in found[:3]:
+            own = [m for m in answer.mentions if m.source.casefold() == source.casefold() and m.time]
+            text = self._claim_text(answer, speaker)
+            who = self._who(source, speaker)
+            if not own:
+                lines.append(self.say("told_when_never", source=who, claim=text))
+                continue
+            first = min(own, key=lambda m: m.time)
+            lines.append(self.say("told_when", source=who, when=when.when_said(self.speech, first.time, self.clock.now()),
+                                  claim=text))
+        return lines or [self.say("no_word_from", name=source)]
+
+    def _topic_why_believe(self, analysis, speaker: str) -> list[str]:
+        name = self._person(analysis) if analysis.person else (self.beliefs.recent_people[-1]
+                                                                if self.beliefs.recent_people else "")
+        if not name:
+            return []
+        trust = self.brain.trust(name)
+        subject, obj = self._pronouns(name)
+        if trust.claims == 0:
+            return [self.say("no_word_from", name=name)]
+        if trust.value > 0.5 and not (trust.conflicts or trust.denied_by_others):
+            return [self.say("believe_because", object=obj)]
+        reasons = self.speech.trust_reasons(subject, trust.denied_by_others, trust.conflicts, trust.uncertain)
+        return [self.say("doubt", object=obj, reason=reasons)]
+
+    def _topic_when_met(self, analysis, speaker: str) -> list[str]:
+        name = self._person(analysis) if analysis.person else speaker
+        obj = self.speech.listener if name.casefold() == speaker.casefold() else name
+        times = self.brain.chat_times(name)
+        last = any(w.strip("?!.,").casefold() in matching.last_words() for w in analysis.utterance.split())
+        if last and times:
+            return [self.say("saw_last", object=obj, when=when.when_said(self.speech, times[-1], self.clock.now()))]
+        here = set(self.beliefs.session_chats.get(name.casefold(), []))
+        met_here = name.casefold() in {m.casefold() for m in self.beliefs.met}
+        if times and len(times) <= len(here) and not met_here and self.brain.is_friend(name):
+            return [self.say("met_when_unknown", object=obj)]  # a friend from before any chat she recorded
+        if times:
+            return [self.say("met_when", object=obj, when=when.when_said(self.speech, times[0], self.clock.now()))]
+        if self.brain.is_friend(name):
+            return [self.say("met_when_unknown", object=obj)]
+        return [self.say("know_not", name=name)]

@@ -60,6 +60,15 @@ class ClaimVoice:
                    | ontology.ancestors(head))
         return bool(classes & KIND_CLASSES) and "person" not in classes
 
+    @staticmethod
+    def is_mass(label: str) -> bool:
+        """True for a substance ("meat", "snow"), which English leaves bare in the singular:
+        WordNet files its first sense under matter."""
+        from leolani_cli.lexicon.kinds import noun_is_a
+
+        words = label.casefold().split()
+        return bool(words) and noun_is_a(words[-1], "matter", first_sense=True)
+
     def is_proper(self, label: str) -> bool:
         """True for names of people and places."""
         classes = self.brain.entity_classes(label)
@@ -69,15 +78,18 @@ class ClaimVoice:
         return "person" in entity.types or self.brain.is_friend(entity.label)
 
     def clause(self, subject: str, predicate: str, obj: str, negative: bool = False,
-               listener: str | None = None) -> str:
+               listener: str | None = None, said: str | None = None, past: bool = False,
+               perfect: bool = False) -> str:
         """A claim as an English clause relative to the listener ("you") and the robot ("I"); only
-        names are capitalised (a template says where it starts a sentence)."""
+        names are capitalised (a template says where it starts a sentence). ``said``: the object
+        as its source said it ("a taxi"), see `matching.object_as_said`."""
         return self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
-                                  kind=self.is_kind, proper=self.is_proper)
+                                  kind=self.is_kind, proper=self.is_proper, said=said, past=past,
+                                  mass=self.is_mass, perfect=perfect)
 
     def embedded_question(self, wh: str | None, subject: str | None, predicate: str, obj: str | None,
-                          listener: str | None = None) -> str:
+                          listener: str | None = None, past: bool = False, said: str | None = None) -> str:
         """A question as a clause ("where you work", "who likes cats", "whether cats bite"); None
         for the asked subject or object."""
         return self.speech.embedded_question(wh, subject, predicate, obj, listener=listener, robot=ROBOT,
-                                             kind=self.is_kind, proper=self.is_proper)
+                                             kind=self.is_kind, proper=self.is_proper, past=past, said=said)

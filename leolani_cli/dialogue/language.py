@@ -258,14 +258,31 @@ class Speech:
         robot: str = "leolani",
         kind: Test = _never,
         proper: Test = _never,
+        said: str | None = None,
+        past: bool = False,
+        mass: Test = _never,
+        perfect: bool = False,
     ) -> str:
         """`claim` as a clause inside a sentence: only names are capitalised ("rabbits bite").
 
-        Arguments as for `claim`.
+        Arguments as for `claim`; ``said`` is the object as its source said it ("a taxi", "the
+        cello"), used for a common noun instead of the label's default form; ``past`` says the
+        verb in the past, as its source did ("Mateus grew up in Porto"); ``mass`` tells a noun
+        said bare in the singular that stays so ("eats meat", not "meats").
         """
         subject_text, verb, particles, object_text = self._parts(
-            subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper)
+            subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper,
+            said=said, past=past, mass=mass, perfect=perfect)
         return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
+
+    def modal_clause(self, subject: str, modal: str, predicate: str, obj: str, *, listener: str | None = None,
+                     robot: str = "leolani", kind: Test = _never, proper: Test = _never,
+                     said: str | None = None) -> str:
+        """A clause with a modal, its verb bare: "I can juggle", "Bram can sing songs"."""
+        subject_text, _, particles, object_text = self._parts(subject, predicate, obj, listener=listener, robot=robot,
+                                                              kind=kind, proper=proper, said=said)
+        verb = predicate.split("-")[0] if predicate else self._words["be"]
+        return " ".join(w for w in (subject_text, modal, verb, *particles, object_text) if w)
 
     def embedded_question(
         self,
@@ -278,6 +295,8 @@ class Speech:
         robot: str = "leolani",
         kind: Test = _never,
         proper: Test = _never,
+        past: bool = False,
+        said: str | None = None,
     ) -> str:
         """A question as a clause ("I don't know {it}"): in declarative order, its wh-word first.
 
@@ -290,24 +309,47 @@ class Speech:
             predicate: the predicate in the lab's convention.
             obj: the object's label; None when the question asks for the object, `NO_OBJECT` for none.
             listener, robot, kind, proper: as for `claim`.
+            past: the question was asked in the past ("who made you": "who made me").
+            said: the object as the question said it ("a teacher").
         """
         words = self.grammar.dialogue_words
         relative = dict(listener=listener, robot=robot, kind=kind, proper=proper)
+        tense = dict(past=past, said=said)
+        if subject is not None and obj is None and self._is_attribute(predicate):
+            # "what my favourite colour is", "who your sister is": an attribute is said as a noun
+            wh = wh or words["embedded"]["asked_object"]
+            return f"{wh} {self._owner(subject, listener, robot, proper)} {predicate.replace('-', ' ')} {self._words['be_third']}"
         if subject is None:
             # The asked subject agrees as a third person singular ("who likes cats").
-            _, verb, particles, object_text = self._parts("", predicate, obj or NO_OBJECT, **relative)
+            _, verb, particles, object_text = self._parts("", predicate, obj or NO_OBJECT, **relative, **tense)
             return " ".join(w for w in (wh or words["embedded"]["asked_subject"], verb, *particles, object_text) if w)
         if obj is None:
             wh = wh or words["wh_by_predicate"].get(predicate) or words["embedded"]["asked_object"]
-            subject_text, verb, particles, _ = self._parts(subject, predicate, NO_OBJECT, **relative)
+            subject_text, verb, particles, _ = self._parts(subject, predicate, NO_OBJECT, **relative, past=past)
             dropped = set(words["dropped_particles"].get(wh, "").split())
             particles = [p for p in particles if p not in dropped]
             return " ".join(w for w in (wh, subject_text, verb, *particles) if w)
-        return f"{wh or words['embedded']['whether']} {self.clause(subject, predicate, obj, **relative)}"
+        return f"{wh or words['embedded']['whether']} {self.clause(subject, predicate, obj, **relative, **tense)}"
+
+    def _is_attribute(self, predicate: str) -> bool:
+        """A predicate that is a noun of its subject ("name", "favourite-colour", "sister")."""
+        w = self.grammar.words
+        first = predicate.split("-")[0]
+        return predicate in w["relational_nouns"] or first in w["attribute_adjectives"] \
+            or (first in w["relational_nouns"] and not morphology.can_be_verb(first))
+
+    def _owner(self, subject: str, listener: str | None, robot: str, proper: Test) -> str:
+        """The subject as an owner: "my", "your", "Bram's"."""
+        if listener and subject.casefold() == listener.casefold():
+            return self._words["listener_possessive"]
+        if subject.casefold() == robot.casefold():
+            return self._words["robot_possessive"]
+        return f"{display_label(subject, proper(subject))}{POSSESSIVE}"
 
     def _parts(self, subject: str, predicate: str, obj: str, *, negative: bool = False,
                listener: str | None = None, robot: str = "leolani", kind: Test = _never,
-               proper: Test = _never) -> tuple[str, str, list[str], str]:
+               proper: Test = _never, said: str | None = None, past: bool = False,
+               mass: Test = _never, perfect: bool = False) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
         person, is_plural = 3, False
@@ -321,17 +363,32 @@ class Speech:
         else:
             subject_text = self._noun(subject, listener, robot, proper)
         verb, *particles = predicate.split("-") if predicate else [w["be"]]
-        verb_text = self._verb(verb, person, is_plural, negative)
+        if perfect:
+            verb_text = self._perfect(verb, person, is_plural, negative)
+        elif past:
+            verb_text = self._past(verb, person, is_plural, negative)
+        else:
+            verb_text = self._verb(verb, person, is_plural, negative)
         if obj == NO_OBJECT or not obj:
             object_text = ""
         elif listener and obj.casefold() == listener.casefold():
             object_text = w["listener_object"]
         elif obj.casefold() == robot.casefold():
             object_text = w["robot_object"]
+        elif said and verb == w["be"] and not particles and not is_plural and said.split()[0] in self._indefinite:
+            object_text = said  # "Omar is a teacher", as said
         elif verb == w["be"] and not particles and self._predicate_noun(obj, kind, proper):
             # "cats are pets", "I am a robot"; an adjective stays bare ("the shirt is lovely")
             noun = display_label(obj, False)
             object_text = morphology.plural(noun) if is_plural else morphology.with_article(noun)
+        elif said and (said.split()[0] in self._indefinite or said.split()[0].isdigit()
+                       or said.split()[0] in self._number_words) and POSSESSIVE not in obj:
+            object_text = said  # "a university", "three sisters": an article or a number says it is no name
+        elif said and said.split()[0] in self._determiners and not proper(obj) and POSSESSIVE not in obj:
+            object_text = said  # as the source said it: "a taxi", "the cello"
+        elif said and not proper(obj) and POSSESSIVE not in obj and (not kind(obj) or said != obj.casefold()
+                                                                     or mass(obj)):
+            object_text = said  # "old stamps", "green tea", "does not eat meat"
         elif kind(obj) and verb != w["be"]:
             object_text = morphology.plural(display_label(obj, False))
         else:
@@ -358,9 +415,48 @@ class Speech:
             return f"{self._words['robot_possessive']} {owned.lower()}"
         return f"{display_label(owner, True)}{POSSESSIVE} {owned.lower()}"
 
+    @property
+    def _indefinite(self) -> frozenset[str]:
+        return frozenset(self.grammar.words.get("indefinite_articles", ()))
+
+    @property
+    def _determiners(self) -> frozenset[str]:
+        return frozenset(self.grammar.words["determiners"])
+
+    @property
+    def _number_words(self) -> frozenset[str]:
+        return frozenset(self.grammar.dialogue_words.get("calendar", {}).get("numbers", "").split())
+
+    def _perfect(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
+        """The present perfect: "have been", "has not visited"."""
+        w = self._words
+        have = w["have_third"] if person == 3 and not is_plural else w["have"]
+        forms = morphology.inflections(verb, "VBN")
+        participle = forms[0] if forms else verb
+        return f"{have} {w['negation']} {participle}" if negative else f"{have} {participle}"
+
+    def _passive(self, verb: str) -> bool:
+        """A participle kept as the predicate's verb ("born"): said with "be" ("was born")."""
+        return verb != self._words["be"] and morphology.is_participle(verb) and morphology.verb_lemma(verb) != verb
+
+    def _past(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
+        """The verb in the past: "grew", "did not eat", "was", "were not", "was born"."""
+        w = self._words
+        negation = f" {w['negation']}" if negative else ""
+        if self._passive(verb):
+            return f"{self._past(w['be'], person, is_plural, negative)} {verb}"
+        if verb == w["be"]:
+            return (w["be_past_singular"] if person in (1, 3) and not is_plural else w["be_past_plural"]) + negation
+        if negative:
+            return f"{w['did']}{negation} {verb}"
+        forms = morphology.inflections(verb, "VBD")
+        return forms[0] if forms else verb
+
     def _verb(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
         w = self._words
         negation = f" {w['negation']}" if negative else ""
+        if self._passive(verb):
+            return f"{self._verb(w['be'], person, is_plural, negative)} {verb}"  # "is born"
         if verb == w["be"]:
             form = w["be_first"] if person == 1 else w["be_plural"] if person == 2 or is_plural else w["be_third"]
             return form + negation

@@ -129,10 +129,10 @@ class Grammar:
 
 
 def _line_of(text: str, needle: str) -> int | None:
-    for number, line in enumerate(text.splitlines(), start=1):
-        if needle in line:
-            return number
-    return None
+    # A find and a count of newlines, not a split per call: every rule and template asks (the
+    # load grows with the grammar, and a split of the whole file each time made it quadratic).
+    at = text.find(needle)
+    return None if at < 0 else text.count("\n", 0, at) + 1
 
 
 def _read(path: Path) -> tuple[dict, str]:
@@ -283,8 +283,12 @@ def _load_dialogue(path: Path, acts: tuple[ActPattern, ...]) -> tuple[dict[str, 
     data, text = _read(path)
     templates = _load_templates(path, data, text)
     words: dict[str, dict[str, str]] = {}
-    for section in ("speech", "embedded", "wh_by_predicate", "dropped_particles", "intentions", "desires"):
-        table = data.get(section)
+    for section in ("speech", "embedded", "wh_by_predicate", "dropped_particles", "intentions", "desires",
+                    "asked_relations", "wh_particles", "identity", "calendar", "counting",
+                    "equivalent_predicates", "stronger_predicates", "opposite_predicates"):
+        table = data.get(section, {} if section in ("asked_relations", "wh_particles", "identity", "counting",
+                                                    "equivalent_predicates", "stronger_predicates",
+                                                    "opposite_predicates") else None)
         if not isinstance(table, dict) or not all(isinstance(v, str) for v in table.values()):
             raise GrammarError(path, _line_of(text, f"[{section}]"), section, "must be a table of strings")
         words[section] = dict(table)

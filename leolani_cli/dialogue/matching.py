@@ -1,0 +1,281 @@
+"""Which stored claims answer a question: one rule for every predicate (issue 9, point 1).
+
+A statement and a question about it are parsed by the same clause grammar, but a question often
+says less than the statement did: "Where does Priya live?" asks ``live`` where "Priya lives in
+Pune" stored ``live-in``; "Who cooks paella?" asks for ``paella`` where "Lucía cooks paella on
+Sundays" stored ``paella on sundays``; "What is my job?" asks for a relation that "I am a nurse"
+and "I work as a nurse" both state. The rules here are the grammar's, read from
+``grammars/en/dialogue.toml``:
+
+- ``[asked_relations]``: a noun or verb a question asks with, and the stored predicates that
+  answer it (``be:person`` is "be" with an object WordNet files under person: a job, not "tall").
+- ``[wh_particles]``: the particles of a stored predicate that a wh-word asks for ("where" asks
+  for in/at/from…, so "Where does Kofi work?" reaches ``work-in`` and not ``work-as``).
+
+No predicate or word of a test is named in code.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from leolani_cli.language.grammar import load_grammar
+from leolani_cli.language import morphology as morph
+
+# In [asked_relations]: when no relation answers, any predicate does ("What does a rabbit do?").
+ANY = "*"
+
+# Words of a label that say nothing of what it names ("the market" is the market).
+_ARTICLES = frozenset({"a", "an", "the", "some", "any"})
+
+
+def _table(section: str) -> dict[str, list[str]]:
+    return {k: v.split() for k, v in load_grammar().dialogue_words.get(section, {}).items()}
+
+
+@lru_cache(maxsize=1)
+def asked_relations() -> dict[str, list[str]]:
+    """``[asked_relations]``: question word -> the stored predicates (``pred`` or ``pred:kind``)."""
+    return _table("asked_relations")
+
+
+@lru_cache(maxsize=1)
+def wh_particles() -> dict[str, list[str]]:
+    """``[wh_particles]``: wh-word -> the particles of the stored predicates it asks for."""
+    return _table("wh_particles")
+
+
+def content_words(label: str | None) -> list[str]:
+    """A label's words, case-folded and singular, without articles: "the old Stamps" -> old stamp."""
+    if not label:
+        return []
+    words = label.replace("-", " ").casefold().split()
+    return [morph.singular(w) for w in words if w not in _ARTICLES]
+
+
+def object_matches(asked: str | None, stored: str) -> bool:
+    """The stored object names what the question says: every word the question has is in it
+    ("stamps" reaches "old stamps", "paella" reaches "paella on sundays")."""
+    if asked is None:
+        return True
+    want, have = content_words(asked), content_words(stored)
+    if bool(want) and all(w in have for w in want):
+        return True
+    # A kind reaches its members: "Who has a bird?" finds a parrot, "Who is a musician?" a violinist.
+    return len(want) <= 2 and knows_kind_of(stored) and is_a(stored, " ".join(want))
+
+
+def is_a(label: str, kind: str) -> bool:
+    """Whether WordNet files some noun sense of the label's head word under ``kind``."""
+    from leolani_cli.lexicon.kinds import noun_is_a
+
+    from leolani_cli.lexicon.kinds import known_noun
+
+    words = content_words(label)
+    if not words:
+        return False
+    # The whole phrase when WordNet has it ("teddy bear" is a toy, not a bear), else its head.
+    phrase = " ".join(words)
+    return noun_is_a(phrase, kind) if known_noun(phrase) else noun_is_a(words[-1], kind)
+
+
+def _verb(predicate: str) -> tuple[str, str]:
+    verb, _, particle = predicate.partition("-")
+    return verb, particle
+
+
+def predicate_matches(asked: str | None, wh: str | None, stored: str, stored_object: str,
+                      object_asked: bool) -> bool:
+    """Whether a stored predicate (with its object) answers the question's predicate.
+
+    Args:
+        asked: the question's predicate (None or ``do`` for any).
+        wh: the question word (None for a yes/no question).
+        stored: the stored claim's predicate.
+        stored_object: the stored claim's object label (a relation may restrict its kind).
+        object_asked: the question asks for the object (what/which/where…), not the subject.
+    """
+    relations = asked_relations()
+    if asked in relations:
+        for entry in relations[asked]:
+            predicate, _, kind = entry.partition(":")
+            if predicate == stored and (not kind or is_a(stored_object, kind)):
+                return True
+        return False
+    if asked is None or asked == stored or stored in _table("equivalent_predicates").get(asked, []) \
+            or stored in _table("stronger_predicates").get(asked, []):
+        return True  # "who likes jazz" reaches "Noor loves jazz"
+    verb, particle = _verb(asked)
+    stored_verb, stored_particle = _verb(stored)
+    if verb != stored_verb or particle:
+        return False
+    # The question leaves the particle out: "where" asks for a place particle, "when" for a
+    # time (a date has digits); a yes/no or who question reaches any ("Does Priya sing?").
+    if wh in wh_particles():
+        if stored_particle not in wh_particles()[wh]:
+            return False
+        if wh in load_grammar().words["wh_place"] and wh not in load_grammar().words["wh_location"]:
+            return any(c.isdigit() for c in stored_object)
+        return not any(c.isdigit() for c in stored_object)
+    return not object_asked
+
+
+def candidate_predicates(asked: str | None) -> list[str] | None:
+    """The stored predicates a question with this predicate can reach (None: any)."""
+    if asked is None:
+        return None
+    if asked in asked_relations():
+        if ANY in asked_relations()[asked]:
+            return None
+        return sorted({entry.partition(":")[0] for entry in asked_relations()[asked]})
+    verb, particle = _verb(asked)
+    same = _table("equivalent_predicates").get(asked, []) + _table("stronger_predicates").get(asked, [])
+    if particle:
+        return [asked, *same]
+    return [asked, *same] + [f"{verb}-{p}" for p in load_grammar().words["prepositions"]]
+
+
+def feeling_predicates(asked: str) -> tuple[list[str], list[str]]:
+    """The stored predicates that answer a yes/no question on a feeling yes, and those that answer
+    it no (``[stronger_predicates]``, ``[opposite_predicates]``)."""
+    return _table("stronger_predicates").get(asked, []), _table("opposite_predicates").get(asked, [])
+
+
+def perfect_as_said(predicate: str, utterances: list[str]) -> bool:
+    """Whether the source said the claim in the present perfect ("I have never been to Cairo")."""
+    from leolani_cli.language.tokens import tokenize
+
+    verb = predicate.partition("-")[0]
+    grammar = load_grammar()
+    for text in utterances:
+        tokens, _ = tokenize(text, grammar)
+        for i, token in enumerate(tokens):
+            if token in grammar.words["perfect"] and any(
+                    morph.verb_lemma(t) == verb and morph.is_participle(t) for t in tokens[i + 1:i + 4]):
+                return True
+    return False
+
+
+def past_as_said(predicate: str, utterances: list[str]) -> bool:
+    """Whether the source said the claim's verb in the past ("I grew up in Porto")."""
+    from leolani_cli.language.tokens import tokenize
+
+    verb = predicate.partition("-")[0]
+    grammar = load_grammar()
+    for text in utterances:
+        tokens, _ = tokenize(text, grammar)
+        for i, token in enumerate(tokens):
+            if morph.verb_lemma(token) == verb and token != verb and morph.verb_form(token) == "past":
+                return True
+            # "did not eat", "was born": a past auxiliary before the verb
+            if token in grammar.words["past_auxiliaries"] and verb in tokens[i + 1:i + 4] and verb != "be":
+                return True
+    return False
+
+
+def knows_kind_of(label: str) -> bool:
+    """Whether WordNet has the label (or its head) as a noun: only then can a kind rule it out."""
+    from leolani_cli.lexicon.kinds import known_noun
+
+    words = content_words(label)
+    return bool(words) and (known_noun(" ".join(words)) or known_noun(words[-1]))
+
+
+def asked_noun(utterance: str) -> str | None:
+    """The kind a which/what question names ("Which animal does Sven have?": animal), or None.
+
+    The noun right after a wh-determiner, when the word after it is not a verb group (what does):
+    the question asks for a thing of that kind.
+    """
+    grammar = load_grammar()
+    words = [w.strip("?!.,").casefold() for w in utterance.split()]
+    if len(words) > 3 and words[0] in grammar.words["manner_wh"] and words[1] in grammar.words["quantity_words"]:
+        words = words[1:]  # "how many birds": many is the determiner
+    if len(words) < 3 or words[0] not in grammar.words["wh_determiners"] | grammar.words["quantity_words"] \
+            or words[0] == "whose":
+        return None
+    noun = words[1]
+    # "kinds of fruit", "pieces of furniture": the kind is after "of"
+    if noun in part_words() or morph.singular(noun) in part_words():
+        if len(words) > 3 and words[2] in grammar.words["prepositions"]:
+            noun = words[3]
+    if noun in grammar.words["auxiliaries"] or noun in grammar.modals or noun in grammar.words["copulas"]:
+        return None
+    return morph.singular(noun)
+
+
+def object_as_said(label: str, utterances: list[str]) -> str | None:
+    """The object as its source said it: its article and number ("a taxi", "the cello", "old
+    stamps"), found by the label's words in what was said (newest first); None when not found.
+
+    The brain keeps an object's lemma ("stamp"); English says it with the determiner and number
+    the speaker used, which only the utterance still has.
+    """
+    from leolani_cli.language.tokens import tokenize
+
+    grammar = load_grammar()
+    want = content_words(label)
+    if not want:
+        return None
+    for text in utterances:
+        tokens, _ = tokenize(text, grammar)
+        # Names keep the capitals they were written with ("to Cairo"): the word as written.
+        written = {w.strip(".,!?;:\"'").casefold(): w.strip(".,!?;:\"'") for w in text.split()[1:]
+                   if w[:1].isupper()}
+        tokens = [written.get(t, t) for t in tokens]
+        n = len(want)
+        for i in range(len(tokens) - n + 1):
+            span = tokens[i:i + n]
+            if [morph.singular(t.casefold()) for t in span] != want:
+                continue
+            before = tokens[i - 1] if i > 0 else ""
+            if before in grammar.words["determiners"] and before not in grammar.pronouns.get("demonstrative", ()):
+                return " ".join([before, *span])
+            return " ".join(span)
+    return None
+
+
+def _words(key: str) -> list[str]:
+    return load_grammar().dialogue_words.get("identity", {}).get(key, "").split()
+
+
+def name_predicates() -> list[str]:
+    """``[identity] name``: the predicates that ask a name ("what is my name", "are you called")."""
+    return _words("name")
+
+
+def knowing_predicates() -> list[str]:
+    """``[identity] know``: "do you know my name"."""
+    return _words("know")
+
+
+def remembering_predicates() -> list[str]:
+    """``[identity] remember``: "do you remember me"."""
+    return _words("remember")
+
+
+def part_words() -> list[str]:
+    """``[counting] parts``: nouns that count pieces or kinds of something ("pieces of furniture")."""
+    return load_grammar().dialogue_words.get("counting", {}).get("parts", "").split()
+
+
+def counted(label: str) -> bool:
+    """Whether an object says how many it is ("three sister", "2 cats")."""
+    words = content_words(label)
+    numbers = load_grammar().dialogue_words.get("calendar", {}).get("numbers", "").split()
+    return bool(words) and (words[0].isdigit() or words[0] in numbers)
+
+
+def anyone_words() -> list[str]:
+    """``[identity] anyone``: "do you know anyone from Togo"."""
+    return _words("anyone")
+
+
+def unanswerable_wh() -> list[str]:
+    """``[identity] cannot``: wh-words whose answers are not claims ("why is the sky blue")."""
+    return _words("cannot")
+
+
+def last_words() -> list[str]:
+    """``[identity] last``: "when did you last see Kwame" asks for the latest time, not the first."""
+    return _words("last")
