@@ -17,7 +17,7 @@ from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import grasp, people, perception, queries, reading, thoughts, transfer
+from brain_store import grasp, people, perception, queries, reading, situations, thoughts, transfer
 from brain_store.backends import Backend, open_backend
 from brain_store.model import (
     BrainStats,
@@ -188,6 +188,17 @@ class Brain:
         """The objects the camera saw, each with its winning label; only those of class ``cls``
         (or a subclass of it), when given."""
         return perception.seen(self.backend, self.ontology, cls)
+
+    # --- situations: events of a story and others' beliefs (brain_store.situations) -----------
+
+    def capture_event(self, event: situations.SituationEvent, classes: dict[str, str] | None = None) -> str:
+        """Stores a narrated or perceived event as a claim of its own (told twice: two events);
+        returns its claim IRI. ``classes``: the n2mu class of an entity by label, when known."""
+        return situations.capture_event(self.backend, self.ontology, event, classes or {})
+
+    def capture_belief(self, belief: situations.HeldBelief, index: int) -> None:
+        """Stores where someone believes a thing is, attributed to them, with its evidence."""
+        situations.capture_belief(self.backend, belief, index)
 
     # --- reading -----------------------------------------------------------------------------
 

@@ -22,6 +22,7 @@ from leolani_cli.dialogue.port import (
     Utterance,
 )
 from leolani_cli.dialogue.reactions import Reactions
+from leolani_cli.dialogue.theory_of_mind import TheoryOfMind, hear
 from leolani_cli.language.grammar import check_words
 
 # Below this speech-recogniser confidence a heard name is confirmed before it is stored.
@@ -49,6 +50,7 @@ class Controller:
         self.voice = ClaimVoice(brain, self.speech, self.people)
         self.answerer = Answerer(brain, self.voice, self.beliefs)
         self.reactions = Reactions(brain, self.voice, self.beliefs)
+        self.tom = TheoryOfMind(brain, self.people.gender, clock.now)  # stories and others' beliefs
         self.active = ActiveIntention(Intention.LOOK_FOR_PERSON, Desire.LEARN_ABOUT_PEOPLE,
                                       self.speech.say("why_nobody_in_view"))
         check_words("intentions", [i.value for i in Intention], self.speech.grammar)
@@ -110,6 +112,7 @@ class Controller:
             self._intend(Intention.MEET_NEW_PERSON, Desire.LEARN_ABOUT_PEOPLE, "why_unknown_face")
             return [LookAt(event.track), self._say("meet_hello"), self._say("meet_ask_name")]
         self.people.add(event.identity)
+        self.tom.perceive_arrival(event.identity, f"{event.identity} arrived")
         return [LookAt(event.track), *self._greet(face)]
 
     def _open_chat(self, face: Face) -> None:
@@ -162,7 +165,9 @@ class Controller:
 
     def _face_leaves(self, event: FaceLeaves) -> list[Action]:
         b = self.beliefs
-        b.in_view.pop(event.track, None)
+        gone = b.in_view.pop(event.track, None)
+        if gone is not None and gone.identity:
+            self.tom.perceive_departure(gone.identity, f"{gone.identity} left")
         if b.pending_name and b.pending_name.track == event.track:
             b.pending_name = None
         if not b.in_view:
@@ -177,6 +182,7 @@ class Controller:
             Observation(event.device, event.label, event.confidence, self.clock.now(), event.object_id))
         b.sightings.pop(seen.object_id, None)
         b.sightings[seen.object_id] = seen.label
+        self.tom.perceive_object(seen.label, f"I saw the {seen.label}")
         self._intend(Intention.DETECT_OBJECTS, Desire.SHARE_PERCEPTIONS, "why_camera_saw", label=event.label)
         people = b.people_in_view()
         if not people:
@@ -243,6 +249,10 @@ class Controller:
         face, actions = self._speaking_face(event)
         if face is None:
             return actions
+        if face.identity and not (self.beliefs.pending_name and self.beliefs.pending_name.track == face.track):
+            told = self._story(face, event)
+            if told is not None:
+                return actions + told
         analysis = self.analyse(event.text, face.identity)
         act = analysis.act.value
         if face.identity:
@@ -285,6 +295,25 @@ class Controller:
         if act == "correction" and analysis.new_label:
             return self._correction(analysis, face, turn, event)
         return [self._say("not_understood")]
+
+    def _story(self, face: Face, event: Utterance) -> list[Action] | None:
+        """A story's event, state or question goes to the theory of mind (None: not a story's line)."""
+        def chat() -> int:
+            self._open_chat(face)
+            return face.chat
+
+        heard = hear(self.tom, event.text, face.identity, chat, face.turns + 1)
+        if heard is None:
+            return None
+        face.turns += 1
+        if heard.reply is None:
+            self._intend(Intention.LISTEN, Desire.LEARN_ABOUT_PEOPLE, "why_told", name=face.identity)
+            return []
+        if heard.because:
+            self._intend(Intention.REPLY, Desire.ANSWER, "why_belief", because=heard.because)
+        else:
+            self._intend(Intention.REPLY, Desire.ANSWER, "why_asked", name=face.identity)
+        return [self._say(heard.reply.template, **heard.reply.slots)]
 
     # --- meeting people ---------------------------------------------------------------------
 

@@ -1,0 +1,425 @@
+"""Narrated events, states and belief questions: "Sally put the marble in the basket.", "Anne is no
+longer in the kitchen.", "Where will Sally look for the marble?".
+
+The words are data (``grammars/en/events.toml``); this module reads a sentence by structure: a
+subject (names joined by "and", a pronoun, or a thing), a verb found by its lemma in a verb class,
+and what follows it (a direct object, a preposition and its noun). What the verb class and the
+structure together mean is decided here once for every verb of the class, never per sentence.
+Pronouns are left for the dialogue to resolve (it knows who was talked about).
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+from dataclasses import dataclass, field
+from functools import cache
+
+from grammars import language_dir
+
+from leolani_cli.language.morphology import verb_lemma
+
+_WORD = re.compile(r"[\w']+|&")
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """A noun phrase of a story: a person's name, a thing or place ("green_bucket"), or a pronoun.
+
+    Args:
+        label: the words without their determiner, as written ("Sally", "green bucket").
+        pronoun: for a pronoun, what it refers to: ``female``, ``male``, ``group`` or ``thing``.
+        name: written as a name (no determiner, capitalised).
+    """
+
+    label: str
+    pronoun: str | None = None
+    name: bool = False
+
+
+@dataclass(frozen=True)
+class Narration:
+    """One narrated event or state.
+
+    ``kind`` is one of ``move`` (the agents go to ``place``), ``exit`` (they leave ``place``, or
+    where they are when None), ``take``, ``drop``, ``leave`` (a place or a thing: the dialogue
+    decides by what the agent carries), ``place`` (``thing`` put at ``place``), ``give`` (``thing``
+    to ``recipient``) and ``state`` (``agents`` are at ``place``; ``negated``: not there;
+    ``alternatives``: at one of them).
+    """
+
+    kind: str
+    agents: tuple[Phrase, ...]
+    thing: Phrase | None = None
+    place: Phrase | None = None
+    recipient: Phrase | None = None
+    preposition: str = ""
+    negated: bool = False
+    alternatives: tuple[Phrase, ...] = ()
+
+
+@dataclass(frozen=True)
+class StoryQuestion:
+    """A question about where something is, or is believed to be.
+
+    ``kind``: ``where`` (the place of ``target``), ``whether`` (is ``target`` at ``place``?) or
+    ``carrying`` (what ``target`` has). ``holders``: whose belief, outermost first ("Where does
+    Anne think that Sally searches for the marble?" has Anne, Sally); empty for what is so.
+    ``time``: ``now``, ``reality`` ("really"), ``beginning`` or ``before`` (``before`` the place).
+    """
+
+    kind: str
+    target: Phrase
+    holders: tuple[Phrase, ...] = ()
+    time: str = "now"
+    place: Phrase | None = None
+    before: Phrase | None = None
+
+
+@dataclass(frozen=True)
+class EventGrammar:
+    """The word lists of ``events.toml``, multi-word entries as word tuples."""
+
+    sequence: frozenset[tuple[str, ...]]
+    pronouns: dict[str, str]  # word -> female | male | group | thing
+    conj_and: frozenset[str]
+    conj_or: frozenset[str]
+    either: frozenset[str]
+    determiners: frozenset[str]
+    fillers: frozenset[tuple[str, ...]]
+    verbs: dict[str, frozenset[tuple[str, ...]]]  # class -> lemma phrases
+    prepositions: dict[str, frozenset[tuple[str, ...]]]
+    negation: frozenset[tuple[str, ...]]
+    questions: dict[str, frozenset[tuple[str, ...]]]
+    non_story_subjects: frozenset[str]
+    function_words: frozenset[str] = field(default=frozenset())
+
+
+def _phrases(values: list[str]) -> frozenset[tuple[str, ...]]:
+    return frozenset(tuple(v.split()) for v in values)
+
+
+@cache
+def event_grammar() -> EventGrammar:
+    """Reads ``grammars/en/events.toml`` (once).
+
+    Raises:
+        ValueError: a section the module needs is missing.
+    """
+    path = language_dir("en") / "events.toml"
+    data = tomllib.loads(path.read_text(encoding="utf-8"))
+    try:
+        pronouns = {w: kind for kind, words in data["pronouns"].items() for w in words}
+        prepositions = {k: _phrases(v) for k, v in data["prepositions"].items()}
+        questions = {k: _phrases(v) for k, v in data["questions"].items()}
+        g = EventGrammar(
+            sequence=_phrases(data["sequence"]["words"]),
+            pronouns=pronouns,
+            conj_and=frozenset(data["conjunctions"]["and"]),
+            conj_or=frozenset(data["conjunctions"]["or"]),
+            either=frozenset(data["conjunctions"]["either"]),
+            determiners=frozenset(data["determiners"]["words"]),
+            fillers=_phrases(data["fillers"]["words"]),
+            verbs={k: _phrases(v) for k, v in data["verbs"].items()},
+            prepositions=prepositions,
+            negation=_phrases(data["states"]["negation"]),
+            questions=questions,
+            non_story_subjects=frozenset(data["subjects"]["not_in_stories"]),
+        )
+    except (KeyError, TypeError) as exc:
+        raise ValueError(f"{path}: section or key missing: {exc}") from exc
+    # Words that end a noun phrase: every grammatical word of the file.
+    words = {w for group in (*g.prepositions.values(), *g.questions.values(), g.negation, g.fillers, g.sequence)
+             for phrase in group for w in phrase}
+    words |= g.conj_and | g.conj_or | g.either | set(g.pronouns)
+    return EventGrammar(**{**g.__dict__, "function_words": frozenset(words)})
+
+
+# --- reading ---------------------------------------------------------------------------------
+
+
+def _words(text: str) -> list[str]:
+    return _WORD.findall(text.replace("\u2019", "'"))
+
+
+def _match(words: list[str], i: int, phrases: frozenset[tuple[str, ...]]) -> int:
+    """The length of the longest phrase of ``phrases`` at ``words[i:]`` (case folded), 0 if none."""
+    best = 0
+    for phrase in phrases:
+        n = len(phrase)
+        if n > best and tuple(w.lower() for w in words[i:i + n]) == phrase:
+            best = n
+    return best
+
+
+class _Reader:
+    """One sentence's words and a position in them."""
+
+    def __init__(self, words: list[str], grammar: EventGrammar) -> None:
+        self.w = words
+        self.i = 0
+        self.g = grammar
+
+    @property
+    def done(self) -> bool:
+        return self.i >= len(self.w)
+
+    def peek(self) -> str:
+        return self.w[self.i].lower() if not self.done else ""
+
+    def take(self, phrases: frozenset[tuple[str, ...]]) -> tuple[str, ...] | None:
+        n = _match(self.w, self.i, phrases)
+        if not n:
+            return None
+        found = tuple(w.lower() for w in self.w[self.i:self.i + n])
+        self.i += n
+        return found
+
+    def word(self, words: frozenset[str]) -> bool:
+        if self.peek() in words:
+            self.i += 1
+            return True
+        return False
+
+    def skip_fillers(self) -> None:
+        while self.take(self.g.fillers):
+            pass
+
+    def verb(self, classes: tuple[str, ...]) -> tuple[str, tuple[str, ...]] | None:
+        """A verb of one of ``classes`` here, by its lemma (with its particles): (class, lemma phrase)."""
+        if self.done:
+            return None
+        lemma = verb_lemma(self.peek())
+        rest = [lemma] + self.w[self.i + 1:]
+        best: tuple[int, str, tuple[str, ...]] | None = None
+        for cls in classes:
+            n = _match(rest, 0, self.g.verbs.get(cls, frozenset()))
+            if n and (best is None or n > best[0]):
+                best = (n, cls, tuple(w.lower() for w in rest[:n]))
+        if best is None:
+            return None
+        self.i += best[0]
+        return best[1], best[2]
+
+    def is_verb_here(self) -> bool:
+        if self.done:
+            return False
+        lemma = verb_lemma(self.peek())
+        return any(_match([lemma] + self.w[self.i + 1:], 0, phrases) for phrases in self.g.verbs.values())
+
+    def phrase(self) -> Phrase | None:
+        """A noun phrase: a pronoun, a name (capitalised words), or a determiner and its words."""
+        if self.done:
+            return None
+        word = self.peek()
+        if word in self.g.pronouns:
+            self.i += 1
+            return Phrase(word, pronoun=self.g.pronouns[word])
+        if word in self.g.non_story_subjects:
+            return None
+        if word in self.g.determiners:
+            start = self.i = self.i + 1
+            while not self.done and self.peek() not in self.g.function_words and not (
+                    self.i > start and self.is_verb_here()):
+                self.i += 1
+            if self.i == start:
+                return None
+            return Phrase(" ".join(self.w[start:self.i]))
+        start = self.i
+        while not self.done and self.w[self.i][:1].isupper() and self.peek() not in self.g.function_words:
+            self.i += 1
+        if self.i == start:
+            return None
+        return Phrase(" ".join(self.w[start:self.i]), name=True)
+
+    def phrases(self) -> tuple[Phrase, ...]:
+        """Noun phrases joined by "and" ("Mary, John and Sue": the commas are gone with the punctuation)."""
+        found: list[Phrase] = []
+        while True:
+            p = self.phrase()
+            if p is None:
+                return tuple(found)
+            found.append(p)
+            mark = self.i
+            if not self.word(self.g.conj_and):
+                return tuple(found)
+            if self.phrase_ahead():
+                continue
+            self.i = mark
+            return tuple(found)
+
+    def phrase_ahead(self) -> bool:
+        mark = self.i
+        p = self.phrase()
+        self.i = mark
+        return p is not None
+
+
+def asks_why(text: str) -> bool:
+    """Whether the sentence asks for the reason of the last answer ("Why?", "How come?")."""
+    words = tuple(w.lower() for w in _words(text))
+    return bool(words) and words in event_grammar().questions["why"]
+
+
+def parse_story(text: str) -> Narration | StoryQuestion | None:
+    """The event, state or question a sentence tells of, or None when it is none of them."""
+    g = event_grammar()
+    words = _words(text)
+    if not words:
+        return None
+    r = _Reader(words, g)
+    if text.rstrip().endswith("?") or r.peek() in {w for p in g.questions["where"] | g.questions["what"] for w in p}:
+        return _question(r)
+    return _narration(r)
+
+
+def _narration(r: _Reader) -> Narration | None:
+    g = r.g
+    while r.take(g.sequence):
+        pass
+    agents = r.phrases()
+    if not agents:
+        return None
+    r.skip_fillers()
+    if r.verb(("be",)):
+        return _state(r, agents)
+    found = r.verb(("movement", "arrival", "departure", "departure_bare", "taking", "dropping", "placing",
+                    "giving"))
+    if found is None:
+        return None
+    lemma = found[1]
+    classes = {cls for cls, phrases in g.verbs.items() if lemma in phrases}
+    r.skip_fillers()
+    event = _after_verb(r, agents, classes)
+    r.skip_fillers()
+    return event if event is not None and r.done else None
+
+
+def _after_verb(r: _Reader, agents: tuple[Phrase, ...], classes: set[str]) -> Narration | None:
+    g = r.g
+    if r.done:
+        return Narration("exit", agents) if "departure_bare" in classes else None
+    prep = r.take(g.prepositions["source"])
+    if prep and classes & {"movement", "departure", "departure_bare"}:
+        place = r.phrase()
+        return Narration("exit", agents, place=place) if place else None
+    prep = r.take(g.prepositions["destination"])
+    if prep:
+        place = r.phrase()
+        if place and "movement" in classes:
+            return Narration("move", agents, place=place, preposition=" ".join(prep))
+        return None
+    thing = r.phrase()
+    if thing is None:
+        return None
+    r.skip_fillers()
+    if r.done:
+        if classes & {"departure", "dropping"} == {"departure", "dropping"}:
+            return Narration("leave", agents, thing=thing)
+        for cls, kind in (("arrival", "move"), ("departure", "exit")):
+            if cls in classes:
+                return Narration(kind, agents, place=thing)
+        if "taking" in classes:
+            return Narration("take", agents, thing=thing)
+        if "dropping" in classes:
+            return Narration("drop", agents, thing=thing)
+        return None
+    if "giving" in classes:
+        if r.take(g.prepositions["recipient"]):
+            recipient = r.phrase()
+            return Narration("give", agents, thing=thing, recipient=recipient) if recipient else None
+        second = r.phrase()  # "handed Mary the apple"
+        return Narration("give", agents, thing=second, recipient=thing) if second else None
+    prep = r.take(g.prepositions["destination"])
+    if prep and classes & {"placing", "movement"}:
+        place = r.phrase()
+        return Narration("place", agents, thing=thing, place=place, preposition=" ".join(prep)) if place else None
+    return None
+
+
+def _state(r: _Reader, agents: tuple[Phrase, ...]) -> Narration | None:
+    g = r.g
+    negated = bool(r.take(g.negation))
+    either = r.word(g.either)
+    prep = r.take(g.prepositions["location"])
+    if not prep:
+        return None
+    place = r.phrase()
+    if place is None:
+        return None
+    alternatives = [place]
+    while r.word(g.conj_or):
+        r.take(g.prepositions["location"])
+        other = r.phrase()
+        if other is None:
+            return None
+        alternatives.append(other)
+    r.skip_fillers()
+    if not r.done or (either and len(alternatives) < 2):
+        return None
+    return Narration("state", agents, place=place, preposition=" ".join(prep), negated=negated,
+                     alternatives=tuple(alternatives) if len(alternatives) > 1 else ())
+
+
+# --- questions -------------------------------------------------------------------------------
+
+
+def _question(r: _Reader) -> StoryQuestion | None:
+    g, q = r.g, r.g.questions
+    if r.take(q["where"]):
+        r.take(q["auxiliaries"])
+        located = _located(r)
+        if located is None or not r.done:
+            return None
+        return located
+    if r.take(q["what"]):
+        r.take(q["auxiliaries"])
+        target = r.phrase()
+        if target is None or not r.verb(("carrying",)):
+            return None
+        r.skip_fillers()
+        return StoryQuestion("carrying", target) if r.done else None
+    if r.verb(("be",)) or r.take(q["auxiliaries"]):
+        target = r.phrase()
+        if target is None:
+            return None
+        r.skip_fillers()
+        if not r.take(g.prepositions["location"]):
+            return None
+        place = r.phrase()
+        r.skip_fillers()
+        return StoryQuestion("whether", target, place=place) if place and r.done else None
+    return None
+
+
+def _located(r: _Reader) -> StoryQuestion | None:
+    """What follows "where AUX": a thing and its time, or a believer and what they believe."""
+    g, q = r.g, r.g.questions
+    subject = r.phrase()
+    if subject is None:
+        return None
+    r.take(q["auxiliaries"])
+    if r.verb(("belief",)):
+        r.take(q["complementisers"])
+        inner = _located(r)
+        if inner is None:
+            return None
+        return StoryQuestion(inner.kind, inner.target, (subject, *inner.holders), inner.time, inner.before)
+    if r.verb(("search",)):
+        r.take(g.prepositions["recipient"] | frozenset({("for",)}))
+        thing = r.phrase()
+        r.skip_fillers()
+        return StoryQuestion("where", thing, (subject,)) if thing else None
+    r.verb(("be",))
+    time, before = "now", None
+    if r.take(q["reality"]):
+        time = "reality"
+    elif r.take(q["beginning"]):
+        time = "beginning"
+    elif r.take(q["before"]):
+        before = r.phrase()
+        if before is None:
+            return None
+        time = "before"
+    r.skip_fillers()
+    return StoryQuestion("where", subject, (), time, before=before)
