@@ -57,4 +57,7 @@ def nlu(
 
 def register(app: typer.Typer) -> None:
     """Adds the `eval` sub-app (with `nlu`) to the app."""
+    from leolani_cli.commands import eval_stories_cmd
+
+    eval_stories_cmd.register(eval_app)  # `eval tomi` and `eval babi`
     app.add_typer(eval_app, name="eval")

@@ -50,7 +50,7 @@ class Controller:
         self.voice = ClaimVoice(brain, self.speech, self.people)
         self.answerer = Answerer(brain, self.voice, self.beliefs)
         self.reactions = Reactions(brain, self.voice, self.beliefs)
-        self.tom = TheoryOfMind(brain, self.people.gender, clock.now)  # stories and others' beliefs
+        self.tom = TheoryOfMind(brain, self.people.gender, clock.now, self.speech)  # stories and others' beliefs
         self.active = ActiveIntention(Intention.LOOK_FOR_PERSON, Desire.LEARN_ABOUT_PEOPLE,
                                       self.speech.say("why_nobody_in_view"))
         check_words("intentions", [i.value for i in Intention], self.speech.grammar)
@@ -112,7 +112,7 @@ class Controller:
             self._intend(Intention.MEET_NEW_PERSON, Desire.LEARN_ABOUT_PEOPLE, "why_unknown_face")
             return [LookAt(event.track), self._say("meet_hello"), self._say("meet_ask_name")]
         self.people.add(event.identity)
-        self.tom.perceive_arrival(event.identity, f"{event.identity} arrived")
+        self.tom.perceive_arrival(event.identity)
         return [LookAt(event.track), *self._greet(face)]
 
     def _open_chat(self, face: Face) -> None:
@@ -167,7 +167,7 @@ class Controller:
         b = self.beliefs
         gone = b.in_view.pop(event.track, None)
         if gone is not None and gone.identity:
-            self.tom.perceive_departure(gone.identity, f"{gone.identity} left")
+            self.tom.perceive_departure(gone.identity)
         if b.pending_name and b.pending_name.track == event.track:
             b.pending_name = None
         if not b.in_view:
@@ -182,7 +182,7 @@ class Controller:
             Observation(event.device, event.label, event.confidence, self.clock.now(), event.object_id))
         b.sightings.pop(seen.object_id, None)
         b.sightings[seen.object_id] = seen.label
-        self.tom.perceive_object(seen.label, f"I saw the {seen.label}")
+        self.tom.perceive_object(seen.label)
         self._intend(Intention.DETECT_OBJECTS, Desire.SHARE_PERCEPTIONS, "why_camera_saw", label=event.label)
         people = b.people_in_view()
         if not people:
@@ -345,6 +345,8 @@ class Controller:
         known = self.brain.is_friend(name)
         name = self.people.known_name(name) or name
         face.identity = name
+        if face.track is not None:
+            self.tom.perceive_arrival(name)
         actions: list[Action] = [LearnName(face.track, name)]
         if known:
             self.people.add(name)

@@ -118,14 +118,15 @@ def read_stories(path: Path, limit: int | None = None) -> Iterator[Story]:
 
 
 def _trace_kind(trace: str) -> str:
-    """The ToMi question type: ``first_order_true_belief``, ..., ``reality``, ``memory``."""
+    """The ToMi question type with its story's type: ``first_order · false_belief``, ...,
+    ``second_order · second_order_false_belief`` (the mover left too), ``reality``, ``memory``."""
     fields = trace.strip().split(",")
     if len(fields) < 2:
         return "all"
     question, belief = fields[-2], fields[-1]
     for order in ("first_order", "second_order"):
         if question.startswith(order):
-            return f"{order}_{belief}"
+            return f"{order} · {belief}"
     return question
 
 

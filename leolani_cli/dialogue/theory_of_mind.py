@@ -17,7 +17,8 @@ from datetime import datetime
 
 from brain_store.situations import HeldBelief, SituationEvent
 
-from leolani_cli.language.events import Narration, Phrase, StoryQuestion
+from leolani_cli.dialogue.language import Speech
+from leolani_cli.language.events import Narration, Phrase, StoryQuestion, asks_why, clause_of, parse_story
 
 HERE = "here"  # the room she is in herself, for what her own senses report
 
@@ -73,10 +74,13 @@ class TheoryOfMind:
         brain: where events and derived beliefs are stored.
         gender: the gender a first name is taken for (``female``, ``male`` or None), for he/she.
         now: the clock.
+        speech: the words of places, things and evidence (``tom_*`` templates of dialogue.toml).
     """
 
-    def __init__(self, brain, gender: Callable[[str], str | None], now: Callable[[], datetime]) -> None:
+    def __init__(self, brain, gender: Callable[[str], str | None], now: Callable[[], datetime],
+                 speech: Speech) -> None:
         self.brain = brain
+        self.speech = speech
         self._gender = gender
         self._now = now
         self.log: list[Happening] = []
@@ -284,7 +288,7 @@ class TheoryOfMind:
         if not counts:
             return self.focus
         best = max(counts.values())
-        return self.focus if counts.get(self.focus or "", 0) == best else max(counts, key=counts.get)
+        return self.focus if counts.get(self.focus or "", 0) == best else max(counts, key=lambda r: counts[r])
 
     def _scene(self, scene: str | InRoomOf | None) -> str | None:
         if isinstance(scene, InRoomOf):
@@ -312,17 +316,20 @@ class TheoryOfMind:
 
     # --- perceiving ------------------------------------------------------------------------
 
-    def perceive_arrival(self, name: str, text: str) -> None:
-        """Someone came into her view: they are here now (and see who is)."""
+    def perceive_arrival(self, name: str) -> None:
+        """Someone came into her view: they are here now (and see who and what is)."""
+        text = self.speech.say("tom_seen_arrival", name=name)
         self._perceived("move", Narration("move", (Phrase(name, name=True),), place=Phrase(HERE)), text)
 
-    def perceive_departure(self, name: str, text: str) -> None:
+    def perceive_departure(self, name: str) -> None:
         """Someone left her view: they are no longer here, and see nothing more of it."""
+        text = self.speech.say("tom_seen_departure", name=name)
         self._perceived("exit", Narration("exit", (Phrase(name, name=True),), place=Phrase(HERE)), text)
 
-    def perceive_object(self, label: str, text: str) -> None:
+    def perceive_object(self, label: str) -> None:
         """She saw a thing here: it is here, and whoever is here sees it too."""
         thing = self._key(Phrase(label))
+        text = self.speech.say("tom_seen_object", thing=self._phrase(thing))
         h = self._new("state", (), text, thing)
         h.views.append((HERE, {thing: Where((HERE,), via=h.index)}))
         self._apply(h)
@@ -380,7 +387,7 @@ class TheoryOfMind:
             things = [self.labels.get(k, k) for k, w in self.reality.items() if w.places == (target,)]
             if not things:
                 return Reply("tom_carrying_nothing")
-            return Reply("tom_carrying", {"things": _and_list(["the " + t for t in things])})
+            return Reply("tom_carrying", {"things": self._and([self._phrase(_key(t)) for t in things])})
         if q.time == "beginning":
             first = next((w for w in self.history.get(target, []) if len(w.places) == 1), None)
             return self._place_reply(target, first)
@@ -433,45 +440,57 @@ class TheoryOfMind:
         if where.places:
             options = [self._where(p, where.preposition) for p in where.places]
             return Reply("tom_alternatives", {"first": ", ".join(options[:-1]), "last": options[-1]})
-        return Reply("tom_not_there", {"thing": thing, "where": _and_list(
-            [self._where(p, "in") for p in sorted(where.excluded)])})
+        return Reply("tom_not_there", {"thing": thing, "where": self._and(
+            [self._where(p, "") for p in sorted(where.excluded)])})
 
     def _phrase(self, key: str) -> str:
         label = self.labels.get(key, key)
-        return label if key in self.people else f"the {label}"
+        return label if key in self.people else self.speech.say("tom_thing", label=label)
 
     def _where(self, key: str, preposition: str) -> str:
+        """"in the box", "with Mary", "here": where something is, in words."""
         if key in self.people:
-            return f"with {self.labels.get(key, key)}"
+            return self.speech.say("tom_with", name=self.labels.get(key, key))
         if key == HERE:
-            return HERE
-        return f"{preposition} the {self.labels.get(key, key)}"
+            return self.speech.say("tom_here")
+        return self.speech.say("tom_at", preposition=preposition or self.speech.say("tom_in"),
+                               thing=self._phrase(key))
+
+    def _and(self, items: list[str]) -> str:
+        return items[0] if len(items) == 1 else self.speech.say("tom_and", first=", ".join(items[:-1]), last=items[-1])
+
+    def _clause(self, h: Happening) -> str:
+        """An event's words inside a sentence ("Anne moved the marble to the box")."""
+        return self.speech.lower_first(clause_of(h.text), proper=lambda w: w.casefold() in self.people)
 
     def _because(self, thing: str, chain: tuple[str, ...], where: Where) -> str:
         """The evidence of a belief in words: what the believer saw, and what they missed."""
-        holder = self.labels.get(chain[-1], chain[-1])
-        belief = f"{holder} thinks {self._phrase(thing)} is {self._where(where.places[0], where.preposition)}"
+        say = self.speech.say
+        name = self.labels.get
+        belief = say("tom_belief", holder=name(chain[-1], chain[-1]), thing=self._phrase(thing),
+                     where=self._where(where.places[0], where.preposition))
         for outer in reversed(chain[:-1]):
-            belief = f"{self.labels.get(outer, outer)} thinks {belief}"
+            belief = say("tom_belief_nested", holder=name(outer, outer), belief=belief)
         real = self.reality.get(thing)
-        seen = self.log[where.via] if 0 <= where.via < len(self.log) else None
+        pronoun = self._pronoun(chain[-1])
         if real is not None and real.via != where.via and 0 <= real.via < len(self.log):
-            missed = self.log[real.via]
+            missed = self._clause(self.log[real.via])
             gone = next((h for h in reversed(self.log[where.via + 1:real.via])
                          if chain[-1] in h.actors and h.kind in ("exit", "move")), None)
-            pronoun = self._pronoun(chain[-1])
-            if gone is not None:
-                left = next((s for s, facts in gone.views if chain[-1] in facts and facts[chain[-1]].excluded), None)
-                if left:
-                    return f"{belief}: {pronoun} left the {self.labels.get(left, left)} before {_clause(missed.text)}"
-            return f"{belief}: {pronoun} did not see that {_clause(missed.text)}"
-        if seen is not None:
-            return f"{belief}: {self._pronoun(chain[-1])} was there when {_clause(seen.text)}"
+            left = next((s for s, facts in gone.views if chain[-1] in facts and facts[chain[-1]].excluded),
+                        None) if gone is not None else None
+            if left == HERE:
+                return say("tom_evidence_left_here", belief=belief, pronoun=pronoun, missed=missed)
+            if left:
+                return say("tom_evidence_left", belief=belief, pronoun=pronoun, place=self._phrase(left), missed=missed)
+            return say("tom_evidence_missed", belief=belief, pronoun=pronoun, missed=missed)
+        if 0 <= where.via < len(self.log):
+            return say("tom_evidence_saw", belief=belief, pronoun=pronoun, seen=self._clause(self.log[where.via]))
         return belief
 
     def _pronoun(self, key: str) -> str:
-        gender = self._gender(self.labels.get(key, key))
-        return {"female": "she", "male": "he"}.get(gender or "", self.labels.get(key, key))
+        label = self.labels.get(key, key)
+        return self.speech.pronouns(self._gender(label), label)[0]
 
 
 def _key(label: str) -> str:
@@ -481,18 +500,6 @@ def _key(label: str) -> str:
 def _preposition(word: str) -> str:
     # A destination's preposition says where the thing ends up: "moved to the box" is in the box.
     return {"to": "in", "into": "in", "inside": "in", "onto": "on", "on to": "on", "in to": "in"}.get(word, word or "in")
-
-
-def _clause(text: str) -> str:
-    text = text.strip().rstrip(".!")
-    first, _, rest = text.partition(" ")
-    if first.lower() in ("the", "a", "an", "afterwards", "then"):
-        first = first.lower()
-    return f"{first} {rest}".strip()
-
-
-def _and_list(items: list[str]) -> str:
-    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
 def _claim(h: Happening, story: Narration, agents: tuple[str, ...], tom: TheoryOfMind) -> tuple[str, str, str]:
@@ -528,8 +535,6 @@ def hear(tom: TheoryOfMind, text: str, narrator: str, chat: Callable[[], int], t
     """A line said to her, if it is a story's: an event or state (taken in), a question about the
     story (answered), or "Why?" after such an answer. None: not a story's line (the dialogue's
     grammar reads it). ``chat`` opens the narrator's chat when an event needs one."""
-    from leolani_cli.language.events import asks_why, parse_story
-
     story = parse_story(text)
     if story is None:
         if tom.last_because is not None and asks_why(text):

@@ -185,21 +185,27 @@ class _Reader:
         while self.take(self.g.fillers):
             pass
 
-    def verb(self, classes: tuple[str, ...]) -> tuple[str, tuple[str, ...]] | None:
-        """A verb of one of ``classes`` here, by its lemma (with its particles): (class, lemma phrase)."""
+    def verbs(self, classes: tuple[str, ...]) -> list[tuple[int, str, tuple[str, ...]]]:
+        """The verbs of ``classes`` that start here, by lemma with their particles, longest first:
+        (words used, class, lemma phrase)."""
         if self.done:
-            return None
-        lemma = verb_lemma(self.peek())
-        rest = [lemma] + self.w[self.i + 1:]
-        best: tuple[int, str, tuple[str, ...]] | None = None
+            return []
+        rest = [verb_lemma(self.peek())] + self.w[self.i + 1:]
+        found = []
         for cls in classes:
-            n = _match(rest, 0, self.g.verbs.get(cls, frozenset()))
-            if n and (best is None or n > best[0]):
-                best = (n, cls, tuple(w.lower() for w in rest[:n]))
-        if best is None:
+            for phrase in self.g.verbs.get(cls, frozenset()):
+                n = len(phrase)
+                if tuple(w.lower() for w in rest[:n]) == phrase:
+                    found.append((n, cls, phrase))
+        return sorted(found, key=lambda f: -f[0])
+
+    def verb(self, classes: tuple[str, ...]) -> tuple[str, tuple[str, ...]] | None:
+        """The longest verb of one of ``classes`` here (consumed): (class, lemma phrase)."""
+        found = self.verbs(classes)
+        if not found:
             return None
-        self.i += best[0]
-        return best[1], best[2]
+        self.i += found[0][0]
+        return found[0][1], found[0][2]
 
     def is_verb_here(self) -> bool:
         if self.done:
@@ -255,6 +261,16 @@ class _Reader:
         return p is not None
 
 
+def clause_of(text: str) -> str:
+    """A told sentence as a clause to go inside another: without its sequence words and its final
+    punctuation ("Afterwards Anne moved the marble." -> "Anne moved the marble")."""
+    words = text.strip().rstrip(".!?").split()
+    r = _Reader(words, event_grammar())
+    while r.take(r.g.sequence):
+        pass
+    return " ".join(words[r.i:]) if r.i < len(words) else " ".join(words)
+
+
 def asks_why(text: str) -> bool:
     """Whether the sentence asks for the reason of the last answer ("Why?", "How come?")."""
     words = tuple(w.lower() for w in _words(text))
@@ -283,16 +299,19 @@ def _narration(r: _Reader) -> Narration | None:
     r.skip_fillers()
     if r.verb(("be",)):
         return _state(r, agents)
-    found = r.verb(("movement", "arrival", "departure", "departure_bare", "taking", "dropping", "placing",
-                    "giving"))
-    if found is None:
-        return None
-    lemma = found[1]
-    classes = {cls for cls, phrases in g.verbs.items() if lemma in phrases}
-    r.skip_fillers()
-    event = _after_verb(r, agents, classes)
-    r.skip_fillers()
-    return event if event is not None and r.done else None
+    start = r.i
+    # A verb with its particles ("walk out") or without them ("walk" + "out of"): the first
+    # reading, longest first, that the rest of the sentence fits.
+    for n, _, lemma in r.verbs(("movement", "arrival", "departure", "departure_bare", "taking", "dropping",
+                                "placing", "giving")):
+        r.i = start + n
+        classes = {cls for cls, phrases in g.verbs.items() if lemma in phrases}
+        r.skip_fillers()
+        event = _after_verb(r, agents, classes)
+        r.skip_fillers()
+        if event is not None and r.done:
+            return event
+    return None
 
 
 def _after_verb(r: _Reader, agents: tuple[Phrase, ...], classes: set[str]) -> Narration | None:
