@@ -343,22 +343,36 @@ class TheoryOfMind:
 
     # --- minds -----------------------------------------------------------------------------
 
-    def minds(self, chain: tuple[str, ...]) -> list[dict[str, Where]]:
+    def minds(self, chain: tuple[str, ...], upto: int | None = None) -> list[dict[str, Where]]:
         """The story replayed through a chain of people: for each depth (0 hers, 1 the first
-        person's, ...) where each entity is in that mind."""
+        person's, ...) where each entity is in that mind (after the first ``upto`` events)."""
         minds: list[dict[str, Where]] = [{} for _ in range(len(chain) + 1)]
-        for h in self.log:
+        for h in self.log[:upto]:
             for seen_at, facts in h.views:
-                scene = self._scene(seen_at)
-                seeing = [True]
-                for k, person in enumerate(chain):
-                    seen = seeing[-1] and (person in h.actors or (
-                        scene is not None and self._at(person, minds[k]) == scene))
-                    seeing.append(seen)
-                for k, seen in enumerate(seeing):
+                for k, seen in enumerate(self._seeing(chain, h, seen_at, minds)):
                     if seen:
                         minds[k].update(facts)
         return minds
+
+    def _seeing(self, chain: tuple[str, ...], h: Happening, seen_at, minds: list[dict[str, Where]]) -> list[bool]:
+        """For each depth of the chain, whether that mind takes in one view of an event: the person
+        did it, or is where it happens as the next mind out has them."""
+        scene = self._scene(seen_at)
+        seeing = [True]
+        for k, person in enumerate(chain):
+            seeing.append(seeing[-1] and (person in h.actors or (
+                scene is not None and self._at(person, minds[k]) == scene)))
+        return seeing
+
+    def _missed_by(self, chain: tuple[str, ...], thing: str, index: int) -> str | None:
+        """The first person of the chain who (as the chain has it) did not see an event move a thing."""
+        h = self.log[index]
+        minds = self.minds(chain, index)
+        for seen_at, facts in h.views:
+            if thing in facts:
+                seeing = self._seeing(chain, h, seen_at, minds)
+                return next((chain[k - 1] for k in range(1, len(seeing)) if not seeing[k]), None)
+        return None
 
     def _believed(self, thing: str, chain: tuple[str, ...]) -> tuple[Where | None, bool]:
         """Where the innermost of ``chain`` is believed to think ``thing`` is; certain is False when
@@ -475,15 +489,20 @@ class TheoryOfMind:
         pronoun = self._pronoun(chain[-1])
         if real is not None and real.via != where.via and 0 <= real.via < len(self.log):
             missed = self._clause(self.log[real.via])
+            who = self._missed_by(chain, thing, real.via) or chain[-1]
+            # In a chain, name who missed it: "he" could be anyone of it.
+            pronoun = self._pronoun(who) if len(chain) == 1 else self.labels.get(who, who)
             gone = next((h for h in reversed(self.log[where.via + 1:real.via])
-                         if chain[-1] in h.actors and h.kind in ("exit", "move")), None)
-            left = next((s for s, facts in gone.views if chain[-1] in facts and facts[chain[-1]].excluded),
+                         if who in h.actors and h.kind in ("exit", "move")), None)
+            left = next((s for s, facts in gone.views if who in facts and facts[who].excluded),
                         None) if gone is not None else None
             if left == HERE:
                 return say("tom_evidence_left_here", belief=belief, pronoun=pronoun, missed=missed)
             if left:
                 return say("tom_evidence_left", belief=belief, pronoun=pronoun, place=self._phrase(left), missed=missed)
             return say("tom_evidence_missed", belief=belief, pronoun=pronoun, missed=missed)
+        if 0 <= where.via < len(self.log) and chain[-1] in self.log[where.via].actors:
+            return say("tom_evidence_did", belief=belief, seen=self._clause(self.log[where.via]))
         if 0 <= where.via < len(self.log):
             return say("tom_evidence_saw", belief=belief, pronoun=pronoun, seen=self._clause(self.log[where.via]))
         return belief
