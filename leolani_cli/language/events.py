@@ -13,7 +13,7 @@ from __future__ import annotations
 import re
 import tomllib
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, lru_cache
 
 from grammars import language_dir
 
@@ -142,14 +142,24 @@ def _words(text: str) -> list[str]:
     return _WORD.findall(text.replace("\u2019", "'"))
 
 
+@lru_cache(maxsize=256)
+def _by_first_word(phrases: frozenset[tuple[str, ...]]) -> dict[str, list[tuple[str, ...]]]:
+    """The phrases by their first word, longest first (a sentence is read word by word)."""
+    index: dict[str, list[tuple[str, ...]]] = {}
+    for phrase in sorted(phrases, key=len, reverse=True):
+        index.setdefault(phrase[0], []).append(phrase)
+    return index
+
+
 def _match(words: list[str], i: int, phrases: frozenset[tuple[str, ...]]) -> int:
-    """The length of the longest phrase of ``phrases`` at ``words[i:]`` (case folded), 0 if none."""
-    best = 0
-    for phrase in phrases:
+    """The length of the longest phrase of ``phrases`` at ``words[i:]`` (lower case), 0 if none."""
+    if i >= len(words):
+        return 0
+    for phrase in _by_first_word(phrases).get(words[i], ()):
         n = len(phrase)
-        if n > best and tuple(w.lower() for w in words[i:i + n]) == phrase:
-            best = n
-    return best
+        if tuple(words[i:i + n]) == phrase:
+            return n
+    return 0
 
 
 class _Reader:
@@ -157,6 +167,7 @@ class _Reader:
 
     def __init__(self, words: list[str], grammar: EventGrammar) -> None:
         self.w = words
+        self.low = [w.lower() for w in words]
         self.i = 0
         self.g = grammar
 
@@ -165,13 +176,13 @@ class _Reader:
         return self.i >= len(self.w)
 
     def peek(self) -> str:
-        return self.w[self.i].lower() if not self.done else ""
+        return self.low[self.i] if not self.done else ""
 
     def take(self, phrases: frozenset[tuple[str, ...]]) -> tuple[str, ...] | None:
-        n = _match(self.w, self.i, phrases)
+        n = _match(self.low, self.i, phrases)
         if not n:
             return None
-        found = tuple(w.lower() for w in self.w[self.i:self.i + n])
+        found = tuple(self.low[self.i:self.i + n])
         self.i += n
         return found
 
@@ -190,12 +201,12 @@ class _Reader:
         (words used, class, lemma phrase)."""
         if self.done:
             return []
-        rest = [verb_lemma(self.peek())] + self.w[self.i + 1:]
+        rest = [verb_lemma(self.peek())] + self.low[self.i + 1:]
         found = []
         for cls in classes:
-            for phrase in self.g.verbs.get(cls, frozenset()):
+            for phrase in _by_first_word(self.g.verbs.get(cls, frozenset())).get(rest[0], ()):
                 n = len(phrase)
-                if tuple(w.lower() for w in rest[:n]) == phrase:
+                if tuple(rest[:n]) == phrase:
                     found.append((n, cls, phrase))
         return sorted(found, key=lambda f: -f[0])
 
@@ -208,10 +219,7 @@ class _Reader:
         return found[0][1], found[0][2]
 
     def is_verb_here(self) -> bool:
-        if self.done:
-            return False
-        lemma = verb_lemma(self.peek())
-        return any(_match([lemma] + self.w[self.i + 1:], 0, phrases) for phrases in self.g.verbs.values())
+        return bool(self.verbs(tuple(self.g.verbs)))
 
     def phrase(self) -> Phrase | None:
         """A noun phrase: a pronoun, a name (capitalised words), or a determiner and its words."""
