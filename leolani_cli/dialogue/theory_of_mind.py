@@ -12,7 +12,7 @@ people. A derived belief is stored in the brain as that person's perspective wit
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from datetime import datetime
 
 from brain_store.situations import HeldBelief, SituationEvent
@@ -108,6 +108,10 @@ class TheoryOfMind:
         agents = self._resolve(story.agents, people=story.kind != "state")
         if not agents:
             return False
+        if story.thing is not None and story.thing.pronoun == "thing":
+            if not self._things:
+                return False
+            story = replace(story, thing=Phrase(self.labels[self._things[-1]]))
         kind = story.kind
         if kind == "leave":
             carried = [a for a in agents if self._carrier(_key(story.thing.label)) == a]
@@ -119,6 +123,8 @@ class TheoryOfMind:
             return False
         self._apply(happening)
         self._store(happening, story, agents, narrator, chat, turn, text)
+        if story.then is not None:  # "... and then put it in the box": the same agents again
+            return self.tell(replace(story.then, agents=story.agents), narrator, chat, turn, text)
         return True
 
     def _key(self, phrase: Phrase, person: bool = False) -> str:

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cache, lru_cache
 
 from grammars import language_dir
@@ -56,6 +56,7 @@ class Narration:
     preposition: str = ""
     negated: bool = False
     alternatives: tuple[Phrase, ...] = ()
+    then: Narration | None = None  # "... and then put it in the box": the next event, same agents
 
 
 @dataclass(frozen=True)
@@ -192,6 +193,10 @@ class _Reader:
             return True
         return False
 
+    def clause_ends(self) -> bool:
+        """At the end of the sentence, or of a clause another one follows ("and then ...")."""
+        return self.done or bool(_match(self.low, self.i, self.g.sequence))
+
     def skip_fillers(self) -> None:
         while self.take(self.g.fillers):
             pass
@@ -307,6 +312,12 @@ def _narration(r: _Reader) -> Narration | None:
     r.skip_fillers()
     if r.verb(("be",)):
         return _state(r, agents)
+    return _predicate(r, agents)
+
+
+def _predicate(r: _Reader, agents: tuple[Phrase, ...]) -> Narration | None:
+    """What the agents did: a verb and what follows it, and maybe "and (then)" another such."""
+    g = r.g
     start = r.i
     # A verb with its particles ("walk out") or without them ("walk" + "out of"): the first
     # reading, longest first, that the rest of the sentence fits.
@@ -317,14 +328,23 @@ def _narration(r: _Reader) -> Narration | None:
         r.skip_fillers()
         event = _after_verb(r, agents, classes)
         r.skip_fillers()
-        if event is not None and r.done:
+        if event is None:
+            continue
+        if r.done:
             return event
+        if r.take(g.sequence):
+            while r.take(g.sequence):
+                pass
+            rest = _predicate(r, agents)
+            if rest is not None:
+                return replace(event, then=rest)
+    r.i = start
     return None
 
 
 def _after_verb(r: _Reader, agents: tuple[Phrase, ...], classes: set[str]) -> Narration | None:
     g = r.g
-    if r.done:
+    if r.clause_ends():
         return Narration("exit", agents) if "departure_bare" in classes else None
     prep = r.take(g.prepositions["source"])
     if prep and classes & {"movement", "departure", "departure_bare"}:
@@ -340,7 +360,10 @@ def _after_verb(r: _Reader, agents: tuple[Phrase, ...], classes: set[str]) -> Na
     if thing is None:
         return None
     r.skip_fillers()
-    if r.done:
+    if "taking" in classes and r.take(g.prepositions["source"]):  # "took the marble out of the basket"
+        source = r.phrase()
+        return Narration("take", agents, thing=thing, place=source) if source else None
+    if r.clause_ends():
         if classes & {"departure", "dropping"} == {"departure", "dropping"}:
             return Narration("leave", agents, thing=thing)
         for cls, kind in (("arrival", "move"), ("departure", "exit")):

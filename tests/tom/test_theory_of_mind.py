@@ -116,3 +116,11 @@ def test_what_she_sees_herself_feeds_the_same_tracker(controller):
 
 def test_a_question_about_nobody_in_the_story_is_for_the_dialogues_grammar(controller):
     assert tell(controller, "Where is Piek?") != [""]
+
+
+def test_two_events_in_one_sentence_and_it_for_the_thing(controller):
+    tell(controller, "Sally went into the kitchen and put the marble in the basket.",
+         "Anne came into the kitchen as well.", "Sally walked away.",
+         "Anne took the marble out of the basket and then hid it under the sink.")
+    assert tell(controller, "Where will Sally look for the marble first?") == ["In the basket."]
+    assert tell(controller, "Where is it really?") == ["Under the sink."]
