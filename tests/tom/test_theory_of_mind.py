@@ -124,3 +124,10 @@ def test_two_events_in_one_sentence_and_it_for_the_thing(controller):
          "Anne took the marble out of the basket and then hid it under the sink.")
     assert tell(controller, "Where will Sally look for the marble first?") == ["In the basket."]
     assert tell(controller, "Where is it really?") == ["Under the sink."]
+
+
+def test_a_belief_she_can_only_assume_is_hedged(controller):
+    tell(controller, "Tom walked into the garage.", "The key is in the drawer.", "Kim walked into the attic.")
+    assert tell(controller, "Where does Tom think the key is?") == ["In the drawer."]
+    assert tell(controller, "Where does Kim think the key is?") == [
+        "Probably in the drawer, but I do not know what Kim saw of the key."]
