@@ -22,11 +22,10 @@ from leolani_cli.dialogue.clock import TranscriptClock
 from leolani_cli.dialogue.controller import Controller
 from leolani_cli.dialogue.loop import Loop
 from leolani_cli.dialogue.port import Utterance, said
+from leolani_cli.language.events import event_grammar
 
 NARRATOR = "Narrator"
 _LINE = re.compile(r"^(\d+) (.*)$")
-# Her answer's own words around the place ("In the box.": "box"), dropped before comparing.
-_FRAME = re.compile(r"^(?:in|on|at|with|inside|under|behind)\s+(?:the\s+)?|[.!?]+$", re.IGNORECASE)
 
 
 class StoryFormatError(ValueError):
@@ -154,7 +153,14 @@ def tell(story: Story, file: str, task: str, score: Score) -> None:
 
 
 def _core(answer: str) -> str:
-    return _FRAME.sub("", _FRAME.sub("", answer.strip())).strip().casefold()
+    """Her answer without its frame: "In the box." -> "box", "With Mary." -> "mary", "Yes." -> "yes"."""
+    g = event_grammar()
+    frame = {w for p in g.prepositions["location"] | g.prepositions["destination"] for w in p}
+    frame |= g.determiners
+    words = answer.strip().rstrip(".!?").casefold().split()
+    while len(words) > 1 and words[0] in frame:
+        words.pop(0)
+    return " ".join(words)
 
 
 def evaluate(path: Path, limit: int | None = None) -> Score:

@@ -237,7 +237,7 @@ class TheoryOfMind:
         return h
 
     def _place(self, story: Narration, agents: tuple[str, ...], text: str) -> Happening:
-        return self._thing_event("place", story, agents, text, self._key(story.place), _preposition(story.preposition))
+        return self._thing_event("place", story, agents, text, self._key(story.place), (story.preposition or self.speech.say("tom_in")))
 
     def _take(self, story: Narration, agents: tuple[str, ...], text: str) -> Happening:
         return self._thing_event("take", story, agents, text, agents[0], "with")
@@ -269,7 +269,7 @@ class TheoryOfMind:
             elif story.alternatives:
                 facts[s] = Where(tuple(self._key(p) for p in story.alternatives), via=h.index)
             else:
-                facts[s] = Where((place,), preposition=_preposition(story.preposition), via=h.index)
+                facts[s] = Where((place,), preposition=(story.preposition or self.speech.say("tom_in")), via=h.index)
         scene: str | InRoomOf | None = None
         if things:
             self._things.extend(things)
@@ -520,11 +520,6 @@ class TheoryOfMind:
 
 def _key(label: str) -> str:
     return label.casefold()
-
-
-def _preposition(word: str) -> str:
-    # A destination's preposition says where the thing ends up: "moved to the box" is in the box.
-    return {"to": "in", "into": "in", "inside": "in", "onto": "on", "on to": "on", "in to": "in"}.get(word, word or "in")
 
 
 def _claim(h: Happening, story: Narration, agents: tuple[str, ...], tom: TheoryOfMind) -> tuple[str, str, str]:

@@ -93,6 +93,7 @@ class EventGrammar:
     negation: frozenset[tuple[str, ...]]
     questions: dict[str, frozenset[tuple[str, ...]]]
     non_story_subjects: frozenset[str]
+    resulting: dict[str, str] = field(default_factory=dict)  # destination -> location preposition
     function_words: frozenset[str] = field(default=frozenset())
 
 
@@ -126,6 +127,7 @@ def event_grammar() -> EventGrammar:
             negation=_phrases(data["states"]["negation"]),
             questions=questions,
             non_story_subjects=frozenset(data["subjects"]["not_in_stories"]),
+            resulting={str(k): str(v) for k, v in data["resulting_preposition"].items()},
         )
     except (KeyError, TypeError) as exc:
         raise ValueError(f"{path}: section or key missing: {exc}") from exc
@@ -354,7 +356,7 @@ def _after_verb(r: _Reader, agents: tuple[Phrase, ...], classes: set[str]) -> Na
     if prep:
         place = r.phrase()
         if place and "movement" in classes:
-            return Narration("move", agents, place=place, preposition=" ".join(prep))
+            return Narration("move", agents, place=place, preposition=_resulting(g, prep))
         return None
     thing = r.phrase()
     if thing is None:
@@ -383,8 +385,14 @@ def _after_verb(r: _Reader, agents: tuple[Phrase, ...], classes: set[str]) -> Na
     prep = r.take(g.prepositions["destination"])
     if prep and classes & {"placing", "movement"}:
         place = r.phrase()
-        return Narration("place", agents, thing=thing, place=place, preposition=" ".join(prep)) if place else None
+        return Narration("place", agents, thing=thing, place=place, preposition=_resulting(g, prep)) if place else None
     return None
+
+
+def _resulting(g: EventGrammar, preposition: tuple[str, ...]) -> str:
+    """Where a destination leaves its thing: "to the box" is "in the box"."""
+    word = " ".join(preposition)
+    return g.resulting.get(word, word)
 
 
 def _state(r: _Reader, agents: tuple[Phrase, ...]) -> Narration | None:
