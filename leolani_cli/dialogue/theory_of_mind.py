@@ -254,9 +254,9 @@ class TheoryOfMind:
 
     def _state(self, story: Narration, subjects: tuple[str, ...], text: str) -> Happening:
         place = self._key(story.place)
-        h = self._new("state", (), text)
         people = [s for s in subjects if s in self.people]
         things = [s for s in subjects if s not in self.people]
+        h = self._new("state", tuple(people), text)  # someone is where they are: they know it
         if people:
             self.rooms.update(_key(p.label) for p in (story.alternatives or (story.place,)))
         facts: dict[str, Where] = {}
@@ -414,7 +414,14 @@ class TheoryOfMind:
         if q.time == "before" and q.before is not None:
             return self._place_reply(target, self._before(target, _key(q.before.label)))
         if not holders or q.time == "reality":
-            return self._place_reply(target, self.reality.get(target))
+            where = self.reality.get(target)
+            reply = self._place_reply(target, where)
+            if where is not None and len(where.places) == 1 and 0 <= where.via < len(self.log):
+                # Her own knowledge has its evidence too: the event that put it there.
+                reply.because = self.last_because = self.speech.say(
+                    "tom_evidence_fact", thing=self._phrase(target), where=self._where(where.places[0], where.preposition),
+                    seen=self._clause(self.log[where.via]))
+            return reply
         where, certain = self._believed(target, holders)
         reply = self._place_reply(target, where, certain=certain, holder=holders[-1])
         if where is not None and where.places:
