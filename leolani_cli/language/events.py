@@ -464,8 +464,7 @@ def _located(r: _Reader) -> StoryQuestion | None:
             return None
         return StoryQuestion(inner.kind, inner.target, (subject, *inner.holders), inner.time, inner.before)
     if r.verb(("search",)):
-        r.take(g.prepositions["recipient"] | frozenset({("for",)}))
-        thing = r.phrase()
+        thing = r.phrase()  # the verb phrase has its preposition ("look for")
         r.skip_fillers()
         return StoryQuestion("where", thing, (subject,)) if thing else None
     r.verb(("be",))
