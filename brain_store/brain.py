@@ -32,7 +32,6 @@ from brain_store.model import (
     Thoughts,
     Trust,
 )
-from brain_store.namespaces import ONTOLOGY_GRAPH
 from brain_store.ontology import Ontology, load_ontology
 from brain_store.statements import capture_statements, statement_quads
 
@@ -85,8 +84,7 @@ class Brain:
     # --- housekeeping ------------------------------------------------------------------------
 
     def _install_ontology(self) -> None:
-        quads = [Quad(q.subject, q.predicate, q.object, ONTOLOGY_GRAPH) for q in self.ontology.quads]
-        quads += grasp.robot_quads()
+        quads = self.ontology.graph_quads + grasp.robot_quads()
         self.backend.add(quads)
 
     @property

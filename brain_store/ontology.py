@@ -8,12 +8,12 @@ from this in-memory view of it.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad, RdfFormat, parse
 
-from brain_store.namespaces import N2MU, OWL, RDF, RDFS, slug
+from brain_store.namespaces import N2MU, ONTOLOGY_GRAPH, OWL, RDF, RDFS, slug
 from brain_store.errors import FormatError
 
 ONTOLOGY_FILE = Path(__file__).with_name("ontology.ttl")
@@ -107,6 +107,12 @@ class Ontology:
     def subclasses(self, cls: str) -> frozenset[str]:
         """The class and every class below it."""
         return frozenset(c for c in self.classes if cls in self._ancestors[c])
+
+    @cached_property
+    def graph_quads(self) -> list[Quad]:
+        """The ontology's quads in the brain's ontology graph, built once (every new brain writes
+        them; a story benchmark opens thousands of brains)."""
+        return [Quad(q.subject, q.predicate, q.object, ONTOLOGY_GRAPH) for q in self.quads]
 
     def predicate(self, name: str) -> PredicateInfo | None:
         return self.predicates.get(name)

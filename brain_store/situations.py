@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from datetime import datetime
+from functools import lru_cache
 
 from pyoxigraph import Literal, NamedNode, Quad
 
@@ -74,10 +75,21 @@ class HeldBelief:
     certain: bool = True
 
 
-def _entity(ontology: Ontology, label: str, cls: str | None) -> tuple[NamedNode, list[Quad]]:
+def _entity(ontology: Ontology, label: str, cls: str | None) -> tuple[NamedNode, tuple[Quad, ...]]:
+    return _instance(label, cls if cls and ontology.is_class(cls) else None)
+
+
+# A story names the same few people, rooms and things in every event (and a benchmark tells
+# thousands of stories): their IRIs and instance quads are built once.
+@lru_cache(maxsize=8192)
+def _instance(label: str, cls: str | None) -> tuple[NamedNode, tuple[Quad, ...]]:
     iri = grasp.entity_iri(label)
-    classes = [cls] if cls and ontology.is_class(cls) else []
-    return iri, grasp.instance_quads(iri, label, classes)
+    return iri, tuple(grasp.instance_quads(iri, label, [cls] if cls else []))
+
+
+@lru_cache(maxsize=1024)
+def _source(name: str) -> tuple[Quad, ...]:
+    return tuple(grasp.person_source_quads(name))
 
 
 def event_iri(chat: int, order: int) -> NamedNode:
@@ -96,7 +108,7 @@ def event_quads(ontology: Ontology, event: SituationEvent, classes: dict[str, st
     claim = event_iri(e.chat, e.order)
     utterance = grasp.utterance_iri(e.chat, e.turn)
     mention = grasp.mention_iri(utterance, (0, len(e.text)))
-    quads = [*s_quads, *o_quads, *grasp.person_source_quads(e.narrator)]
+    quads = [*s_quads, *o_quads, *_source(e.narrator)]
     quads += grasp.utterance_quads(e.chat, e.turn, e.narrator, e.time, e.text, 1.0)
     quads += grasp.claim_quads(claim, s, grasp.predicate_iri(e.predicate), o, mention)
     quads.append(Quad(claim, STORY_ORDER, Literal(str(e.order), datatype=NamedNode(XSD + "integer")), CLAIMS_GRAPH))
@@ -129,7 +141,7 @@ def belief_quads(belief: HeldBelief, index: int) -> list[Quad]:
     perspective = Perspective() if b.certain else Perspective(certainty=Certainty.PROBABLE)
     quads += grasp.mention_quads(mention, claim, signal, source, (thing, place), perspective, None, None)
     for h in b.holders:
-        quads += grasp.person_source_quads(h)
+        quads += _source(h)
     quads.extend(Quad(mention, SEEN_BY, grasp.friend_iri(h), PERSPECTIVES_GRAPH) for h in b.holders[:-1])
     quads.append(Quad(mention, EVIDENCE, Literal(b.because), PERSPECTIVES_GRAPH))
     quads.append(Quad(mention, grasp.TIMESTAMP, grasp.time_literal(b.time), PERSPECTIVES_GRAPH))
