@@ -56,6 +56,7 @@ class Happening:
     text: str
     thing: str | None = None
     claim: str | None = None
+    clause: str | None = None  # its words inside another sentence, pronoun subjects named
 
 
 @dataclass
@@ -121,6 +122,7 @@ class TheoryOfMind:
         happening = getattr(self, f"_{kind}")(story, agents, text)
         if happening is None:
             return False
+        happening.clause = self._named_clause(text, story, agents)
         self._apply(happening)
         self._store(happening, story, agents, narrator, chat, turn, text)
         if story.then is not None:  # "... and then put it in the box": the same agents again
@@ -196,7 +198,13 @@ class TheoryOfMind:
         seen.update({t: self.reality[t] for t in self._things if t in self.reality and self._at(t) == room})
         return seen
 
-    def _move(self, story: Narration, agents: tuple[str, ...], text: str) -> Happening:
+    def _move(self, story: Narration, agents: tuple[str, ...], text: str) -> Happening | None:
+        if story.place is None:  # back to where they were before
+            left = [w.excluded for w in reversed(self.history.get(agents[0], [])) if w.excluded]
+            if not left:
+                return None
+            back = next(iter(left[0]))
+            story = replace(story, place=Phrase(self.labels.get(back, back)))
         room = self._key(story.place)
         self.rooms.add(room)
         h = self._new("move", agents, text)
@@ -488,7 +496,16 @@ class TheoryOfMind:
 
     def _clause(self, h: Happening) -> str:
         """An event's words inside a sentence ("Anne moved the marble to the box")."""
-        return self.speech.lower_first(clause_of(h.text), proper=lambda w: w.casefold() in self.people)
+        return self.speech.lower_first(h.clause or clause_of(h.text), proper=lambda w: w.casefold() in self.people)
+
+    def _named_clause(self, text: str, story: Narration, agents: tuple[str, ...]) -> str:
+        """The told clause with a pronoun subject replaced by whom it stands for ("she put it in
+        the box" -> "Anne put it in the box"), so the evidence can be read on its own."""
+        clause = clause_of(text)
+        first, _, rest = clause.partition(" ")
+        if story.agents and story.agents[0].pronoun and first.casefold() == story.agents[0].label.casefold():
+            return f"{self._and([self.labels.get(a, a) for a in agents])} {rest}"
+        return clause
 
     def _because(self, thing: str, chain: tuple[str, ...], where: Where) -> str:
         """The evidence of a belief in words: what the believer saw, and what they missed."""
@@ -533,7 +550,8 @@ def _claim(h: Happening, story: Narration, agents: tuple[str, ...], tom: TheoryO
     """The claim an event is stored as: ``Mary go-to garden``, ``apple put-in box``, ``apple be-in box``."""
     label = tom.labels.get
     if h.kind == "move":
-        return label(agents[0], agents[0]), "go-to", label(_key(story.place.label), story.place.label)
+        room = h.views[-1][0]  # the room arrived at (also for "came back", which names none)
+        return label(agents[0], agents[0]), "go-to", label(room, room)
     if h.kind == "exit":
         place = next((s for s, _ in h.views if s), "") or ""
         return label(agents[0], agents[0]), "leave", label(place, place)

@@ -200,8 +200,15 @@ class _Reader:
         return self.done or bool(_match(self.low, self.i, self.g.sequence))
 
     def skip_fillers(self) -> None:
-        while self.take(self.g.fillers):
-            pass
+        """Words that add nothing to the event ("there", "again"), and a purpose ("for a walk")."""
+        while True:
+            if self.take(self.g.fillers):
+                continue
+            mark = self.i
+            if self.take(self.g.prepositions["purpose"]) and self.phrase() is not None:
+                continue
+            self.i = mark
+            return
 
     def verbs(self, classes: tuple[str, ...]) -> list[tuple[int, str, tuple[str, ...]]]:
         """The verbs of ``classes`` that start here, by lemma with their particles, longest first:
@@ -323,8 +330,8 @@ def _predicate(r: _Reader, agents: tuple[Phrase, ...]) -> Narration | None:
     start = r.i
     # A verb with its particles ("walk out") or without them ("walk" + "out of"): the first
     # reading, longest first, that the rest of the sentence fits.
-    for n, _, lemma in r.verbs(("movement", "arrival", "departure", "departure_bare", "taking", "dropping",
-                                "placing", "giving")):
+    for n, _, lemma in r.verbs(("movement", "returning", "arrival", "departure", "departure_bare", "taking",
+                                "dropping", "placing", "giving")):
         r.i = start + n
         classes = {cls for cls, phrases in g.verbs.items() if lemma in phrases}
         r.skip_fillers()
@@ -347,7 +354,10 @@ def _predicate(r: _Reader, agents: tuple[Phrase, ...]) -> Narration | None:
 def _after_verb(r: _Reader, agents: tuple[Phrase, ...], classes: set[str]) -> Narration | None:
     g = r.g
     if r.clause_ends():
-        return Narration("exit", agents) if "departure_bare" in classes else None
+        if "departure_bare" in classes:
+            return Narration("exit", agents)
+        # "came back": to where they were before (the dialogue knows where that is).
+        return Narration("move", agents) if "returning" in classes else None
     prep = r.take(g.prepositions["source"])
     if prep and classes & {"movement", "departure", "departure_bare"}:
         place = r.phrase()

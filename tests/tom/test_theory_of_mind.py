@@ -131,3 +131,13 @@ def test_a_belief_she_can_only_assume_is_hedged(controller):
     assert tell(controller, "Where does Tom think the key is?") == ["In the drawer."]
     assert tell(controller, "Where does Kim think the key is?") == [
         "Probably in the drawer, but I do not know what Kim saw of the key."]
+
+
+def test_out_for_a_walk_and_back_again(controller):
+    tell(controller, "Sally and Anne are in the room.", "Sally puts a marble into her basket.",
+         "Sally goes out for a walk.", "Anne takes the marble out of the basket.", "She puts it in her box.")
+    assert tell(controller, "Where will Sally look for her marble?", "Why?") == [
+        "In the basket.", "Sally thinks the marble is in the basket: she left the room before Anne puts it in her box."]
+    tell(controller, "Sally comes back.")
+    # Back in the room she sees where things are (containers are taken to be open, as in ToMi).
+    assert tell(controller, "Where is Sally?", "Where will Sally look for her marble?") == ["In the room.", "In the box."]
