@@ -93,6 +93,7 @@ class EventGrammar:
     negation: frozenset[tuple[str, ...]]
     questions: dict[str, frozenset[tuple[str, ...]]]
     non_story_subjects: frozenset[str]
+    possessive: str = ""
     resulting: dict[str, str] = field(default_factory=dict)  # destination -> location preposition
     function_words: frozenset[str] = field(default=frozenset())
 
@@ -128,6 +129,7 @@ def event_grammar() -> EventGrammar:
             questions=questions,
             non_story_subjects=frozenset(data["subjects"]["not_in_stories"]),
             resulting={str(k): str(v) for k, v in data["resulting_preposition"].items()},
+            possessive=str(data["determiners"].get("possessive_ending", "")),
         )
     except (KeyError, TypeError) as exc:
         raise ValueError(f"{path}: section or key missing: {exc}") from exc
@@ -245,7 +247,8 @@ class _Reader:
             return Phrase(word, pronoun=self.g.pronouns[word])
         if word in self.g.non_story_subjects:
             return None
-        if word in self.g.determiners:
+        possessive = bool(self.g.possessive) and word.endswith(self.g.possessive) and self.i + 1 < len(self.w)
+        if word in self.g.determiners or possessive:
             start = self.i = self.i + 1
             while not self.done and self.peek() not in self.g.function_words and not (
                     self.i > start and self.is_verb_here()):

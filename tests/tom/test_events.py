@@ -84,3 +84,8 @@ def test_the_dialogues_own_sentences_are_not_stories():
 
 def test_why_is_asked_in_several_ways():
     assert asks_why("Why?") and asks_why("How come?") and not asks_why("Why is Bram here?")
+
+
+def test_a_possessive_name_is_a_determiner():
+    story = parse_story("Anne put Sally's marble in her box.")
+    assert (story.thing.label, story.place.label) == ("marble", "box")
