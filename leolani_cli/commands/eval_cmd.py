@@ -120,4 +120,7 @@ def dialogue(
 
 def register(app: typer.Typer) -> None:
     """Adds the `eval` sub-app (with `nlu`) to the app."""
+    from leolani_cli.commands import eval_stories_cmd
+
+    eval_stories_cmd.register(eval_app)  # `eval tomi` and `eval babi`
     app.add_typer(eval_app, name="eval")
