@@ -470,7 +470,9 @@ class Answerer:
                                                          and not _robot(subject) and analysis.wh in self._person_wh()
                                                          else None)
             if known and analysis.wh and not self._person_claims(known, "be", None):
-                return self._know_person(known)  # "who is Mei": whom she knows her as
+                # "who is Mei": who she is to the people she knows ("Kenji's brother"), else whom
+                # she knows her as
+                return self._relations_of(known, speaker) or self._know_person(known)
         if _robot(subject) and t.predicate in matching.remembering_predicates() and obj \
                 and obj.casefold() == speaker.casefold():
             if self.brain.chat_count(speaker) > 1 or self.brain.is_friend(speaker):

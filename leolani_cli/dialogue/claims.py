@@ -12,6 +12,7 @@ from brain_store.model import Entity
 
 from leolani_cli.dialogue import language
 from leolani_cli.dialogue.people import People
+from leolani_cli.language.tokens import POSSESSIVE
 
 # The robot's own label in the brain, the grammar's context and the phrasing.
 ROBOT = "leolani"
@@ -83,9 +84,27 @@ class ClaimVoice:
         """A claim as an English clause relative to the listener ("you") and the robot ("I"); only
         names are capitalised (a template says where it starts a sentence). ``said``: the object
         as its source said it ("a taxi"), see `matching.object_as_said`."""
+        if self.is_relation(predicate) and obj and obj != language.NO_OBJECT:
+            # A relation named by a noun (the ontology's family and work relations): "Radek is
+            # Pavel's colleague", "Pua is your sister" (not "Pavel colleagues Radek").
+            subject, predicate, obj = obj, "", f"{subject}{POSSESSIVE} {predicate}"
+            said, past, perfect = None, False, False
         return self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
                                   kind=self.is_kind, proper=self.is_proper, said=said, past=past,
                                   mass=self.is_mass, perfect=perfect)
+
+    def is_relation(self, predicate: str) -> bool:
+        """True for a predicate the ontology files under a broader relation of people (sister
+        under family relation, colleague under work relation): English names it with a noun."""
+        ontology = self.brain.ontology
+        info = ontology.predicate(predicate) if predicate and "-" not in predicate else None
+        seen = set()
+        while info is not None and info.parent and info.parent not in seen:
+            seen.add(info.parent)
+            info = ontology.predicate(info.parent)
+            if info is not None and info.domain == "person" and info.range == "person":
+                return True  # a relation between people (love, under like, is not one)
+        return False
 
     def embedded_question(self, wh: str | None, subject: str | None, predicate: str, obj: str | None,
                           listener: str | None = None, past: bool = False, said: str | None = None) -> str:

@@ -413,6 +413,8 @@ class TheoryOfMind:
             return self._whether(target, _key(q.place.label))
         if q.kind == "carrying":
             things = [self.labels.get(k, k) for k, w in self.reality.items() if w.places == (target,)]
+            if not things and not any(w.places == (target,) for ws in self.history.values() for w in ws):
+                return None  # no story has them handle anything: what they have is the dialogue's to answer
             if not things:
                 return Reply("tom_carrying_nothing")
             return Reply("tom_carrying", {"things": self._and([self._phrase(_key(t)) for t in things])})

@@ -435,12 +435,13 @@ class ClauseParser:
             if reported:
                 return reported
         if lemma in self.g.saying and len(subjects) == 1 and subjects[0].asked:
-            # "Who told you that P?", "Who says that P?": the source of P is asked
-            self.stance.source = ASKED
+            # "Who told you that P?", "Who says that P?", "Who told you that?": the source of P (or
+            # of the last claim) is asked. "Who writes poems?" has no clause: an ordinary question.
             inner = complement[1:] if complement and self.is_pronoun(complement[0]) else complement
-            if inner and inner[0] in self.w["complementisers"] and len(inner) > 1:
-                return self._embedded(inner, Mode.STATEMENT) or []
-            return self._embedded(inner, Mode.STATEMENT) if len(inner) > 1 else []
+            reported = self._embedded(inner, Mode.STATEMENT) if len(inner) > 1 else None
+            if reported or not inner or (len(inner) == 1 and inner[0] in self.w["complementisers"]):
+                self.stance.source = ASKED
+                return reported or []
         # "I think (that) selene likes cheese": the embedded clause is the content
         if lemma in self.g.cognition or lemma in self.g.saying:
             embedded = self._embedded(complement, mode)
