@@ -17,7 +17,7 @@ from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import grasp, people, perception, queries, reading, thoughts, transfer
+from brain_store import grasp, ids, people, perception, queries, reading, thoughts, transfer
 from brain_store.backends import Backend, open_backend
 from brain_store.model import (
     BrainStats,
@@ -78,7 +78,6 @@ class Brain:
     def __init__(self, backend: Backend, ontology: Ontology):
         self.backend = backend
         self.ontology = ontology
-        self._chats: int | None = None  # the last chat's number, once known
         if not backend.ask(queries.HAS_ONTOLOGY):
             self._install_ontology()
 
@@ -107,19 +106,19 @@ class Brain:
     def reset(self) -> None:
         """Forgets everything, keeping only the ontology."""
         self.backend.clear()
-        self._chats = None
         self._install_ontology()
 
     # --- people and chats --------------------------------------------------------------------
 
-    def start_chat(self, speaker: str, time: datetime) -> int:
-        """Records a new chat with a speaker and returns its number."""
-        # The sole writer knows what it numbered last; otherwise another process may have added one.
-        last = self._chats if self._chats is not None and self.backend.sole_writer else people.last_chat(self.backend)
-        number = last + 1
-        self.backend.add(grasp.person_source_quads(speaker) + grasp.chat_quads(number, speaker, time))
-        self._chats = number
-        return number
+    def start_chat(self, speaker: str, time: datetime) -> str:
+        """Records a new chat with a speaker and returns its id.
+
+        The id is minted here (`brain_store.ids`), unique without reading the store, so any
+        number of clients may start chats in one brain at once; chats are ordered by their times.
+        """
+        chat = ids.new_id(time)
+        self.backend.add(grasp.person_source_quads(speaker) + grasp.chat_quads(chat, speaker, time))
+        return chat
 
     def chats_per_partner(self) -> dict[str, int]:
         """How many chats the robot had with each person, by the person's name."""
@@ -275,5 +274,4 @@ class Brain:
 
         Mentions that come without digests (from another GRaSP brain) get them in the same write.
         """
-        self._chats = None  # the data may hold chats
         return transfer.import_data(self.backend, data, fmt)

@@ -80,7 +80,7 @@ def digest_quads(
     values: Iterable[NamedNode],
     text: str | None = None,
     confidence: Literal | None = None,
-    chat: int | None = None,
+    chat: str | None = None,
 ) -> list[Quad]:
     """The two digest quads of one mention. ``labels`` are the subject's and object's labels (an
     entity keeps the label it was first given, so they never change); ``time`` and ``confidence``
@@ -122,7 +122,7 @@ def read_digest(text: str, fold) -> Digest | None:
             perspective=fold(tuple(_long(v) for v in data["v"].split())),
             utterance=data.get("x"),
             confidence=float(conf) if conf is not None else None,
-            chat=data.get("ch"),
+            chat=str(data["ch"]) if data.get("ch") is not None else None,  # a legacy digest's is a number
         )
         is_iri = data["o"] is not None
         obj = _long(data["o"]) if is_iri else data["ot"]

@@ -18,6 +18,7 @@ from datetime import datetime
 
 from pyoxigraph import Literal, NamedNode, Quad
 
+from brain_store import ids
 from brain_store.model import Certainty, Emotion, Entity, Perspective, Polarity, Sentiment
 from brain_store.namespaces import (
     CLAIMS_GRAPH,
@@ -117,16 +118,22 @@ def claim_iri(subject: NamedNode, predicate: NamedNode, obj: NamedNode) -> Named
     return NamedNode(LW + "_".join(parts))
 
 
-def chat_iri(chat: int) -> NamedNode:
+def chat_iri(chat: str) -> NamedNode:
+    """The chat's IRI from its id (`brain_store.ids.new_id`; a legacy brain's ids are numbers)."""
     return NamedNode(f"{LTALK}chat{chat}")
 
 
-def context_iri(chat: int) -> NamedNode:
+def context_iri(chat: str) -> NamedNode:
     return NamedNode(f"{LC}context{chat}")
 
 
-def utterance_iri(chat: int, turn: int) -> NamedNode:
+def utterance_iri(chat: str, turn: int) -> NamedNode:
     return NamedNode(f"{LTALK}chat{chat}_utterance{turn}")
+
+
+def signal_iri(sensor: str, time: datetime) -> NamedNode:
+    """A fresh IRI for a sensor's signal at this time: unique without asking the store."""
+    return NamedNode(f"{LI}{slug(sensor)}_signal{ids.new_id(time)}")
 
 
 def mention_iri(signal: NamedNode, span: tuple[int, int], index: int = 0) -> NamedNode:
@@ -216,7 +223,7 @@ def robot_quads() -> list[Quad]:
     return instance_quads(entity_iri(ROBOT_NAME), "Leolani", ["robot"])
 
 
-def chat_quads(chat: int, speaker: str, time: datetime) -> list[Quad]:
+def chat_quads(chat: str, speaker: str, time: datetime) -> list[Quad]:
     g = INTERACTIONS_GRAPH
     c, ctx = chat_iri(chat), context_iri(chat)
     return [
@@ -231,7 +238,7 @@ def chat_quads(chat: int, speaker: str, time: datetime) -> list[Quad]:
 
 
 def utterance_quads(
-    chat: int, turn: int, speaker: str, time: datetime, text: str, confidence: float
+    chat: str, turn: int, speaker: str, time: datetime, text: str, confidence: float
 ) -> list[Quad]:
     g = INTERACTIONS_GRAPH
     u = utterance_iri(chat, turn)

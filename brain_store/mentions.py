@@ -41,7 +41,7 @@ class Capture:
         span: the characters of the utterance the mention covers (None for a signal).
         confidence: the recogniser's or detector's confidence (None: certain, not recorded).
         text: the utterance's text (None for a signal).
-        chat: the chat's number (None for a signal).
+        chat: the chat's id (None for a signal).
     """
 
     subject: NamedNode
@@ -58,7 +58,7 @@ class Capture:
     span: tuple[int, int] | None = None
     confidence: float | None = None
     text: str | None = None
-    chat: int | None = None
+    chat: str | None = None
 
 
 def capture_quads(capture: Capture, labels: dict[str, str]) -> tuple[NamedNode, list[Quad]]:
@@ -82,7 +82,8 @@ def capture_quads(capture: Capture, labels: dict[str, str]) -> tuple[NamedNode, 
         claim, (c.subject, c.predicate, c.obj), (labels.get(c.subject.value), labels.get(c.obj.value)), c.mention,
         c.source, labels.get(c.source.value, c.source_name), grasp.time_literal(c.time),
         grasp.perspective_values(c.perspective), c.text,
-        grasp.decimal_literal(c.confidence) if c.confidence is not None else None, c.chat,
+        grasp.decimal_literal(c.confidence) if c.confidence is not None else None,
+        str(c.chat) if c.chat is not None else None,
     )
     return claim, quads
 

@@ -122,7 +122,7 @@ class Statement:
     Args:
         triple: what was claimed.
         source: the name of the person who said it.
-        chat: the chat number (see `Brain.start_chat`).
+        chat: the chat's id (see `Brain.start_chat`).
         turn: the utterance number in the chat, from 1.
         time: when it was said.
         utterance: the text as heard.
@@ -133,7 +133,7 @@ class Statement:
 
     triple: Triple
     source: str
-    chat: int
+    chat: str
     turn: int
     time: datetime
     utterance: str = ""
@@ -171,7 +171,7 @@ class Relabelling:
     object_id: str
     new_label: str
     source: str
-    chat: int
+    chat: str
     turn: int
     time: datetime
     utterance: str = ""
@@ -189,7 +189,7 @@ class MentionInfo:
     perspective: Perspective
     utterance: str | None = None
     confidence: float | None = None
-    chat: int | None = None
+    chat: str | None = None
 
 
 @dataclass(frozen=True)

@@ -9,31 +9,6 @@ from brain_store.backends import Backend
 from brain_store.labels import label_text
 
 
-def last_chat(backend: Backend) -> int:
-    """The number of the last chat (0 before the first).
-
-    Chats are numbered 1, 2, 3, ... so the first missing number is found by galloping and
-    bisection, in O(log n) lookups rather than a count of every chat (140,000 of them in a
-    1M-claim brain).
-    """
-
-    def exists(n: int) -> bool:
-        return backend.ask(queries.IS_CHAT, {"c": grasp.chat_iri(n)})
-
-    if not exists(1):
-        return 0
-    low, high = 1, 2
-    while exists(high):
-        low, high = high, high * 2
-    while high - low > 1:  # exists(low) and not exists(high)
-        middle = (low + high) // 2
-        if exists(middle):
-            low = middle
-        else:
-            high = middle
-    return low
-
-
 def chats_per_partner(backend: Backend) -> dict[str, int]:
     """How many chats the robot had with each person, by the person's name."""
     rows = backend.select(queries.CHAT_PARTNERS)

@@ -14,7 +14,7 @@ from datetime import datetime
 
 from pyoxigraph import NamedNode
 
-from brain_store import grasp, queries, reading
+from brain_store import grasp, ids, queries, reading
 from brain_store.backends import Backend
 from brain_store.backends.base import Row
 from brain_store.errors import BrainError
@@ -28,16 +28,6 @@ from brain_store.ontology import Ontology
 from brain_store.statements import turn_quads
 
 
-def new_signal(backend: Backend, sensor: str, time: datetime) -> NamedNode:
-    """A fresh IRI for a sensor's signal at this time (numbered on when one exists already)."""
-    base = f"{LI}{grasp.slug(sensor)}_signal{time.strftime('%Y%m%dT%H%M%S%f')}"
-    candidate, n = NamedNode(base), 1
-    while backend.ask(queries.EXISTS_NODE, {"x": candidate}):
-        n += 1
-        candidate = NamedNode(f"{base}-{n}")
-    return candidate
-
-
 def capture_observation(backend: Backend, ontology: Ontology, observation: Observation) -> ObservedObject:
     """Stores what a sensor perceived and returns the perceived thing as the brain now sees it.
 
@@ -47,8 +37,8 @@ def capture_observation(backend: Backend, ontology: Ontology, observation: Obser
     obs = observation
     if not 0.0 <= obs.confidence <= 1.0:
         raise BrainError(f"confidence must be between 0 and 1, not {obs.confidence}")
-    signal = new_signal(backend, obs.sensor, obs.time)
-    object_id = obs.label if obs.face else obs.object_id or obs.time.strftime("%Y%m%dT%H%M%S%f")
+    signal = grasp.signal_iri(obs.sensor, obs.time)
+    object_id = obs.label if obs.face else obs.object_id or ids.new_id(obs.time)
     if obs.face:
         subject, subject_quads = entity_instance(ontology, Entity("Leolani", ("robot",)), None)
         thing, thing_quads = grasp.entity_iri(obs.label), grasp.person_source_quads(obs.label)

@@ -20,7 +20,7 @@ from brain_store.backends.base import Row
 from brain_store.digests import Digest, read_digest
 from brain_store.labels import label_text, shown_labels
 from brain_store.model import ClaimAnswer, MentionInfo, Perspective
-from brain_store.namespaces import LI, N2MU, local_name
+from brain_store.namespaces import LI, LTALK, N2MU, local_name
 from brain_store.ontology import Ontology
 
 # Bound values per query: a VALUES clause of thousands of terms plans worse than a few of 500.
@@ -37,12 +37,12 @@ def time_of(term: Literal | None) -> datetime | None:
         return None
 
 
-def chat_number(chat: NamedNode | None) -> int | None:
-    """The number of a chat from its IRI (``leolaniTalk:chat12`` is 12), or None."""
-    if chat is None or "chat" not in chat.value:
+def chat_id(chat: NamedNode | None) -> str | None:
+    """The id of a chat from its IRI (``leolaniTalk:chat01J…`` is ``01J…``; a legacy brain's
+    ``leolaniTalk:chat12`` is ``12``), or None."""
+    if chat is None or not chat.value.startswith(LTALK + "chat"):
         return None
-    tail = chat.value.rsplit("chat", 1)[-1]
-    return int(tail) if tail.isdigit() else None
+    return chat.value[len(LTALK + "chat"):] or None
 
 
 def oldest_first(mentions: Iterable[MentionInfo]) -> list[MentionInfo]:
@@ -83,7 +83,7 @@ def fold_mentions(rows: Iterable[Row]) -> list[MentionInfo]:
                 perspective=perspective,
                 utterance=row["text"].value if "text" in row else None,
                 confidence=float(row["conf"].value) if "conf" in row else None,
-                chat=chat_number(row.get("chat")),
+                chat=chat_id(row.get("chat")),
             )
         )
     return oldest_first(mentions)

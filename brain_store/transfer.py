@@ -115,6 +115,6 @@ def _digests_of(scratch: Backend, denoted: dict[str, object]) -> list[Quad]:
             row["claim"], triples[row["claim"].value], entity_labels, row["m"], row["src"],
             label_text(row["src"], row.get("srcl")), row.get("time"),
             [NamedNode(v) for v in row["vals"].value.split()], row["text"].value if "text" in row else None,
-            row.get("conf"), reading.chat_number(row.get("chat")),
+            row.get("conf"), reading.chat_id(row.get("chat")),
         )
     return digests

@@ -42,7 +42,7 @@ class Face:
 
     track: str | None
     identity: str | None
-    chat: int | None = None
+    chat: str | None = None
     turns: int = 0
 
 
@@ -91,7 +91,7 @@ class Beliefs:
     recent_people: list[str] = field(default_factory=list)
     recent_entities: list[str] = field(default_factory=list)
     greeted: list[str] = field(default_factory=list)
-    session_chats: dict[str, list[int]] = field(default_factory=dict)
+    session_chats: dict[str, list[str]] = field(default_factory=dict)
     pending_name: PendingName | None = None
     last_answer: list = field(default_factory=list)
     last_statement: tuple | None = None

@@ -334,7 +334,7 @@ class Controller:
 
     # --- statements -------------------------------------------------------------------------
 
-    def _statements(self, analysis, speaker: str, chat: int, turn: int, text: str, confidence: float) -> list[Statement]:
+    def _statements(self, analysis, speaker: str, chat: str, turn: int, text: str, confidence: float) -> list[Statement]:
         perspective = analysis.perspective.to_model()
         entity = self.voice.entity
         return [

@@ -197,15 +197,19 @@ def test_listings_friends_people_from_and_told_by(brain):
     assert brain.is_friend("lenka") and not brain.is_friend("Bram")
 
 
-def test_chats_are_numbered_in_order(brain):
-    assert brain.start_chat("Lenka", at(0)) == 1
-    assert brain.start_chat("Bram", at(10)) == 2
-    assert brain.start_chat("Selene", at(20)) == 3
-    # A brain opened later finds the last number in the store (past powers of two and between them).
+def test_chat_ids_are_unique_minted_ids_in_the_order_of_their_times(brain):
+    from brain_store import ids
     from brain_store.brain import Brain
 
-    numbers = [Brain(brain.backend, brain.ontology).start_chat(f"Person {i}", at(20 + i)) for i in range(4, 40)]
-    assert numbers == list(range(4, 40))
+    first = [brain.start_chat("Lenka", at(0)), brain.start_chat("Bram", at(10)), brain.start_chat("Selene", at(20))]
+    # A second brain on the same store (another client) mints its own ids without reading the store.
+    later = [Brain(brain.backend, brain.ontology).start_chat(f"Person {i}", at(20 + i)) for i in range(4, 40)]
+    chats = first + later
+    assert all(ids.is_minted(c) for c in chats)
+    assert len(set(chats)) == len(chats) == brain.stats().chats
+    assert chats == sorted(chats)  # ids sort as the chats' times
+    # Two chats started at the same instant still differ.
+    assert brain.start_chat("Lenka", at(0)) != brain.start_chat("Lenka", at(0))
 
 
 def test_stats_count_what_was_captured(brain):

@@ -24,7 +24,7 @@ def test_comparison_reports_a_missing_triple_readably(brain):
     try:
         assert_isomorphic_datasets(brain.export("trig"), expected)
     except AssertionError as exc:
-        assert "+ <http://cltl.nl/leolani/talk/chat1_utterance1_char0-16_ATTR>" in str(exc)
+        assert "+ <http://cltl.nl/leolani/talk/chatID1_utterance1_char0-16_ATTR>" in str(exc)
         assert "SURPRISE" in str(exc)
     else:
         raise AssertionError("a differing dataset was accepted")

@@ -188,7 +188,9 @@ def test_a_chat_says_articles_by_sound(tmp_path):
     assert done.returncode == 0, done.stderr
     said = done.stdout.splitlines()
     assert "L: Guess what? I just saw an owl!" in said
-    assert said[-1] == "L: I saw a uniform."
+    # Two sightings at one clock time are two objects (each minted its own id), so both are listed.
+    assert "L: Guess what? I just saw a uniform!" in said
+    assert said[-1] == "L: I saw an owl and a uniform."
 
 
 def test_why_reasons_are_templates_with_articles_by_sound(speech):
