@@ -17,7 +17,7 @@ from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import grasp, ids, people, perception, queries, reading, thoughts, transfer
+from brain_store import consistency, grasp, ids, people, perception, queries, reading, thoughts, transfer
 from brain_store.backends import Backend, open_backend
 from brain_store.model import (
     BrainStats,
@@ -264,6 +264,10 @@ class Brain:
             location=self.backend.location,
             backend=self.backend.name,
         )
+
+    def check(self) -> list["consistency.Problem"]:
+        """Every consistency rule the brain breaks, none for a sound one (`brain_store.consistency`)."""
+        return consistency.check(self.backend)
 
     def export(self, fmt: str = "trig") -> bytes:
         """The whole brain in an RDF format: trig, nquads, jsonld, or turtle (graphs merged)."""

@@ -23,11 +23,12 @@ MENTION_FIELDS = """
     } }
 """
 
+# (SEPARATOR is written out, though " " is the default: Virtuoso 7 requires it.)
 # One row per mention, its attribution values joined in ?vals: a row per value would decode every
 # other field again for each (the cost of an answer is mostly decoding terms).
 MENTIONS_OF_CLAIM = (
     P
-    + "SELECT ?claim ?m ?src ?conf ?time ?text ?chat (GROUP_CONCAT(STR(?val)) AS ?vals) WHERE {"
+    + "SELECT ?claim ?m ?src ?conf ?time ?text ?chat (GROUP_CONCAT(STR(?val); SEPARATOR=' ') AS ?vals) WHERE {"
     + MENTION_FIELDS
     + "} GROUP BY ?claim ?m ?src ?conf ?time ?text ?chat"
 )

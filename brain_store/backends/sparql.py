@@ -8,17 +8,22 @@ SPARQL 1.1 servers apply atomically.
 
 from __future__ import annotations
 
+import http.client
+import time
 import urllib.error
 import urllib.request
 from collections.abc import Mapping, Sequence
-from urllib.parse import urlparse
+from urllib.parse import urlencode, urlparse
 
-from pyoxigraph import DefaultGraph, Quad, QueryResultsFormat, RdfFormat, Store, parse, parse_query_results
+from pyoxigraph import (
+    DefaultGraph, Quad, QueryBoolean, QueryResultsFormat, QuerySolutions, RdfFormat, Store, parse, parse_query_results,
+)
 
 from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, chunked
 from brain_store.errors import EndpointError, FormatError
 
-TIMEOUT = 30.0
+TIMEOUT = 30.0  # the whole of one request, connection to last byte (a dripping server times out)
+MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
 ATOMIC_LOAD_LIMIT = 200_000  # quads sent in one update when importing; larger imports are chunked
 
 
@@ -53,34 +58,38 @@ class SparqlBackend:
         self.location = query_url
         self.sole_writer = False  # anyone may write to an endpoint, without digests
 
-    def _post(self, url: str, body: str, content_type: str, accept: str | None = None) -> bytes:
-        headers = {"Content-Type": f"{content_type}; charset=utf-8"}
+    def _post(self, url: str, field: str, text: str, accept: str | None = None) -> bytes:
+        # The SPARQL 1.1 protocol's form-encoded POST (``query=`` or ``update=``): every server
+        # takes it (Virtuoso 7 ignores a bare ``application/sparql-query`` body).
+        headers = {"Content-Type": "application/x-www-form-urlencoded; charset=utf-8"}
         if accept:
             headers["Accept"] = accept
-        request = urllib.request.Request(url, data=body.encode("utf-8"), headers=headers, method="POST")
+        body = urlencode({field: text}).encode("ascii")
+        request = urllib.request.Request(url, data=body, headers=headers, method="POST")
+        deadline = time.monotonic() + TIMEOUT
         try:
             with urllib.request.urlopen(request, timeout=TIMEOUT) as response:
-                return response.read()
+                return _read_until(response, deadline, url)
         except urllib.error.HTTPError as exc:
             detail = exc.read(300).decode("utf-8", "replace").strip().splitlines()
             reason = detail[0] if detail else exc.reason
             raise EndpointError(f"{url} answered HTTP {exc.code}: {reason}") from exc
         except urllib.error.URLError as exc:
             raise EndpointError(f"cannot reach SPARQL endpoint {url}: {exc.reason}") from exc
-        except (TimeoutError, OSError) as exc:
+        except (TimeoutError, OSError, ValueError) as exc:
             raise EndpointError(f"cannot reach SPARQL endpoint {url}: {exc}") from exc
+        except http.client.HTTPException as exc:
+            raise EndpointError(f"{url} does not answer as an HTTP server: {type(exc).__name__}") from exc
 
     def _query(self, query: str) -> object:
-        data = self._post(
-            self.query_url, query, "application/sparql-query", "application/sparql-results+json"
-        )
+        data = self._post(self.query_url, "query", query, "application/sparql-results+json")
         try:
             return parse_query_results(data, format=QueryResultsFormat.JSON)
         except (SyntaxError, ValueError) as exc:
             raise EndpointError(f"{self.query_url} answered with unreadable results: {exc}") from exc
 
     def update(self, update: str) -> None:
-        self._post(self.update_url, update, "application/sparql-update")
+        self._post(self.update_url, "update", update)
 
     def add(self, quads: Sequence[Quad]) -> None:
         if quads:
@@ -88,6 +97,8 @@ class SparqlBackend:
 
     def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
         solutions = self._query(bind_values(query, bindings))
+        if not isinstance(solutions, QuerySolutions):
+            raise EndpointError(f"{self.query_url} answered a SELECT with a {_kind(solutions)}, not rows")
         names = [v.value for v in solutions.variables]
         rows = []
         for solution in solutions:
@@ -95,7 +106,19 @@ class SparqlBackend:
         return rows
 
     def ask(self, query: str, bindings: Mapping[str, Term] | None = None) -> bool:
-        return bool(self._query(bind_values(query, bindings)))
+        answer = self._query(bind_values(query, bindings))
+        if isinstance(answer, QueryBoolean):
+            return bool(answer)
+        # Virtuoso 7 answers an ASK with rows: one of one integer, 1 or 0, or none for false.
+        if isinstance(answer, QuerySolutions):
+            rows = list(answer)
+            values = [t.value for row in rows for t in row if t is not None]
+            if not rows:
+                return False
+            if len(rows) == 1 and len(values) == 1 and values[0] in ("0", "1"):
+                return values[0] == "1"
+            raise EndpointError(f"{self.query_url} answered an ASK with {len(rows)} rows, not true or false")
+        raise EndpointError(f"{self.query_url} answered an ASK with {_kind(answer)}, not true or false")
 
     def _all_quads(self) -> list[Quad]:
         rows = self.select(
@@ -128,6 +151,27 @@ class SparqlBackend:
 
     def close(self) -> None:
         pass
+
+
+def _kind(answer: object) -> str:
+    return "boolean" if isinstance(answer, QueryBoolean) else "rows" if isinstance(answer, QuerySolutions) else "graph"
+
+
+def _read_until(response, deadline: float, url: str) -> bytes:
+    """The body, read in pieces, refused past `MAX_ANSWER` bytes or after the deadline."""
+    parts, size = [], 0
+    while True:
+        left = deadline - time.monotonic()
+        if left <= 0:
+            raise EndpointError(f"{url} did not answer within {TIMEOUT:.0f} s")
+        # Each read waits at most TIMEOUT for a byte; a server that drips bytes is caught here.
+        piece = response.read1(65536)
+        if not piece:
+            return b"".join(parts)
+        size += len(piece)
+        if size > MAX_ANSWER:
+            raise EndpointError(f"{url} answered more than {MAX_ANSWER // (1024 * 1024)} MB: refused")
+        parts.append(piece)
 
 
 def open_sparql(location: str, create: bool = True) -> SparqlBackend:

@@ -1,4 +1,4 @@
-"""`leolani brain stats|export|import|reset`: look after the brain itself."""
+"""`leolani brain stats|check|export|import|reset`: look after the brain itself."""
 
 from __future__ import annotations
 
@@ -33,6 +33,23 @@ def stats(brain: BrainOption = None) -> None:
         ("observations", s.observations), ("sources", s.sources),
     ]
     print_table("Brain", ("what", "count"), rows)
+
+
+@brain_app.command("check")
+def check(brain: BrainOption = None) -> None:
+    """Check the brain's consistency: every mention one claim and one source, every utterance
+    one text, one speaker and one chat. Exit 1 and list what is wrong, if anything."""
+    from brain_store import open_brain
+
+    with open_brain(brain, create=False) as b:
+        problems = b.check()
+        location = b.location
+    if not problems:
+        print(f"{location}: consistent")
+        return
+    for problem in problems:
+        print(problem.line())
+    raise typer.Exit(1)
 
 
 @brain_app.command("export")
@@ -80,8 +97,10 @@ def import_(
         data = sys.stdin.buffer.read()
         chosen = fmt or "trig"
     else:
-        if not file.is_file():
+        if not file.exists():
             raise InputError(f"no such file: {file}")
+        if not file.is_file():  # a directory, a FIFO or a device would block or fail to read
+            raise InputError(f"not a regular file: {file}")
         chosen = fmt or format_for_path(str(file))
         if chosen is None:
             raise InputError(f"cannot tell the RDF format of {file}: give --format")
