@@ -2,16 +2,17 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 from pyoxigraph import DefaultGraph, Literal, NamedNode, Quad, RdfFormat, Store, parse, serialize
 
-from brain_store import grasp, queries, reading
+from brain_store import grasp, ids, queries, reading
 from brain_store.backends import Backend, open_backend
-from brain_store.digests import DIGEST, digest_quads, read_digest
+from brain_store.digests import DIGEST, DIGESTS_GRAPH, digest_quads, read_digest
 from brain_store.errors import FormatError
 from brain_store.labels import label_text
-from brain_store.namespaces import PERSPECTIVES_GRAPH, PREFIXES
+from brain_store.namespaces import LC, LI, LTALK, PERSPECTIVES_GRAPH, PREFIXES
 
 FORMATS = {
     "trig": RdfFormat.TRIG,
@@ -71,8 +72,9 @@ def import_data(backend: Backend, data: bytes, fmt: str = "trig") -> int:
         quads = list(parse(data, format=chosen))
     except (SyntaxError, ValueError) as exc:
         raise FormatError(f"cannot parse {chosen.name} data: {exc}") from exc
+    quads, renamed = fresh_legacy_ids(quads)
     digests = missing_digests(quads)
-    if digests:
+    if digests or renamed:
         backend.load(serialize(quads + digests, format=RdfFormat.N_QUADS), RdfFormat.N_QUADS)
     else:
         backend.load(data, chosen)
@@ -118,3 +120,39 @@ def _digests_of(scratch: Backend, denoted: dict[str, object]) -> list[Quad]:
             row.get("conf"), reading.chat_id(row.get("chat")),
         )
     return digests
+
+
+# The names a brain of an earlier version numbered "last + 1" (chat12, context12) or by the clock
+# (front-camera_signal20180512T100000000000-2): unique only within that brain. On import each gets
+# a fresh minted id, so two such brains never merge their chats, utterances or mentions.
+_LEGACY_CHAT = re.compile("^" + re.escape(LTALK) + r"chat(\d+)(?=_|$)")
+_LEGACY_CONTEXT = re.compile("^" + re.escape(LC) + r"context(\d+)$")
+_LEGACY_SIGNAL = re.compile("^(" + re.escape(LI) + r"[^/_]*_signal)(\d{8}T\d{6,12}(?:-\d+)?)(?=_|$)")
+
+
+def fresh_legacy_ids(quads: list[Quad]) -> tuple[list[Quad], bool]:
+    """The quads with every legacy-numbered chat, context and signal (and the utterances,
+    mentions and attributions named from them) renamed to fresh minted ids, and whether any
+    was. Their digests, which name them inside JSON, are dropped, to be written again on import.
+    """
+    chats: dict[str, str] = {}
+    signals: dict[str, str] = {}
+
+    def fresh(term):
+        if not isinstance(term, NamedNode):
+            return term
+        value = term.value
+        if (m := _LEGACY_CHAT.match(value)) is not None:
+            new = chats.setdefault(m.group(1), ids.new_id())
+            return NamedNode(f"{LTALK}chat{new}{value[m.end():]}")
+        if (m := _LEGACY_CONTEXT.match(value)) is not None:
+            return NamedNode(f"{LC}context{chats.setdefault(m.group(1), ids.new_id())}")
+        if (m := _LEGACY_SIGNAL.match(value)) is not None:
+            new = signals.setdefault(m.group(0), ids.new_id())
+            return NamedNode(f"{m.group(1)}{new}{value[m.end():]}")
+        return term
+
+    renamed = [Quad(fresh(q.subject), q.predicate, fresh(q.object), fresh(q.graph_name)) for q in quads]
+    if not chats and not signals:
+        return quads, False
+    return [q for q in renamed if q.graph_name != DIGESTS_GRAPH], True

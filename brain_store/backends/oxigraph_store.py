@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 import time
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -107,10 +108,16 @@ def open_embedded(location: str, create: bool = True) -> OxigraphBackend:
         raise BrainCorrupt(f"{shown} is a file, not a brain directory")
     marker = root / MARKER
     if not marker.exists():
-        if root.exists() and any(root.iterdir()):
+        half_made = root.exists() and _half_made(root)
+        if root.exists() and any(root.iterdir()) and not half_made:
             raise BrainCorrupt(f"{shown} is not a Leolani brain (it has no {MARKER}); nothing was changed")
-        if not create:
+        if not create and not half_made:
             raise BrainNotFound(f"no brain at {shown}")
+        if half_made:
+            # A creator was killed before it wrote the marker (or is creating it now: then the
+            # store's lock makes this open wait and say "busy"). Finishing it is safe: nothing
+            # but an empty or partly initialised store can be in it.
+            print(f"leolani: finishing brain {shown}, whose creation was interrupted", file=sys.stderr)
         try:
             (root / STORE_DIR).mkdir(parents=True, exist_ok=True)
         except OSError as exc:
@@ -131,6 +138,13 @@ def open_embedded(location: str, create: bool = True) -> OxigraphBackend:
         tmp.write_text(json.dumps({"format": FORMAT_VERSION, "backend": "oxigraph"}) + "\n")
         os.replace(tmp, marker)
     return OxigraphBackend(store, "oxigraph", shown)
+
+
+def _half_made(root: Path) -> bool:
+    """Whether a directory without a marker holds only what `open_embedded` makes before it
+    writes the marker: the store directory and the marker's temporary file."""
+    names = {p.name for p in root.iterdir()}
+    return STORE_DIR in names and names <= {STORE_DIR, MARKER + ".tmp"} and (root / STORE_DIR).is_dir()
 
 
 def _open_store(path: Path, shown: str) -> Store:
