@@ -12,6 +12,7 @@ from brain_store.backends import Backend, open_backend
 from brain_store.digests import DIGEST, DIGESTS_GRAPH, digest_quads, read_digest
 from brain_store.errors import FormatError
 from brain_store.labels import label_text
+from brain_store.literals import check_literals
 from brain_store.namespaces import LC, LI, LTALK, PERSPECTIVES_GRAPH, PREFIXES
 
 FORMATS = {
@@ -72,7 +73,10 @@ def import_data(backend: Backend, data: bytes, fmt: str = "trig") -> int:
         quads = list(parse(data, format=chosen))
     except (SyntaxError, ValueError) as exc:
         raise FormatError(f"cannot parse {chosen.name} data: {exc}") from exc
-    quads, renamed = fresh_legacy_ids(quads)
+    except MemoryError as exc:  # the parser's buffer limit: one term longer than 16 MB
+        raise FormatError(f"cannot parse {chosen.name} data: {exc}; nothing was imported") from exc
+    check_literals(quads)
+    quads, renamed = fresh_legacy_ids(quads, _held(backend, quads))
     digests = missing_digests(quads)
     if digests or renamed:
         backend.load(serialize(quads + digests, format=RdfFormat.N_QUADS), RdfFormat.N_QUADS)
@@ -123,36 +127,47 @@ def _digests_of(scratch: Backend, denoted: dict[str, object]) -> list[Quad]:
 
 
 # The names a brain of an earlier version numbered "last + 1" (chat12, context12) or by the clock
-# (front-camera_signal20180512T100000000000-2): unique only within that brain. On import each gets
-# a fresh minted id, so two such brains never merge their chats, utterances or mentions.
+# (front-camera_signal20180512T100000000000-2): unique only within that brain. On import, each
+# that the brain already holds gets a fresh minted id, so two such brains never merge their chats,
+# utterances or mentions (and a brain exported and imported into an empty one stays the same).
 _LEGACY_CHAT = re.compile("^" + re.escape(LTALK) + r"chat(\d+)(?=_|$)")
 _LEGACY_CONTEXT = re.compile("^" + re.escape(LC) + r"context(\d+)$")
 _LEGACY_SIGNAL = re.compile("^(" + re.escape(LI) + r"[^/_]*_signal)(\d{8}T\d{6,12}(?:-\d+)?)(?=_|$)")
+_HELD = queries.P + "SELECT ?x WHERE { GRAPH leolaniTalk:Interactions { ?x a ?t } }"
 
 
-def fresh_legacy_ids(quads: list[Quad]) -> tuple[list[Quad], bool]:
-    """The quads with every legacy-numbered chat, context and signal (and the utterances,
-    mentions and attributions named from them) renamed to fresh minted ids, and whether any
-    was. Their digests, which name them inside JSON, are dropped, to be written again on import.
+def _held(backend: Backend, quads: list[Quad]) -> set[str]:
+    """The legacy-numbered chats and signals of the data that the brain already holds."""
+    legacy = list({q.subject.value: q.subject for q in quads if q.predicate == grasp.A and q.graph_name == grasp.INTERACTIONS_GRAPH
+                   and isinstance(q.subject, NamedNode)
+                   and (_LEGACY_CHAT.fullmatch(q.subject.value) or _LEGACY_SIGNAL.fullmatch(q.subject.value))}.values())
+    held = set()
+    for start in range(0, len(legacy), reading.BATCH):
+        held.update(r["x"].value for r in backend.select(_HELD, {"x": legacy[start:start + reading.BATCH]}))
+    return held
+
+
+def fresh_legacy_ids(quads: list[Quad], held: set[str]) -> tuple[list[Quad], bool]:
+    """The quads with each legacy-numbered chat (with its context) and signal in ``held`` (and
+    the utterances, mentions and attributions named from them) renamed to a fresh minted id, and
+    whether any was. Their digests, which name them inside JSON, are dropped, to be written again.
     """
-    chats: dict[str, str] = {}
-    signals: dict[str, str] = {}
+    if not held:
+        return quads, False
+    chats = {m.group(1): ids.new_id() for x in held if (m := _LEGACY_CHAT.fullmatch(x)) is not None}
+    signals = {x: ids.new_id() for x in held if _LEGACY_SIGNAL.fullmatch(x)}
 
     def fresh(term):
         if not isinstance(term, NamedNode):
             return term
         value = term.value
-        if (m := _LEGACY_CHAT.match(value)) is not None:
-            new = chats.setdefault(m.group(1), ids.new_id())
-            return NamedNode(f"{LTALK}chat{new}{value[m.end():]}")
-        if (m := _LEGACY_CONTEXT.match(value)) is not None:
-            return NamedNode(f"{LC}context{chats.setdefault(m.group(1), ids.new_id())}")
-        if (m := _LEGACY_SIGNAL.match(value)) is not None:
-            new = signals.setdefault(m.group(0), ids.new_id())
-            return NamedNode(f"{m.group(1)}{new}{value[m.end():]}")
+        if (m := _LEGACY_CHAT.match(value)) is not None and m.group(1) in chats:
+            return NamedNode(f"{LTALK}chat{chats[m.group(1)]}{value[m.end():]}")
+        if (m := _LEGACY_CONTEXT.match(value)) is not None and m.group(1) in chats:
+            return NamedNode(f"{LC}context{chats[m.group(1)]}")
+        if (m := _LEGACY_SIGNAL.match(value)) is not None and m.group(0) in signals:
+            return NamedNode(f"{m.group(1)}{signals[m.group(0)]}{value[m.end():]}")
         return term
 
     renamed = [Quad(fresh(q.subject), q.predicate, fresh(q.object), fresh(q.graph_name)) for q in quads]
-    if not chats and not signals:
-        return quads, False
     return [q for q in renamed if q.graph_name != DIGESTS_GRAPH], True

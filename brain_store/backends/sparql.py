@@ -9,6 +9,7 @@ SPARQL 1.1 servers apply atomically.
 from __future__ import annotations
 
 import http.client
+import os
 import time
 import urllib.error
 import urllib.request
@@ -22,7 +23,17 @@ from pyoxigraph import (
 from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, chunked
 from brain_store.errors import EndpointError, FormatError
 
-TIMEOUT = 30.0  # the whole of one request, connection to last byte (a dripping server times out)
+# The whole of one request, connection to last byte (a dripping server times out), in seconds;
+# LEOLANI_SPARQL_TIMEOUT sets another (a slow server, or a test that must not wait 30 s).
+def _timeout() -> float:
+    try:
+        value = float(os.environ.get("LEOLANI_SPARQL_TIMEOUT") or 30.0)
+    except ValueError:
+        return 30.0
+    return value if value > 0 else 30.0
+
+
+TIMEOUT = _timeout()
 MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
 ATOMIC_LOAD_LIMIT = 200_000  # quads sent in one update when importing; larger imports are chunked
 

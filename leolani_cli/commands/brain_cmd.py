@@ -75,11 +75,17 @@ def export(
 def _write_file(file: Path, data: bytes) -> None:
     from brain_store.errors import BrainError
 
+    if file.is_dir():  # checked first: writing the .part beside it would leave it behind
+        raise BrainError(f"cannot write {file}: Is a directory")
     try:
         tmp = file.with_name(file.name + ".part")
         tmp.write_bytes(data)
         tmp.replace(file)
     except OSError as exc:
+        try:
+            tmp.unlink(missing_ok=True)  # a failed export leaves nothing behind
+        except OSError:
+            pass
         raise BrainError(f"cannot write {file}: {exc.strerror or exc}") from exc
 
 

@@ -194,10 +194,14 @@ def read_transcript(path: str | Path) -> Transcript:
     """
     path = Path(path)
     try:
-        raw = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
-        raise TranscriptError(str(path), 0, f"cannot read the transcript: {reason}") from None
+        data = path.read_bytes()
+    except OSError as exc:
+        raise TranscriptError(str(path), 0, f"cannot read the transcript: {exc.strerror or exc}") from None
+    try:
+        raw = data.decode("utf-8")
+    except UnicodeDecodeError as exc:  # named by its line, as every other error of a transcript
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise TranscriptError(str(path), line, "not UTF-8") from None
     text_lines = raw.splitlines()
     lines: list[Line] = []
     title = ""

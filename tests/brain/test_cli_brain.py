@@ -10,14 +10,15 @@ from pyoxigraph import Dataset, RdfFormat, parse
 
 from brain_store import open_brain
 from leolani_cli.app import run
-from tests.brain.helpers import say
+from tests.brain.helpers import at, say
 from tests.brain.test_locations import leolani
 
 
 def _filled(location: str) -> None:
     with open_brain(location) as brain:
         brain.add_friend("Lenka")
-        say(brain, "Lenka", "Lenka", "be-from", "Serbia", text="I am from Serbia")
+        chat = brain.start_chat("Lenka", at(0))  # a minted id: an import keeps it (numbers are renamed)
+        say(brain, "Lenka", "Lenka", "be-from", "Serbia", chat=chat, text="I am from Serbia")
 
 
 def test_stats_prints_plain_counts_when_piped(tmp_path):
