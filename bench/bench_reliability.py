@@ -2,7 +2,7 @@
 serve` and one Virtuoso (with the consistency checker's verdict), and SIGKILL trials on new
 embedded brains (unopenable, inconsistent, acknowledged statements lost).
 
-    .venv/bin/python -m bench.bench_reliability [--trials 100] [--turns 10]
+    .venv/bin/python -m bench.bench_reliability [--trials 100] [--turns 10] [--kill-within 4] [--only-kills]
 """
 
 from __future__ import annotations
@@ -31,12 +31,12 @@ def scaling(kind: str, turns: int) -> None:
               f"inconsistencies={len(problems)} missing={len(missing)}", flush=True)
 
 
-def kill_trials(trials: int) -> None:
+def kill_trials(trials: int, within: float) -> None:
     rng = random.Random(2018)
     results = []
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(trials):
-            results.append(kills.trial(Path(tmp) / f"brain{i}", 2.5, rng))
+            results.append(kills.trial(Path(tmp) / f"brain{i}", within, rng))
     early = sum(r.killed_after < 1.0 for r in results)
     print(f"SIGKILL trials={len(results)} (first second: {early}) "
           f"unopenable={sum(not r.opened for r in results)} inconsistent={sum(bool(r.problems) for r in results)} "
@@ -48,10 +48,13 @@ def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--trials", type=int, default=100)
     parser.add_argument("--turns", type=int, default=10)
+    parser.add_argument("--kill-within", type=float, default=4.0, help="seconds: each kill lands uniformly in 0..this")
+    parser.add_argument("--only-kills", action="store_true")
     args = parser.parse_args()
-    for kind in ("oxigraph", "virtuoso"):
-        scaling(kind, args.turns)
-    kill_trials(args.trials)
+    if not args.only_kills:
+        for kind in ("oxigraph", "virtuoso"):
+            scaling(kind, args.turns)
+    kill_trials(args.trials, args.kill_within)
 
 
 if __name__ == "__main__":

@@ -35,7 +35,7 @@ def _timeout() -> float:
 
 TIMEOUT = _timeout()
 MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
-ATOMIC_LOAD_LIMIT = 200_000  # quads sent in one update when importing; larger imports are chunked
+ATOMIC_LOAD_LIMIT = 200_000  # quads sent in one update; a larger import is chunked (see `_chunked_load`)
 
 
 def update_url_for(query_url: str) -> str:
@@ -147,9 +147,34 @@ class SparqlBackend:
             quads = list(parse(data, format=fmt))
         except (SyntaxError, ValueError) as exc:
             raise FormatError(f"cannot parse {fmt.name} data: {exc}") from exc
-        for batch in chunked(quads, ATOMIC_LOAD_LIMIT):
-            self.add(batch)
+        if len(quads) <= ATOMIC_LOAD_LIMIT:
+            self.add(quads)  # one update: all or nothing
+            return len(quads)
+        self._chunked_load(quads)
         return len(quads)
+
+    def _chunked_load(self, quads: list[Quad]) -> None:
+        """An import too large for one update, in updates of `ATOMIC_LOAD_LIMIT` quads, each all
+        or nothing. RDF is a set, so importing the same data again resumes it: what landed is
+        not doubled. (Staging it all in a graph and moving it in one update would make it atomic,
+        but Oxigraph server's move takes minutes where the chunks take seconds.)
+
+        Raises:
+            EndpointError: saying exactly what landed and how to finish.
+        """
+        landed = 0
+        for batch in chunked(quads, ATOMIC_LOAD_LIMIT):
+            try:
+                self.add(batch)
+            except EndpointError as exc:
+                # An HTTP error is the server's refusal (nothing of the batch landed); a lost
+                # connection leaves the batch's fate unknown (the server applies it whole or not).
+                fate = "did not land" if " answered HTTP " in str(exc) else "landed whole or not at all"
+                raise EndpointError(
+                    f"import stopped: {landed:,} of {len(quads):,} quads landed, the next {len(batch):,} {fate}; "
+                    f"import the same data again to finish (what landed is not doubled): {exc}"
+                ) from exc
+            landed += len(batch)
 
     def clear(self) -> None:
         self.update("CLEAR ALL")

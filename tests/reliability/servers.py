@@ -75,9 +75,14 @@ def start_oxigraph(workdir: Path, port: int | None = None) -> Server:
     """`oxigraph serve` on a free loopback port over ``workdir/db`` (kept across restarts)."""
     port = port or free_port()
     args = [oxigraph_binary(), "serve", "--location", str(workdir / "db"), "--bind", f"127.0.0.1:{port}"]
-    process = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    workdir.mkdir(parents=True, exist_ok=True)
+    with open(workdir / "oxigraph.log", "ab") as log:
+        process = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=log)
     url = f"http://127.0.0.1:{port}/query"
-    _wait_ready(url, process, time.monotonic() + 30, "oxigraph serve")
+    try:
+        _wait_ready(url, process, time.monotonic() + 30, "oxigraph serve")
+    except RuntimeError as exc:
+        raise RuntimeError(f"{exc}: {(workdir / 'oxigraph.log').read_text()[-500:]}") from None
     return Server("oxigraph", url, process, workdir, args)
 
 
