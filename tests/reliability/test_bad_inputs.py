@@ -189,3 +189,18 @@ def test_a_closed_output_pipe_ends_quietly_with_its_own_exit():
     p.stdout.close()
     _, err = p.communicate(timeout=60)
     assert b"Traceback" not in err and p.returncode != 70
+
+
+def test_an_imported_label_with_terminal_escapes_is_printed_stripped_by_chat_query_and_dump(tmp_path):
+    brain = str(tmp_path / "brain")
+    label = "Br\\u001B[2Jam\\u001B]0;title\\u0007\\u009B31m"
+    text = (f'<http://cltl.nl/leolani/world/bram> <http://www.w3.org/2000/01/rdf-schema#label> "{label}" '
+            f'<http://cltl.nl/leolani/world/Instances> .\n')
+    assert leolani("brain", "import", _brain_file(tmp_path, text), "--brain", brain).returncode == 0
+    chat = leolani("chat", "--brain", brain, stdin=b"@friend Lenka\n[Lenka arrives]\nLenka: Bram likes cats\nLenka: What does Bram like?\n")
+    query = leolani("query", "what does Bram like", "--brain", brain)
+    dump = leolani("dump", "--brain", brain)
+    for done in (chat, query, dump):
+        assert done.returncode == 0, done.stderr
+        assert b"\x1b" not in done.stdout and b"\x07" not in done.stdout and "\x9b".encode() not in done.stdout
+    assert query.stdout.decode().strip() == "Bram likes cats, Lenka said."
