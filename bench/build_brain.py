@@ -84,7 +84,7 @@ def conversation_statements(n_claims: int, seed: int = 7) -> Iterator[Statement]
 
 
 def quads_for(brain: Brain, statements) -> Iterator[Quad]:
-    seen_chats: set[str] = set()
+    seen_chats: set[int] = set()
     from brain_store import grasp
 
     for st in statements:
