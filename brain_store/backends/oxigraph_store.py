@@ -107,17 +107,13 @@ def open_embedded(location: str, create: bool = True) -> OxigraphBackend:
     if root.exists() and not root.is_dir():
         raise BrainCorrupt(f"{shown} is a file, not a brain directory")
     marker = root / MARKER
+    half_made = False  # found without a marker, as a killed creator leaves it (before our mkdir)
     if not marker.exists():
         half_made = root.exists() and _half_made(root)
         if root.exists() and any(root.iterdir()) and not half_made:
             raise BrainCorrupt(f"{shown} is not a Leolani brain (it has no {MARKER}); nothing was changed")
         if not create and not half_made:
             raise BrainNotFound(f"no brain at {shown}")
-        if half_made:
-            # A creator was killed before it wrote the marker (or is creating it now: then the
-            # store's lock makes this open wait and say "busy"). Finishing it is safe: nothing
-            # but an empty or partly initialised store can be in it.
-            print(f"leolani: finishing brain {shown}, whose creation was interrupted", file=sys.stderr)
         try:
             (root / STORE_DIR).mkdir(parents=True, exist_ok=True)
         except OSError as exc:
@@ -132,6 +128,11 @@ def open_embedded(location: str, create: bool = True) -> OxigraphBackend:
         if not (root / STORE_DIR).is_dir():
             raise BrainCorrupt(f"{shown} has no {STORE_DIR}/ directory")
     store = _open_store(root / STORE_DIR, shown)
+    if half_made and not marker.exists():
+        # A creator was killed before it wrote the marker (one creating it now holds the store's
+        # lock, so this open waited and said "busy" instead). Finishing it is safe: nothing but
+        # an empty or partly initialised store can be in it.
+        print(f"leolani: finishing brain {shown}, whose creation was interrupted", file=sys.stderr)
     if not marker.exists():
         # Written last, so a directory without it was never a finished brain.
         tmp = root / (MARKER + ".tmp")
