@@ -122,7 +122,7 @@ class Statement:
     Args:
         triple: what was claimed.
         source: the name of the person who said it.
-        chat: the chat number (see `Brain.start_chat`).
+        chat: the chat's id (see `Brain.start_chat`).
         turn: the utterance number in the chat, from 1.
         time: when it was said.
         utterance: the text as heard.
@@ -135,7 +135,7 @@ class Statement:
 
     triple: Triple
     source: str
-    chat: int
+    chat: str
     turn: int
     time: datetime
     utterance: str = ""
@@ -179,7 +179,7 @@ class Relabelling:
     object_id: str
     new_label: str
     source: str
-    chat: int
+    chat: str
     turn: int
     time: datetime
     utterance: str = ""
@@ -197,7 +197,7 @@ class MentionInfo:
     perspective: Perspective
     utterance: str | None = None
     confidence: float | None = None
-    chat: int | None = None
+    chat: str | None = None
     reporter: str | None = None  # hearsay: who told the robot (the source is whose claim it is)
 
 

@@ -47,7 +47,7 @@ class SituationEvent:
     obj: str
     actors: Sequence[str]
     narrator: str
-    chat: int
+    chat: str
     turn: int
     time: datetime
     text: str
@@ -92,7 +92,7 @@ def _source(name: str) -> tuple[Quad, ...]:
     return tuple(grasp.person_source_quads(name))
 
 
-def event_iri(chat: int, order: int) -> NamedNode:
+def event_iri(chat: str, order: int) -> NamedNode:
     return NamedNode(f"{LW}event{chat}_{order}")
 
 

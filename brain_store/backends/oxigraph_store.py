@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 import time
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -106,10 +107,12 @@ def open_embedded(location: str, create: bool = True) -> OxigraphBackend:
     if root.exists() and not root.is_dir():
         raise BrainCorrupt(f"{shown} is a file, not a brain directory")
     marker = root / MARKER
+    half_made = False  # found without a marker, as a killed creator leaves it (before our mkdir)
     if not marker.exists():
-        if root.exists() and any(root.iterdir()):
+        half_made = root.exists() and _half_made(root)
+        if root.exists() and any(root.iterdir()) and not half_made:
             raise BrainCorrupt(f"{shown} is not a Leolani brain (it has no {MARKER}); nothing was changed")
-        if not create:
+        if not create and not half_made:
             raise BrainNotFound(f"no brain at {shown}")
         try:
             (root / STORE_DIR).mkdir(parents=True, exist_ok=True)
@@ -125,12 +128,24 @@ def open_embedded(location: str, create: bool = True) -> OxigraphBackend:
         if not (root / STORE_DIR).is_dir():
             raise BrainCorrupt(f"{shown} has no {STORE_DIR}/ directory")
     store = _open_store(root / STORE_DIR, shown)
+    if half_made and not marker.exists():
+        # A creator was killed before it wrote the marker (one creating it now holds the store's
+        # lock, so this open waited and said "busy" instead). Finishing it is safe: nothing but
+        # an empty or partly initialised store can be in it.
+        print(f"leolani: finishing brain {shown}, whose creation was interrupted", file=sys.stderr)
     if not marker.exists():
         # Written last, so a directory without it was never a finished brain.
         tmp = root / (MARKER + ".tmp")
         tmp.write_text(json.dumps({"format": FORMAT_VERSION, "backend": "oxigraph"}) + "\n")
         os.replace(tmp, marker)
     return OxigraphBackend(store, "oxigraph", shown)
+
+
+def _half_made(root: Path) -> bool:
+    """Whether a directory without a marker holds only what `open_embedded` makes before it
+    writes the marker: the store directory and the marker's temporary file."""
+    names = {p.name for p in root.iterdir()}
+    return STORE_DIR in names and names <= {STORE_DIR, MARKER + ".tmp"} and (root / STORE_DIR).is_dir()
 
 
 def _open_store(path: Path, shown: str) -> Store:

@@ -319,7 +319,7 @@ class Controller:
 
     def _story(self, face: Face, event: Utterance) -> list[Action] | None:
         """A story's event, state or question goes to the theory of mind (None: not a story's line)."""
-        def chat() -> int:
+        def chat() -> str:
             self._open_chat(face)
             return face.chat
 
@@ -386,7 +386,7 @@ class Controller:
 
     # --- statements -------------------------------------------------------------------------
 
-    def _statements(self, analysis, speaker: str, chat: int, turn: int, text: str, confidence: float) -> list[Statement]:
+    def _statements(self, analysis, speaker: str, chat: str, turn: int, text: str, confidence: float) -> list[Statement]:
         entity = self.voice.entity
         statements = []
         for t in analysis.triples:
@@ -428,7 +428,7 @@ class Controller:
         last = self.beliefs.last_statement
         return last[0] if last and last[1].casefold() == speaker.casefold() else None
 
-    def _retraction(self, st: Statement, speaker: str, chat: int, turn: int, text: str, deny: bool = False) -> Statement:
+    def _retraction(self, st: Statement, speaker: str, chat: str, turn: int, text: str, deny: bool = False) -> Statement:
         """A new mention by the same person that takes ``st``'s claim back, or denies it (nothing
         is deleted: the earlier mention keeps its perspective)."""
         perspective = (Perspective(polarity=st.perspective.polarity.opposite()) if deny
@@ -455,7 +455,7 @@ class Controller:
         self.brain.capture_statement(self._retraction(dropped, face.identity, face.chat, turn, event.text))
         return []
 
-    def _replaced(self, analysis, statements: list[Statement], speaker: str, chat: int, turn: int,
+    def _replaced(self, analysis, statements: list[Statement], speaker: str, chat: str, turn: int,
                   text: str) -> list[Statement]:
         """What a statement takes back: the speaker's last claim after "I was wrong, ...", their
         earlier values of one-valued predicates after "Actually, ...", or the value they did not

@@ -103,7 +103,7 @@ class TheoryOfMind:
         key = self._resolve_one(phrase, peek=True)
         return key is not None and (key in self.reality or key in self.history or key in self.people)
 
-    def tell(self, story: Narration, narrator: str, chat: int, turn: int, text: str) -> bool:
+    def tell(self, story: Narration, narrator: str, chat: str, turn: int, text: str) -> bool:
         """Takes in one narrated event or state; False when it cannot be placed (a pronoun that
         refers to nobody yet)."""
         agents = self._resolve(story.agents, people=story.kind != "state")
@@ -319,7 +319,7 @@ class TheoryOfMind:
                 self.reality[key] = where
                 self.history.setdefault(key, []).append(where)
 
-    def _store(self, h: Happening, story: Narration, agents, narrator: str, chat: int, turn: int, text: str) -> None:
+    def _store(self, h: Happening, story: Narration, agents, narrator: str, chat: str, turn: int, text: str) -> None:
         subject, predicate, obj = _claim(h, story, agents, self)
         classes = {self.labels.get(k, k): "person" for k in agents if k in self.people}
         if h.kind in ("move", "exit") and obj:
@@ -578,7 +578,7 @@ class Heard:
     because: str | None = None
 
 
-def hear(tom: TheoryOfMind, text: str, narrator: str, chat: Callable[[], int], turn: int) -> Heard | None:
+def hear(tom: TheoryOfMind, text: str, narrator: str, chat: Callable[[], str], turn: int) -> Heard | None:
     """A line said to her, if it is a story's: an event or state (taken in), a question about the
     story (answered), or "Why?" after such an answer. None: not a story's line (the dialogue's
     grammar reads it). ``chat`` opens the narrator's chat when an event needs one."""
