@@ -743,7 +743,9 @@ class Answerer:
                                  listener=speaker, said=said)
 
     def _topic_who_told(self, analysis, speaker: str) -> list[str]:
-        found, _ = self._spelled_claims(analysis, speaker)
+        found, spelled = self._spelled_claims(analysis, speaker)
+        if found and not spelled:
+            return self._who_said(analysis, speaker)  # a bare "that": the sources, the claim not repeated
         if not found:
             return [self.say("answer_unknown", question=self.speech.grammar.dialogue_words["embedded"]["asked_subject"]
                              + " " + analysis.utterance.rstrip("?!. ").split(None, 1)[-1].casefold())]

@@ -63,7 +63,7 @@ L: You told me that Kofi swims.
 Baraka: That is not true.
 L: OK, so it is not true.
 Baraka: Does Kofi swim?
-L: Kofi does not swim, Baraka said.
+L: No, Kofi does not swim, Baraka said.
 """)
 
 
