@@ -5,12 +5,16 @@
 Each size runs in its own process (so peak RSS is that size's), builds the brain by bulk import
 (`bench/build_brain.py`), then times 300 captures (30 on rdflib, where each takes long) (each followed by its thoughts, as the chat does)
 and 300 questions, and prints one JSON line; `--markdown` prints the table for docs/PERFORMANCE.md.
+After each timed capture and question, the same work's plain-store floor (`bench/floor.py`: the
+same query shapes run by pyoxigraph alone on the same store) is timed, and the tables give each
+figure's ratio to it first.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import random
 import resource
 import shutil
@@ -39,6 +43,7 @@ def _du(path: Path) -> int:
 
 def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, reuse: str | None = None) -> dict:
     from bench.build_brain import COUNTRIES, build, people_for, person, things
+    from bench.floor import Floor, timed
     from brain_store import Entity, Statement, Triple, open_brain
 
     location = str(workdir / f"brain-{n_claims}") if backend == "oxigraph" else "rdflib:"
@@ -56,6 +61,10 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, 
     rng = random.Random(11)
     clock = datetime(2019, 1, 1)
     chat = brain.start_chat("benchmark", clock)
+    # The plain-store floor on the same store, one sample after each of the product's (oxigraph only).
+    floor = Floor(brain.backend.store, people, len(liked)) if hasattr(brain.backend, "store") else None
+    floor_capture_ms: list[float] = []
+    floor_by_kind: dict[str, list[float]] = {"s_p": [], "s": [], "p_o": []}
     capture_ms = []
     for i in range(samples):
         who = person(rng.randrange(people))
@@ -67,6 +76,8 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, 
         t = time.perf_counter()
         brain.capture_statement(st)
         capture_ms.append((time.perf_counter() - t) * 1000)
+        if floor is not None:
+            floor_capture_ms.append(timed(floor.capture) * 1000)
     question_ms = []
     # Three kinds of question, in turn: where is X from (one claim), what do you know about X
     # (all of a person's ~50 claims) and who likes T (a thing's few claims).
@@ -83,11 +94,23 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, 
         elapsed = (time.perf_counter() - t) * 1000
         question_ms.append(elapsed)
         by_kind[kind].append(elapsed)
+        if floor is not None:
+            floor_by_kind[kind].append(timed(lambda: floor.question(kind)) * 1000)
     cap50, cap95 = _percentiles(capture_ms)
     q50, q95 = _percentiles(question_ms)
     brain.close()
     disk = _du(Path(location)) if backend == "oxigraph" else None
+    floors = {}
+    if floor is not None:
+        floor_q = [v for values in floor_by_kind.values() for v in values]
+        floors = {
+            "floor_capture_p50_p95_ms": [round(v, 3) for v in _percentiles(floor_capture_ms)],
+            "floor_question_p50_p95_ms": [round(v, 3) for v in _percentiles(floor_q)],
+            **{f"floor_question_{k}_p50_p95_ms": [round(v, 3) for v in _percentiles(ms)] for k, ms in floor_by_kind.items()},
+        }
     return {
+        **floors,
+        "load_average": [round(x, 2) for x in os.getloadavg()],
         "backend": backend,
         "samples": samples,
         "claims": n_claims,
@@ -109,17 +132,33 @@ def _cell(value) -> str:
     return "–" if value is None else f"{value:,}"
 
 
+def _ratio(value: float, floor: float) -> str:
+    return f"{value / floor:.1f}x" if floor else "–"
+
+
 def markdown(rows: list[dict]) -> str:
-    head = "| backend | claims | quads | capture+thoughts p50 / p95 (ms) | question p50 / p95 (ms) | bulk import (quads/s) | compaction (s) | disk (MB) | peak RSS (MB) |"
-    lines = [head, "|" + "---|" * 9]
+    """The tables for docs/PERFORMANCE.md: ratios to the floor first, then absolute times."""
+    lines = ["| backend | claims | capture+thoughts p95 / floor | question p95 / floor | capture+thoughts p50 / p95 (ms) | floor (ms) | question p50 / p95 (ms) | floor (ms) | load |",
+             "|" + "---|" * 9]
     for r in rows:
+        fc = r.get("floor_capture_p50_p95_ms", [0, 0])
+        fq = r.get("floor_question_p50_p95_ms", [0, 0])
         lines.append(
-            f"| {r['backend']} | {r['claims']:,} | {r['quads']:,} | {r['capture_p50_ms']} / {r['capture_p95_ms']} | "
-            f"{r['question_p50_ms']} / {r['question_p95_ms']} | {_cell(r['import_quads_per_s'])} | {_cell(r.get('optimize_s'))} | {r['disk_mb'] or '–'} | {r['peak_rss_mb']:,} |"
-        )
-    lines += ["", "| backend | claims | where is X from (p50 / p95 ms) | what do you know about X | who likes T |", "|---|---|---|---|---|"]
+            f"| {r['backend']} | {r['claims']:,} | {_ratio(r['capture_p95_ms'], fc[1])} | {_ratio(r['question_p95_ms'], fq[1])} | "
+            f"{r['capture_p50_ms']} / {r['capture_p95_ms']} | {fc[0]} / {fc[1]} | {r['question_p50_ms']} / {r['question_p95_ms']} | "
+            f"{fq[0]} / {fq[1]} | {' '.join(str(x) for x in r.get('load_average', []))} |")
+    lines += ["", "| backend | claims | quads | bulk import (quads/s) | compaction (s) | disk (MB) | peak RSS (MB) |", "|" + "---|" * 7]
     for r in rows:
-        cells = [" / ".join(str(v) for v in r[f"question_{k}_p50_p95_ms"]) for k in ("s_p", "s", "p_o")]
+        lines.append(f"| {r['backend']} | {r['claims']:,} | {r['quads']:,} | {_cell(r['import_quads_per_s'])} | "
+                     f"{_cell(r.get('optimize_s'))} | {r['disk_mb'] or '–'} | {r['peak_rss_mb']:,} |")
+    lines += ["", "| backend | claims | where is X from p95 / floor (p50 / p95 ms; floor) | what do you know about X | who likes T |",
+              "|---|---|---|---|---|"]
+    for r in rows:
+        cells = []
+        for k in ("s_p", "s", "p_o"):
+            p50, p95 = r[f"question_{k}_p50_p95_ms"]
+            f50, f95 = r.get(f"floor_question_{k}_p50_p95_ms", [0, 0])
+            cells.append(f"{_ratio(p95, f95)} ({p50} / {p95}; {f50} / {f95})")
         lines.append(f"| {r['backend']} | {r['claims']:,} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 

@@ -5,7 +5,11 @@ input line (person line or event) is one turn, timed from the event reaching the
 its reply lines (the transcript source, the loop, understanding, brain, thoughts, phrasing). Cold start is the wall time of
 ``leolani query`` as a fresh process on the 100k brain.
 
-    python bench/bench_dialogue.py [--sizes 10000 100000 1000000] [--runs 5] [--brain 1000000 DIR]
+    python bench/bench_dialogue.py [--sizes 10000 100000 1000000] [--rounds 3] [--brain 1000000 DIR [--in-place]]
+
+Each brain is replayed once to warm it, then --rounds times; after every turn one turn of the
+plain-store floor (`bench/floor.py`: the same query shapes with pyoxigraph alone, on the same
+store) is timed, so each figure is printed with its ratio to the floor measured beside it.
 """
 
 from __future__ import annotations
@@ -28,9 +32,10 @@ def percentile(values: list[float], p: float) -> float:
     return ordered[min(len(ordered) - 1, int(round(p / 100 * (len(ordered) - 1))))]
 
 
-def turn_latencies(brain, slowest: list | None = None) -> list[float]:
+def turn_latencies(brain, slowest: list | None = None, floor=None, floor_times: list | None = None) -> list[float]:
     """Replays every transcript on the brain; returns each turn's latency in seconds (and, into
-    ``slowest`` when given, each turn's latency, transcript and event)."""
+    ``slowest`` when given, each turn's latency, transcript and event). With a `bench.floor.Floor`,
+    each turn is followed by one floor turn on the same store, timed into ``floor_times``."""
     from leolani_cli.dialogue.replay import run_transcript
     from leolani_cli.dialogue.transcript import read_transcript
     from leolani_cli.dialogue.transcript_source import TranscriptSource
@@ -51,6 +56,8 @@ def turn_latencies(brain, slowest: list | None = None) -> list[float]:
             timings.append(time.perf_counter() - t0)
             if slowest is not None:
                 slowest.append((timings[-1], current[0], line))
+            if floor is not None:
+                floor_times.append(timed_call(floor.turn))
 
     TranscriptSource.feed = timed
     try:
@@ -60,6 +67,31 @@ def turn_latencies(brain, slowest: list | None = None) -> list[float]:
     finally:
         TranscriptSource.feed = original
     return timings
+
+
+def timed_call(action) -> float:
+    t0 = time.perf_counter()
+    action()
+    return time.perf_counter() - t0
+
+
+def summary(timings: list[float], floor: list[float]) -> dict:
+    """p50, p95 and max of the turns (ms), the floor's p50 and p95, and the p95 ratio."""
+    out = {"turns": len(timings), "p50": percentile(timings, 50) * 1000, "p95": percentile(timings, 95) * 1000,
+           "max": max(timings) * 1000}
+    if floor:
+        out |= {"floor_p50": percentile(floor, 50) * 1000, "floor_p95": percentile(floor, 95) * 1000}
+        out["ratio_p95"] = out["p95"] / out["floor_p95"]
+        out["ratio_p50"] = out["p50"] / out["floor_p50"]
+    return out
+
+
+def describe(s: dict) -> str:
+    text = f"p50 {s['p50']:.1f} ms, p95 {s['p95']:.1f} ms, max {s['max']:.1f} ms"
+    if "floor_p95" in s:
+        text = (f"p95 {s['ratio_p95']:.1f}x floor, p50 {s['ratio_p50']:.1f}x floor; " + text
+                + f"; floor p50 {s['floor_p50']:.2f} ms, p95 {s['floor_p95']:.2f} ms")
+    return text
 
 
 def cold_start(location: str, runs: int) -> list[float]:
@@ -75,38 +107,64 @@ def cold_start(location: str, runs: int) -> list[float]:
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--sizes", type=int, nargs="*", default=[10_000, 100_000])
-    parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--runs", type=int, default=5, help="cold starts timed at 100k")
+    parser.add_argument("--rounds", type=int, default=3,
+                        help="timed replays of all transcripts per brain (after one warm-up); figures are their medians")
     parser.add_argument("--brain", nargs=2, action="append", metavar=("CLAIMS", "PATH"), default=[],
                         help="use a copy of a brain built by bench/build_brain.py instead of building one")
+    parser.add_argument("--in-place", action="store_true",
+                        help="time the --brain brains where they lie (they gain the transcripts' captures) instead of copies")
     parser.add_argument("--slowest", type=int, default=5, help="list the N slowest turns")
+    parser.add_argument("--over", type=float, default=50.0, help="list every turn slower than this (ms)")
     args = parser.parse_args()
+    from bench.build_brain import people_for, things
     from bench.build_brain import build
+    from bench.floor import Floor, load
     from brain_store import open_brain
 
+    print(f"load average at start: {load()}", flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         memory = turn_latencies(open_brain("memory:"))
-        print(f"memory brain (empty): {len(memory)} turns, p50 {percentile(memory, 50)*1000:.1f} ms, "
-              f"p95 {percentile(memory, 95)*1000:.1f} ms")
+        rounds = [summary(turn_latencies(open_brain("memory:")), []) for _ in range(args.rounds)]
+        print(f"memory brain (empty): {len(memory)} turns; median of {args.rounds} rounds: "
+              f"p50 {statistics.median(r['p50'] for r in rounds):.1f} ms, p95 {statistics.median(r['p95'] for r in rounds):.1f} ms",
+              flush=True)
         prebuilt = {int(claims): path for claims, path in args.brain}
         for size in sorted(set(args.sizes) | set(prebuilt)):
             location = f"{tmp}/brain{size}"
-            if size in prebuilt:
+            if size in prebuilt and args.in_place:
+                location = prebuilt[size]
+                brain = open_brain(location, create=False)
+            elif size in prebuilt:
                 shutil.copytree(prebuilt[size], location)
                 brain = open_brain(location, create=False)
             else:
                 brain = build(location, size)["brain"]
-            turn_latencies(brain)  # warm: lemminflect tables, grammar, query plans
-            slowest: list = []
-            timings = turn_latencies(brain, slowest)
-            print(f"{size} claims ({brain.backend.count()} quads): {len(timings)} turns, p50 {percentile(timings, 50)*1000:.1f} ms, "
-                  f"p95 {percentile(timings, 95)*1000:.1f} ms, max {max(timings)*1000:.1f} ms", flush=True)
-            for seconds, transcript, event in sorted(slowest, key=lambda t: -t[0])[:args.slowest]:
+            floor = Floor(brain.backend.store, people_for(size), len(things(size)))
+            turn_latencies(brain, floor=floor, floor_times=[])  # warm: lemminflect tables, grammar, query plans
+            results, over = [], []
+            print(f"{size} claims ({brain.backend.count()} quads), load {load()}:", flush=True)
+            for number in range(args.rounds):
+                slowest: list = []
+                floor_times: list = []
+                timings = turn_latencies(brain, slowest, floor, floor_times)
+                results.append(summary(timings, floor_times))
+                print(f"  round {number + 1}: {len(timings)} turns, {describe(results[-1])} (load {load()})", flush=True)
+                over += [t for t in slowest if t[0] * 1000 > args.over]
+                if number == args.rounds - 1:
+                    for seconds, transcript, event in sorted(slowest, key=lambda t: -t[0])[:args.slowest]:
+                        print(f"    {seconds*1000:8.1f} ms  {transcript}: {event}")
+            median = {k: statistics.median(r[k] for r in results) for k in results[0]}
+            print(f"  median of {args.rounds} rounds: {describe(median)}", flush=True)
+            print(f"  turns over {args.over:.0f} ms in all rounds: {len(over)}", flush=True)
+            for seconds, transcript, event in sorted(over, key=lambda t: -t[0])[:10]:
                 print(f"    {seconds*1000:8.1f} ms  {transcript}: {event}")
             brain.close()
             if size == 100_000:
                 starts = cold_start(location, args.runs)
                 print(f"cold start of `leolani query` on {size} claims: median {statistics.median(starts):.2f} s, "
                       f"min {min(starts):.2f} s over {args.runs} runs", flush=True)
+    print(f"load average at end: {load()}", flush=True)
 
 
 if __name__ == "__main__":
