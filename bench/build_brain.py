@@ -114,6 +114,10 @@ def build(location: str, n_claims: int, seed: int = 7) -> dict:
     if hasattr(brain.backend, "optimize"):
         brain.backend.optimize()
     optimized = time.perf_counter() - t2
+    # A bulk load bypasses the counts a brain keeps as it captures (brain_store/tallies.py):
+    # counted once here, as a brain that captured claim by claim has them.
+    brain.claim_count()
+    brain.partner_count()
     quads = brain.backend.count()
     nq.unlink()
     return {"brain": brain, "quads": quads, "generate_s": generated, "load_s": loaded, "optimize_s": optimized,

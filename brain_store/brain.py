@@ -17,7 +17,7 @@ from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import grasp, people, perception, queries, reading, thoughts, transfer
+from brain_store import grasp, people, perception, queries, reading, tallies, thoughts, transfer
 from brain_store.backends import Backend, open_backend
 from brain_store.model import (
     BrainStats,
@@ -79,7 +79,10 @@ class Brain:
         self.backend = backend
         self.ontology = ontology
         self._chats: int | None = None  # the last chat's number, once known
-        if not backend.ask(queries.HAS_ONTOLOGY):
+        fresh = not backend.ask(queries.HAS_ONTOLOGY)
+        # Counts kept as the brain changes (None: the backend cannot follow its writes).
+        self.tallies = tallies.attach(backend, fresh)
+        if fresh:
             self._install_ontology()
 
     # --- housekeeping ------------------------------------------------------------------------
@@ -108,6 +111,8 @@ class Brain:
         """Forgets everything, keeping only the ontology."""
         self.backend.clear()
         self._chats = None
+        if self.tallies is not None:
+            self.tallies.counts = {tallies.CLAIMS: 0, tallies.PARTNERS: 0}
         self._install_ontology()
 
     # --- people and chats --------------------------------------------------------------------
@@ -124,6 +129,22 @@ class Brain:
     def chats_per_partner(self) -> dict[str, int]:
         """How many chats the robot had with each person, by the person's name."""
         return people.chats_per_partner(self.backend)
+
+    def talked_to(self, few: int) -> tuple[int, list[str]]:
+        """How many people the robot had chats with, and the names of the ``few`` it talked to
+        last (most recent first): bounded lookups, however many chats there were."""
+        return self.partner_count(), people.recent_partners(self.backend, self._last_chat(), few)
+
+    def partner_count(self) -> int:
+        """How many people the robot had chats with (a tally kept as chats start, when it can be)."""
+        if self.tallies is None:
+            return people.partner_count(self.backend)
+        return self.tallies.get(tallies.PARTNERS, lambda: people.partner_count(self.backend))
+
+    def _last_chat(self) -> int:
+        if self._chats is None or not self.backend.sole_writer:
+            self._chats = people.last_chat(self.backend)
+        return self._chats
 
     def chat_count(self, name: str) -> int:
         """How many chats the robot had with this person."""
@@ -246,7 +267,13 @@ class Brain:
     # --- whole brain -------------------------------------------------------------------------
 
     def claim_count(self) -> int:
-        """How many claims the brain holds (cheaper than `stats`, which counts every quad too)."""
+        """How many claims the brain holds: a tally kept as claims are captured, when the backend
+        can follow its writes (`brain_store.tallies`); else counted."""
+        if self.tallies is None:
+            return self._count_claims()
+        return self.tallies.get(tallies.CLAIMS, self._count_claims)
+
+    def _count_claims(self) -> int:
         rows = self.backend.select(queries.CLAIM_COUNT)
         return int(rows[0]["n"].value) if rows else 0
 

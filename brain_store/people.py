@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from collections import defaultdict
 
+from pyoxigraph import NamedNode
+
 from brain_store import grasp, queries, reading
 from brain_store.backends import Backend
 from brain_store.labels import label_text
@@ -42,6 +44,46 @@ def chats_per_partner(backend: Backend) -> dict[str, int]:
     for row in rows:
         counts[label_text(row["f"], labels.get(row["f"].value))] += int(row["n"].value)
     return dict(counts)
+
+
+def partner_count(backend: Backend) -> int:
+    """How many people the robot had chats with, counted over every chat (what the tally keeps)."""
+    from brain_store.tallies import PARTNER_COUNT
+
+    rows = backend.select(PARTNER_COUNT)
+    return int(rows[0]["n"].value) if rows else 0
+
+
+# Chats read at a time walking back from the last, and at most how many are read: the few
+# partners named are those of the last chats, found in a few lookups even when one person had
+# many chats in a row.
+_BATCH = 32
+CHAT_ACTORS = queries.P + "SELECT ?c ?f WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
+_MOST_CHATS_READ = 2048
+
+
+def recent_partners(backend: Backend, last: int, few: int) -> list[str]:
+    """The names of the ``few`` people the robot talked to last, most recent first.
+
+    Walks back from chat ``last`` in batches; stops when it has ``few`` names or has read
+    `_MOST_CHATS_READ` chats (then it names those it found).
+    """
+    found: list[NamedNode] = []
+    seen: set[str] = set()
+    top = last
+    while top >= 1 and len(found) < few and last - top < _MOST_CHATS_READ:
+        numbers = list(range(top, max(0, top - _BATCH), -1))
+        rows = backend.select(CHAT_ACTORS, {"c": [grasp.chat_iri(n) for n in numbers]})
+        by_chat = {r["c"].value: r["f"] for r in rows}
+        for n in numbers:
+            f = by_chat.get(grasp.chat_iri(n).value)
+            if f is not None and f.value not in seen:
+                seen.add(f.value)
+                found.append(f)
+        top -= _BATCH
+    found = found[:few]
+    labels = reading.labels_of(backend, found)
+    return [label_text(f, labels.get(f.value)) for f in found]
 
 
 def chat_count(backend: Backend, name: str) -> int:

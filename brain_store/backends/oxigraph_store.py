@@ -29,18 +29,31 @@ BUSY_WAIT = 3.0
 class OxigraphBackend:
     """A pyoxigraph `Store`, on disk or in memory."""
 
-    def __init__(self, store: Store, name: str, location: str):
+    def __init__(self, store: Store, name: str, location: str, directory: Path | None = None):
         self.store = store
         self.name = name
         self.location = location
         self.sole_writer = True  # on disk, RocksDB's lock keeps every other process out
+        # Where the brain may keep caches beside its store (None in memory), and who is told of
+        # each write (`brain_store.tallies`): being the sole writer, it sees every change.
+        self.directory = directory
+        self._watcher = None
+
+    def watch(self, watcher) -> None:
+        """Tells ``watcher`` of every write: ``before_write(quads)`` before it (returning what to
+        do once it landed, or None), ``forget()`` after a change it cannot follow, ``save()`` at
+        close."""
+        self._watcher = watcher
 
     def add(self, quads: Sequence[Quad]) -> None:
+        landed = self._watcher.before_write(quads) if self._watcher is not None else None
         # Store.extend is one transaction: all the quads land or none do.
         try:
             self.store.extend(quads)
         except OSError as exc:
             raise BrainError(f"cannot write to brain {self.location}: {exc}") from exc
+        if landed is not None:
+            landed()
 
     def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
         solutions = self.store.query(bind_values(query, bindings))
@@ -73,6 +86,8 @@ class OxigraphBackend:
 
     def bulk_load(self, path: str, fmt: RdfFormat) -> None:
         """Loads a large file fast, without one transaction (for building benchmark brains)."""
+        if self._watcher is not None:
+            self._watcher.forget()
         self.store.bulk_load(path=path, format=fmt)
 
     def optimize(self) -> None:
@@ -82,12 +97,17 @@ class OxigraphBackend:
             self.store.optimize()
 
     def clear(self) -> None:
+        if self._watcher is not None:
+            self._watcher.forget()
         self.store.clear()
 
     def count(self) -> int:
         return len(self.store)
 
     def close(self) -> None:
+        if self._watcher is not None:
+            self._watcher.save()
+            self._watcher = None
         if hasattr(self.store, "flush"):
             try:
                 self.store.flush()
@@ -130,7 +150,7 @@ def open_embedded(location: str, create: bool = True) -> OxigraphBackend:
         tmp = root / (MARKER + ".tmp")
         tmp.write_text(json.dumps({"format": FORMAT_VERSION, "backend": "oxigraph"}) + "\n")
         os.replace(tmp, marker)
-    return OxigraphBackend(store, "oxigraph", shown)
+    return OxigraphBackend(store, "oxigraph", shown, root)
 
 
 def _open_store(path: Path, shown: str) -> Store:

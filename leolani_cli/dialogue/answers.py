@@ -14,6 +14,10 @@ from leolani_cli.language.grammar import check_topics
 
 
 
+# How many of the people she talked to she names, the most recent first, when there are more.
+TALKED_TO_NAMED = 5
+
+
 def _newest(answer) -> datetime:
     return max((m.time or datetime.min) for m in answer.mentions) if answer.mentions else datetime.min
 
@@ -235,11 +239,16 @@ class Answerer:
         return [self.say("count_things", count=self.brain.claim_count())]
 
     def _topic_talked_to(self, analysis, speaker: str) -> list[str]:
+        # How many, and the last few by name: a robot that met twenty thousand people names a few,
+        # and the answer costs a few lookups, not a reading of every chat.
         you = self.speech.listener
-        names = [(you if n.casefold() == speaker.casefold() else n) for n in self.brain.chats_per_partner()]
-        names.sort(key=lambda n: (n == you, n.casefold()))
-        if not names:
+        count, recent = self.brain.talked_to(TALKED_TO_NAMED)
+        if count == 0:
             return [self.say("talked_to_nobody")]
+        names = [(you if n.casefold() == speaker.casefold() else n) for n in recent]
+        if count > len(names) or count > TALKED_TO_NAMED:
+            return [self.say("talked_to_many", count=count, names=join_names(names))]
+        names.sort(key=lambda n: (n == you, n.casefold()))
         return [self.say("talked_to", names=join_names(names))]
 
     def _topic_likes(self, analysis, speaker: str) -> list[str]:
