@@ -81,7 +81,7 @@ class Brain:
         self._chats: int | None = None  # the last chat's number, once known
         fresh = not backend.ask(queries.HAS_ONTOLOGY)
         # Counts kept as the brain changes (None: the backend cannot follow its writes).
-        self.tallies = tallies.attach(backend, fresh)
+        self.tallies = tallies.attach(backend, ontology, fresh)
         if fresh:
             self._install_ontology()
 
@@ -112,7 +112,7 @@ class Brain:
         self.backend.clear()
         self._chats = None
         if self.tallies is not None:
-            self.tallies.counts = {tallies.CLAIMS: 0, tallies.PARTNERS: 0}
+            self.tallies.reset()
         self._install_ontology()
 
     # --- people and chats --------------------------------------------------------------------

@@ -46,10 +46,11 @@ def chats_per_partner(backend: Backend) -> dict[str, int]:
     return dict(counts)
 
 
+PARTNER_COUNT = queries.P + "SELECT (COUNT(DISTINCT ?f) AS ?n) WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
+
+
 def partner_count(backend: Backend) -> int:
     """How many people the robot had chats with, counted over every chat (what the tally keeps)."""
-    from brain_store.tallies import PARTNER_COUNT
-
     rows = backend.select(PARTNER_COUNT)
     return int(rows[0]["n"].value) if rows else 0
 

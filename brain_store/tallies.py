@@ -21,39 +21,66 @@ import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from pyoxigraph import Quad
+from pyoxigraph import NamedNode, Quad
 
-from brain_store import grasp
+from brain_store import grasp, reading, thinking, thoughts
 from brain_store.backends import Backend
+from brain_store.digests import DIGEST, read_digest
+from brain_store.ontology import Ontology
 from brain_store.queries import P
+from brain_store.thinking import TrustTally
 
 FILE = "tallies.json"
 CLAIMS = "claims"
 PARTNERS = "partners"
+TRUST = "trust"  # by source: its `TrustTally` (absent: not known, unless every source's is)
+ALL_TRUST = "trust-complete"  # every source's tally is known (a source absent has said nothing)
 
 IS_CLAIM = P + "ASK { GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion } }"
+CLAIM_TRIPLE = P + "SELECT ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } }"
 HAS_CHAT_WITH = P + "ASK { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
-# What the tallies count, counted from the GRaSP graphs (when a tally is not known).
-PARTNER_COUNT = P + "SELECT (COUNT(DISTINCT ?f) AS ?n) WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
 
 
 class Tallies:
     """The counts of one open brain, by name; a name absent is not known."""
 
-    def __init__(self, backend: Backend, directory: Path | None, fresh: bool):
+    def __init__(self, backend: Backend, ontology: Ontology, directory: Path | None, fresh: bool):
         self.backend = backend
+        self.ontology = ontology
         self.path = directory / FILE if directory is not None else None
-        self.counts: dict[str, int] = {CLAIMS: 0, PARTNERS: 0} if fresh else self._read()
         self._changed = fresh  # since opening; then the file on disk is removed until close
+        self._counts: dict[str, int] | None = None  # read from the file when first needed
+        self._trust: dict[str, TrustTally] = {}
+        self.all_trust = False
+        if fresh:
+            self.reset()
 
-    def _read(self) -> dict[str, int]:
+    def reset(self) -> None:
+        """The counts of an empty brain."""
+        self._touch()
+        self._counts, self._trust, self.all_trust = {CLAIMS: 0, PARTNERS: 0}, {}, True
+
+    @property
+    def counts(self) -> dict[str, int]:
+        if self._counts is None:
+            self._counts = {}
+            self._read()
+        return self._counts
+
+    @counts.setter
+    def counts(self, value: dict[str, int]) -> None:
+        self._counts = value
+
+    def _read(self) -> None:
         if self.path is None or not self.path.exists():
-            return {}
+            return
         try:
             data = json.loads(self.path.read_text())
-        except (OSError, ValueError):
-            return {}  # unreadable: counted again when asked
-        return {k: v for k, v in data.items() if isinstance(v, int)} if isinstance(data, dict) else {}
+            self._counts = {k: v for k, v in data.items() if isinstance(v, int) and not isinstance(v, bool)}
+            self._trust = {k: TrustTally(*v) for k, v in data.get(TRUST, {}).items()}
+            self.all_trust = data.get(ALL_TRUST) is True
+        except (OSError, ValueError, TypeError, AttributeError):
+            self._counts, self._trust, self.all_trust = {}, {}, False  # unreadable: counted again when asked
 
     def _touch(self) -> None:
         if not self._changed:
@@ -68,9 +95,22 @@ class Tallies:
             self.counts[name] = count()
         return self.counts[name]
 
+    def trust_tally(self, source: str, count: Callable[[], TrustTally]) -> TrustTally:
+        """The source's trust tally, counted by ``count`` (and kept) when it is not known."""
+        self.counts  # the file read, if not yet
+        key = thinking.source_key(source)
+        if key in self._trust:
+            return self._trust[key]
+        if self.all_trust:
+            return TrustTally()
+        self._touch()
+        self._trust[key] = count()
+        return self._trust[key]
+
     def before_write(self, quads: Sequence[Quad]) -> Callable[[], None] | None:
         """Looks up what a write brings that is new; returns what adds it once the write landed."""
-        if not self.counts:
+        trust = self._trust_changes(quads) if (self.counts is not None and (self._trust or self.all_trust)) else {}
+        if not self.counts and not trust:
             return None
         gained: dict[str, int] = {}
         if CLAIMS in self.counts:
@@ -81,7 +121,7 @@ class Tallies:
             chats = {q.subject for q in quads if q.predicate == grasp.A and q.object == grasp.CHAT}
             actors = {q.object for q in quads if q.predicate == grasp.HAS_ACTOR and q.subject in chats}
             gained[PARTNERS] = sum(1 for f in actors if not self.backend.ask(HAS_CHAT_WITH, {"f": f}))
-        if not any(gained.values()):
+        if not any(gained.values()) and not trust:
             return None
 
         def commit() -> None:
@@ -89,13 +129,53 @@ class Tallies:
             for name, n in gained.items():
                 if name in self.counts:
                     self.counts[name] += n
+            for key, change in trust.items():
+                if key in self._trust or self.all_trust:
+                    self._trust[key] = self._trust.get(key, TrustTally()).plus(change)
 
         return commit
+
+    def _trust_changes(self, quads: Sequence[Quad]) -> dict[str, TrustTally]:
+        """How the write changes each source's trust tally: for each group of claims it mentions
+        (`thoughts.claim_group`), the group's tallies with its new mentions less those without."""
+        new: dict[str, list] = {}
+        for q in quads:
+            if q.predicate == DIGEST:
+                digest = read_digest(q.object.value, grasp.perspective_of)
+                if digest is not None:
+                    new.setdefault(digest.claim, []).append(digest.mention)
+        if not new:
+            return {}
+        triples = {q.graph_name.value: q for q in quads
+                   if isinstance(q.graph_name, NamedNode) and q.graph_name.value in new and q.subject != q.graph_name}
+        groups: dict[tuple[str, ...], tuple[list, bool]] = {}
+        for claim in new:
+            triple = triples.get(claim)
+            if triple is None:  # a new mention of a claim the write does not restate
+                rows = self.backend.select(CLAIM_TRIPLE, {"claim": NamedNode(claim)})
+                if not rows:
+                    continue
+                s, p = rows[0]["s"], rows[0]["p"]
+            else:
+                s, p = triple.subject, triple.predicate
+            claims, functional = thoughts.claim_group(self.backend, self.ontology, NamedNode(claim), s, p)
+            groups.setdefault((s.value, p.value) if functional else (claim,), (claims, functional))
+        wanted = list({c.value: c for claims, _ in groups.values() for c in claims}.values())
+        before = reading.mentions(self.backend, wanted)
+        changes: dict[str, TrustTally] = {}
+        for claims, functional in groups.values():
+            old = {c.value: before.get(c.value, []) for c in claims}
+            known = {m.mention for ms in old.values() for m in ms}
+            added = {c: ms + [m for m in new.get(c, []) if m.mention not in known] for c, ms in old.items()}
+            for sign, group in ((1, added), (-1, old)):
+                for key, tally in thinking.trust_tallies(group, functional).items():
+                    changes[key] = changes.get(key, TrustTally()).plus(tally, sign)
+        return {k: v for k, v in changes.items() if any(v)}
 
     def forget(self) -> None:
         """Every count unknown: the store changed in a way no write reported (a bulk load)."""
         self._touch()
-        self.counts = {}
+        self._counts, self._trust, self.all_trust = {}, {}, False
 
     def save(self) -> None:
         """Writes the counts beside the store (when they changed), as the brain closes."""
@@ -103,17 +183,18 @@ class Tallies:
             return
         tmp = self.path.with_suffix(".tmp")
         try:
-            tmp.write_text(json.dumps(self.counts) + "\n")
+            data = {**self.counts, TRUST: {k: list(v) for k, v in self._trust.items()}, ALL_TRUST: self.all_trust}
+            tmp.write_text(json.dumps(data, separators=(",", ":")) + "\n")
             os.replace(tmp, self.path)
         except OSError:
             pass  # a cache: counted again next time
 
 
-def attach(backend: Backend, fresh: bool) -> Tallies | None:
+def attach(backend: Backend, ontology: Ontology, fresh: bool) -> Tallies | None:
     """The tallies of a brain over ``backend``, when the backend reports its writes; else None."""
     watch = getattr(backend, "watch", None)
     if watch is None:
         return None
-    tallies = Tallies(backend, getattr(backend, "directory", None), fresh)
+    tallies = Tallies(backend, ontology, getattr(backend, "directory", None), fresh)
     watch(tallies)
     return tallies

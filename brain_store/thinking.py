@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from collections import defaultdict
 from collections.abc import Iterable, Mapping, Sequence
+from datetime import datetime
+from typing import NamedTuple
 
 from pyoxigraph import Literal, NamedNode
 
@@ -148,8 +150,73 @@ def trust(source: str, own: Iterable[Row], others: Iterable[Row], conflicts: Ite
     denied = sum(1 for c, pol in own_polarity.items() if pol.opposite() in stances.get(c, ()))
     corroborated = sum(1 for c, pol in own_polarity.items() if pol in stances.get(c, ()))
     conflicting = len({r["claim"].value for r in conflicts if own_polarity.get(r["claim"].value) is Polarity.POSITIVE})
-    claims = len(own_polarity)
+    return trust_from_tally(source, TrustTally(len(own_polarity), uncertain, denied, corroborated, conflicting))
+
+
+class TrustTally(NamedTuple):
+    """What trust in one source is computed from, kept per source as the brain changes
+    (`brain_store.tallies`): its claims, its hedged mentions, its claims others deny or confirm,
+    and its claims on one-valued predicates another source gives another value for."""
+
+    claims: int = 0
+    uncertain: int = 0
+    denied: int = 0
+    corroborated: int = 0
+    conflicting: int = 0
+
+    def plus(self, other: "TrustTally", sign: int = 1) -> "TrustTally":
+        return TrustTally(*(a + sign * b for a, b in zip(self, other)))
+
+
+def trust_from_tally(source: str, tally: TrustTally) -> Trust:
+    """`trust`'s formula over a source's tally."""
+    claims, uncertain, denied, corroborated, conflicting = tally
     support = max(0.0, claims - denied - conflicting - 0.5 * uncertain) + corroborated
     doubt = denied + conflicting + 0.5 * uncertain
     value = (support + 1.0) / (support + doubt + 2.0)
     return Trust(source, round(value, 4), claims, conflicting, denied, uncertain, corroborated)
+
+
+def source_key(name: str) -> str:
+    """Sources are told apart as friends are: by the case-folded name."""
+    return name.casefold()
+
+
+def trust_tallies(group: Mapping[str, Sequence[MentionInfo]], functional: bool) -> dict[str, TrustTally]:
+    """What one group of claims adds to the tally of each source that mentioned them.
+
+    A group is what a source's tally can depend on together: one claim, or, for a one-valued
+    predicate, every claim of the subject with that predicate (another value conflicts). So a
+    capture changes the tallies of a group's sources by the group's tallies after it less those
+    before it, and a source's tally is the sum over the groups of its claims.
+
+    Args:
+        group: every mention of each claim of the group, oldest first, by claim IRI.
+        functional: whether the group is a subject's values of a one-valued predicate.
+
+    Returns:
+        By `source_key`: the source's claims in the group; its hedged mentions; the claims whose
+        latest stance of the source another source contradicts (denied) or shares (corroborated);
+        and, for a one-valued predicate, its positive claims where another source mentioned
+        another value (conflicting).
+    """
+    by_claim: dict[str, dict[str, list[MentionInfo]]] = {}
+    for claim, mentions in group.items():
+        by_source: dict[str, list[MentionInfo]] = defaultdict(list)
+        for m in mentions:
+            by_source[source_key(m.source)].append(m)
+        by_claim[claim] = by_source
+    tallies: dict[str, TrustTally] = {}
+    for claim, by_source in by_claim.items():
+        for source, own in by_source.items():
+            # The source's stance is its latest mention's (the last of equal times).
+            latest = max(enumerate(own), key=lambda im: (im[1].time or datetime.min, im[0]))[1]
+            polarity = latest.perspective.polarity
+            others = {m.perspective.polarity for other, ms in by_source.items() if other != source for m in ms}
+            conflicting = functional and polarity is Polarity.POSITIVE and any(
+                any(other != source for other in sources) for c2, sources in by_claim.items() if c2 != claim)
+            tally = TrustTally(
+                1, sum(1 for m in own if m.perspective.certainty is not Certainty.CERTAIN),
+                int(polarity.opposite() in others), int(polarity in others), int(conflicting))
+            tallies[source] = tallies.get(source, TrustTally()).plus(tally)
+    return tallies

@@ -91,13 +91,40 @@ def gaps_of(backend: Backend, ontology: Ontology, label: str, iri: NamedNode, cl
 
 
 def trust_in(backend: Backend, ontology: Ontology, source: str) -> Trust:
-    """How much the brain trusts a person (`thinking.trust` over what the store holds of them)."""
-    src = grasp.friend_iri(source)
-    own = backend.select(queries.SOURCE_MENTIONS, {"src": src})
-    others = backend.select(queries.OTHERS_ON_SOURCE_CLAIMS, {"src": src})
-    functional = [grasp.predicate_iri(name) for name, info in ontology.predicates.items() if info.functional]
-    conflicts = []
-    # A source that claimed nothing has no conflicts to look for.
-    if functional and own:
-        conflicts = backend.select(queries.CARDINALITY_CONFLICTS_OF_SOURCE, {"src": src, "functional": functional})
-    return thinking.trust(source, own, others, conflicts)
+    """How much the brain trusts a person: `thinking.trust_from_tally` over the source's tally,
+    kept as the brain changes when the backend follows its writes (`brain_store.tallies`), else
+    read from what the store holds of them."""
+    kept = getattr(backend, "watcher", None)
+    if kept is not None and hasattr(kept, "trust_tally"):
+        tally = kept.trust_tally(source, lambda: trust_tally_of(backend, ontology, source))
+    else:
+        tally = trust_tally_of(backend, ontology, source)
+    return thinking.trust_from_tally(source, tally)
+
+
+def claim_group(backend: Backend, ontology: Ontology, claim: NamedNode, s: NamedNode, p: NamedNode) -> tuple[list[NamedNode], bool]:
+    """The claims a source's trust tally takes together with ``claim`` (`thinking.trust_tallies`):
+    itself, or, for a one-valued predicate, every claim of its subject with that predicate."""
+    if not ontology.is_functional(local_name(p.value)):
+        return [claim], False
+    claims = [r["claim"] for r in backend.select(queries.MATCHING_CLAIMS, {"s": s, "p": p})]
+    if claim not in claims:
+        claims.append(claim)
+    return claims, True
+
+
+def trust_tally_of(backend: Backend, ontology: Ontology, source: str) -> thinking.TrustTally:
+    """A source's trust tally, read from the store: every group of the claims it mentioned."""
+    groups: dict[tuple[str, ...], tuple[list[NamedNode], bool]] = {}
+    for row in backend.select(queries.CLAIMS_TOLD_BY, {"src": grasp.friend_iri(source)}):
+        claims, functional = claim_group(backend, ontology, row["claim"], row["s"], row["p"])
+        key = (row["s"].value, row["p"].value) if functional else (row["claim"].value,)
+        groups.setdefault(key, (claims, functional))
+    wanted = list({c.value: c for claims, _ in groups.values() for c in claims}.values())
+    mentions = reading.mentions(backend, wanted) if wanted else {}
+    total = thinking.TrustTally()
+    key = thinking.source_key(source)
+    for claims, functional in groups.values():
+        group = {c.value: mentions.get(c.value, []) for c in claims}
+        total = total.plus(thinking.trust_tallies(group, functional).get(key, thinking.TrustTally()))
+    return total

@@ -39,6 +39,11 @@ class OxigraphBackend:
         self.directory = directory
         self._watcher = None
 
+    @property
+    def watcher(self):
+        """Who is told of every write (None: nobody)."""
+        return self._watcher
+
     def watch(self, watcher) -> None:
         """Tells ``watcher`` of every write: ``before_write(quads)`` before it (returning what to
         do once it landed, or None), ``forget()`` after a change it cannot follow, ``save()`` at

@@ -55,3 +55,28 @@ def test_talked_to_gives_how_many_and_the_last_few_most_recent_first(brain):
     assert count == 6
     assert recent == ["Bob", "Fay", "Eve"]
     assert brain.talked_to(10) == (6, ["Bob", "Fay", "Eve", "Dee", "Ann", "Cas"])
+
+
+def test_trust_kept_per_source_is_trust_read_from_the_graphs(brain):
+    from brain_store import Certainty, Perspective, Polarity
+    from brain_store.thoughts import trust_tally_of
+
+    no = Perspective(polarity=Polarity.NEGATIVE)
+    maybe = Perspective(certainty=Certainty.PROBABLE)
+    say(brain, "Lenka", "Piek", "be-from", "Amsterdam", turn=1, second=1)
+    say(brain, "Bram", "Piek", "be-from", "Rotterdam", turn=2, second=2)  # a one-valued predicate: conflict
+    say(brain, "Lenka", "Bram", "like", "cat", turn=3, second=3)
+    say(brain, "Selene", "Bram", "like", "cat", turn=4, second=4, perspective=no)  # denies Lenka
+    say(brain, "Bram", "Bram", "like", "cat", turn=5, second=5)  # confirms Lenka
+    say(brain, "Lenka", "Bram", "like", "dog", turn=6, second=6, perspective=maybe)
+    say(brain, "Lenka", "Bram", "like", "cat", turn=7, second=7, perspective=no)  # Lenka changes her mind
+    brain.capture_statements([])
+    for source in ("Lenka", "Bram", "Selene", "Nobody"):
+        assert brain.trust(source).value == brain.trust(source.lower()).value
+        if brain.tallies is not None:
+            assert brain.tallies.trust_tally(source, lambda: None) == trust_tally_of(brain.backend, brain.ontology, source)
+    lenka = brain.trust("Lenka")
+    assert (lenka.claims, lenka.conflicts, lenka.uncertain) == (3, 1, 1)
+    # Her latest stance on cats is negative: Selene shares it, Bram contradicts it.
+    assert (lenka.denied_by_others, lenka.corroborated) == (1, 1)
+    assert brain.trust("Nobody").claims == 0
