@@ -48,9 +48,12 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, 
 
     location = str(workdir / f"brain-{n_claims}") if backend == "oxigraph" else "rdflib:"
     if reuse:
-        # A brain built by an earlier run (--keep), no import figures. Timed where it lies: a copy
-        # would be timed cold, half of it out of the page cache, unlike a brain in use.
-        location = reuse
+        # A brain built by an earlier run (--keep), no import figures. Timed in a snapshot
+        # (bench/snapshot.py): hard links to the same files, so warm in the page cache as the
+        # original is, and the original does not gain the timed captures.
+        from bench.snapshot import snapshot
+
+        location = snapshot(reuse, workdir / f"snapshot-{n_claims}-{time.time_ns()}")
         brain = open_brain(location, create=False)
         built = {"brain": brain, "quads": brain.backend.count(), "load_s": None, "optimize_s": None}
     else:
@@ -100,6 +103,8 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, 
     q50, q95 = _percentiles(question_ms)
     brain.close()
     disk = _du(Path(location)) if backend == "oxigraph" else None
+    if reuse:
+        shutil.rmtree(location, ignore_errors=True)
     floors = {}
     if floor is not None:
         floor_q = [v for values in floor_by_kind.values() for v in values]
@@ -174,7 +179,7 @@ def main() -> None:
     parser.add_argument("--markdown", action="store_true")
     parser.add_argument("--keep", metavar="DIR", help="build the embedded brains in DIR and keep them (for bench_dialogue.py --brain)")
     parser.add_argument("--reuse", nargs=2, action="append", metavar=("CLAIMS", "DIR"), default=[],
-                        help="time captures and questions on a brain kept by --keep (it gains the timed captures), instead of building one")
+                        help="time captures and questions on a snapshot of a brain kept by --keep, instead of building one")
     parser.add_argument("--reuse-one", default=None, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.one:

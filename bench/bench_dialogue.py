@@ -111,7 +111,7 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=3,
                         help="timed replays of all transcripts per brain (after one warm-up); figures are their medians")
     parser.add_argument("--brain", nargs=2, action="append", metavar=("CLAIMS", "PATH"), default=[],
-                        help="use a copy of a brain built by bench/build_brain.py instead of building one")
+                        help="use a snapshot (bench/snapshot.py) of a brain built by bench/build_brain.py instead of building one")
     parser.add_argument("--in-place", action="store_true",
                         help="time the --brain brains where they lie (they gain the transcripts' captures) instead of copies")
     parser.add_argument("--slowest", type=int, default=5, help="list the N slowest turns")
@@ -120,6 +120,7 @@ def main() -> None:
     from bench.build_brain import people_for, things
     from bench.build_brain import build
     from bench.floor import Floor, load
+    from bench.snapshot import snapshot
     from brain_store import open_brain
 
     print(f"load average at start: {load()}", flush=True)
@@ -136,7 +137,7 @@ def main() -> None:
                 location = prebuilt[size]
                 brain = open_brain(location, create=False)
             elif size in prebuilt:
-                shutil.copytree(prebuilt[size], location)
+                snapshot(prebuilt[size], location)  # hard links: fresh for each run, the original untouched
                 brain = open_brain(location, create=False)
             else:
                 brain = build(location, size)["brain"]
