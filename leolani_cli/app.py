@@ -5,6 +5,7 @@ Exceptions from the core are mapped to one-line errors and exit codes here, and 
 
 from __future__ import annotations
 
+import importlib
 import os
 import sys
 from typing import Annotated
@@ -12,21 +13,17 @@ from typing import Annotated
 import typer
 
 from brain_store.errors import BrainError, FormatError
-from leolani_cli.commands import (
-    brain_cmd, chat_cmd, dump_cmd, eval_cmd, listen_cmd, parse_cmd, perceive_cmd, query_cmd, replay_cmd,
-)
 from leolani_cli.errors import InputError
 from leolani_cli.language.names import InvalidName
 from leolani_cli.exit_status import ExitStatus
 from leolani_cli.help_types import plain_help_types
+from leolani_cli.typer_fast import install as skip_pydantic_for_plain_parameters
 
-app = typer.Typer(
-    name="leolani",
-    help="Leolani: a social-robot brain with a theory of mind.",
-    no_args_is_help=True,
-    pretty_exceptions_enable=False,
-    add_completion=False,
-)
+# Before any command runs: a text or flag parameter then costs no pydantic import (0.07-0.17 s).
+skip_pydantic_for_plain_parameters()
+
+# The commands, in the order `leolani --help` lists them; each is `leolani_cli.commands.NAME_cmd`.
+COMMANDS = ("brain", "parse", "eval", "chat", "query", "dump", "replay", "perceive", "listen")
 
 
 def _print_version(wanted: bool) -> None:
@@ -38,7 +35,6 @@ def _print_version(wanted: bool) -> None:
     raise typer.Exit()
 
 
-@app.callback()
 def _leolani(
     version: Annotated[
         bool, typer.Option("--version", callback=_print_version, is_eager=True, help="Show the version and exit.")
@@ -49,8 +45,35 @@ def _leolani(
 
 
 plain_help_types()
-for _command in (brain_cmd, parse_cmd, eval_cmd, chat_cmd, query_cmd, dump_cmd, replay_cmd, perceive_cmd, listen_cmd):
-    _command.register(app)
+
+
+def make_app(only: str | None = None) -> typer.Typer:
+    """The `leolani` app with every command, or with the command ``only`` alone: a run of one
+    command imports that command's module and builds its parameters, not the other eight's."""
+    made = typer.Typer(
+        name="leolani",
+        help="Leolani: a social-robot brain with a theory of mind.",
+        no_args_is_help=True,
+        pretty_exceptions_enable=False,
+        add_completion=False,
+    )
+    made.callback()(_leolani)
+    for name in COMMANDS if only is None else (only,):
+        importlib.import_module(f"leolani_cli.commands.{name}_cmd").register(made)
+    return made
+
+
+def __getattr__(name: str) -> typer.Typer:
+    # `leolani_cli.app.app`, the whole app, built when asked for (documentation, tests).
+    if name == "app":
+        return make_app()
+    raise AttributeError(name)
+
+
+def _command_named(argv: list[str]) -> str | None:
+    """The command a command line runs, when its first word is one (else None: the whole app
+    answers, for --help, --version, or a mistyped command with its suggestions)."""
+    return argv[0] if argv and argv[0] in COMMANDS else None
 
 
 def _fail(message: str, status: ExitStatus) -> int:
@@ -62,7 +85,8 @@ def _fail(message: str, status: ExitStatus) -> int:
 def run(argv: list[str] | None = None) -> int:
     """Runs the CLI and returns its exit code; every error becomes one line on standard error."""
     try:
-        code = app(args=argv, prog_name="leolani", standalone_mode=False)
+        args = sys.argv[1:] if argv is None else list(argv)
+        code = make_app(_command_named(args))(args=args, prog_name="leolani", standalone_mode=False)
     except typer.Exit as exc:
         return exc.exit_code
     except (typer.Abort, KeyboardInterrupt, EOFError):
