@@ -64,15 +64,13 @@ class Reactions:
         if not negative:
             conflict = self.other_values(s, p, o, speaker)
             if conflict:
-                lines = [say("surprised")]
-                for value, sources, _ in conflict:
-                    for source in sources:
-                        lines.append(say("value_says", claim=clause(s, p, value), source=source))
-                return lines
+                said = [(value, source) for value, sources, _ in conflict for source in sources]
+                lines = [say("value_says", claim=clause(s, p, value), source=source) for value, source in said]
+                return [say("surprised"), *_at_most_a_few(lines, say)]
         denials = [m for m in thoughts.negation_conflicts if m.source_kind == "person"
                    and m.source.casefold() != speaker.casefold()]
         if denials:
-            lines = [say("surprised")]
+            lines = []
             latest = latest_by_source(list(thoughts.negation_conflicts) + list(thoughts.statement_novelty))
             for m in sorted(latest.values(), key=lambda m: m.time or datetime.min):
                 if m.source.casefold() == speaker.casefold():
@@ -80,7 +78,7 @@ class Reactions:
                 neg = m.perspective.polarity is Polarity.NEGATIVE
                 lines.append(say("value_says", claim=clause(s, p, o, negative=neg), source=m.source))
             lines.append(say("value_says", claim=clause(s, p, o, negative=negative), source=speaker))
-            return lines
+            return [say("surprised"), *_at_most_a_few(lines, say)]
         same = [m for m in thoughts.statement_novelty if m.source_kind == "person"
                 and m.perspective.polarity is statement.perspective.polarity]
         if same:
@@ -98,3 +96,16 @@ class Reactions:
             template = "told_about_other" if statement.perspective.certainty is Certainty.CERTAIN else "thinks_about_other"
             return [say(template, claim=clause(s, p, o, negative=negative, listener=speaker))]
         return []
+
+
+# How many of the sources that disagree a surprise names; the rest it counts (issue 16: a claim
+# a thousand people made is not a thousand lines, nor the cost of phrasing them).
+CONFLICT_NAMED = 4
+
+
+def _at_most_a_few(lines: list[str], say) -> list[str]:
+    """The first few of a conflict's lines and the last (the speaker's, who said it last), with
+    how many more between them."""
+    if len(lines) <= CONFLICT_NAMED:
+        return lines
+    return [*lines[:CONFLICT_NAMED - 1], say("conflict_more", count=len(lines) - CONFLICT_NAMED), lines[-1]]
