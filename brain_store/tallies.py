@@ -36,9 +36,24 @@ PARTNERS = "partners"
 TRUST = "trust"  # by source: its `TrustTally` (absent: not known, unless every source's is)
 ALL_TRUST = "trust-complete"  # every source's tally is known (a source absent has said nothing)
 
-IS_CLAIM = P + "ASK { GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion } }"
+EXISTING_CLAIMS = P + "SELECT ?claim WHERE { GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion } }"
 CLAIM_TRIPLE = P + "SELECT ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } }"
 HAS_CHAT_WITH = P + "ASK { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
+
+
+class Fresh:
+    """What the tallies read before a write, with the write added: the claims of a subject and a
+    one-valued predicate (rows ``?claim ?s ?p ?o``), and every mention of claims, by claim IRI."""
+
+    def __init__(self) -> None:
+        self.claims: dict[tuple[str, str], list] = {}
+        self.mentions: dict[str, list] = {}
+
+    def mentions_of(self, claims: Sequence[NamedNode]) -> dict[str, list] | None:
+        """Every mention of each of these claims (as `reading.mentions`), or None when not read."""
+        if not all(c.value in self.mentions for c in claims):
+            return None
+        return {c.value: self.mentions[c.value] for c in claims if self.mentions[c.value]}
 
 
 class Tallies:
@@ -52,6 +67,7 @@ class Tallies:
         self._counts: dict[str, int] | None = None  # read from the file when first needed
         self._trust: dict[str, TrustTally] = {}
         self.all_trust = False
+        self.fresh = Fresh()  # what the last write's tallies read (`Fresh`)
         if fresh:
             self.reset()
 
@@ -109,18 +125,40 @@ class Tallies:
 
     def before_write(self, quads: Sequence[Quad]) -> Callable[[], None] | None:
         """Looks up what a write brings that is new; returns what adds it once the write landed."""
-        trust = self._trust_changes(quads) if (self.counts is not None and (self._trust or self.all_trust)) else {}
-        if not self.counts and not trust:
+        self.fresh = Fresh()
+        counts = self.counts
+        tracking_trust = bool(self._trust or self.all_trust)
+        if not counts and not tracking_trust:
             return None
+        # One pass over the write: its claims, chats and their actors, mention digests, triples.
+        claims: set = set()
+        chats: set = set()
+        actors: list = []
+        digests: list = []
+        graphs: dict[str, Quad] = {}
+        for q in quads:
+            predicate = q.predicate
+            if predicate == grasp.A:
+                if q.object == grasp.ASSERTION and q.graph_name == grasp.CLAIMS_GRAPH:
+                    claims.add(q.subject)
+                elif q.object == grasp.CHAT:
+                    chats.add(q.subject)
+            elif predicate == grasp.HAS_ACTOR:
+                actors.append(q)
+            elif predicate == DIGEST:
+                digests.append(q.object.value)
+            elif isinstance(q.graph_name, NamedNode) and q.subject != q.graph_name:
+                graphs.setdefault(q.graph_name.value, q)
+        # The claims the store holds already (one lookup for all of them).
+        existing = {r["claim"].value for r in self.backend.select(EXISTING_CLAIMS, {"claim": list(claims)})} if claims else set()
         gained: dict[str, int] = {}
-        if CLAIMS in self.counts:
-            claims = {q.subject for q in quads if q.predicate == grasp.A and q.object == grasp.ASSERTION
-                      and q.graph_name == grasp.CLAIMS_GRAPH}
-            gained[CLAIMS] = sum(1 for c in claims if not self.backend.ask(IS_CLAIM, {"claim": c}))
-        if PARTNERS in self.counts:
-            chats = {q.subject for q in quads if q.predicate == grasp.A and q.object == grasp.CHAT}
-            actors = {q.object for q in quads if q.predicate == grasp.HAS_ACTOR and q.subject in chats}
-            gained[PARTNERS] = sum(1 for f in actors if not self.backend.ask(HAS_CHAT_WITH, {"f": f}))
+        if CLAIMS in counts:
+            gained[CLAIMS] = len(claims) - len(existing)
+        if PARTNERS in counts:
+            partners = {q.object for q in actors if q.subject in chats}
+            gained[PARTNERS] = sum(1 for f in partners if not self.backend.ask(HAS_CHAT_WITH, {"f": f}))
+        unheld = {c.value for c in claims} - existing  # claims the write makes: no mentions yet
+        trust = self._trust_changes(digests, graphs, unheld) if tracking_trust and digests else {}
         if not any(gained.values()) and not trust:
             return None
 
@@ -135,47 +173,51 @@ class Tallies:
 
         return commit
 
-    def _trust_changes(self, quads: Sequence[Quad]) -> dict[str, TrustTally]:
+    def _trust_changes(self, digests: list[str], graphs: dict[str, Quad], unheld: set[str]) -> dict[str, TrustTally]:
         """How the write changes each source's trust tally: for each group of claims it mentions
-        (`thoughts.claim_group`), the group's tallies with its new mentions less those without."""
+        (`thoughts.claim_group`), the group's tallies with its new mentions less those without.
+
+        What it reads, with the write's own mentions added, is what the store holds once the write
+        lands: kept in `fresh` for the capture's thoughts, which would read the same again. A claim
+        the store does not hold yet has no mentions to read."""
         new: dict[str, list] = {}
-        for q in quads:
-            if q.predicate == DIGEST:
-                digest = read_digest(q.object.value, grasp.perspective_of)
-                if digest is not None:
-                    new.setdefault(digest.claim, []).append(digest.mention)
-        if not new:
-            return {}
-        triples = {q.graph_name.value: q for q in quads
-                   if isinstance(q.graph_name, NamedNode) and q.graph_name.value in new and q.subject != q.graph_name}
+        for text in digests:
+            digest = read_digest(text, grasp.perspective_of)
+            if digest is not None:
+                new.setdefault(digest.claim, []).append(digest.mention)
         groups: dict[tuple[str, ...], tuple[list, bool]] = {}
         for claim in new:
-            triple = triples.get(claim)
+            triple = graphs.get(claim)
             if triple is None:  # a new mention of a claim the write does not restate
                 rows = self.backend.select(CLAIM_TRIPLE, {"claim": NamedNode(claim)})
                 if not rows:
                     continue
-                s, p = rows[0]["s"], rows[0]["p"]
+                s, p, o = rows[0]["s"], rows[0]["p"], rows[0]["o"]
             else:
-                s, p = triple.subject, triple.predicate
-            claims, functional = thoughts.claim_group(self.backend, self.ontology, NamedNode(claim), s, p)
-            groups.setdefault((s.value, p.value) if functional else (claim,), (claims, functional))
-        wanted = list({c.value: c for claims, _ in groups.values() for c in claims}.values())
-        before = reading.mentions(self.backend, wanted)
+                s, p, o = triple.subject, triple.predicate, triple.object
+            rows, functional = thoughts.claim_group(self.backend, self.ontology, NamedNode(claim), s, p, o)
+            if functional:
+                self.fresh.claims[(s.value, p.value)] = rows
+            groups.setdefault((s.value, p.value) if functional else (claim,), ([r["claim"] for r in rows], functional))
+        wanted = list({c.value: c for claims, _ in groups.values() for c in claims if c.value not in unheld}.values())
+        before = reading.mentions(self.backend, wanted) if wanted else {}
         changes: dict[str, TrustTally] = {}
         for claims, functional in groups.values():
             old = {c.value: before.get(c.value, []) for c in claims}
             known = {m.mention for ms in old.values() for m in ms}
-            added = {c: ms + [m for m in new.get(c, []) if m.mention not in known] for c, ms in old.items()}
+            added = {c: reading.oldest_first(ms + [m for m in new.get(c, []) if m.mention not in known]) for c, ms in old.items()}
+            self.fresh.mentions.update(added)
             for sign, group in ((1, added), (-1, old)):
-                for key, tally in thinking.trust_tallies(group, functional).items():
-                    changes[key] = changes.get(key, TrustTally()).plus(tally, sign)
+                if any(group.values()):
+                    for key, tally in thinking.trust_tallies(group, functional).items():
+                        changes[key] = changes.get(key, TrustTally()).plus(tally, sign)
         return {k: v for k, v in changes.items() if any(v)}
 
     def forget(self) -> None:
         """Every count unknown: the store changed in a way no write reported (a bulk load)."""
         self._touch()
         self._counts, self._trust, self.all_trust = {}, {}, False
+        self.fresh = Fresh()
 
     def save(self) -> None:
         """Writes the counts beside the store (when they changed), as the brain closes."""

@@ -35,12 +35,15 @@ def think(
         novelty: whether subject and object were new before the capture.
         types: the IRIs of the subject's and object's types, the capture's included.
     """
-    earlier = thinking.earlier_mentions(reading.mentions(backend, [claim]).get(claim.value, []), mention.value)
+    fresh = getattr(getattr(backend, "watcher", None), "fresh", None)  # read by the tallies at the write
+    known = fresh.mentions_of([claim]) if fresh is not None else None
+    claim_mentions = known if known is not None else reading.mentions(backend, [claim])
+    earlier = thinking.earlier_mentions(claim_mentions.get(claim.value, []), mention.value)
     s = grasp.entity_iri(triple.subject.label)
     o = grasp.entity_iri(triple.object.label)
     p = grasp.predicate_iri(triple.predicate)
     functional = ontology.is_functional(local_name(p.value))
-    values = values_of(backend, s, p) if functional else []
+    values = values_of(backend, s, p, fresh) if functional else []
     named, overlap_count = overlaps_of(backend, s, p, o)
     return Thoughts(
         claim=claim.value,
@@ -56,11 +59,16 @@ def think(
     )
 
 
-def values_of(backend: Backend, s: NamedNode, p: NamedNode) -> list[ValueSources]:
-    """The values claimed for a subject's predicate, each with the sources asserting it."""
-    claims = backend.select(queries.MATCHING_CLAIMS, {"s": s, "p": p})
+def values_of(backend: Backend, s: NamedNode, p: NamedNode, fresh=None) -> list[ValueSources]:
+    """The values claimed for a subject's predicate, each with the sources asserting it (from
+    what the tallies read at the write, ``fresh``, when they read it)."""
+    claims = fresh.claims.get((s.value, p.value)) if fresh is not None else None
+    if claims is None:
+        claims = backend.select(queries.MATCHING_CLAIMS, {"s": s, "p": p})
     labels = reading.labels_of(backend, (r["o"] for r in claims))
-    mentions = reading.mentions(backend, [r["claim"] for r in claims], labels)
+    mentions = fresh.mentions_of([r["claim"] for r in claims]) if fresh is not None else None
+    if mentions is None:
+        mentions = reading.mentions(backend, [r["claim"] for r in claims], labels)
     return thinking.claimed_values(claims, mentions, labels)
 
 
@@ -102,24 +110,28 @@ def trust_in(backend: Backend, ontology: Ontology, source: str) -> Trust:
     return thinking.trust_from_tally(source, tally)
 
 
-def claim_group(backend: Backend, ontology: Ontology, claim: NamedNode, s: NamedNode, p: NamedNode) -> tuple[list[NamedNode], bool]:
-    """The claims a source's trust tally takes together with ``claim`` (`thinking.trust_tallies`):
-    itself, or, for a one-valued predicate, every claim of its subject with that predicate."""
+def claim_group(
+    backend: Backend, ontology: Ontology, claim: NamedNode, s: NamedNode, p: NamedNode, o: object,
+) -> tuple[list[dict], bool]:
+    """The claims a source's trust tally takes together with ``claim`` (`thinking.trust_tallies`),
+    as rows ``?claim ?s ?p ?o``: itself, or, for a one-valued predicate, every claim of its subject
+    with that predicate (``claim`` among them, written or not)."""
+    row = {"claim": claim, "s": s, "p": p, "o": o}
     if not ontology.is_functional(local_name(p.value)):
-        return [claim], False
-    claims = [r["claim"] for r in backend.select(queries.MATCHING_CLAIMS, {"s": s, "p": p})]
-    if claim not in claims:
-        claims.append(claim)
-    return claims, True
+        return [row], False
+    rows = backend.select(queries.MATCHING_CLAIMS, {"s": s, "p": p})
+    if all(r["claim"] != claim for r in rows):
+        rows.append(row)
+    return rows, True
 
 
 def trust_tally_of(backend: Backend, ontology: Ontology, source: str) -> thinking.TrustTally:
     """A source's trust tally, read from the store: every group of the claims it mentioned."""
     groups: dict[tuple[str, ...], tuple[list[NamedNode], bool]] = {}
     for row in backend.select(queries.CLAIMS_TOLD_BY, {"src": grasp.friend_iri(source)}):
-        claims, functional = claim_group(backend, ontology, row["claim"], row["s"], row["p"])
+        rows, functional = claim_group(backend, ontology, row["claim"], row["s"], row["p"], row["o"])
         key = (row["s"].value, row["p"].value) if functional else (row["claim"].value,)
-        groups.setdefault(key, (claims, functional))
+        groups.setdefault(key, ([r["claim"] for r in rows], functional))
     wanted = list({c.value: c for claims, _ in groups.values() for c in claims}.values())
     mentions = reading.mentions(backend, wanted) if wanted else {}
     total = thinking.TrustTally()
