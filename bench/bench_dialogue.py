@@ -27,6 +27,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 
+# The answers that read the whole brain before issue 16: how they cost now.
+WATCHED = ["Who have you talked to?", "How many things do you know?", "Do you believe"]
+
+
 def percentile(values: list[float], p: float) -> float:
     ordered = sorted(values)
     return ordered[min(len(ordered) - 1, int(round(p / 100 * (len(ordered) - 1))))]
@@ -116,6 +120,8 @@ def main() -> None:
                         help="time the --brain brains where they lie (they gain the transcripts' captures) instead of copies")
     parser.add_argument("--slowest", type=int, default=5, help="list the N slowest turns")
     parser.add_argument("--over", type=float, default=50.0, help="list every turn slower than this (ms)")
+    parser.add_argument("--watch", action="append", default=[],
+                        help="report the turns whose text starts with this (repeatable; default: the answers issue 16 bounds)")
     args = parser.parse_args()
     from bench.build_brain import people_for, things
     from bench.build_brain import build
@@ -143,7 +149,7 @@ def main() -> None:
                 brain = build(location, size)["brain"]
             floor = Floor(brain.backend.store, people_for(size), len(things(size)))
             turn_latencies(brain, floor=floor, floor_times=[])  # warm: lemminflect tables, grammar, query plans
-            results, over = [], []
+            results, over, every_turn = [], [], []
             print(f"{size} claims ({brain.backend.count()} quads), load {load()}:", flush=True)
             for number in range(args.rounds):
                 slowest: list = []
@@ -152,9 +158,18 @@ def main() -> None:
                 results.append(summary(timings, floor_times))
                 print(f"  round {number + 1}: {len(timings)} turns, {describe(results[-1])} (load {load()})", flush=True)
                 over += [t for t in slowest if t[0] * 1000 > args.over]
+                every_turn += slowest
                 if number == args.rounds - 1:
                     for seconds, transcript, event in sorted(slowest, key=lambda t: -t[0])[:args.slowest]:
                         print(f"    {seconds*1000:8.1f} ms  {transcript}: {event}")
+            watched: dict[str, list[float]] = {}
+            for seconds, transcript, event in every_turn:
+                text = getattr(event, "text", "")
+                for start in args.watch or WATCHED:
+                    if text.startswith(start):
+                        watched.setdefault(start, []).append(seconds * 1000)
+            for start, values in watched.items():
+                print(f"  {start!r}: {len(values)} turns, median {statistics.median(values):.1f} ms, max {max(values):.1f} ms")
             median = {k: statistics.median(r[k] for r in results) for k in results[0]}
             print(f"  median of {args.rounds} rounds: {describe(median)}", flush=True)
             print(f"  turns over {args.over:.0f} ms in all rounds: {len(over)}", flush=True)
