@@ -106,8 +106,8 @@ def main() -> None:
     questions = args.question or QUESTIONS
     if args.brain:
         # Compared trees all start the same way (this one too, from its checkout).
-    trees = [str(ROOT), *args.against] if args.against else [None]
-    measure(args.brain, questions, args.runs, trees)
+        trees = [str(ROOT), *args.against] if args.against else [None]
+        measure(args.brain, questions, args.runs, trees)
         return
     from bench.build_brain import build
 
