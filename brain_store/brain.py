@@ -5,7 +5,7 @@ values back. Each capture is one atomic write of all its quads, so a crash never
 claim behind. `Brain` is a facade: the work is done by the modules named for it (docs/BRAIN.md):
 `statements` and `perception` write, through the one mention writer of `mentions`; `reading`
 answers; `thoughts` applies the rules of `thinking`; `people` keeps friends and chats; `transfer`
-moves data in and out.
+moves data in and out; `tallies` keeps counts (claims, chat partners, trust) as the brain changes.
 """
 
 from __future__ import annotations
