@@ -5,7 +5,7 @@ values back. Each capture is one atomic write of all its quads, so a crash never
 claim behind. `Brain` is a facade: the work is done by the modules named for it (docs/BRAIN.md):
 `statements` and `perception` write, through the one mention writer of `mentions`; `reading`
 answers; `thoughts` applies the rules of `thinking`; `people` keeps friends and chats; `transfer`
-moves data in and out.
+moves data in and out; `tallies` keeps counts (claims, chat partners, trust) as the brain changes.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import consistency, grasp, ids, people, perception, queries, reading, situations, thoughts, transfer
+from brain_store import consistency, grasp, ids, people, perception, queries, reading, situations, tallies, thoughts, transfer
 from brain_store.backends import Backend, open_backend
 from brain_store.model import (
     BrainStats,
@@ -77,7 +77,11 @@ class Brain:
     def __init__(self, backend: Backend, ontology: Ontology):
         self.backend = backend
         self.ontology = ontology
-        if not backend.ask(queries.HAS_ONTOLOGY):
+        self._recent: list[str] | None = None  # the people she talked to last, once read
+        fresh = not backend.ask(queries.HAS_ONTOLOGY)
+        # Counts kept as the brain changes (None: the backend cannot follow its writes).
+        self.tallies = tallies.attach(backend, ontology, fresh)
+        if fresh:
             self._install_ontology()
 
     # --- housekeeping ------------------------------------------------------------------------
@@ -104,6 +108,9 @@ class Brain:
     def reset(self) -> None:
         """Forgets everything, keeping only the ontology."""
         self.backend.clear()
+        self._recent = None
+        if self.tallies is not None:
+            self.tallies.reset()
         self._install_ontology()
 
     # --- people and chats --------------------------------------------------------------------
@@ -116,6 +123,8 @@ class Brain:
         """
         chat = ids.new_id(time)
         self.backend.add(grasp.person_source_quads(speaker) + grasp.chat_quads(chat, speaker, time))
+        if self._recent is not None:
+            self._recent = [speaker] + [n for n in self._recent if n.casefold() != speaker.casefold()]
         return chat
 
     def chats_per_partner(self) -> dict[str, int]:
@@ -126,6 +135,24 @@ class Brain:
         """When each chat with this person began, oldest first."""
         rows = self.backend.select(queries.CHAT_TIMES_WITH, {"f": grasp.friend_iri(name)})
         return sorted(t for t in (reading.time_of(r["t"]) for r in rows) if t is not None)
+
+    def talked_to(self, few: int) -> tuple[int, list[str]]:
+        """How many people the robot had chats with, and the names of the ``few`` it talked to
+        last (most recent first): bounded lookups, however many chats there were."""
+        return self.partner_count(), self._recent_partners(few)
+
+    def partner_count(self) -> int:
+        """How many people the robot had chats with (a tally kept as chats start, when it can be)."""
+        if self.tallies is None:
+            return people.partner_count(self.backend)
+        return self.tallies.get(tallies.PARTNERS, lambda: people.partner_count(self.backend))
+
+    def _recent_partners(self, few: int) -> list[str]:
+        # Read from the chats' times once, then kept as this process starts chats; re-read each
+        # time when other processes may write the brain too.
+        if self._recent is None or len(self._recent) < few or not self.backend.sole_writer:
+            self._recent = people.recent_partners(self.backend, max(few, people.RECENT_KEPT))
+        return self._recent[:few]
 
     def chat_count(self, name: str) -> int:
         """How many chats the robot had with this person."""
@@ -265,7 +292,13 @@ class Brain:
     # --- whole brain -------------------------------------------------------------------------
 
     def claim_count(self) -> int:
-        """How many claims the brain holds (cheaper than `stats`, which counts every quad too)."""
+        """How many claims the brain holds: a tally kept as claims are captured, when the backend
+        can follow its writes (`brain_store.tallies`); else counted."""
+        if self.tallies is None:
+            return self._count_claims()
+        return self.tallies.get(tallies.CLAIMS, self._count_claims)
+
+    def _count_claims(self) -> int:
         rows = self.backend.select(queries.CLAIM_COUNT)
         return int(rows[0]["n"].value) if rows else 0
 

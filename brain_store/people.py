@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from collections import defaultdict
 
+from pyoxigraph import NamedNode
+
 from brain_store import grasp, queries, reading
 from brain_store.backends import Backend
 from brain_store.labels import label_text
@@ -17,6 +19,32 @@ def chats_per_partner(backend: Backend) -> dict[str, int]:
     for row in rows:
         counts[label_text(row["f"], labels.get(row["f"].value))] += int(row["n"].value)
     return dict(counts)
+
+
+PARTNER_COUNT = queries.P + "SELECT (COUNT(DISTINCT ?f) AS ?n) WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
+
+
+def partner_count(backend: Backend) -> int:
+    """How many people the robot had chats with, counted over every chat (what the tally keeps)."""
+    rows = backend.select(PARTNER_COUNT)
+    return int(rows[0]["n"].value) if rows else 0
+
+
+# How many of the people she talked to last are kept in memory (answers name fewer).
+RECENT_KEPT = 16
+# Each person's last chat, newest first: chats are ordered by their times (their ids are random
+# beyond the millisecond, so they say nothing of order across processes).
+RECENT_PARTNERS = queries.P + """SELECT ?f (MAX(?t) AS ?last) WHERE {
+    GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f ; sem:hasBeginTimeStamp ?t }
+} GROUP BY ?f ORDER BY DESC(?last) LIMIT %d"""
+
+
+def recent_partners(backend: Backend, few: int) -> list[str]:
+    """The names of the ``few`` people the robot talked to last, most recent first."""
+    rows = backend.select(RECENT_PARTNERS % max(1, int(few)))
+    found: list[NamedNode] = [r["f"] for r in rows]
+    labels = reading.labels_of(backend, found)
+    return [label_text(f, labels.get(f.value)) for f in found]
 
 
 def chat_count(backend: Backend, name: str) -> int:

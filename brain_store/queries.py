@@ -160,7 +160,6 @@ CHAT_TIMES_WITH = P + """SELECT ?c ?t WHERE {
 
 CHATS_WITH = P + "SELECT (COUNT(DISTINCT ?c) AS ?n) WHERE { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
 
-IS_CHAT = P + "ASK { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat } }"
 
 EXISTS_NODE = P + "ASK { GRAPH leolaniTalk:Interactions { ?x a ?t } }"
 

@@ -1,0 +1,242 @@
+"""Counts kept as the brain changes: how many claims it holds and how many people it talked to.
+
+Counting a million claims, or the partners of 150,000 chats, reads the whole brain (0.4 s and 4 s
+at 1M claims), and a person asking "how many things do you know?" should not make her do that.
+So a brain whose backend reports its writes (`OxigraphBackend.watch`) keeps these counts: before
+each write it looks up which of the claims and chat partners the write brings are new (one bound
+lookup each), and adds them once the write has landed.
+
+Tallies are a cache, never the record: a count not known (a brain built by bulk load, data from
+before tallies, a process that died with the brain open) is counted from the GRaSP graphs the
+first time it is asked for, and kept from then on. An embedded brain keeps them in
+``tallies.json`` beside its store, written when the brain is closed; the file is removed before
+the first write of a session, so a brain left open by a crash has none and counts again. Backends
+that do not report their writes (a SPARQL endpoint others also write to) count every time.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from pyoxigraph import NamedNode, Quad
+
+from brain_store import grasp, reading, thinking, thoughts
+from brain_store.backends import Backend
+from brain_store.digests import DIGEST, read_digest
+from brain_store.ontology import Ontology
+from brain_store.queries import P
+from brain_store.thinking import TrustTally
+
+FILE = "tallies.json"
+CLAIMS = "claims"
+PARTNERS = "partners"
+TRUST = "trust"  # by source: its `TrustTally` (absent: not known, unless every source's is)
+ALL_TRUST = "trust-complete"  # every source's tally is known (a source absent has said nothing)
+
+EXISTING_CLAIMS = P + "SELECT ?claim WHERE { GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion } }"
+CLAIM_TRIPLE = P + "SELECT ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } }"
+HAS_CHAT_WITH = P + "ASK { GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f } }"
+
+
+class Fresh:
+    """What the tallies read before a write, with the write added: the claims of a subject and a
+    one-valued predicate (rows ``?claim ?s ?p ?o``), and every mention of claims, by claim IRI."""
+
+    def __init__(self) -> None:
+        self.claims: dict[tuple[str, str], list] = {}
+        self.mentions: dict[str, list] = {}
+
+    def mentions_of(self, claims: Sequence[NamedNode]) -> dict[str, list] | None:
+        """Every mention of each of these claims (as `reading.mentions`), or None when not read."""
+        if not all(c.value in self.mentions for c in claims):
+            return None
+        return {c.value: self.mentions[c.value] for c in claims if self.mentions[c.value]}
+
+
+class Tallies:
+    """The counts of one open brain, by name; a name absent is not known."""
+
+    def __init__(self, backend: Backend, ontology: Ontology, directory: Path | None, fresh: bool):
+        self.backend = backend
+        self.ontology = ontology
+        self.path = directory / FILE if directory is not None else None
+        self._changed = fresh  # since opening; then the file on disk is removed until close
+        self._counts: dict[str, int] | None = None  # read from the file when first needed
+        self._trust: dict[str, TrustTally] = {}
+        self.all_trust = False
+        self.fresh = Fresh()  # what the last write's tallies read (`Fresh`)
+        if fresh:
+            self.reset()
+
+    def reset(self) -> None:
+        """The counts of an empty brain."""
+        self._touch()
+        self._counts, self._trust, self.all_trust = {CLAIMS: 0, PARTNERS: 0}, {}, True
+
+    @property
+    def counts(self) -> dict[str, int]:
+        if self._counts is None:
+            self._counts = {}
+            self._read()
+        return self._counts
+
+    @counts.setter
+    def counts(self, value: dict[str, int]) -> None:
+        self._counts = value
+
+    def _read(self) -> None:
+        if self.path is None or not self.path.exists():
+            return
+        try:
+            data = json.loads(self.path.read_text())
+            self._counts = {k: v for k, v in data.items() if isinstance(v, int) and not isinstance(v, bool)}
+            self._trust = {k: TrustTally(*v) for k, v in data.get(TRUST, {}).items()}
+            self.all_trust = data.get(ALL_TRUST) is True
+        except (OSError, ValueError, TypeError, AttributeError):
+            self._counts, self._trust, self.all_trust = {}, {}, False  # unreadable: counted again when asked
+
+    def _touch(self) -> None:
+        if not self._changed:
+            self._changed = True
+            if self.path is not None:
+                self.path.unlink(missing_ok=True)
+
+    def get(self, name: str, count: Callable[[], int]) -> int:
+        """The tally ``name``, counted by ``count`` (and kept) when it is not known."""
+        if name not in self.counts:
+            self._touch()
+            self.counts[name] = count()
+        return self.counts[name]
+
+    def trust_tally(self, source: str, count: Callable[[], TrustTally]) -> TrustTally:
+        """The source's trust tally, counted by ``count`` (and kept) when it is not known."""
+        self.counts  # the file read, if not yet
+        key = thinking.source_key(source)
+        if key in self._trust:
+            return self._trust[key]
+        if self.all_trust:
+            return TrustTally()
+        self._touch()
+        self._trust[key] = count()
+        return self._trust[key]
+
+    def before_write(self, quads: Sequence[Quad]) -> Callable[[], None] | None:
+        """Looks up what a write brings that is new; returns what adds it once the write landed."""
+        self.fresh = Fresh()
+        counts = self.counts
+        tracking_trust = bool(self._trust or self.all_trust)
+        if not counts and not tracking_trust:
+            return None
+        # One pass over the write: its claims, chats and their actors, mention digests, triples.
+        claims: set = set()
+        chats: set = set()
+        actors: list = []
+        digests: list = []
+        graphs: dict[str, Quad] = {}
+        for q in quads:
+            predicate = q.predicate
+            if predicate == grasp.A:
+                if q.object == grasp.ASSERTION and q.graph_name == grasp.CLAIMS_GRAPH:
+                    claims.add(q.subject)
+                elif q.object == grasp.CHAT:
+                    chats.add(q.subject)
+            elif predicate == grasp.HAS_ACTOR:
+                actors.append(q)
+            elif predicate == DIGEST:
+                digests.append(q.object.value)
+            elif isinstance(q.graph_name, NamedNode) and q.subject != q.graph_name:
+                graphs.setdefault(q.graph_name.value, q)
+        # The claims the store holds already (one lookup for all of them).
+        existing = {r["claim"].value for r in self.backend.select(EXISTING_CLAIMS, {"claim": list(claims)})} if claims else set()
+        gained: dict[str, int] = {}
+        if CLAIMS in counts:
+            gained[CLAIMS] = len(claims) - len(existing)
+        if PARTNERS in counts:
+            partners = {q.object for q in actors if q.subject in chats}
+            gained[PARTNERS] = sum(1 for f in partners if not self.backend.ask(HAS_CHAT_WITH, {"f": f}))
+        unheld = {c.value for c in claims} - existing  # claims the write makes: no mentions yet
+        trust = self._trust_changes(digests, graphs, unheld) if tracking_trust and digests else {}
+        if not any(gained.values()) and not trust:
+            return None
+
+        def commit() -> None:
+            self._touch()
+            for name, n in gained.items():
+                if name in self.counts:
+                    self.counts[name] += n
+            for key, change in trust.items():
+                if key in self._trust or self.all_trust:
+                    self._trust[key] = self._trust.get(key, TrustTally()).plus(change)
+
+        return commit
+
+    def _trust_changes(self, digests: list[str], graphs: dict[str, Quad], unheld: set[str]) -> dict[str, TrustTally]:
+        """How the write changes each source's trust tally: for each group of claims it mentions
+        (`thoughts.claim_group`), the group's tallies with its new mentions less those without.
+
+        What it reads, with the write's own mentions added, is what the store holds once the write
+        lands: kept in `fresh` for the capture's thoughts, which would read the same again. A claim
+        the store does not hold yet has no mentions to read."""
+        new: dict[str, list] = {}
+        for text in digests:
+            digest = read_digest(text, grasp.perspective_of)
+            if digest is not None:
+                new.setdefault(digest.claim, []).append(digest.mention)
+        groups: dict[tuple[str, ...], tuple[list, bool]] = {}
+        for claim in new:
+            triple = graphs.get(claim)
+            if triple is None:  # a new mention of a claim the write does not restate
+                rows = self.backend.select(CLAIM_TRIPLE, {"claim": NamedNode(claim)})
+                if not rows:
+                    continue
+                s, p, o = rows[0]["s"], rows[0]["p"], rows[0]["o"]
+            else:
+                s, p, o = triple.subject, triple.predicate, triple.object
+            rows, functional = thoughts.claim_group(self.backend, self.ontology, NamedNode(claim), s, p, o)
+            if functional:
+                self.fresh.claims[(s.value, p.value)] = rows
+            groups.setdefault((s.value, p.value) if functional else (claim,), ([r["claim"] for r in rows], functional))
+        wanted = list({c.value: c for claims, _ in groups.values() for c in claims if c.value not in unheld}.values())
+        before = reading.mentions(self.backend, wanted) if wanted else {}
+        changes: dict[str, TrustTally] = {}
+        for claims, functional in groups.values():
+            old = {c.value: before.get(c.value, []) for c in claims}
+            known = {m.mention for ms in old.values() for m in ms}
+            added = {c: reading.oldest_first(ms + [m for m in new.get(c, []) if m.mention not in known]) for c, ms in old.items()}
+            self.fresh.mentions.update(added)
+            for sign, group in ((1, added), (-1, old)):
+                if any(group.values()):
+                    for key, tally in thinking.trust_tallies(group, functional).items():
+                        changes[key] = changes.get(key, TrustTally()).plus(tally, sign)
+        return {k: v for k, v in changes.items() if any(v)}
+
+    def forget(self) -> None:
+        """Every count unknown: the store changed in a way no write reported (a bulk load)."""
+        self._touch()
+        self._counts, self._trust, self.all_trust = {}, {}, False
+        self.fresh = Fresh()
+
+    def save(self) -> None:
+        """Writes the counts beside the store (when they changed), as the brain closes."""
+        if self.path is None or not self._changed or not self.path.parent.is_dir():
+            return
+        tmp = self.path.with_suffix(".tmp")
+        try:
+            data = {**self.counts, TRUST: {k: list(v) for k, v in self._trust.items()}, ALL_TRUST: self.all_trust}
+            tmp.write_text(json.dumps(data, separators=(",", ":")) + "\n")
+            os.replace(tmp, self.path)
+        except OSError:
+            pass  # a cache: counted again next time
+
+
+def attach(backend: Backend, ontology: Ontology, fresh: bool) -> Tallies | None:
+    """The tallies of a brain over ``backend``, when the backend reports its writes; else None."""
+    watch = getattr(backend, "watch", None)
+    if watch is None:
+        return None
+    tallies = Tallies(backend, ontology, getattr(backend, "directory", None), fresh)
+    watch(tallies)
+    return tallies
