@@ -77,7 +77,6 @@ class Brain:
     def __init__(self, backend: Backend, ontology: Ontology):
         self.backend = backend
         self.ontology = ontology
-        self._recent: list[str] | None = None  # the people she talked to last, once read
         fresh = not backend.ask(queries.HAS_ONTOLOGY)
         # Counts kept as the brain changes (None: the backend cannot follow its writes).
         self.tallies = tallies.attach(backend, ontology, fresh)
@@ -108,7 +107,6 @@ class Brain:
     def reset(self) -> None:
         """Forgets everything, keeping only the ontology."""
         self.backend.clear()
-        self._recent = None
         if self.tallies is not None:
             self.tallies.reset()
         self._install_ontology()
@@ -123,8 +121,6 @@ class Brain:
         """
         chat = ids.new_id(time)
         self.backend.add(grasp.person_source_quads(speaker) + grasp.chat_quads(chat, speaker, time))
-        if self._recent is not None:
-            self._recent = [speaker] + [n for n in self._recent if n.casefold() != speaker.casefold()]
         return chat
 
     def chats_per_partner(self) -> dict[str, int]:
@@ -148,11 +144,13 @@ class Brain:
         return self.tallies.get(tallies.PARTNERS, lambda: people.partner_count(self.backend))
 
     def _recent_partners(self, few: int) -> list[str]:
-        # Read from the chats' times once, then kept as this process starts chats; re-read each
-        # time when other processes may write the brain too.
-        if self._recent is None or len(self._recent) < few or not self.backend.sole_writer:
-            self._recent = people.recent_partners(self.backend, max(few, people.RECENT_KEPT))
-        return self._recent[:few]
+        # Kept by the tallies as chats start (read from the chats' times when not known); a
+        # backend that does not report its writes reads them each time.
+        if self.tallies is None or few > tallies.RECENT_KEPT:
+            iris = people.recent_partner_iris(self.backend, few)
+        else:
+            iris = self.tallies.recent_partners(lambda n: people.recent_partner_iris(self.backend, n))[:few]
+        return people.partner_names(self.backend, iris)
 
     def chat_count(self, name: str) -> int:
         """How many chats the robot had with this person."""

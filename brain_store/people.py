@@ -30,8 +30,6 @@ def partner_count(backend: Backend) -> int:
     return int(rows[0]["n"].value) if rows else 0
 
 
-# How many of the people she talked to last are kept in memory (answers name fewer).
-RECENT_KEPT = 16
 # Each person's last chat, newest first: chats are ordered by their times (their ids are random
 # beyond the millisecond, so they say nothing of order across processes).
 RECENT_PARTNERS = queries.P + """SELECT ?f (MAX(?t) AS ?last) WHERE {
@@ -39,10 +37,15 @@ RECENT_PARTNERS = queries.P + """SELECT ?f (MAX(?t) AS ?last) WHERE {
 } GROUP BY ?f ORDER BY DESC(?last) LIMIT %d"""
 
 
-def recent_partners(backend: Backend, few: int) -> list[str]:
-    """The names of the ``few`` people the robot talked to last, most recent first."""
-    rows = backend.select(RECENT_PARTNERS % max(1, int(few)))
-    found: list[NamedNode] = [r["f"] for r in rows]
+def recent_partner_iris(backend: Backend, few: int) -> list[str]:
+    """The IRIs of the ``few`` people the robot talked to last, most recent first (reads every
+    chat: what the tallies keep, `brain_store.tallies`)."""
+    return [r["f"].value for r in backend.select(RECENT_PARTNERS % max(1, int(few)))]
+
+
+def partner_names(backend: Backend, iris: list[str]) -> list[str]:
+    """The names of people, by their IRIs."""
+    found = [NamedNode(i) for i in iris]
     labels = reading.labels_of(backend, found)
     return [label_text(f, labels.get(f.value)) for f in found]
 

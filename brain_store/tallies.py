@@ -35,6 +35,8 @@ CLAIMS = "claims"
 PARTNERS = "partners"
 TRUST = "trust"  # by source: its `TrustTally` (absent: not known, unless every source's is)
 ALL_TRUST = "trust-complete"  # every source's tally is known (a source absent has said nothing)
+RECENT = "recent-partners"  # the IRIs of the people she talked to last, newest first
+RECENT_KEPT = 16
 
 EXISTING_CLAIMS = P + "SELECT ?claim WHERE { GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion } }"
 CLAIM_TRIPLE = P + "SELECT ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } }"
@@ -67,6 +69,7 @@ class Tallies:
         self._counts: dict[str, int] | None = None  # read from the file when first needed
         self._trust: dict[str, TrustTally] = {}
         self.all_trust = False
+        self._recent: list[str] | None = None  # `RECENT` (None: not known)
         self.fresh = Fresh()  # what the last write's tallies read (`Fresh`)
         if fresh:
             self.reset()
@@ -75,6 +78,7 @@ class Tallies:
         """The counts of an empty brain."""
         self._touch()
         self._counts, self._trust, self.all_trust = {CLAIMS: 0, PARTNERS: 0}, {}, True
+        self._recent = []
 
     @property
     def counts(self) -> dict[str, int]:
@@ -95,8 +99,12 @@ class Tallies:
             self._counts = {k: v for k, v in data.items() if isinstance(v, int) and not isinstance(v, bool)}
             self._trust = {k: TrustTally(*v) for k, v in data.get(TRUST, {}).items()}
             self.all_trust = data.get(ALL_TRUST) is True
+            recent = data.get(RECENT)
+            if isinstance(recent, list) and all(isinstance(f, str) for f in recent):
+                self._recent = recent[:RECENT_KEPT]
         except (OSError, ValueError, TypeError, AttributeError):
             self._counts, self._trust, self.all_trust = {}, {}, False  # unreadable: counted again when asked
+            self._recent = None
 
     def _touch(self) -> None:
         if not self._changed:
@@ -110,6 +118,15 @@ class Tallies:
             self._touch()
             self.counts[name] = count()
         return self.counts[name]
+
+    def recent_partners(self, read: Callable[[int], list[str]]) -> list[str]:
+        """The IRIs of the people she talked to last, newest first; read by ``read(n)`` from the
+        chats' times (and kept) when not known."""
+        self.counts  # the file read, if not yet
+        if self._recent is None:
+            self._touch()
+            self._recent = read(RECENT_KEPT)[:RECENT_KEPT]
+        return list(self._recent)
 
     def trust_tally(self, source: str, count: Callable[[], TrustTally]) -> TrustTally:
         """The source's trust tally, counted by ``count`` (and kept) when it is not known."""
@@ -128,7 +145,7 @@ class Tallies:
         self.fresh = Fresh()
         counts = self.counts
         tracking_trust = bool(self._trust or self.all_trust)
-        if not counts and not tracking_trust:
+        if not counts and not tracking_trust and self._recent is None:
             return None
         # One pass over the write: its claims, chats and their actors, mention digests, triples.
         claims: set = set()
@@ -159,11 +176,15 @@ class Tallies:
             gained[PARTNERS] = sum(1 for f in partners if not self.backend.ask(HAS_CHAT_WITH, {"f": f}))
         unheld = {c.value for c in claims} - existing  # claims the write makes: no mentions yet
         trust = self._trust_changes(digests, graphs, unheld) if tracking_trust and digests else {}
-        if not any(gained.values()) and not trust:
+        started = [q.object.value for q in actors if q.subject in chats]  # the chats' partners, in order
+        if not any(gained.values()) and not trust and not (started and self._recent is not None):
             return None
 
         def commit() -> None:
             self._touch()
+            if self._recent is not None and started:
+                newest = list(dict.fromkeys(reversed(started)))
+                self._recent = (newest + [f for f in self._recent if f not in newest])[:RECENT_KEPT]
             for name, n in gained.items():
                 if name in self.counts:
                     self.counts[name] += n
@@ -217,6 +238,7 @@ class Tallies:
         """Every count unknown: the store changed in a way no write reported (a bulk load)."""
         self._touch()
         self._counts, self._trust, self.all_trust = {}, {}, False
+        self._recent = None
         self.fresh = Fresh()
 
     def save(self) -> None:
@@ -226,6 +248,8 @@ class Tallies:
         tmp = self.path.with_suffix(".tmp")
         try:
             data = {**self.counts, TRUST: {k: list(v) for k, v in self._trust.items()}, ALL_TRUST: self.all_trust}
+            if self._recent is not None:
+                data[RECENT] = self._recent
             tmp.write_text(json.dumps(data, separators=(",", ":")) + "\n")
             os.replace(tmp, self.path)
         except OSError:
