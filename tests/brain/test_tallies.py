@@ -80,3 +80,17 @@ def test_trust_kept_per_source_is_trust_read_from_the_graphs(brain):
     # Her latest stance on cats is negative: Selene shares it, Bram contradicts it.
     assert (lenka.denied_by_others, lenka.corroborated) == (1, 1)
     assert brain.trust("Nobody").claims == 0
+
+
+def test_the_last_partners_kept_across_processes_are_those_the_chat_times_give(tmp_path):
+    location = str(tmp_path / "brain")
+    with open_brain(location) as brain:
+        for i, name in enumerate(["Ann", "Bob", "Cas"]):
+            brain.start_chat(name, at(i))
+        assert brain.talked_to(2) == (3, ["Cas", "Bob"])
+    with open_brain(location) as brain:
+        brain.start_chat("Ann", at(10))  # kept as it starts, not read again
+        assert brain.talked_to(3) == (3, ["Ann", "Cas", "Bob"])
+    (tmp_path / "brain" / FILE).unlink()  # lost (as after a crash): read from the chats' times
+    with open_brain(location) as brain:
+        assert brain.talked_to(3) == (3, ["Ann", "Cas", "Bob"])
