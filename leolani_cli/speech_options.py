@@ -17,12 +17,13 @@ AudioOption = Annotated[
     typer.Option("--audio", metavar="FILE.wav", help="A conversation from audio files, one turn per file "
                                                      "(give --audio for each)."),
 ]
-SpeakOption = Annotated[bool, typer.Option("--speak", help="Say the replies aloud with espeak-ng.")]
+SpeakOption = Annotated[bool, typer.Option("--speak", help="Say the replies aloud (with the --voice: espeak-ng or pyttsx3).")]
 SpeakToOption = Annotated[
     Optional[Path],
     typer.Option("--speak-to", metavar="DIR", help="Write each reply as a WAV file in DIR (reply-0001.wav, ...)."),
 ]
 VoiceOption = Annotated[
     str,
-    typer.Option("--voice", metavar="NAME[:VOICE]", help="The speech synthesiser and its voice, e.g. espeak-ng:en-us."),
+    typer.Option("--voice", metavar="NAME[:VOICE]", help="The speech synthesiser and its voice: espeak-ng[:VOICE] or pyttsx3[:VOICE], "
+                      "e.g. espeak-ng:en-us, pyttsx3:en-gb-x-rp."),
 ]

@@ -8,6 +8,7 @@ sensor reported an event, and which device carries out an action, is the `Loop`'
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 
 from brain_store.model import Entity, Observation, Perspective, Relabelling, Statement, Triple
 
@@ -16,6 +17,7 @@ from leolani_cli.dialogue.answers import Answerer
 from leolani_cli.dialogue.beliefs import ActiveIntention, Beliefs, Desire, Face, Intention, PendingName
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.clock import Clock
+from leolani_cli.dialogue.heard import name_confidence
 from leolani_cli.dialogue.people import People
 from leolani_cli.dialogue.port import (
     CAMERA_DEVICE, FACE_DEVICE, Action, Event, FaceAppears, FaceLeaves, LearnName, LookAt, ObjectSeen, Say,
@@ -236,7 +238,7 @@ class Controller:
         if not faces:
             # Nobody is in view: whoever spoke is someone new, unseen; meet them by their voice.
             track = f"#{event.source.value}"  # not a transcript NAME, so no one's face
-            return self._speaking_face(Utterance(event.text, track, None, event.source, event.time, event.confidence))
+            return self._speaking_face(replace(event, track=track, speaker=None))
         return None, [self._say("ask_who_speaks")]
 
     def _utterance(self, event: Utterance) -> list[Action]:
@@ -254,7 +256,7 @@ class Controller:
             return actions + self._confirm_name(face, analysis, event)
         if face.identity is None:
             if act == "introduction" and analysis.name:
-                return actions + self._introduced(face, analysis.name, event.confidence)
+                return actions + self._introduced(face, analysis.name, name_confidence(event, analysis.name))
             if actions and act == "greeting":
                 return actions  # she has just said hello and asked the name
             return actions + [self._say("meet_name_first")]
@@ -305,7 +307,7 @@ class Controller:
             return self._named(face, pending.name)
         if act == "introduction" and analysis.name:
             self.beliefs.pending_name = None
-            return self._introduced(face, analysis.name, event.confidence)
+            return self._introduced(face, analysis.name, name_confidence(event, analysis.name))
         if act == "denial":
             self.beliefs.pending_name = None
             return [self._say("meet_ask_name_again")]

@@ -82,6 +82,20 @@ class ObjectSeen:
 
 
 @dataclass(frozen=True)
+class HeardWord:
+    """One word as a speech recogniser heard it, with its confidence in that word (0 to 1).
+
+    ``start`` and ``end`` are its times in seconds from the start of the utterance, where the
+    recogniser gives them.
+    """
+
+    text: str
+    confidence: float = 1.0
+    start: float | None = None
+    end: float | None = None
+
+
+@dataclass(frozen=True)
 class Utterance:
     """Someone said something.
 
@@ -90,6 +104,9 @@ class Utterance:
         track: the face the words are attributed to; a track not yet in view comes into view.
         speaker: who spoke, when the source knows it without a face (``leolani query --as``).
             With neither, the words belong to whoever is in view.
+        words: the words as a speech recogniser heard them, each with its own confidence (empty
+            for typed text, or a recogniser that gives none): a name is as certain as its own
+            words, not as the weakest word of the sentence.
     """
 
     text: str
@@ -98,6 +115,7 @@ class Utterance:
     source: Source = Source.KEYBOARD
     time: datetime | None = None
     confidence: float = 1.0
+    words: tuple[HeardWord, ...] = ()
 
 
 Event = FaceAppears | FaceLeaves | ObjectSeen | Utterance

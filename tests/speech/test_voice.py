@@ -81,3 +81,46 @@ def test_the_default_loudspeaker_is_found_or_its_absence_is_named(espeak):
     else:
         with pytest.raises(DeviceError, match="no loudspeaker: cannot open the default output device.*--speak-to DIR"):
             Loudspeaker(espeak)
+
+
+# --- pyttsx3, the second voice (on Linux it drives the espeak-ng library in process) ----------
+
+
+@pytest.fixture(scope="module")
+def pyttsx3_voice():
+    return open_synthesiser("pyttsx3:en-gb-x-rp")
+
+
+def test_pyttsx3_replies_are_wav_files_that_say_the_text(tmp_path, pyttsx3_voice, whisper):
+    sink = WavReplies(tmp_path, pyttsx3_voice)
+    sink.act(Say("Where are you from?"))
+    sink.act(Say("Nice to meet you."))
+    assert [p.name for p in sink.written] == ["reply-0001.wav", "reply-0002.wav"]
+    info = soundfile.info(str(sink.written[0]))
+    assert (info.samplerate, info.channels) == (16000, 1)
+    assert words(listen_to_file(sink.written[0], whisper).transcript.text) == ["where", "are", "you", "from"]
+    assert words(listen_to_file(sink.written[1], whisper).transcript.text) == ["nice", "to", "meet", "you"]
+
+
+def test_two_pyttsx3_voices_in_one_process_keep_their_own_voice(pyttsx3_voice):
+    # pyttsx3 has one engine per process: each voice sets its own again before it speaks.
+    # espeak-ng's timing varies by a few samples between calls; the accents differ by far more.
+    american = open_synthesiser("pyttsx3:en-us")
+    rp, us, rp_again, us_again = (v.synthesise("Tomato and water, I say.").seconds
+                                  for v in (pyttsx3_voice, american, pyttsx3_voice, american))
+    assert abs(rp - rp_again) < 0.01 and abs(us - us_again) < 0.01
+    assert abs(rp - us) > 0.05
+
+
+def test_the_pyttsx3_loudspeaker_shuts_the_microphone_gate_while_it_plays(pyttsx3_voice):
+    gate = SpeakingGate(tail=0.0)
+    played = []
+    speaker = Loudspeaker(pyttsx3_voice, gate, play=lambda audio: played.append((audio.seconds, gate.is_shut())))
+    speaker.act(Say("I am from Mexico."))
+    assert played and played[0][0] > 0.5 and played[0][1] is True
+    assert not gate.is_shut()
+
+
+def test_an_unknown_pyttsx3_voice_is_one_clear_error_naming_the_english_ones():
+    with pytest.raises(VoiceError, match=r"pyttsx3 has no voice 'xx-nowhere' \(English ones: .*en-us"):
+        open_synthesiser("pyttsx3:xx-nowhere")

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
 
-from leolani_cli.dialogue.port import Source, Utterance
+from leolani_cli.dialogue.port import HeardWord, Source, Utterance
 from leolani_cli.senses.errors import AudioError, SenseError
 from leolani_cli.senses.hearing.audio import Audio, read_wav
 from leolani_cli.senses.hearing.recognition import Recogniser, Transcript, open_recogniser, parse_spec
@@ -99,8 +99,13 @@ def listen_to_file(path: Path | str, recogniser: Recogniser | str) -> Heard:
 
 
 def heard_utterance(transcript: Transcript, time: datetime | None = None) -> Utterance:
-    """The port's event for a transcript: a microphone does not know who spoke, so no track or speaker."""
-    return Utterance(transcript.text, None, None, Source.SPEECH_RECOGNISER, time, transcript.confidence)
+    """The port's event for a transcript: a microphone does not know who spoke, so no track or speaker.
+
+    The words go with it, each with its own confidence, so that the dialogue can tell how sure
+    the recogniser is of a name rather than of the sentence's weakest word.
+    """
+    words = tuple(HeardWord(w.text, w.confidence, w.start, w.end) for w in transcript.words)
+    return Utterance(transcript.text, None, None, Source.SPEECH_RECOGNISER, time, transcript.confidence, words)
 
 
 def audio_turns(files: Iterable[Path | str], recogniser: Recogniser, now: Callable[[], datetime] | None = None,

@@ -1,4 +1,4 @@
-"""Speech synthesisers behind one interface, chosen by name: ``espeak-ng[:VOICE]``.
+"""Speech synthesisers behind one interface, chosen by name: ``espeak-ng[:VOICE]`` or ``pyttsx3[:VOICE]``.
 
 espeak-ng is Debian's ``espeak-ng`` program, run as a subprocess: it writes WAV to its standard
 output, which is read back as `Audio`, so a reply can be played on any sound card or written to a
@@ -21,6 +21,8 @@ DEFAULT_SYNTHESISER = "espeak-ng"
 
 SYNTHESISERS: dict[str, str] = {
     "espeak-ng": "leolani_cli.senses.voice.synthesis:EspeakNg",
+    # pyttsx3 drives the espeak-ng library in process on Linux, the system's voices elsewhere.
+    "pyttsx3": "leolani_cli.senses.voice.pyttsx3_voice:Pyttsx3",
 }
 
 
