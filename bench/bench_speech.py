@@ -7,6 +7,11 @@ for a recogniser) apart from the other words. The real-time factor is recognitio
 time, the median of several runs over all the utterances.
 
     python bench/bench_speech.py [--asr whisper vosk:ko] [--voices en-us en-gb-x-rp] [--runs 3] [--limit 40]
+                                 [--hints none names]
+
+``--hints names``: the recogniser is told the names of the transcripts' people, as the chat tells
+it the names of the friends in her brain (`expect`); ``none``: it is told nothing. Strangers who
+say "My name is NAME." with names that are not hints show what hints cost.
 
 Needs the speech extra and Debian's espeak-ng. Vosk has no English model on PyPI: with
 ``vosk:ko`` (the Korean model) only its real-time factor means something.
@@ -30,6 +35,17 @@ PERSON_LINE = re.compile(r"^(?P<name>[A-Z][\w ]*?)\s*(\((?P<conf>[0-9.]+)\))?:\s
 NUMBERS = {w: str(i) for i, w in enumerate("zero one two three four five six seven eight nine ten".split())}
 
 
+def _contractions() -> dict[str, str]:
+    """The grammar's contractions ("i'm" = "i am"): she reads both alike, so both count as one."""
+    import tomllib
+
+    with (ROOT / "grammars" / "en" / "lexicon.toml").open("rb") as f:
+        return tomllib.load(f)["contractions"]
+
+
+CONTRACTIONS = _contractions()
+
+
 def person_lines(limit: int) -> tuple[list[str], set[str]]:
     """The distinct person lines of the golden transcripts (up to ``limit``), and the people's names."""
     lines: list[str] = []
@@ -47,10 +63,27 @@ def person_lines(limit: int) -> tuple[list[str], set[str]]:
     return lines[:limit], names
 
 
+# Strangers introducing themselves: names of no one in the transcripts, so never among the hints.
+# What hints cost is here: a stranger's name heard as the name of someone she knows.
+STRANGERS = ["Wiebke", "Maartje", "Joost", "Sanne", "Daan", "Femke", "Oliver", "Grace"]
+
+
+def introductions(voices: list[str], directory: Path) -> list[tuple[str, str, Path]]:
+    """ "My name is NAME." for each stranger, in each voice."""
+    made = []
+    for voice in voices:
+        for name in STRANGERS:
+            path = directory / f"stranger-{voice}-{name}.wav"
+            subprocess.run(["espeak-ng", "-v", voice, "-w", str(path), f"My name is {name}."], check=True,
+                           capture_output=True)
+            made.append((voice, name, path))
+    return made
+
+
 def normalise(text: str) -> list[str]:
-    """Words as compared: case, punctuation and number spelling folded."""
+    """Words as compared: case, punctuation, number spelling and contractions folded (on both sides)."""
     words = re.sub(r"[^\w' ]+", " ", text.casefold().replace("-", " ")).split()
-    return [NUMBERS.get(w, w) for w in words]
+    return [NUMBERS.get(w, w) for word in words for w in CONTRACTIONS.get(word, word).split()]
 
 
 def align(ref: list[str], hyp: list[str]) -> list[tuple[str | None, str | None]]:
@@ -102,14 +135,17 @@ def synthesise(lines: list[str], voices: list[str], directory: Path) -> list[tup
     return made
 
 
-def bench(spec: str, utterances, names: set[str], runs: int) -> dict:
+def bench(spec: str, utterances, names: set[str], runs: int, hints: str = "none", strangers=()) -> dict:
     from leolani_cli.senses.hearing.audio import read_wav
     from leolani_cli.senses.hearing.listening import speech_of
-    from leolani_cli.senses.hearing.recognition import open_recogniser
+    from leolani_cli.senses.hearing.recognition import expect, open_recogniser
 
     started = time.perf_counter()
     recogniser = open_recogniser(spec)
     load = time.perf_counter() - started
+    # As in the chat: the people she knows, not her own name (alone in the prompt, it pulls a
+    # stranger's name to it: "My name is Selene" heard as "My name is Leolani").
+    hinted = hints == "names" and expect(recogniser, sorted(n.title() for n in names - {"leolani"}))
     prepared = []
     for voice, text, path in utterances:
         speech, _ = speech_of(read_wav(path))
@@ -130,7 +166,12 @@ def bench(spec: str, utterances, names: set[str], runs: int) -> dict:
                 if counts["word_errors"] or counts["name_errors"]:
                     misheard.append((voice, text, heard.text))
         rtfs.append(spent / audio)
-    return {"recogniser": recogniser.name, "load_seconds": load, "rtf_runs": rtfs, "voices": per_voice,
+    met = {"right": 0, "as someone known": 0, "other": 0}
+    for voice, name, path in strangers:
+        heard = normalise(recogniser.transcribe(speech_of(read_wav(path))[0]).text)
+        kind = "right" if name.casefold() in heard else "as someone known" if names & set(heard) else "other"
+        met[kind] += 1
+    return {"strangers": met,"recogniser": recogniser.name + (" + names" if hinted else ""), "load_seconds": load, "rtf_runs": rtfs, "voices": per_voice,
             "misheard": misheard, "utterances": len(prepared), "audio_seconds": audio}
 
 
@@ -144,16 +185,20 @@ def main() -> None:
     parser.add_argument("--voices", nargs="+", default=["en-us", "en-gb-x-rp"])
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--limit", type=int, default=40, help="person lines at most (each in every voice)")
+    parser.add_argument("--hints", nargs="+", choices=["none", "names"], default=["none", "names"],
+                        help="run without hints, and/or with the people's names as hints")
     parser.add_argument("--show-errors", action="store_true", help="list the utterances misheard")
     args = parser.parse_args()
     lines, names = person_lines(args.limit)
     with tempfile.TemporaryDirectory(prefix="bench-speech-") as tmp:
         utterances = synthesise(lines, args.voices, Path(tmp))
+        strangers = introductions(args.voices, Path(tmp))
         print(f"{len(lines)} person lines x {len(args.voices)} voices = {len(utterances)} utterances; "
               f"names: {', '.join(sorted(names))}")
         print("| recogniser | voice | WER, words other than names | names misheard | all words |")
         print("|---|---|---|---|---|")
-        results = [bench(spec, utterances, names, args.runs) for spec in args.asr]
+        results = [bench(spec, utterances, names, args.runs, hints, strangers) for spec in args.asr for hints in args.hints
+                   if hints == "none" or not spec.startswith("vosk")]
         for result in results:
             for voice, c in result["voices"].items():
                 print(f"| {result['recogniser']} | {voice} | {rate(c['word_errors'], c['words'])} | "
@@ -166,6 +211,13 @@ def main() -> None:
             runs = ", ".join(f"{r:.3f}" for r in result["rtf_runs"])
             print(f"| {result['recogniser']} | {statistics.median(result['rtf_runs']):.3f} | {runs} | "
                   f"{result['load_seconds']:.1f} s |")
+        print()
+        print(f"| recogniser | {len(strangers)} strangers saying \"My name is NAME.\": name heard right | "
+              "heard as someone known | other |")
+        print("|---|---|---|---|")
+        for result in results:
+            met = result["strangers"]
+            print(f"| {result['recogniser']} | {met['right']} | {met['as someone known']} | {met['other']} |")
         if args.show_errors:
             for result in results:
                 for voice, text, heard in result["misheard"]:

@@ -230,7 +230,10 @@ def _spoken(session: ChatSession, mic: bool, audio: list[Path] | None, asr: str,
         print(f"leolani: error: {terminal_safe(str(exc))}", file=err)
 
     try:
-        spoken = SpokenChat(asr=asr if (mic or audio) else None, speak=speak, speak_to=speak_to, voice=voice)
+        # The recogniser expects the names of the friends she knows (as the controller read them).
+        # Not her own: alone in the prompt it pulls a stranger's name to it ("My name is Leolani").
+        spoken = SpokenChat(asr=asr if (mic or audio) else None, speak=speak, speak_to=speak_to, voice=voice,
+                            expected_names=session.controller.people.names())
         session.transcript.loop.sinks.extend(spoken.sinks)  # typed or heard, the replies are spoken
         if not (mic or audio):
             return None

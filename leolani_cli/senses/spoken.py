@@ -12,10 +12,10 @@ from collections.abc import Callable, Iterable, Iterator
 from datetime import datetime
 from pathlib import Path
 
-from leolani_cli.dialogue.port import ActionSink, Utterance
+from leolani_cli.dialogue.port import Action, ActionSink, LearnName, Utterance
 from leolani_cli.senses.errors import SenseError
 from leolani_cli.senses.gate import SpeakingGate
-from leolani_cli.senses.hearing.recognition import DEFAULT_RECOGNISER, Recogniser, open_recogniser, parse_spec
+from leolani_cli.senses.hearing.recognition import DEFAULT_RECOGNISER, Recogniser, expect, open_recogniser, parse_spec
 from leolani_cli.senses.voice.synthesis import DEFAULT_SYNTHESISER
 
 
@@ -30,6 +30,8 @@ class SpokenChat:
         input_device: the microphone (sounddevice's name or number); None: the default.
         output_device: the loudspeaker; None: the default.
         recogniser: an open recogniser to use instead of opening ``asr`` (tests, a long-lived process).
+        expected_names: names the recogniser is told to expect: the friends in her brain and her own
+            name; the names she learns in the chat are added as she learns them (``LearnName``).
 
     Raises:
         SenseError: a recogniser, model, synthesiser or device that cannot be had (one line).
@@ -37,7 +39,8 @@ class SpokenChat:
 
     def __init__(self, asr: str | None = DEFAULT_RECOGNISER, speak: bool = False, speak_to: Path | None = None,
                  voice: str = DEFAULT_SYNTHESISER, input_device: int | str | None = None,
-                 output_device: int | str | None = None, recogniser: Recogniser | None = None) -> None:
+                 output_device: int | str | None = None, recogniser: Recogniser | None = None,
+                 expected_names: Iterable[str] = ()) -> None:
         from leolani_cli.senses.voice.sinks import Loudspeaker, WavReplies
         from leolani_cli.senses.voice.synthesis import open_synthesiser
 
@@ -54,6 +57,17 @@ class SpokenChat:
             parse_spec(asr)  # an unknown name is told before the seconds a model takes to load
         self._asr = asr
         self._recogniser = recogniser
+        self._expected = list(expected_names)
+        if recogniser is not None:
+            expect(recogniser, self._expected)
+        self.sinks.append(_NamesLearned(self))
+
+    def expect(self, names: Iterable[str]) -> None:
+        """More names for the recogniser to expect (told to it now, or when it is loaded)."""
+        names = list(names)
+        self._expected += names
+        if self._recogniser is not None:
+            expect(self._recogniser, names)
 
     @property
     def recogniser(self) -> Recogniser:
@@ -68,6 +82,7 @@ class SpokenChat:
             if self._asr is None:
                 raise RecogniserError("no speech recogniser was chosen (--asr NAME[:MODEL])")
             self._recogniser = open_recogniser(self._asr)
+            expect(self._recogniser, self._expected)
         return self._recogniser
 
     def microphone_events(self, now: Callable[[], datetime] | None = None) -> Iterator[Utterance]:
@@ -87,3 +102,14 @@ class SpokenChat:
         from leolani_cli.senses.hearing.listening import audio_turns
 
         return audio_turns(files, self.recogniser, now, on_error)
+
+
+class _NamesLearned:
+    """A sink: each name the dialogue learns is one the recogniser should expect from then on."""
+
+    def __init__(self, chat: SpokenChat) -> None:
+        self._chat = chat
+
+    def act(self, action: Action) -> None:
+        if isinstance(action, LearnName):
+            self._chat.expect([action.name])

@@ -16,10 +16,18 @@ MEXICO = DATA / "i-am-from-mexico.wav"
 
 
 @pytest.fixture(scope="session")
-def whisper():
+def whisper_model():
     from leolani_cli.senses.hearing.recognition import open_recogniser
 
     return open_recogniser("whisper")
+
+
+@pytest.fixture
+def whisper(whisper_model):
+    """The default recogniser, loaded once, expecting no names: what one test tells it, the next does not hear."""
+    whisper_model.hints = ()
+    yield whisper_model
+    whisper_model.hints = ()
 
 
 @pytest.fixture(scope="session")

@@ -25,3 +25,10 @@ def test_the_golden_transcripts_give_at_least_thirty_distinct_person_lines_and_t
     assert len(lines) >= 30 and len(set(lines)) == len(lines)
     assert {"selene", "bram", "lenka", "leolani"} <= names
     assert not any(line.startswith(("L:", "@", "[")) for line in lines)
+
+
+def test_the_grammars_contractions_are_folded_on_both_sides():
+    # She reads "I'm" as "I am" (grammars/en/lexicon.toml), so the recogniser writing either is right.
+    assert normalise("Do you know where I am from?") == normalise("Do you know where I'm from?")
+    assert normalise("It's a cat.") == ["it", "is", "a", "cat"]
+    assert errors(normalise("I am from Mexico."), normalise("I'm from Texas."), set())["word_errors"] == 1

@@ -63,7 +63,8 @@ def test_replies_in_the_pyttsx3_voice(tmp_path):
     done = chat("--speak-to", str(tmp_path), "--voice", "pyttsx3:en-us", stdin="Hello\n")
     assert done.returncode == 0, done.stderr
     assert done.stdout.splitlines() == ["L: Hi there, I would like to know you.",
-                                        "L: My name is Leolani, what is your name?"]  # nothing pyttsx3 printed
+                                        "L: My name is Leolani, what is your name?"], done  # nothing pyttsx3 printed
     assert len(list(tmp_path.glob("reply-*.wav"))) == 2
     unknown = chat("--speak-to", str(tmp_path), "--voice", "pyttsx3:xx-nowhere", stdin="Hello\n")
-    assert unknown.returncode == 4 and unknown.stderr.startswith("leolani: error: pyttsx3 has no voice 'xx-nowhere'")
+    assert unknown.returncode == 4, unknown
+    assert unknown.stderr.startswith("leolani: error: pyttsx3 has no voice 'xx-nowhere'"), unknown

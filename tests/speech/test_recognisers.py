@@ -109,3 +109,25 @@ def test_vosk_is_imported_only_when_it_is_chosen():
             "print('vosk' in sys.modules)")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.strip() == "False"
+
+
+@pytest.mark.parametrize("name", ["Wiebke", "Maartje"])
+def test_whisper_told_the_names_to_expect_spells_a_name_it_otherwise_mishears(whisper, name):
+    from leolani_cli.senses.hearing.recognition import expect
+    from leolani_cli.senses.voice.synthesis import open_synthesiser
+
+    speech, _ = speech_of(open_synthesiser("espeak-ng:en-gb-x-rp").synthesise(f"Do you know {name}?"))
+    unhinted = whisper.transcribe(speech)
+    assert name.casefold() not in unhinted.text.casefold()  # tiny.en alone hears other words
+    assert expect(whisper, ["Leolani", name, "Bram"]) and whisper.hints == ("Leolani", name, "Bram")
+    expect(whisper, [name.upper()])  # a name is expected once, whatever its case
+    assert whisper.hints == ("Leolani", name, "Bram")
+    hinted = whisper.transcribe(speech)
+    assert words(hinted.text) == ["do", "you", "know", name.casefold()]
+    assert words(hinted.words[-1].text) == [name.casefold()]
+
+
+def test_vosk_takes_no_names_to_expect(vosk_ko):
+    from leolani_cli.senses.hearing.recognition import expect
+
+    assert expect(vosk_ko, ["Selene"]) is False

@@ -27,8 +27,9 @@ def test_an_unknown_recogniser_is_told_before_anything_loads():
 def test_the_chat_from_audio_files_meets_selene_and_writes_every_reply(tmp_path, whisper):
     brain = open_brain("memory:")
     clock = TranscriptClock(datetime(2018, 5, 12, 10))
-    spoken = SpokenChat(speak_to=tmp_path / "replies", recogniser=whisper)
-    assert [type(s) for s in spoken.sinks] == [WavReplies]
+    spoken = SpokenChat(speak_to=tmp_path / "replies", recogniser=whisper, expected_names=brain.friends())
+    assert [type(s) for s in spoken.sinks][0] is WavReplies
+    assert whisper.hints == ()  # a new brain: no friends, no names to expect
     # As the chat does: the keyboard's transcript source, whose loop has the face store as a sink.
     source = transcript_source(Controller(brain, clock), clock, Source.KEYBOARD, sinks=spoken.sinks)
     problems = []
@@ -42,6 +43,7 @@ def test_the_chat_from_audio_files_meets_selene_and_writes_every_reply(tmp_path,
     (learned,) = [a for a in actions[1] if isinstance(a, LearnName)]
     assert learned.name == "Selene"
     assert source.faces.identify(learned.track) == "Selene"  # the face store learned the voice's name
+    assert whisper.hints == ("Selene",)  # and the recogniser expects it from now on
     written = sorted((tmp_path / "replies").glob("reply-*.wav"))
     assert len(written) == sum(len(r) for r in replies)
     brain.close()

@@ -8,6 +8,7 @@ before NAOqi's ``qi`` in one process aborts it, so nothing imports Vosk unless V
 from __future__ import annotations
 
 import importlib
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -62,6 +63,20 @@ class Recogniser(Protocol):
             RecogniserError: the recogniser failed on this audio.
         """
         ...
+
+
+def expect(recogniser: Recogniser, words: Iterable[str]) -> bool:
+    """Tells a recogniser words to expect (the names she knows), where it takes any.
+
+    Returns:
+        True when the recogniser took them; False when it has no way to (Vosk's models have a
+        fixed vocabulary).
+    """
+    method = getattr(recogniser, "expect", None)
+    if method is None:
+        return False
+    method(list(words))
+    return True
 
 
 def text_confidence(word_confidences: list[float], fallback: float) -> float:

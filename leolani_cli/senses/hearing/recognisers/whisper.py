@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Iterable
 from pathlib import Path
 
 from leolani_cli.senses.errors import RecogniserError
@@ -16,6 +17,16 @@ from leolani_cli.senses.hearing.recognition import Transcript, Word, require, te
 
 # Beam search finds names that greedy decoding spells wrong ("Selene", not "Salina").
 BEAM_SIZE = 5
+# Nobody says more than about 8 tokens a second (a token is a word or part of one); a decoder
+# that writes more is looping ("see you next time, see you next time, ...") and is stopped.
+MAX_TOKENS_PER_SECOND = 8
+MIN_TOKENS = 16
+# Whisper pads a short utterance to 30 s and, after the last word, often goes on into the
+# silence with a closing formula of its training subtitles ("Thank you.", "with them."). Such a
+# segment after the first is one Whisper itself thinks may hold no speech and is unsure of:
+# dropped. (Whisper's own rule for a silent window is no-speech > 0.6 and log-probability < -1.)
+TRAILING_NO_SPEECH = 0.3
+TRAILING_LOGPROB = -0.8
 
 
 def packaged_model() -> Path:
@@ -38,12 +49,13 @@ class WhisperRecogniser:
     Args:
         model: a directory holding a CTranslate2 Whisper model (``model.bin``); None: the packaged tiny.en.
         threads: CPU threads for decoding (0: one per core, at most 4).
+        hints: words to expect, such as the names of the people she knows (see `expect`).
 
     Raises:
         RecogniserError: faster-whisper is not installed, or the model directory is missing or broken.
     """
 
-    def __init__(self, model: str | None = None, threads: int = 0) -> None:
+    def __init__(self, model: str | None = None, threads: int = 0, hints: Iterable[str] = ()) -> None:
         require("faster-whisper", "faster_whisper", "whisper")
         from faster_whisper import WhisperModel
 
@@ -61,19 +73,40 @@ class WhisperRecogniser:
                                        local_files_only=True)
         except Exception as exc:  # noqa: BLE001 - CTranslate2 raises bare RuntimeErrors for broken models
             raise RecogniserError(f"cannot load the whisper model in {directory}: {' '.join(str(exc).split())}") from None
+        self.hints: tuple[str, ...] = ()
+        self.expect(hints)
+
+    def expect(self, words: Iterable[str]) -> None:
+        """Adds words to expect: the names of the people she knows, her own name.
+
+        They are given to Whisper as the text that came before (its ``initial_prompt``), which is
+        how Whisper is told a conversation's vocabulary: a name it has seen written it spells so
+        ("Lenka", not "then, Kurt"). Names it has never seen (a stranger's) are heard as before.
+        """
+        for word in words:
+            word = " ".join(word.split())
+            if word and word.casefold() not in {h.casefold() for h in self.hints}:
+                self.hints += (word,)
+
+    def _prompt(self) -> str | None:
+        return ", ".join(self.hints) + "." if self.hints else None
 
     def transcribe(self, audio: Audio) -> Transcript:
         """Whisper's transcript of one utterance, with the probability of each word."""
         segments, _ = self._model.transcribe(
             audio.samples, language="en", beam_size=BEAM_SIZE, word_timestamps=True,
-            # Each utterance stands alone: what came before must not bend what is heard now.
-            condition_on_previous_text=False, vad_filter=False,
+            # Each utterance stands alone: what was heard before must not bend what is heard now
+            # (the names to expect are given as the prompt instead).
+            condition_on_previous_text=False, vad_filter=False, initial_prompt=self._prompt(),
+            max_new_tokens=max(MIN_TOKENS, math.ceil(audio.seconds * MAX_TOKENS_PER_SECOND)),
             # No fallback to sampling at higher temperatures: the same audio gives the same words.
             temperature=0.0)
         words: list[Word] = []
         texts: list[str] = []
         logprobs: list[float] = []
-        for segment in segments:
+        for index, segment in enumerate(segments):
+            if index and segment.no_speech_prob > TRAILING_NO_SPEECH and segment.avg_logprob < TRAILING_LOGPROB:
+                continue  # words Whisper made up in the silence after the speech
             texts.append(segment.text.strip())
             logprobs.append(segment.avg_logprob)
             words += [Word(w.word.strip(), round(float(w.probability), 3), round(float(w.start), 2),
