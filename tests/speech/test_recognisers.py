@@ -131,3 +131,16 @@ def test_vosk_takes_no_names_to_expect(vosk_ko):
     from leolani_cli.senses.hearing.recognition import expect
 
     assert expect(vosk_ko, ["Selene"]) is False
+
+
+def test_a_closing_segment_whisper_thinks_silent_is_made_up_and_a_sure_one_is_not():
+    from types import SimpleNamespace
+
+    from leolani_cli.senses.hearing.recognisers.whisper import _made_up
+
+    def segment(no_speech: float, logprob: float):
+        return SimpleNamespace(no_speech_prob=no_speech, avg_logprob=logprob)
+
+    assert _made_up(segment(0.72, -0.98)) and _made_up(segment(0.62, -0.66))  # "Thank you.", "We'll see you..."
+    assert _made_up(segment(0.34, -1.0))  # maybe silence, and unsure of its words
+    assert not _made_up(segment(0.34, -0.4)) and not _made_up(segment(0.05, -1.2))  # speech Whisper is sure of

@@ -23,10 +23,18 @@ MAX_TOKENS_PER_SECOND = 8
 MIN_TOKENS = 16
 # Whisper pads a short utterance to 30 s and, after the last word, often goes on into the
 # silence with a closing formula of its training subtitles ("Thank you.", "with them."). Such a
-# segment after the first is one Whisper itself thinks may hold no speech and is unsure of:
-# dropped. (Whisper's own rule for a silent window is no-speech > 0.6 and log-probability < -1.)
+# segment after the first is one Whisper itself thinks more likely silence than speech (its own
+# no-speech threshold, 0.6), or may be silence and is unsure of: dropped. (The first segment is
+# kept: voice activity detection found speech there.)
+NO_SPEECH = 0.6
 TRAILING_NO_SPEECH = 0.3
 TRAILING_LOGPROB = -0.8
+
+
+def _made_up(segment) -> bool:
+    """A segment after the first that Whisper wrote in the silence after the speech."""
+    return segment.no_speech_prob > NO_SPEECH or (segment.no_speech_prob > TRAILING_NO_SPEECH
+                                                  and segment.avg_logprob < TRAILING_LOGPROB)
 
 
 def packaged_model() -> Path:
@@ -105,7 +113,7 @@ class WhisperRecogniser:
         texts: list[str] = []
         logprobs: list[float] = []
         for index, segment in enumerate(segments):
-            if index and segment.no_speech_prob > TRAILING_NO_SPEECH and segment.avg_logprob < TRAILING_LOGPROB:
+            if index and _made_up(segment):
                 continue  # words Whisper made up in the silence after the speech
             texts.append(segment.text.strip())
             logprobs.append(segment.avg_logprob)
