@@ -93,3 +93,20 @@ def test_listen_without_the_speech_extra_says_which_extra_to_install():
     done = subprocess.run([*blocked, "listen", str(SELENE)], capture_output=True, text=True, timeout=300)
     assert done.returncode == 4
     assert done.stderr == "leolani: error: reading and writing audio needs soundfile: pip install 'leolani[speech]'\n"
+
+
+def test_listen_expect_spells_a_name_it_otherwise_mishears(tmp_path):
+    from leolani_cli.senses.hearing.audio import write_wav
+    from leolani_cli.senses.voice.synthesis import open_synthesiser
+
+    wav = tmp_path / "maartje.wav"
+    write_wav(open_synthesiser("espeak-ng:en-gb-x-rp").synthesise("Do you know Maartje?"), wav)
+    plain = subprocess.run([*LEOLANI, "listen", str(wav)], capture_output=True, text=True, timeout=300)
+    hinted = subprocess.run([*LEOLANI, "listen", str(wav), "--expect", "Maartje"], capture_output=True, text=True,
+                            timeout=300)
+    assert plain.returncode == hinted.returncode == 0, (plain.stderr, hinted.stderr)
+    assert "Maartje" not in plain.stdout and "Maartje" in hinted.stdout
+    vosk = subprocess.run([*LEOLANI, "listen", str(wav), "--expect", "Maartje", "--asr", "vosk:ko"],
+                          capture_output=True, text=True, timeout=300)
+    assert vosk.returncode == 4 and vosk.stderr == "leolani: error: vosk:ko cannot be told names to expect " \
+                                                   "(--expect needs whisper)\n"

@@ -13,9 +13,9 @@ from datetime import datetime
 from pathlib import Path
 
 from leolani_cli.dialogue.port import HeardWord, Source, Utterance
-from leolani_cli.senses.errors import AudioError, SenseError
+from leolani_cli.senses.errors import AudioError, RecogniserError, SenseError
 from leolani_cli.senses.hearing.audio import Audio, read_wav
-from leolani_cli.senses.hearing.recognition import Recogniser, Transcript, open_recogniser, parse_spec
+from leolani_cli.senses.hearing.recognition import Recogniser, Transcript, expect, open_recogniser, parse_spec
 from leolani_cli.senses.hearing.vad import Speech, speech_segments
 
 
@@ -65,13 +65,14 @@ def speech_of(audio: Audio) -> tuple[Audio, tuple[Speech, ...]]:
     return audio.slice(segments[0].start, segments[-1].end), segments
 
 
-def listen_to_file(path: Path | str, recogniser: Recogniser | str) -> Heard:
+def listen_to_file(path: Path | str, recogniser: Recogniser | str, expected: Iterable[str] = ()) -> Heard:
     """Reads a WAV file, finds its speech and recognises it.
 
     Args:
         path: the WAV file.
         recogniser: an open recogniser, or a ``NAME[:MODEL]`` spec: then the model is loaded only
             once the file is known to hold speech (loading takes seconds; a bad file is told at once).
+        expected: names to expect (``leolani listen --expect NAME``), for a recogniser that takes them.
 
     Raises:
         AudioError: the file is missing, empty, not WAV, clipped, or holds no speech.
@@ -90,6 +91,9 @@ def listen_to_file(path: Path | str, recogniser: Recogniser | str) -> Heard:
         started = time.perf_counter()
         recogniser = open_recogniser(recogniser)
         timings["load_model"] = time.perf_counter() - started
+    expected = list(expected)
+    if expected and not expect(recogniser, expected):
+        raise RecogniserError(f"{recogniser.name} cannot be told names to expect (--expect needs whisper)")
     started = time.perf_counter()
     transcript = recogniser.transcribe(speech)
     timings["recognise"] = time.perf_counter() - started
