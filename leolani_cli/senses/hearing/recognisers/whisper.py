@@ -17,10 +17,6 @@ from leolani_cli.senses.hearing.recognition import Transcript, Word, require, te
 
 # Beam search finds names that greedy decoding spells wrong ("Selene", not "Salina").
 BEAM_SIZE = 5
-# Nobody says more than about 8 tokens a second (a token is a word or part of one); a decoder
-# that writes more is looping ("see you next time, see you next time, ...") and is stopped.
-MAX_TOKENS_PER_SECOND = 8
-MIN_TOKENS = 16
 # Whisper pads a short utterance to 30 s and, after the last word, often goes on into the
 # silence with a closing formula of its training subtitles ("Thank you.", "with them."). Such a
 # segment after the first is one Whisper itself thinks more likely silence than speech (its own
@@ -106,7 +102,6 @@ class WhisperRecogniser:
             # Each utterance stands alone: what was heard before must not bend what is heard now
             # (the names to expect are given as the prompt instead).
             condition_on_previous_text=False, vad_filter=False, initial_prompt=self._prompt(),
-            max_new_tokens=max(MIN_TOKENS, math.ceil(audio.seconds * MAX_TOKENS_PER_SECOND)),
             # No fallback to sampling at higher temperatures: the same audio gives the same words.
             temperature=0.0)
         words: list[Word] = []
