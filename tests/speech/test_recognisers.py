@@ -109,3 +109,38 @@ def test_vosk_is_imported_only_when_it_is_chosen():
             "print('vosk' in sys.modules)")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.strip() == "False"
+
+
+@pytest.mark.parametrize("name", ["Wiebke", "Maartje"])
+def test_whisper_told_the_names_to_expect_spells_a_name_it_otherwise_mishears(whisper, name):
+    from leolani_cli.senses.hearing.recognition import expect
+    from leolani_cli.senses.voice.synthesis import open_synthesiser
+
+    speech, _ = speech_of(open_synthesiser("espeak-ng:en-gb-x-rp").synthesise(f"Do you know {name}?"))
+    unhinted = whisper.transcribe(speech)
+    assert name.casefold() not in unhinted.text.casefold()  # tiny.en alone hears other words
+    assert expect(whisper, ["Leolani", name, "Bram"]) and whisper.hints == ("Leolani", name, "Bram")
+    expect(whisper, [name.upper()])  # a name is expected once, whatever its case
+    assert whisper.hints == ("Leolani", name, "Bram")
+    hinted = whisper.transcribe(speech)
+    assert words(hinted.text) == ["do", "you", "know", name.casefold()]
+    assert words(hinted.words[-1].text) == [name.casefold()]
+
+
+def test_vosk_takes_no_names_to_expect(vosk_ko):
+    from leolani_cli.senses.hearing.recognition import expect
+
+    assert expect(vosk_ko, ["Selene"]) is False
+
+
+def test_a_closing_segment_whisper_thinks_silent_is_made_up_and_a_sure_one_is_not():
+    from types import SimpleNamespace
+
+    from leolani_cli.senses.hearing.recognisers.whisper import _made_up
+
+    def segment(no_speech: float, logprob: float):
+        return SimpleNamespace(no_speech_prob=no_speech, avg_logprob=logprob)
+
+    assert _made_up(segment(0.72, -0.98)) and _made_up(segment(0.62, -0.66))  # "Thank you.", "We'll see you..."
+    assert _made_up(segment(0.34, -1.0))  # maybe silence, and unsure of its words
+    assert not _made_up(segment(0.34, -0.4)) and not _made_up(segment(0.05, -1.2))  # speech Whisper is sure of
