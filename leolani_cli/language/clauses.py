@@ -233,6 +233,7 @@ class ClauseParser:
     # -- clauses ------------------------------------------------------------------------------
     def parse(self, tokens: list[str], mode: Mode = Mode.STATEMENT, place_wh: bool = False) -> list[RawTriple] | None:
         """Parses a declarative-order clause; None when it has no verb."""
+        tokens = self._without_fronted_time(tokens)
         k = self.find_verb(tokens)
         if k is None:
             if tokens and tokens[-1] in self.w["copulas"]:
@@ -318,15 +319,44 @@ class ClauseParser:
 
     def _without_time(self, tokens: list[str], mode: Mode) -> list[str]:
         """ "I visit her every Sunday", "I met Yara and Omar yesterday": a time phrase after the
-        object is not part of it (a question keeps it, as the lab's convention has it)."""
+        object is not part of it (a question keeps a lone time adverb, as the lab's convention has it)."""
         if mode is Mode.STATEMENT and len(tokens) > 1 and tokens[-1] in self.w["time_adverbs"] \
                 and tokens[-2] not in self.w["prepositions"]:
             tokens = tokens[:-1]
         for i in range(1, len(tokens)):
-            if tokens[i] in self.w["time_quantifiers"] and all(
-                    t in self.w["time_nouns"] or morph.singular(t) in self.w["time_nouns"] for t in tokens[i + 1:]) \
-                    and i + 1 < len(tokens):
+            if tokens[i] not in self.w["time_adverbs"] and self.time_phrase(tokens, i) == len(tokens) - i:
                 return tokens[:i]
+        return tokens
+
+    def _time_noun(self, word: str) -> bool:
+        return word in self.w["time_nouns"] or morph.singular(word) in self.w["time_nouns"]
+
+    def time_phrase(self, tokens: list[str], i: int) -> int:
+        """How many tokens from ``i`` make a time phrase, or 0: a time adverb ("yesterday"), a time
+        determiner and noun ("last summer", "every Sunday"), a time preposition and noun ("on
+        Monday", "in the morning", "in 2019"), a count, noun and postposition ("two years ago")."""
+        w, n = self.w, len(tokens)
+        word = tokens[i] if i < n else ""
+        if word in w["time_adverbs"]:
+            return 1
+        if word in w["time_determiners"] and i + 1 < n and self._time_noun(tokens[i + 1]):
+            return 2
+        if word in w["time_prepositions"] and i + 1 < n:
+            j = i + 2 if tokens[i + 1] in w["kept_articles"] and i + 2 < n else i + 1
+            if self._time_noun(tokens[j]) or (len(tokens[j]) == 4 and tokens[j].isdigit()):
+                return j + 1 - i
+        if (word in w["time_counts"] or word.isdigit()) and i + 2 < n and self._time_noun(tokens[i + 1]) \
+                and tokens[i + 2] in w["time_postpositions"]:
+            return 3
+        return 0
+
+    def _without_fronted_time(self, tokens: list[str]) -> list[str]:
+        """ "Last summer I visited Kyoto", "Yesterday Ama met Kofi": a time phrase before the
+        subject says when; the clause is what follows it (when that still has a verb)."""
+        size = self.time_phrase(tokens, 0)
+        while size and len(tokens) - size >= 2 and self.find_verb(tokens[size:]) is not None:
+            tokens = tokens[size:]
+            size = self.time_phrase(tokens, 0)
         return tokens
 
     def _feel(self, lemma: str) -> None:
@@ -350,8 +380,27 @@ class ClauseParser:
         predicate = next(iter(self.w["emotion_predicate"]))
         return [RawTriple(s, predicate, NounPhrase([self.g.emotions[word].lower()])) for s in subjects]
 
+    def _feeling(self, subjects: list[NounPhrase], complement: list[str], mode: Mode) -> list[RawTriple] | None:
+        """ "Yusuf is afraid of wasps", "Who is fond of jazz?": an adjective and its preposition
+        whose joined form has a sentiment in the lexicon are one predicate (be-afraid-of), a
+        feeling towards the object; an emotion adjective ("afraid") also gives the emotion."""
+        if len(complement) < 2 or complement[1] not in self.w["prepositions"]:
+            return None
+        feeling = f"{complement[0]}-{complement[1]}"
+        if feeling not in self.g.sentiment:
+            return None
+        self.stance.feel(self.g.sentiment[feeling])
+        if complement[0] in self.g.emotions and mode is Mode.STATEMENT:
+            self.stance.emotion = self.g.emotions[complement[0]]
+        rest = complement[2:]
+        objects = self._objects(rest) if rest else [NounPhrase([ASKED] if mode is not Mode.STATEMENT else [])]
+        return [RawTriple(s, f"be-{feeling}", o) for s in subjects for o in objects]
+
     def _copular(self, subjects: list[NounPhrase], complement: list[str], mode: Mode) -> list[RawTriple] | None:
         complement = [t for t in complement if t not in self.w["fillers"]]
+        feeling = self._feeling(subjects, complement, mode)
+        if feeling is not None:
+            return feeling
         rest = [t for t in complement[1:] if t not in self.w["time_adverbs"]]
         if mode is Mode.STATEMENT and complement and complement[0] in self.g.emotions and not rest:
             return self._emotion(subjects, complement[0])

@@ -257,7 +257,9 @@ class _Reader:
                 return None
             return Phrase(" ".join(self.w[start:self.i]))
         start = self.i
-        while not self.done and self.w[self.i][:1].isupper() and self.peek() not in self.g.function_words:
+        # "Yesterday I ...": the speaker's "I" is never part of a name
+        while not self.done and self.w[self.i][:1].isupper() and self.peek() not in self.g.function_words \
+                and self.peek() not in self.g.non_story_subjects:
             self.i += 1
         if self.i == start:
             return None

@@ -1,0 +1,97 @@
+"""Rules of the clause grammar that issue 9's generalisation set asked for, each tried on sentences
+of its own: time phrases anywhere in a clause, lists of any length, hedges anywhere, and adjective
++ preposition predicates that state a feeling."""
+
+from __future__ import annotations
+
+import pytest
+
+from leolani_cli.language.understanding import Context, analyse
+
+
+def _triples(text: str, speaker: str = "nadia") -> list[tuple[str, str, str]]:
+    analysis = analyse(text, Context(speaker=speaker))
+    return [(t.subject.text.lower(), t.predicate, t.object.text.lower()) for t in analysis.triples]
+
+
+@pytest.mark.parametrize("text", [
+    "Last winter Tomas climbed Kilimanjaro.",
+    "Tomas climbed Kilimanjaro last winter.",
+    "Yesterday Tomas climbed Kilimanjaro.",
+    "Three years ago Tomas climbed Kilimanjaro.",
+    "On Saturday Tomas climbed Kilimanjaro.",
+    "Tomas climbed Kilimanjaro in the spring.",
+    "This morning, Tomas climbed Kilimanjaro.",
+])
+def test_a_time_phrase_is_neither_subject_nor_object(text: str) -> None:
+    assert _triples(text) == [("tomas", "climb", "kilimanjaro")]
+
+
+def test_a_fronted_time_phrase_before_the_speaker() -> None:
+    assert _triples("Next week I visit Oaxaca.") == [("nadia", "visit", "oaxaca")]
+
+
+def test_a_time_word_that_is_the_object_stays() -> None:
+    assert _triples("Tomas loves the summer.") == [("tomas", "love", "the-summer")]
+
+
+@pytest.mark.parametrize("text, objects", [
+    ("Tomas plays the oboe, the flute and the piano.", ["the-oboe", "the-flute", "the-piano"]),
+    ("Tomas speaks Czech, Slovak, Polish and German.", ["czech", "slovak", "polish", "german"]),
+    ("Tomas collects stamps, coins, and shells.", ["stamps", "coins", "shells"]),
+])
+def test_a_list_of_any_length_is_each_of_its_items(text: str, objects: list[str]) -> None:
+    assert [o for _, _, o in _triples(text)] == objects
+
+
+def test_a_list_of_subjects() -> None:
+    assert [s for s, _, _ in _triples("Oona, Ilse and Mikko live in Turku.")] == ["oona", "ilse", "mikko"]
+
+
+@pytest.mark.parametrize("text", [
+    "Well, Oona and Ilse live in Turku.",
+    "Yesterday, Oona and Ilse moved to Turku.",
+])
+def test_a_comma_after_an_opener_is_no_list(text: str) -> None:
+    assert [s for s, _, _ in _triples(text)] == ["oona", "ilse"]
+
+
+def test_two_clauses_joined_after_a_comma_stay_two_clauses() -> None:
+    assert _triples("I live in Turku, and Ilse works in Espoo.") == [("nadia", "live-in", "turku"),
+                                                                       ("ilse", "work-in", "espoo")]
+
+
+@pytest.mark.parametrize("text", [
+    "Mikko probably teaches maths.", "Probably Mikko teaches maths.", "Mikko teaches maths, probably.",
+    "Mikko will probably teach maths.",
+])
+def test_a_hedge_anywhere_lowers_the_certainty(text: str) -> None:
+    analysis = analyse(text, Context(speaker="nadia"))
+    assert [(t.subject.text, t.predicate, t.object.text) for t in analysis.triples] == [("mikko", "teach", "maths")]
+    assert analysis.perspective.certainty < 1.0
+
+
+def test_afraid_of_is_a_negative_feeling_towards_its_object() -> None:
+    analysis = analyse("Ilse is afraid of thunder.", Context(speaker="nadia"))
+    assert [(t.subject.text, t.predicate, t.object.text) for t in analysis.triples] == [("ilse", "be-afraid-of", "thunder")]
+    assert analysis.perspective.sentiment < 0
+    assert analysis.perspective.emotion == "FEAR"
+
+
+def test_fond_of_is_a_positive_feeling() -> None:
+    analysis = analyse("Ilse is fond of opera.", Context(speaker="nadia"))
+    assert _triples("Ilse is fond of opera.") == [("ilse", "be-fond-of", "opera")]
+    assert analysis.perspective.sentiment > 0
+
+
+@pytest.mark.parametrize("question, triple", [
+    ("What is Ilse afraid of?", ("ilse", "be-afraid-of", "?")),
+    ("Who is afraid of thunder?", ("?", "be-afraid-of", "thunder")),
+    ("Is Ilse afraid of thunder?", ("ilse", "be-afraid-of", "thunder")),
+])
+def test_questions_about_a_feeling_reach_the_statements_triple(question: str, triple: tuple[str, str, str]) -> None:
+    assert _triples(question) == [triple]
+
+
+def test_an_adjective_without_a_feeling_keeps_the_copula() -> None:
+    assert _triples("Ilse is close to Mikko.")[0][1] != "be-close-to"
