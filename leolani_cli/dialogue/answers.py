@@ -75,6 +75,8 @@ class Answerer:
             return self.topics[analysis.topic](analysis, speaker)
         if analysis.source == ASKED:
             return self._who_said(analysis, speaker)
+        if analysis.holder and act == "verb-question" and analysis.triple is not None:
+            return self._holder_yes_no(analysis, speaker)
         triple = analysis.triple
         if triple is None:
             return []
@@ -355,6 +357,34 @@ class Answerer:
                 return self.claim_lines(answer, speaker, yes=(answer.polarity is Polarity.POSITIVE) == yes)
         return self._own_lines(analysis, speaker, yes_no=True) or self._kind_answer(analysis, speaker) or \
             self._other_value(analysis, speaker) or self._unknown(analysis, speaker)
+
+    def _holder_yes_no(self, analysis, speaker: str) -> list[str]:
+        """ "Is Sven sure that Kofi plays the cello?", "Does Sven think that ...?": answered from
+        Sven's own mention of the claim, with its perspective ("No, Sven thinks that …, but he is
+        not sure."); a question of certainty ("sure", "certain") is a yes only when he was."""
+        t = analysis.triple
+        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        holder = analysis.holder.casefold()
+        certainty_asked = any(c in self.speech.grammar.certainty_adjectives for c in analysis.cues)
+        for answer in self._person_claims(subject, t.predicate, obj):
+            mine = [m for m in latest_by_source(answer.mentions).values() if m.source.casefold() == holder]
+            if not mine:
+                continue
+            m = mine[0]
+            negative = m.perspective.polarity is Polarity.NEGATIVE
+            said = matching.object_as_said(answer.object, [m.utterance] if m.utterance else [])
+            text = self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
+                                     listener=speaker, said=said)
+            source = self._who(m.source, speaker)
+            hedged = m.perspective.certainty is not Certainty.CERTAIN
+            yes = (negative == (analysis.perspective.polarity < 0)) and not (certainty_asked and hedged)
+            if not hedged:
+                return [self.say("answer_said", claim=self.speech.yes_no(yes, text), source=source)]
+            line = self._hedged(text, [source], speaker)  # starts with the source: a name keeps its capital
+            return [self.speech.yes_no(yes, line if line.startswith(source) else line[:1].lower() + line[1:])]
+        claim = self.voice.clause(subject or "", t.predicate, obj or "", listener=speaker,
+                                  said=matching.object_as_said(obj or "", [analysis.utterance]))
+        return [self.say("holder_not_said", holder=self._who(analysis.holder, speaker), claim=claim)]
 
     def _other_value(self, analysis, speaker: str) -> list[str]:
         """ "Does Omar live in Haarlem?" when he lives in Leiden: a one-valued predicate (the

@@ -155,6 +155,9 @@ class Analysis:
     # "replace" ("Actually, ..."): see `leolani_cli.dialogue.controller`.
     retraction: str | None = None
     groups: tuple[tuple[str, ...], ...] = ()  # people mentioned together, as triple elements
+    # A yes/no question about someone's perspective on the claim ("Is Sven sure that P?", "Does
+    # Sven think that P?"): whose mention of it is asked, as a triple element.
+    holder: str | None = None
     # Misspelt words taken for a verb of the lexicon: (typed, corrected, certain) each.
     corrections: tuple[tuple[str, str, bool], ...] = ()
 

@@ -359,6 +359,14 @@ class ClauseParser:
             size = self.time_phrase(tokens, 0)
         return tokens
 
+    def _asked_holder(self, subjects: list[NounPhrase], mode: Mode) -> None:
+        """ "Is Sven sure that P?", "Does Sven think that P?": a yes/no question about one
+        person's perspective on P asks for that person's mention of it (her own, "are you sure",
+        is her belief, not a mention)."""
+        if mode is Mode.YES_NO and len(subjects) == 1 and subjects[0].text() \
+                and subjects[0].text() != self.context.robot:
+            self.stance.holder = subjects[0].text()
+
     def _feel(self, lemma: str) -> None:
         if lemma in self.g.sentiment:
             self.stance.feel(self.g.sentiment[lemma])
@@ -418,6 +426,7 @@ class ClauseParser:
             inner = complement[2:] if complement[1] in complementisers else complement[1:]
             embedded = self.parse(inner, mode)
             if embedded:
+                self._asked_holder(subjects, mode)
                 return embedded
         if mode is Mode.STATEMENT and complement and complement[0].isdigit() and (
                 len(complement) == 1 or " ".join(complement[1:]) in self.w["age_units"]):
@@ -495,6 +504,7 @@ class ClauseParser:
         if lemma in self.g.cognition or lemma in self.g.saying:
             embedded = self._embedded(complement, mode)
             if embedded:
+                self._asked_holder(subjects, mode)
                 if lemma in self.g.cognition:
                     self.stance.doubt(self.g.cognition[lemma], lemma)
                     if lemma in self.g.verb_classes["negative_cognition"]:

@@ -20,6 +20,7 @@ class Stance:
     intensified: bool = False  # "a lot", "really", "so much": a liking at its strongest
     moderated: bool = False  # "not ... much": a denied liking is a mild dislike
     groups: list[tuple[str, ...]] = field(default_factory=list)  # people mentioned together
+    holder: str | None = None  # a question's "Is Sven sure that P?": whose perspective is asked
 
     def undo_negation(self) -> None:
         """ "not sure" is a hedge, not a denial: the negation the copula took goes back."""

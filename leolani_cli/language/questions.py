@@ -139,9 +139,12 @@ def _owned(parser: ClauseGrammar, triples: list[RawTriple] | None) -> list[RawTr
 def _predicate_start(parser: ClauseGrammar, tokens: list[str]) -> int | None:
     """After a fronted copula: where the subject ends. "is Aiko | married to", "is Yusuf |
     afraid of": a participle or adjective with its preposition starts the predicate."""
+    complementisers = parser.w["complementisers"] | parser.w["embedding_complementisers"]
     for k in range(1, len(tokens) - 1):
         if _predicative(parser, tokens[k:]):
             return k
+        if tokens[k] in parser.g.certainty_adjectives and tokens[k + 1] in complementisers:
+            return k  # "is Sven | sure that ...": the certainty adjective starts the predicate
     return parser.copular_subject_end(tokens)
 
 

@@ -397,7 +397,7 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
     return Analysis(
         text, act or parsed_act, triples=triples, perspective=stance.result(), cues=tuple(stance.cues),
         rule=pattern.rule if pattern else parsed_act.value, wh=wh, source=stance.source, retraction=retraction,
-        groups=tuple(stance.groups), **extra,
+        groups=tuple(stance.groups), holder=stance.holder, **extra,
     )
 
 

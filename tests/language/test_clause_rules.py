@@ -95,3 +95,19 @@ def test_questions_about_a_feeling_reach_the_statements_triple(question: str, tr
 
 def test_an_adjective_without_a_feeling_keeps_the_copula() -> None:
     assert _triples("Ilse is close to Mikko.")[0][1] != "be-close-to"
+
+
+@pytest.mark.parametrize("question, holder", [
+    ("Is Mikko sure that Ilse sings?", "mikko"),
+    ("Is Mikko certain that Ilse sings?", "mikko"),
+    ("Does Mikko think that Ilse sings?", "mikko"),
+])
+def test_a_question_about_someones_perspective_asks_for_their_mention(question: str, holder: str) -> None:
+    analysis = analyse(question, Context(speaker="nadia"))
+    assert [(t.subject.text, t.predicate) for t in analysis.triples] == [("ilse", "sing")]
+    assert analysis.holder == holder
+
+
+def test_her_own_certainty_is_her_belief_not_a_mention() -> None:
+    analysis = analyse("Are you sure that Ilse sings?", Context(speaker="nadia"))
+    assert analysis.holder is None and analysis.triples[0].predicate == "sing"
