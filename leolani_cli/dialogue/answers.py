@@ -169,6 +169,13 @@ class Answerer:
                                      listener=speaker, said=said, past=past, perfect=perfect)
 
         lines = []
+        for polarity in {p for p, _ in groups}:
+            if (polarity, True) in groups and (polarity, False) in groups:
+                # one who was sure and one who was not: one answer naming both
+                sure, unsure = groups.pop((polarity, False)), groups.pop((polarity, True))
+                lines.append(self._said_and_hedged(claim(polarity is Polarity.NEGATIVE),
+                                                   [self._who(m.source, speaker) for m in sure],
+                                                   [self._who(m.source, speaker) for m in unsure], speaker))
         for (polarity, hedged), mentions in groups.items():
             # The listener is "you" among several sources and in a doubt of their own ("you think
             # that …"); alone, as before ("Bram likes cats, Selene said" to Selene).
@@ -210,6 +217,19 @@ class Answerer:
             think, be = morph.third_person(w["think"]), w["be_third"]
         return self.say("answer_hedged", source=join_names(sources), think=think, claim=claim,
                         pronoun=pronoun, be=be)
+
+    def _said_and_hedged(self, claim: str, sure: list[str], unsure: list[str], speaker: str) -> str:
+        """ "Kofi plays the cello, Ama said; Sven thinks so too, but he is not sure." """
+        w = self.speech.grammar.dialogue_words["speech"]
+        listener = self.speech.listener
+        if len(unsure) > 1 or unsure[0] == listener:
+            pronoun = listener if unsure == [listener] else w["plural_subject"]
+            think, be = w["think"], w["be_plural"]
+        else:
+            pronoun = self._pronouns(unsure[0])[0]
+            think, be = morph.third_person(w["think"]), w["be_third"]
+        return self.say("answer_said_and_hedged", claim=claim, source=join_names(sure),
+                        hedged=join_names(unsure), think=think, pronoun=pronoun, be=be)
 
     def _all_claim_lines(self, answers, speaker: str) -> list[str]:
         return [line for answer in answers for line in self.claim_lines(answer, speaker)]

@@ -41,3 +41,13 @@ L~ (?!.*\\bdon't know\\b).*\\bthunder\\b.*
 Lior: Who is scared of thunder?
 L~ (?!.*\\bdon't know\\b).*\\byou\\b.*
 """)
+
+
+def test_one_sure_source_and_one_hedged_are_one_answer(tmp_path):
+    _replay(tmp_path, "sure and unsure", """@told Marta: I think Oskar sings in a choir.
+@told Duda: Oskar sings in a choir.
+@friend Lior
+[Lior arrives]
+Lior: Where does Oskar sing?
+L~ .*sings in a choir, Duda said; Marta thinks so too, but she is not sure\\.
+""")
