@@ -138,7 +138,18 @@ def candidate_predicates(asked: str | None) -> list[str] | None:
 def feeling_predicates(asked: str) -> tuple[list[str], list[str]]:
     """The stored predicates that answer a yes/no question on a feeling yes, and those that answer
     it no (``[stronger_predicates]``, ``[opposite_predicates]``)."""
-    return _table("stronger_predicates").get(asked, []), _table("opposite_predicates").get(asked, [])
+    stronger, opposite = _table("stronger_predicates").get(asked, []), _table("opposite_predicates").get(asked, [])
+    return stronger, opposite + _opposite_feelings(asked)
+
+
+def _opposite_feelings(asked: str) -> list[str]:
+    """ "Does Yusuf like wasps?" after "Yusuf is afraid of wasps": the feeling predicates of an
+    adjective and its preposition (``be-afraid-of``, lexicon ``[sentiment]``) whose sentiment has
+    the other sign than the asked verb's answer it no."""
+    sentiment = load_grammar().sentiment
+    felt = sentiment.get(asked, 0.0)
+    return [f"be-{word}" for word, value in sentiment.items()
+            if "-" in word and felt and value and (value > 0) != (felt > 0)]
 
 
 def perfect_as_said(predicate: str, utterances: list[str]) -> bool:

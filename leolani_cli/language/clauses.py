@@ -317,19 +317,23 @@ class ClauseParser:
                     [RawTriple(relative, next(iter(self.w["name_predicate"])), obj) for obj in self._objects(complement[i + 1:])]
         return None
 
-    def _without_time(self, tokens: list[str], mode: Mode) -> list[str]:
+    def _without_time(self, tokens: list[str], mode: Mode, object_asked: bool = False) -> list[str]:
         """ "I visit her every Sunday", "I met Yara and Omar yesterday": a time phrase after the
         object is not part of it (a question keeps a lone time adverb, as the lab's convention has it)."""
         if mode is Mode.STATEMENT and len(tokens) > 1 and tokens[-1] in self.w["time_adverbs"] \
                 and tokens[-2] not in self.w["prepositions"]:
             tokens = tokens[:-1]
-        for i in range(1, len(tokens)):
+        # from 0 only when the object is asked: "which city did you visit last summer" has
+        # nothing else after its verb, but "I was born in 1987" says the time as the object
+        for i in range(0 if object_asked else 1, len(tokens)):
             if tokens[i] not in self.w["time_adverbs"] and self.time_phrase(tokens, i) == len(tokens) - i:
                 return tokens[:i]
         return tokens
 
     def _time_noun(self, word: str) -> bool:
-        return word in self.w["time_nouns"] or morph.singular(word) in self.w["time_nouns"]
+        # "on Mondays": a plural the morphology does not know (names of days) is still one
+        return word in self.w["time_nouns"] or morph.singular(word) in self.w["time_nouns"] \
+            or (word.endswith("s") and word[:-1] in self.w["time_nouns"])
 
     def time_phrase(self, tokens: list[str], i: int) -> int:
         """How many tokens from ``i`` make a time phrase, or 0: a time adverb ("yesterday"), a time
@@ -518,7 +522,9 @@ class ClauseParser:
                 return named
         if place_wh:
             complement = [t for t in complement if t not in self.w["time_adverbs"]]
-        complement = self._without_time(complement, mode)
+        object_asked = mode in (Mode.WH, Mode.WH_PLACE) and not any(s.asked for s in subjects) \
+            and ASKED not in complement
+        complement = self._without_time(complement, mode, object_asked)
         predicate = lemma
         if len(complement) == 1 and complement[0] in self.w["anaphoric_places"] and lemma not in self.g.verb_classes["implicit_place"]:
             predicate = f"{lemma}-{next(iter(self.w['place_preposition']))}"  # "I work there": in that place

@@ -11,8 +11,10 @@ from leolani_cli.language.tokens import POSSESSIVE
 def _without_adverbs(parser: ClauseGrammar, tokens: list[str]) -> list[str]:
     """The tokens without the adverbs a question puts before its verb ("did you last see")."""
     adverbs = parser.w.get("question_adverbs", ())
+    # "did you visit last summer": "last" starts a time phrase there, it is no adverb of the verb
     return [t for i, t in enumerate(tokens)
-            if not (t in adverbs and 0 < i < len(tokens) - 1 and morph.can_be_verb(tokens[i + 1]))]
+            if not (t in adverbs and 0 < i < len(tokens) - 1 and morph.can_be_verb(tokens[i + 1])
+                    and not parser.time_phrase(tokens, i))]
 
 
 def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | None:

@@ -51,3 +51,12 @@ def test_one_sure_source_and_one_hedged_are_one_answer(tmp_path):
 Lior: Where does Oskar sing?
 L~ .*sings in a choir, Duda said; Marta thinks so too, but she is not sure\\.
 """)
+
+
+def test_a_negative_feeling_answers_a_liking_no(tmp_path):
+    _replay(tmp_path, "afraid, so no liking", """@friend Lior
+[Lior arrives]
+Lior: I am terrified of heights.
+Lior: Do I like heights?
+L~ No, .*terrified of heights.*
+""")

@@ -111,3 +111,19 @@ def test_a_question_about_someones_perspective_asks_for_their_mention(question: 
 def test_her_own_certainty_is_her_belief_not_a_mention() -> None:
     analysis = analyse("Are you sure that Ilse sings?", Context(speaker="nadia"))
     assert analysis.holder is None and analysis.triples[0].predicate == "sing"
+
+
+def test_a_time_phrase_after_an_asked_object_is_not_the_object() -> None:
+    assert _triples("Which mountain did Tomas climb last winter?") == [("tomas", "climb", "?")]
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("Tomas was born in 1990.", ("tomas", "born-in", "1990")),
+    ("Who was born in 1990?", ("?", "born-in", "1990")),
+])
+def test_a_time_that_is_the_verbs_own_object_stays(text: str, triple: tuple[str, str, str]) -> None:
+    assert _triples(text) == [triple]
+
+
+def test_a_plural_day_is_a_time_noun() -> None:
+    assert _triples("Tomas climbed Elbrus on Sundays.") == [("tomas", "climb", "elbrus")]
