@@ -103,7 +103,7 @@ def predicate_matches(asked: str | None, wh: str | None, stored: str, stored_obj
                 return True
         return False
     if asked is None or asked == stored or stored in _table("equivalent_predicates").get(asked, []) \
-            or stored in _table("stronger_predicates").get(asked, []):
+            or stored in _table("stronger_predicates").get(asked, []) or stored in same_feelings(asked):
         return True  # "who likes jazz" reaches "Noor loves jazz"
     verb, particle = _verb(asked)
     stored_verb, stored_particle = _verb(stored)
@@ -129,7 +129,8 @@ def candidate_predicates(asked: str | None) -> list[str] | None:
             return None
         return sorted({entry.partition(":")[0] for entry in asked_relations()[asked]})
     verb, particle = _verb(asked)
-    same = _table("equivalent_predicates").get(asked, []) + _table("stronger_predicates").get(asked, [])
+    same = _table("equivalent_predicates").get(asked, []) + _table("stronger_predicates").get(asked, []) \
+        + same_feelings(asked)
     if particle:
         return [asked, *same]
     return [asked, *same] + [f"{verb}-{p}" for p in load_grammar().words["prepositions"]]
@@ -140,6 +141,25 @@ def feeling_predicates(asked: str) -> tuple[list[str], list[str]]:
     it no (``[stronger_predicates]``, ``[opposite_predicates]``)."""
     stronger, opposite = _table("stronger_predicates").get(asked, []), _table("opposite_predicates").get(asked, [])
     return stronger, opposite + _opposite_feelings(asked)
+
+
+@lru_cache(maxsize=1)
+def _feelings() -> dict[str, tuple[str, str]]:
+    """The feeling predicates of the lexicon (``be-afraid-of``): their emotion and preposition."""
+    g = load_grammar()
+    out = {}
+    for word in g.sentiment:
+        adjective, _, preposition = word.partition("-")
+        if preposition and adjective in g.emotions:
+            out[f"be-{word}"] = (g.emotions[adjective], preposition)
+    return out
+
+
+def same_feelings(asked: str) -> list[str]:
+    """ "Is Lina afraid of dogs?" after "Lina is scared of dogs": feeling predicates of one
+    emotion (lexicon ``[emotions]``) and one preposition answer each other."""
+    feeling = _feelings().get(asked)
+    return [p for p, f in _feelings().items() if feeling and f == feeling and p != asked]
 
 
 def _opposite_feelings(asked: str) -> list[str]:

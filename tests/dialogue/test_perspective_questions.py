@@ -60,3 +60,14 @@ Lior: I am terrified of heights.
 Lior: Do I like heights?
 L~ No, .*terrified of heights.*
 """)
+
+
+def test_feelings_of_one_emotion_answer_each_other(tmp_path):
+    _replay(tmp_path, "scared is afraid", """@told Marta: Oskar is frightened of snakes.
+@friend Lior
+[Lior arrives]
+Lior: Is Oskar afraid of snakes?
+L~ Yes, .*frightened of snakes, Marta said\\.
+Lior: Who is scared of snakes?
+L~ .*\\boskar\\b.*
+""")
