@@ -198,7 +198,9 @@ class ClauseParser:
                     return self._main(tokens, i, past)
                 if word in self.w["keep_forms"]:
                     return _VerbGroup(word, False, True, i + 1, past)
-                if morph.is_participle(word) and word not in self.g.emotions and word not in self.g.certainty_adjectives:
+                feeling = i + 1 < n and f"{word}-{tokens[i + 1]}" in self.g.sentiment  # "interested in": a feeling
+                if morph.is_participle(word) and word not in self.g.emotions and word not in self.g.certainty_adjectives \
+                        and not feeling:
                     return _VerbGroup(morph.verb_lemma(word), False, True, i + 1, past)
                 return _VerbGroup("be", True, False, i, past)
             else:

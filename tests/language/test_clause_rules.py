@@ -127,3 +127,12 @@ def test_a_time_that_is_the_verbs_own_object_stays(text: str, triple: tuple[str,
 
 def test_a_plural_day_is_a_time_noun() -> None:
     assert _triples("Tomas climbed Elbrus on Sundays.") == [("tomas", "climb", "elbrus")]
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("Ilse is interested in geology.", ("ilse", "be-interested-in", "geology")),
+    ("Who is interested in geology?", ("?", "be-interested-in", "geology")),
+    ("Ilse is tired of winter rain.", ("ilse", "be-tired-of", "winter-rain")),
+])
+def test_a_participle_with_a_feeling_is_a_feeling_not_a_passive(text: str, triple: tuple[str, str, str]) -> None:
+    assert _triples(text) == [triple]
