@@ -11,8 +11,10 @@ from leolani_cli.language.tokens import POSSESSIVE
 def _without_adverbs(parser: ClauseGrammar, tokens: list[str]) -> list[str]:
     """The tokens without the adverbs a question puts before its verb ("did you last see")."""
     adverbs = parser.w.get("question_adverbs", ())
+    # "did you visit last summer": "last" starts a time phrase there, it is no adverb of the verb
     return [t for i, t in enumerate(tokens)
-            if not (t in adverbs and 0 < i < len(tokens) - 1 and morph.can_be_verb(tokens[i + 1]))]
+            if not (t in adverbs and 0 < i < len(tokens) - 1 and morph.can_be_verb(tokens[i + 1])
+                    and not parser.time_phrase(tokens, i))]
 
 
 def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | None:
@@ -139,9 +141,12 @@ def _owned(parser: ClauseGrammar, triples: list[RawTriple] | None) -> list[RawTr
 def _predicate_start(parser: ClauseGrammar, tokens: list[str]) -> int | None:
     """After a fronted copula: where the subject ends. "is Aiko | married to", "is Yusuf |
     afraid of": a participle or adjective with its preposition starts the predicate."""
+    complementisers = parser.w["complementisers"] | parser.w["embedding_complementisers"]
     for k in range(1, len(tokens) - 1):
         if _predicative(parser, tokens[k:]):
             return k
+        if tokens[k] in parser.g.certainty_adjectives and tokens[k + 1] in complementisers:
+            return k  # "is Sven | sure that ...": the certainty adjective starts the predicate
     return parser.copular_subject_end(tokens)
 
 
