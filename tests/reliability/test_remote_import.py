@@ -71,7 +71,12 @@ def test_a_server_killed_mid_import_holds_what_the_importer_says_landed_and_a_se
         data.write_bytes(_data("a"))
         importer = subprocess.Popen([sys.executable, "-c", _IMPORTER, server.location, str(CHUNK), str(data)],
                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-        time.sleep(rng.uniform(0.8, 2.5))
+        # Killed once part of the import has landed (then a little later, at random), so the kill
+        # falls mid-import however fast the machine is.
+        deadline = time.monotonic() + 60
+        while importer.poll() is None and time.monotonic() < deadline and _count(server.location, "a") == 0:
+            time.sleep(0.02)
+        time.sleep(rng.uniform(0.0, 0.3))
         server.kill()
         _, err = importer.communicate(timeout=120)
         server = servers.start_oxigraph(workdir)  # on its database, on a new port
