@@ -168,7 +168,7 @@ class Answerer:
 
         def claim(negative: bool) -> str:
             return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
-                                     listener=speaker, said=said, past=past, perfect=perfect)
+                                     listener=speaker, said=said, past=past, perfect=perfect, written=utterances)
 
         lines = []
         for polarity in {p for p, _ in groups}:
@@ -742,7 +742,8 @@ class Answerer:
                 continue
             latest = max(own, key=lambda m: m.time or datetime.min)
             negative = latest.perspective.polarity is Polarity.NEGATIVE
-            text = self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative, listener=speaker)
+            text = self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative, listener=speaker,
+                                     written=[m.utterance for m in own if m.utterance])
             lines.append(self.say("told_about_other", claim=text))
         return lines or [self.say("told_me_nothing")]
 
@@ -795,9 +796,10 @@ class Answerer:
         return list(self.previous_answer), False
 
     def _claim_text(self, answer, speaker: str, negative: bool = False) -> str:
-        said = matching.object_as_said(answer.object, [m.utterance for m in answer.mentions if m.utterance])
+        utterances = [m.utterance for m in answer.mentions if m.utterance]
+        said = matching.object_as_said(answer.object, utterances)
         return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
-                                 listener=speaker, said=said)
+                                 listener=speaker, said=said, written=utterances)
 
     def _topic_who_told(self, analysis, speaker: str) -> list[str]:
         found, spelled = self._spelled_claims(analysis, speaker)

@@ -8,6 +8,8 @@ label names (a kind is said in the plural, a name capitalised).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from brain_store.model import Entity
 
 from leolani_cli.dialogue import language
@@ -20,6 +22,23 @@ ROBOT = "leolani"
 KIND_CLASSES = frozenset({"animal", "object", "movie", "food"})
 # Types whose members are names: capitalised as written.
 PROPER_TYPES = frozenset({"person", "location", "country", "city", "organization", "organisation"})
+
+
+def written_as_name(label: str, texts: Sequence[str]) -> bool:
+    """Whether some text writes the label's words capitalised, not where a sentence starts
+    ("Imani told me that Kofi plays chess": Kofi is a name, though the brain knows no more of it)."""
+    words = [w.casefold() for w in label.split()]
+    if not words:
+        return False
+    for text in texts:
+        raw = text.split()
+        tokens = [t.strip(".,!?;:\"()") for t in raw]
+        for i in range(1, len(tokens) - len(words) + 1):
+            span = tokens[i:i + len(words)]
+            if [t.casefold() for t in span] == words and all(t[:1].isupper() for t in span) \
+                    and not raw[i - 1].endswith((".", "!", "?")):
+                return True
+    return False
 
 
 class ClaimVoice:
@@ -80,17 +99,21 @@ class ClaimVoice:
 
     def clause(self, subject: str, predicate: str, obj: str, negative: bool = False,
                listener: str | None = None, said: str | None = None, past: bool = False,
-               perfect: bool = False) -> str:
+               perfect: bool = False, written: Sequence[str] = ()) -> str:
         """A claim as an English clause relative to the listener ("you") and the robot ("I"); only
         names are capitalised (a template says where it starts a sentence). ``said``: the object
-        as its source said it ("a taxi"), see `matching.object_as_said`."""
+        as its source said it ("a taxi"), see `matching.object_as_said`; ``written``: what its
+        sources said, where a name the brain knows nothing else of is written as one."""
         if self.is_relation(predicate) and obj and obj != language.NO_OBJECT:
             # A relation named by a noun (the ontology's family and work relations): "Radek is
             # Pavel's colleague", "Pua is your sister" (not "Pavel colleagues Radek").
             subject, predicate, obj = obj, "", f"{subject}{POSSESSIVE} {predicate}"
             said, past, perfect = None, False, False
+        proper = self.is_proper
+        if written:
+            proper = lambda label: self.is_proper(label) or written_as_name(label, written)  # noqa: E731
         return self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
-                                  kind=self.is_kind, proper=self.is_proper, said=said, past=past,
+                                  kind=self.is_kind, proper=proper, said=said, past=past,
                                   mass=self.is_mass, perfect=perfect)
 
     def is_relation(self, predicate: str) -> bool:
