@@ -17,7 +17,9 @@ from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import consistency, grasp, ids, people, perception, queries, reading, situations, thoughts, transfer
+from brain_store import (
+    consistency, grasp, ids, people, perception, queries, reading, selfknowledge, situations, thoughts, transfer,
+)
 from brain_store.backends import Backend, open_backend
 from brain_store.model import (
     BrainStats,
@@ -160,6 +162,17 @@ class Brain:
         """Stores several claims from one utterance (or turn) in one atomic write."""
         return capture_statements(self.backend, self.ontology, statements)
 
+    # --- what she knows of herself (brain_store.selfknowledge) -------------------------------
+
+    def know_self(self, facts: Sequence[selfknowledge.SelfFact]) -> bool:
+        """Stores her own facts as claims whose source is herself, unless the brain holds them all
+        already (so twice adds nothing); returns whether it wrote them."""
+        return selfknowledge.capture_self(self.backend, self.ontology, facts)
+
+    def knows_self(self) -> bool:
+        """Whether the brain holds any of her own facts (a brain made before them has none)."""
+        return selfknowledge.knows_self(self.backend)
+
     # --- what sensors perceive ---------------------------------------------------------------
 
     def capture_observation(self, observation: Observation) -> ObservedObject:
@@ -228,7 +241,9 @@ class Brain:
 
     def subjects_with(self, predicate: str, obj: str) -> list[str]:
         """Who (or what) is said, positively, to have this predicate and object ("people from X")."""
-        names = {a.subject for a in self.answer(None, predicate, obj) if a.polarity is Polarity.POSITIVE}
+        # A claim only she holds (her own fact) is not something she was told of anyone.
+        names = {a.subject for a in self.answer(None, predicate, obj) if a.polarity is Polarity.POSITIVE
+                 and any(m.source_kind != "self" for m in a.mentions)}
         return sorted(names, key=str.casefold)
 
     def people_from(self, place: str) -> list[str]:
@@ -267,11 +282,16 @@ class Brain:
     def claim_count(self) -> int:
         """How many claims the brain holds (cheaper than `stats`, which counts every quad too)."""
         rows = self.backend.select(queries.CLAIM_COUNT)
-        return int(rows[0]["n"].value) if rows else 0
+        # Her own facts are not something she was told: only the claims someone else holds count.
+        return (int(rows[0]["n"].value) if rows else 0) - selfknowledge.self_counts(self.backend)[0]
 
     def stats(self) -> BrainStats:
-        """How much the brain holds: quads, claims, mentions, people, chats, observations."""
+        """How much the brain holds: quads, claims, mentions, people, chats, observations. Her own
+        facts, mentions and her as their source are not counted among what she was told."""
         counts = {r["kind"].value: int(r["n"].value) for r in self.backend.select(queries.STATS)}
+        own_claims, own_mentions = selfknowledge.self_counts(self.backend)  # hers, not told: left out
+        counts["claims"] = counts.get("claims", 0) - own_claims
+        counts["mentions"] = counts.get("mentions", 0) - own_mentions
         return BrainStats(
             triples=self.backend.count(),
             claims=counts.get("claims", 0),

@@ -25,7 +25,7 @@ from datetime import datetime
 
 from pyoxigraph import Literal, NamedNode, Quad
 
-from brain_store.namespaces import GRASPE, GRASPF, GRASPS, LC, LF, LI, LTALK, LW, N2MU, RDF, SEM, n
+from brain_store.namespaces import GRASPE, GRASPF, GRASPS, LC, LF, LI, LTALK, LW, N2MU, RDF, SEM, n, source_kind
 from brain_store.model import MentionInfo
 
 DIGESTS_GRAPH = n(LTALK, "MentionDigests")
@@ -118,7 +118,7 @@ def read_digest(text: str, fold) -> Digest | None:
         info = MentionInfo(
             mention=_long(data["m"]),
             source=data["n"],
-            source_kind="sensor" if src.startswith(LI) else "person",
+            source_kind=source_kind(src),
             time=_time(data.get("t")),
             perspective=fold(tuple(_long(v) for v in data["v"].split())),
             utterance=data.get("x"),

@@ -36,7 +36,7 @@ class Capture:
         mention: the mention's IRI.
         source: the person or sensor the mention is attributed to.
         source_name: the source's name as given, shown unless the source already has a label.
-        time: when it was said or sensed.
+        time: when it was said or sensed (None: timeless, her own facts).
         perspective: the source's stance.
         span: the characters of the utterance the mention covers (None for a signal).
         confidence: the recogniser's or detector's confidence (None: certain, not recorded).
@@ -55,7 +55,7 @@ class Capture:
     mention: NamedNode
     source: NamedNode
     source_name: str
-    time: datetime
+    time: datetime | None
     perspective: Perspective
     span: tuple[int, int] | None = None
     confidence: float | None = None
@@ -83,7 +83,7 @@ def capture_quads(capture: Capture, labels: dict[str, str]) -> tuple[NamedNode, 
     quads = keep_first_labels(quads, labels)
     quads += digest_quads(
         claim, (c.subject, c.predicate, c.obj), (labels.get(c.subject.value), labels.get(c.obj.value)), c.mention,
-        c.source, labels.get(c.source.value, c.source_name), grasp.time_literal(c.time),
+        c.source, labels.get(c.source.value, c.source_name), grasp.time_literal(c.time) if c.time is not None else None,
         grasp.perspective_values(c.perspective), c.text,
         grasp.decimal_literal(c.confidence) if c.confidence is not None else None,
         str(c.chat) if c.chat is not None else None, c.reporter,

@@ -192,7 +192,7 @@ class MentionInfo:
 
     mention: str
     source: str
-    source_kind: str  # "person" or "sensor"
+    source_kind: str  # "person", "sensor" or "self" (her own knowledge of herself)
     time: datetime | None
     perspective: Perspective
     utterance: str | None = None

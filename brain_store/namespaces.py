@@ -101,3 +101,11 @@ INSTANCES_GRAPH = n(LW, "Instances")
 CLAIMS_GRAPH = n(LW, "Claims")
 PERSPECTIVES_GRAPH = n(LTALK, "Perspectives")
 INTERACTIONS_GRAPH = n(LTALK, "Interactions")
+
+# The robot's own instance: the source of what she knows of herself (`brain_store.selfknowledge`).
+SELF_SOURCE = LW + "leolani"
+
+
+def source_kind(iri: str) -> str:
+    """What kind of source a mention's source is: "self" (her own knowledge), "sensor" or "person"."""
+    return "self" if iri == SELF_SOURCE else "sensor" if iri.startswith(LI) else "person"

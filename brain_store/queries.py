@@ -77,9 +77,10 @@ SUBJECT_PREDICATES = P + "SELECT DISTINCT ?p WHERE { GRAPH ?claim { ?e ?p ?o } }
 # Others with the same predicate and object: how many, then a few of them with their sources.
 # A popular place is shared by thousands; the thought carries the count and names only a few, so
 # its cost does not grow with the brain.
-OVERLAP_COUNT = P + "SELECT (COUNT(DISTINCT ?x) AS ?n) WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s) }"
+# She is not one of the others (her own facts are not what people share).
+OVERLAP_COUNT = P + "SELECT (COUNT(DISTINCT ?x) AS ?n) WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s && ?x != leolaniWorld:leolani) }"
 
-OVERLAPPING_CLAIMS = P + "SELECT ?claim ?x WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s) } LIMIT 3"
+OVERLAPPING_CLAIMS = P + "SELECT ?claim ?x WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s && ?x != leolaniWorld:leolani) } LIMIT 3"
 
 SOURCE_MENTIONS = (
     P
@@ -91,7 +92,8 @@ SOURCE_MENTIONS = (
 }"""
 )
 
-# Other sources' stances on the claims this source made.
+# Other sources' stances on the claims this source made. Her own facts are not another source's
+# word on a person (trust is what people's claims earn among people).
 OTHERS_ON_SOURCE_CLAIMS = (
     P
     + """SELECT ?claim ?src2 ?val2 WHERE {
@@ -100,7 +102,7 @@ OTHERS_ON_SOURCE_CLAIMS = (
         ?m2 gaf:denotes ?claim ; grasp:wasAttributedTo ?src2 ; grasp:hasAttribution ?a2 .
         ?a2 rdf:value ?val2 .
     }
-    FILTER(?src2 != ?src)
+    FILTER(?src2 != ?src && ?src2 != leolaniWorld:leolani)
 }"""
 )
 
@@ -114,7 +116,7 @@ CARDINALITY_CONFLICTS_OF_SOURCE = (
     GRAPH ?claim2 { ?s ?functional ?o2 }
     FILTER(?o2 != ?o)
     GRAPH leolaniTalk:Perspectives { ?m2 gaf:denotes ?claim2 ; grasp:wasAttributedTo ?src2 }
-    FILTER(?src2 != ?src)
+    FILTER(?src2 != ?src && ?src2 != leolaniWorld:leolani)
 }"""
 )
 
@@ -185,7 +187,8 @@ STATS = (
     } UNION {
         GRAPH leolaniTalk:Interactions { ?x a grasp:Signal } BIND("observations" AS ?kind)
     } UNION {
-        GRAPH leolaniWorld:Instances { ?x a grasp:Source } BIND("sources" AS ?kind)
+        GRAPH leolaniWorld:Instances { ?x a grasp:Source } FILTER(?x != leolaniWorld:leolani)  # herself
+        BIND("sources" AS ?kind)
     }
 } GROUP BY ?kind"""
 )

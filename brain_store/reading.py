@@ -20,7 +20,7 @@ from brain_store.backends.base import Row
 from brain_store.digests import Digest, read_digest
 from brain_store.labels import label_text, shown_labels
 from brain_store.model import ClaimAnswer, MentionInfo, Perspective
-from brain_store.namespaces import LI, LTALK, N2MU, local_name
+from brain_store.namespaces import LTALK, N2MU, local_name, source_kind
 from brain_store.ontology import Ontology
 
 # Bound values per query: a VALUES clause of thousands of terms plans worse than a few of 500.
@@ -78,7 +78,7 @@ def fold_mentions(rows: Iterable[Row]) -> list[MentionInfo]:
             MentionInfo(
                 mention=row["m"].value,
                 source=label_text(src, row.get("srcl")),
-                source_kind="sensor" if src.value.startswith(LI) else "person",
+                source_kind=source_kind(src.value),
                 time=time_of(row.get("time")),
                 perspective=perspective,
                 utterance=row["text"].value if "text" in row else None,

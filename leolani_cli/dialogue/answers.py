@@ -11,7 +11,7 @@ from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue import when
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.clock import Clock, WallClock
-from leolani_cli.dialogue.identity import load_self
+from leolani_cli.dialogue.identity import load_self, self_facts
 from leolani_cli.language.tokens import POSSESSIVE
 from leolani_cli.dialogue.language import NO_OBJECT, asked_kind, display_label, join_names, make_context, understand, with_article
 from leolani_cli.dialogue.mentions import latest_by_source
@@ -24,6 +24,11 @@ from leolani_cli.language.grammar import check_topics
 def _robot(label: str | None) -> bool:
     """Whether a label is hers (the grammar's "you" for the robot; a name keeps its capital)."""
     return (label or "").casefold() == ROBOT
+
+
+def _own(answer) -> bool:
+    """Whether a claim is one of her own facts (a mention whose source is herself)."""
+    return any(m.source_kind == "self" for m in answer.mentions)
 
 
 def _newest(answer) -> datetime:
@@ -46,6 +51,9 @@ class Answerer:
         self.people = voice.people
         self.beliefs = beliefs
         self.own = load_self(ROBOT)
+        if not brain.knows_self():
+            # A new brain, or one made before she knew herself: her facts become claims of hers.
+            brain.know_self(self_facts(self.own, voice.entity))
         self.clock = clock or WallClock()
         self.previous_answer: list = []
         self._about_cache: dict[str, list] = {}
@@ -130,11 +138,18 @@ class Answerer:
             narrowed = [a for a in found if not matching.knows_kind_of(side(a)) or matching.is_a(side(a), kind)]
             found = narrowed or found
         found = [a for a in found if latest_by_source(a.mentions)]  # a person holds it (not taken back)
+        told = [a for a in found if not all(m.source_kind == "self" for m in a.mentions)]
+        if told and len(told) < len(found) and not all(self._functional(a.predicate) for a in found):
+            found = told  # what people told her about herself comes first; a one-valued conflict shows both
         found.sort(key=_newest, reverse=True)
         self.beliefs.last_answer = found
         if found:
             self.beliefs.last_claim = (found[0].subject, found[0].predicate, found[0].object)
         return found
+
+    def _functional(self, predicate: str) -> bool:
+        info = self.brain.ontology.predicate(predicate)
+        return bool(info and info.functional)
 
     def _about(self, subject: str) -> list:
         """Everything said about a subject, read from the brain once per reply (the rules of
@@ -177,10 +192,14 @@ class Answerer:
                 lines.append(self._hedged(text, sources, speaker))
                 continue
             if len(groups) > 1:
-                lines.append(self.say("value_says", claim=text, source=join_names(sources)))
+                lines.append(self.say("answer_fact", claim=text) if any(m.source_kind == "self" for m in mentions)
+                             else self.say("value_says", claim=text, source=join_names(sources)))
                 continue
             if yes is not None:
                 text = self.speech.yes_no(yes, text)
+            if any(m.source_kind == "self" for m in mentions):
+                lines.append(self.say("answer_fact", claim=text))  # her own fact: no one "said" it
+                continue
             # Several who agree, the one it is about among them, or all of them heard here in this
             # session: a fact, known first-hand; else every source is named ("…, Ama and Sven said").
             here = {c for chats in self.beliefs.session_chats.values() for c in chats}
@@ -433,7 +452,7 @@ class Answerer:
     def _name_of(self, label: str, speaker: str) -> str | None:
         """The name of the one a label stands for: hers, the speaker's, a person she knows."""
         if label.casefold() == ROBOT:
-            return self.own.name
+            return self.brain.entity_label(ROBOT)  # her instance's label, in the brain
         if label.casefold() == speaker.casefold():
             return speaker
         return self.people.known_name(label) or (label if self.brain.is_friend(label) else None)
@@ -463,9 +482,11 @@ class Answerer:
         if t.predicate == "be" and t.object.asked and subject and analysis.wh in (None, *self._person_wh()):
             if subject.casefold() == speaker.casefold():
                 return [self.say("you_are", name=speaker)]  # "who am I", "do you know who I am"
-            if _robot(subject) and not self._person_claims(ROBOT, "be", None):
-                kinds = [f.object for f in self.own.about(ROBOT, "be", None)]
-                return [self.say("i_am", name=self.own.name, kind=kinds[0] if kinds else "robot")]
+            claims = self._person_claims(ROBOT, "be", None) if _robot(subject) else []
+            if _robot(subject) and all(_own(a) for a in claims):
+                # "Who are you?": her name and what she is, from her own facts in the brain
+                kinds = [a.object for a in claims if a.polarity is Polarity.POSITIVE]
+                return [self.say("i_am", name=self.brain.entity_label(ROBOT), kind=kinds[0] if kinds else "robot")]
             known = self.people.known_name(subject) or (display_label(subject, True) if self.brain.knows(subject)
                                                          and not _robot(subject) and analysis.wh in self._person_wh()
                                                          else None)
@@ -485,29 +506,21 @@ class Answerer:
         return list(self.speech.grammar.words.get("wh_person", []))
 
     def _own_lines(self, analysis, speaker: str, yes_no: bool) -> list[str]:
-        """Her own facts (self.toml) answering a question about her, when the brain has none."""
+        """ "Are you a penguin?": what she is (her own facts, in the brain) is all she is, so a
+        kind she is not is a no, with what she is."""
         t = analysis.triple
         subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
-        if not (_robot(subject) or _robot(obj)):
+        if not (yes_no and _robot(subject) and t.predicate == "be"):
             return []
-        found = [f for f in self.own.about(subject, None, None)
-                 if (obj is None or matching.object_matches(obj, f.object))
-                 and matching.predicate_matches(t.predicate, analysis.wh, f.predicate, f.object, t.object.asked)]
-        lines = [self.voice.clause(f.subject, f.predicate, f.object, negative=f.negative, listener=speaker,
-                                   said=matching.object_as_said(f.object, [f.text]))
-                 for f in found]
-        if yes_no:
-            if lines:
-                return [self.speech.yes_no(not found[0].negative, lines[0]) + "."]
-            kinds = self.own.about(subject, t.predicate, None) if t.predicate == "be" and _robot(subject) else []
-            if kinds:
-                denied = self.voice.clause(subject, "be", (obj or "").casefold(), negative=True, listener=speaker,
-                                           said=matching.object_as_said(obj or "", [analysis.utterance]))
-                what = self.voice.clause(kinds[0].subject, "be", kinds[0].object, listener=speaker,
-                                         said=matching.object_as_said(kinds[0].object, [kinds[0].text]))
-                return [self.speech.yes_no(False, f"{denied}, {what}") + "."]
+        kinds = [a for a in self.brain.answer(ROBOT, "be", None) if _own(a) and a.polarity is Polarity.POSITIVE]
+        if not kinds:
             return []
-        return [self.say("answer_fact", claim=line) for line in lines]
+        utterances = [m.utterance for m in kinds[0].mentions if m.utterance]
+        denied = self.voice.clause(subject, "be", (obj or "").casefold(), negative=True, listener=speaker,
+                                   said=matching.object_as_said(obj or "", [analysis.utterance]))
+        what = self.voice.clause(kinds[0].subject, "be", kinds[0].object, listener=speaker,
+                                 said=matching.object_as_said(kinds[0].object, utterances))
+        return [self.speech.yes_no(False, f"{denied}, {what}") + "."]
 
     # --- perception --------------------------------------------------------------------------
 

@@ -16,9 +16,9 @@ def is_retraction(mention: MentionInfo) -> bool:
 
 def latest_by_source(mentions: Iterable[MentionInfo]) -> dict[str, MentionInfo]:
     """Each person's latest mention, by case-folded name: what they hold now (sensors left out,
-    and those who took the claim back)."""
+    and those who took the claim back); her own facts under her name."""
     latest: dict[str, MentionInfo] = {}
     for m in sorted(mentions, key=lambda m: m.time or datetime.min):
-        if m.source_kind == "person":
+        if m.source_kind in ("person", "self"):  # her own facts she holds like a person
             latest[m.source.casefold()] = m
     return {k: m for k, m in latest.items() if not is_retraction(m)}

@@ -98,7 +98,9 @@ class Reactions:
                 lines = [say("surprised")]
                 for value, sources, _ in conflict:
                     for source in sources:
-                        lines.append(say("value_says", claim=clause(s, p, value), source=source))
+                        # her own fact is what she knows, not what someone "says"
+                        lines.append(say("answer_fact", claim=clause(s, p, value)) if source.casefold() == ROBOT
+                                     else say("value_says", claim=clause(s, p, value), source=source))
                 return lines
         denials = [m for m in thoughts.negation_conflicts if m.source_kind == "person"
                    and m.source.casefold() != speaker.casefold()]
