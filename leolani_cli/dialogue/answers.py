@@ -105,7 +105,7 @@ class Answerer:
 
     def _person_claims(self, subject, predicate, obj, wh: str | None = None, object_asked: bool = False,
                        kind: str | None = None):
-        """The claims people made that answer a question (newest first).
+        """The claims people made (and her own facts) that answer a question (newest first).
 
         The exact pattern first; when it finds nothing, the claims the question reaches by the
         grammar's rules (`matching`): a predicate without its particle, an object said in fewer

@@ -5,7 +5,7 @@ from datetime import datetime
 import pytest
 
 from brain_store import open_brain
-from brain_store.model import Entity, Perspective, Polarity, Statement, Triple
+from brain_store.model import Entity, Perspective, Statement, Triple
 from brain_store.selfknowledge import SelfFact
 
 FACTS = [
@@ -45,7 +45,7 @@ def test_her_facts_are_claims_attributed_to_herself_derived_from_her_self_knowle
     assert brain.check() == []
 
 
-def test_seeding_twice_adds_nothing_and_export_import_keeps_them_once(brain, tmp_path):
+def test_seeding_twice_adds_nothing_and_export_import_keeps_them_once(brain):
     brain.know_self(FACTS)
     before = brain.backend.count()
     assert not brain.know_self(FACTS)
