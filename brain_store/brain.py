@@ -17,7 +17,10 @@ from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import consistency, grasp, ids, people, perception, queries, reading, situations, tallies, thoughts, transfer
+from brain_store import (
+    consistency, grasp, ids, people, perception, queries, reading, selfknowledge, situations, tallies, thoughts,
+    transfer,
+)
 from brain_store.backends import Backend, open_backend
 from brain_store.model import (
     BrainStats,
@@ -185,6 +188,17 @@ class Brain:
         """Stores several claims from one utterance (or turn) in one atomic write."""
         return capture_statements(self.backend, self.ontology, statements)
 
+    # --- what she knows of herself (brain_store.selfknowledge) -------------------------------
+
+    def know_self(self, facts: Sequence[selfknowledge.SelfFact]) -> bool:
+        """Stores her own facts as claims whose source is herself, unless the brain holds them all
+        already (so twice adds nothing); returns whether it wrote them."""
+        return selfknowledge.capture_self(self.backend, self.ontology, facts)
+
+    def knows_self(self) -> bool:
+        """Whether the brain holds any of her own facts (a brain made before them has none)."""
+        return selfknowledge.knows_self(self.backend)
+
     # --- what sensors perceive ---------------------------------------------------------------
 
     def capture_observation(self, observation: Observation) -> ObservedObject:
@@ -253,7 +267,9 @@ class Brain:
 
     def subjects_with(self, predicate: str, obj: str) -> list[str]:
         """Who (or what) is said, positively, to have this predicate and object ("people from X")."""
-        names = {a.subject for a in self.answer(None, predicate, obj) if a.polarity is Polarity.POSITIVE}
+        # A claim only she holds (her own fact) is not something she was told of anyone.
+        names = {a.subject for a in self.answer(None, predicate, obj) if a.polarity is Polarity.POSITIVE
+                 and any(m.source_kind != "self" for m in a.mentions)}
         return sorted(names, key=str.casefold)
 
     def people_from(self, place: str) -> list[str]:
@@ -292,17 +308,22 @@ class Brain:
     def claim_count(self) -> int:
         """How many claims the brain holds: a tally kept as claims are captured, when the backend
         can follow its writes (`brain_store.tallies`); else counted."""
-        if self.tallies is None:
-            return self._count_claims()
-        return self.tallies.get(tallies.CLAIMS, self._count_claims)
+        every = self._count_claims() if self.tallies is None else self.tallies.get(tallies.CLAIMS, self._count_claims)
+        # Her own facts are not something she was told: only the claims someone else holds count
+        # (a few bound lookups from her mentions).
+        return every - selfknowledge.self_counts(self.backend)[0]
 
     def _count_claims(self) -> int:
         rows = self.backend.select(queries.CLAIM_COUNT)
         return int(rows[0]["n"].value) if rows else 0
 
     def stats(self) -> BrainStats:
-        """How much the brain holds: quads, claims, mentions, people, chats, observations."""
+        """How much the brain holds: quads, claims, mentions, people, chats, observations. Her own
+        facts, mentions and her as their source are not counted among what she was told."""
         counts = {r["kind"].value: int(r["n"].value) for r in self.backend.select(queries.STATS)}
+        own_claims, own_mentions = selfknowledge.self_counts(self.backend)  # hers, not told: left out
+        counts["claims"] = counts.get("claims", 0) - own_claims
+        counts["mentions"] = counts.get("mentions", 0) - own_mentions
         return BrainStats(
             triples=self.backend.count(),
             claims=counts.get("claims", 0),

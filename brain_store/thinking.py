@@ -204,6 +204,8 @@ def trust_tallies(group: Mapping[str, Sequence[MentionInfo]], functional: bool) 
     for claim, mentions in group.items():
         by_source: dict[str, list[MentionInfo]] = defaultdict(list)
         for m in mentions:
+            if m.source_kind == "self":
+                continue  # her own facts: her word never counts for or against anyone's trust
             by_source[source_key(m.source)].append(m)
         by_claim[claim] = by_source
     tallies: dict[str, TrustTally] = {}

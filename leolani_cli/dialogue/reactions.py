@@ -96,7 +96,9 @@ class Reactions:
             conflict = self.other_values(s, p, o, speaker)
             if conflict:
                 said = [(value, source) for value, sources, _ in conflict for source in sources]
-                lines = [say("value_says", claim=clause(s, p, value), source=source) for value, source in said]
+                # her own fact is what she knows, not what someone "says"
+                lines = [say("answer_fact", claim=clause(s, p, value)) if source.casefold() == ROBOT
+                         else say("value_says", claim=clause(s, p, value), source=source) for value, source in said]
                 return [say("surprised"), *_at_most_a_few(lines, say)]
         denials = [m for m in thoughts.negation_conflicts if m.source_kind == "person"
                    and m.source.casefold() != speaker.casefold()]
