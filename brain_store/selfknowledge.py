@@ -33,11 +33,13 @@ SELF_MENTIONS = P + """SELECT ?m WHERE { GRAPH leolaniTalk:Perspectives { ?m gra
 # Her mentions, and her claims no one else mentioned: what the counts of what she was told leave out.
 SELF_MENTION_COUNT = P + """SELECT (COUNT(?m) AS ?n) WHERE {
     GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo leolaniWorld:leolani } }"""
-SELF_ONLY_CLAIMS = P + """SELECT (COUNT(DISTINCT ?c) AS ?n) WHERE {
-    GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo leolaniWorld:leolani ; gaf:denotes ?c }
-    FILTER NOT EXISTS { GRAPH leolaniTalk:Perspectives {
-        ?m2 gaf:denotes ?c ; grasp:wasAttributedTo ?src2 FILTER(?src2 != leolaniWorld:leolani) } }
-}"""
+# Two steps, each from bound terms: a NOT EXISTS over every mention is a scan of the whole brain
+# in Oxigraph (7 s at a million claims), her claims and then their other mentions are lookups.
+SELF_CLAIMS = P + """SELECT DISTINCT ?c WHERE {
+    GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo leolaniWorld:leolani ; gaf:denotes ?c } }"""
+HELD_BY_OTHERS = P + """SELECT DISTINCT ?c WHERE {
+    GRAPH leolaniTalk:Perspectives { ?m2 gaf:denotes ?c ; grasp:wasAttributedTo ?src2 }
+    FILTER(?src2 != leolaniWorld:leolani) }"""
 
 
 @dataclass(frozen=True)
@@ -101,7 +103,9 @@ def self_counts(backend: Backend) -> tuple[int, int]:
         rows = backend.select(query)
         return int(rows[0]["n"].value) if rows else 0
 
-    return count(SELF_ONLY_CLAIMS), count(SELF_MENTION_COUNT)
+    hers = [r["c"] for r in backend.select(SELF_CLAIMS)]
+    shared = {r["c"].value for r in backend.select(HELD_BY_OTHERS, {"c": hers})} if hers else set()
+    return len({c.value for c in hers} - shared), count(SELF_MENTION_COUNT)
 
 
 def knows_self(backend: Backend) -> bool:
