@@ -106,20 +106,6 @@ OTHERS_ON_SOURCE_CLAIMS = (
 }"""
 )
 
-# Other values, from other sources, of this source's claims on one-valued predicates.
-# ?functional is bound to each one-valued predicate in turn.
-CARDINALITY_CONFLICTS_OF_SOURCE = (
-    P
-    + """SELECT DISTINCT ?claim ?claim2 WHERE {
-    GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo ?src ; gaf:denotes ?claim }
-    GRAPH ?claim { ?s ?functional ?o }
-    GRAPH ?claim2 { ?s ?functional ?o2 }
-    FILTER(?o2 != ?o)
-    GRAPH leolaniTalk:Perspectives { ?m2 gaf:denotes ?claim2 ; grasp:wasAttributedTo ?src2 }
-    FILTER(?src2 != ?src && ?src2 != leolaniWorld:leolani)
-}"""
-)
-
 IS_FRIEND = P + "ASK { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } }"
 
 FRIENDS = (
