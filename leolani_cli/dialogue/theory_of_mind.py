@@ -117,16 +117,16 @@ class TheoryOfMind:
         if kind == "leave":
             carried = [a for a in agents if self._carrier(_key(story.thing.label)) == a]
             kind = "drop" if carried else "exit"
-            story = Narration(kind, story.agents, thing=story.thing if carried else None,
-                              place=None if carried else story.thing)
+            story = replace(story, kind=kind, thing=story.thing if carried else None,
+                            place=None if carried else story.thing)
         happening = getattr(self, f"_{kind}")(story, agents, text)
         if happening is None:
             return False
-        happening.clause = self._named_clause(text, story, agents)
+        happening.clause = self._named_clause(story.text or text, story, agents)
         self._apply(happening)
         self._store(happening, story, agents, narrator, chat, turn, text)
-        if story.then is not None:  # "... and then put it in the box": the same agents again
-            return self.tell(replace(story.then, agents=story.agents), narrator, chat, turn, text)
+        if story.then is not None:  # "... and then put it in the box", "... before Sally came back"
+            return self.tell(story.then, narrator, chat, turn, text)
         return True
 
     def _key(self, phrase: Phrase, person: bool = False) -> str:

@@ -56,7 +56,8 @@ class Narration:
     preposition: str = ""
     negated: bool = False
     alternatives: tuple[Phrase, ...] = ()
-    then: Narration | None = None  # "... and then put it in the box": the next event, same agents
+    then: Narration | None = None  # the next event of the sentence ("... and then put it in the box")
+    text: str = ""  # its own words, when the sentence tells more than one event by clauses of time
 
 
 @dataclass(frozen=True)
@@ -93,6 +94,10 @@ class EventGrammar:
     negation: frozenset[tuple[str, ...]]
     questions: dict[str, frozenset[tuple[str, ...]]]
     non_story_subjects: frozenset[str]
+    earlier: frozenset[tuple[str, ...]] = frozenset()  # clauses of time whose event comes first
+    later: frozenset[tuple[str, ...]] = frozenset()  # ... whose event comes after the main one
+    absent: frozenset[tuple[str, ...]] = frozenset()
+    perfect: frozenset[str] = frozenset()
     possessive: str = ""
     resulting: dict[str, str] = field(default_factory=dict)  # destination -> location preposition
     function_words: frozenset[str] = field(default=frozenset())
@@ -128,14 +133,18 @@ def event_grammar() -> EventGrammar:
             negation=_phrases(data["states"]["negation"]),
             questions=questions,
             non_story_subjects=frozenset(data["subjects"]["not_in_stories"]),
+            earlier=_phrases(data["time_clauses"]["earlier"]),
+            later=_phrases(data["time_clauses"]["later"]),
+            absent=_phrases(data["states"]["absent"]),
+            perfect=frozenset(data["states"]["perfect"]),
             resulting={str(k): str(v) for k, v in data["resulting_preposition"].items()},
             possessive=str(data["determiners"].get("possessive_ending", "")),
         )
     except (KeyError, TypeError) as exc:
         raise ValueError(f"{path}: section or key missing: {exc}") from exc
     # Words that end a noun phrase: every grammatical word of the file.
-    words = {w for group in (*g.prepositions.values(), *g.questions.values(), g.negation, g.fillers, g.sequence)
-             for phrase in group for w in phrase}
+    words = {w for group in (*g.prepositions.values(), *g.questions.values(), g.negation, g.fillers, g.sequence,
+                             g.earlier, g.later) for phrase in group for w in phrase}
     words |= g.conj_and | g.conj_or | g.either | set(g.pronouns)
     return EventGrammar(**{**g.__dict__, "function_words": frozenset(words)})
 
@@ -313,7 +322,59 @@ def parse_story(text: str) -> Narration | StoryQuestion | None:
     r = _Reader(words, g)
     if text.rstrip().endswith("?") or r.peek() in {w for p in g.questions["where"] | g.questions["what"] for w in p}:
         return _question(r)
-    return _narration(r)
+    return _with_time_clause(words, _commas(text), g) or _narration(r)
+
+
+def _commas(text: str) -> frozenset[int]:
+    """The positions in the sentence's words that a comma stands before."""
+    at, found = 0, set()
+    for token in re.findall(r"[\w']+|&|,", text.replace("\u2019", "'")):
+        if token == ",":
+            found.add(at)
+        else:
+            at += 1
+    return frozenset(found)
+
+
+def _with_time_clause(words: list[str], commas: frozenset[int], g: EventGrammar) -> Narration | None:
+    """A sentence of two clauses joined by a word of time, leading ("While Sally is away, Anne
+    moves the marble.") or following ("... before Sally came back"): both events, in the order the
+    word gives. Both clauses must read whole; else None."""
+    low = [w.lower() for w in words]
+    start = 0
+    while n := _match(low, start, g.sequence):
+        start += n
+    for at in range(start, len(words)):
+        for phrases, earlier_first in ((g.earlier, True), (g.later, False)):
+            n = _match(low, at, phrases)
+            if not n:
+                continue
+            if at == start:  # leading: the clause ends at its comma, else where the main one reads whole
+                cuts = sorted(c for c in commas if c > at + n) or range(len(words) - 1, at + n, -1)
+                for cut in cuts:
+                    clause, main = _whole(words[at + n:cut], g), _whole(words[cut:], g)
+                    if clause and main:
+                        return _in_order(clause, main, earlier_first)
+            else:
+                main, clause = _whole(words[start:at], g), _whole(words[at + n:], g)
+                if clause and main:
+                    return _in_order(clause, main, earlier_first)
+    return None
+
+
+def _whole(words: list[str], g: EventGrammar) -> Narration | None:
+    """The narration these words tell when they read to their end, with its words."""
+    story = _narration(_Reader(words, g)) if words else None
+    return replace(story, text=" ".join(words)) if story is not None else None
+
+
+def _in_order(clause: Narration, main: Narration, clause_first: bool) -> Narration:
+    first, second = (clause, main) if clause_first else (main, clause)
+    return _chain(first, second)
+
+
+def _chain(first: Narration, second: Narration) -> Narration:
+    return replace(first, then=second if first.then is None else _chain(first.then, second))
 
 
 def _narration(r: _Reader) -> Narration | None:
@@ -326,7 +387,13 @@ def _narration(r: _Reader) -> Narration | None:
     r.skip_fillers()
     if r.verb(("be",)):
         return _state(r, agents)
-    return _predicate(r, agents)
+    mark = r.i
+    event = _predicate(r, agents)
+    if event is None and r.word(g.perfect):  # "Tom had left the garage"
+        event = _predicate(r, agents)
+    if event is None:
+        r.i = mark
+    return event
 
 
 def _predicate(r: _Reader, agents: tuple[Phrase, ...]) -> Narration | None:
@@ -412,6 +479,13 @@ def _resulting(g: EventGrammar, preposition: tuple[str, ...]) -> str:
 
 def _state(r: _Reader, agents: tuple[Phrase, ...]) -> Narration | None:
     g = r.g
+    mark = r.i
+    r.skip_fillers()
+    if r.take(g.absent):  # "Sally is away": she has left where she was
+        r.skip_fillers()
+        if r.done:
+            return Narration("exit", agents)
+    r.i = mark
     negated = bool(r.take(g.negation))
     either = r.word(g.either)
     prep = r.take(g.prepositions["location"])

@@ -19,7 +19,7 @@ def _events(story):
 
 @pytest.mark.parametrize("text, events", [
     ("While Sally is away, Anne moves the marble to the box.", [("exit", ["Sally"]), ("place", ["Anne"])]),
-    ("After Tom had left the garage, Kim hid the key under the mat.", [("exit", ["Tom"]), ("place", ["Kim"])]),
+    ("After Tom had left the garage, Kim hid the key under the mat.", [("leave", ["Tom"]), ("place", ["Kim"])]),
     ("Kim hid the key under the mat after Tom went out.", [("exit", ["Tom"]), ("place", ["Kim"])]),
     ("Before Sally came back, Anne put the marble in the box.", [("place", ["Anne"]), ("move", ["Sally"])]),
     ("Anne put the marble in the box before Sally returned.", [("place", ["Anne"]), ("move", ["Sally"])]),
