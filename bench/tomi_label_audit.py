@@ -60,9 +60,9 @@ def present_at_events(lines: list[str], thing: str) -> list[set[str]]:
     return present
 
 
-def audit(path: Path) -> tuple[int, int, list[tuple[int, str, str, str]]]:
-    """(second-order questions, those decidable without a tracker, contradicted ones as
-    (line, question, label, what ToMi's own first-order label implies))."""
+def implied_labels(path: Path) -> dict[int, tuple[str, str, str | None]]:
+    """Each second-order question by its line: (question, its label, what ToMi's own first-order
+    labels imply, or None where they cannot decide it)."""
     labels: dict[tuple[str, ...], dict[str, tuple[str, int]]] = defaultdict(dict)
     for story in read_stories(path):
         told: list[str] = []
@@ -71,27 +71,30 @@ def audit(path: Path) -> tuple[int, int, list[tuple[int, str, str, str]]]:
                 labels[tuple(told)][line.text] = (line.answer, line.line)
             else:
                 told.append(line)
-    total = decidable = 0
-    contradicted = []
+    out: dict[int, tuple[str, str, str | None]] = {}
     for told, questions in labels.items():
         for question, (label, line) in questions.items():
             if not (m := SECOND_ORDER.fullmatch(question)):
                 continue
-            total += 1
             a, b, thing = m.groups()
             seen = present_at_events(list(told), thing)
+            implied = None
             if all(a in people for people in seen if b in people):
                 implied = questions.get(f"Where will {b} look for the {thing}?")
             elif all(b in people for people in seen if a in people):
                 implied = questions.get(f"Where will {a} look for the {thing}?")
-            else:
-                continue
-            if implied is None:
-                continue
-            decidable += 1
-            if label != implied[0]:
-                contradicted.append((line, question, label, implied[0]))
-    return total, decidable, contradicted
+            out[line] = (question, label, implied[0] if implied else None)
+    return out
+
+
+def audit(path: Path) -> tuple[int, int, list[tuple[int, str, str, str]]]:
+    """(second-order questions, those decidable without a tracker, contradicted ones as
+    (line, question, label, what ToMi's own first-order labels imply))."""
+    implied = implied_labels(path)
+    decided = {line: v for line, v in implied.items() if v[2] is not None}
+    contradicted = [(line, q, label, should) for line, (q, label, should) in sorted(decided.items())
+                    if label != should]
+    return len(implied), len(decided), contradicted
 
 
 def main() -> None:

@@ -30,6 +30,27 @@ def test_tomi_first_order_reality_and_memory_on_the_first_300_stories():
     assert all(score.accuracy(k) >= 60.0 for k in score.asked if k.startswith("second_order"))
 
 
+def test_her_second_order_answers_are_what_tomis_own_first_order_labels_imply():
+    # bench/tomi_label_audit.py decides second-order questions from ToMi's first-order labels alone
+    # (no tracker); where it decides one, her answer is what it implies, whatever the label says.
+    from bench.tomi_label_audit import implied_labels
+
+    path = BENCH / "tomi" / "fb_all_test.txt"
+    implied = implied_labels(path)
+    score = evaluate(path, limit=300)
+    missed = {m.line: m for m in score.misses if m.kind.startswith("second_order")}
+    asked = {q.line for story in read_stories(path, limit=300) for q in story.lines if hasattr(q, "answer")}
+    decided = [line for line in asked if line in implied and implied[line][2] is not None]
+    assert len(decided) > 60
+    for line in decided:
+        question, label, should = implied[line]
+        if line in missed:
+            assert label != should, (question, label, missed[line].said)  # a contradicted label
+        else:
+            assert label == should, question  # she matched a label the audit calls contradicted
+    assert implied[369][1:] == ("green_basket", "blue_container")  # the label contradicts the story
+
+
 @pytest.mark.parametrize("path", BABI, ids=lambda p: p.name.split("_")[0])
 def test_babi_task_on_its_first_40_stories(path):
     score = evaluate(path, limit=40)
