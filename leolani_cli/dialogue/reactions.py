@@ -131,7 +131,8 @@ class Reactions:
         if self.voice.is_person(triple.subject) and s.casefold() not in (speaker.casefold(), ROBOT):
             template = "told_about_other" if statement.perspective.certainty is Certainty.CERTAIN else "thinks_about_other"
             if statement.attributed_to is not None:
-                return [say("told_by_other", claim=clause(s, p, o, negative=negative, listener=reporter), source=speaker)]
+                reported = "told_by_other" if statement.perspective.certainty is Certainty.CERTAIN else "thought_by_other"
+                return [say(reported, claim=clause(s, p, o, negative=negative, listener=reporter), source=speaker)]
             return [say(template, claim=clause(s, p, o, negative=negative, listener=speaker))]
         return []
 

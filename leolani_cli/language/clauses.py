@@ -506,9 +506,15 @@ class ClauseParser:
             if reported or not inner or (len(inner) == 1 and inner[0] in self.w["complementisers"]):
                 self.stance.source = ASKED
                 return reported or []
-        # "I think (that) selene likes cheese": the embedded clause is the content
+        # "I think (that) selene likes cheese": the embedded clause is the content; "Sven thinks
+        # that P": Sven's belief, which the speaker reports (hearsay with Sven's doubt)
         if lemma in self.g.cognition or lemma in self.g.saying:
-            embedded = self._embedded(complement, mode)
+            believer = subjects[0].text() if len(subjects) == 1 else ""
+            if lemma in self.g.cognition and mode is Mode.STATEMENT and believer \
+                    and believer not in (self.context.speaker, self.context.robot):
+                embedded = self.reported_clause(believer, complement, mode)
+            else:
+                embedded = self._embedded(complement, mode)
             if embedded:
                 self._asked_holder(subjects, mode)
                 if lemma in self.g.cognition:

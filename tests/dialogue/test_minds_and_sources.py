@@ -85,3 +85,19 @@ L: OK, then I did not understand that.
 Imani: Who paints?
 L: I don't know who paints.
 """)
+
+
+def test_what_someone_else_thinks_is_their_belief_not_the_speakers(tmp_path):
+    # "Amara believes that P" said by Tendai: P is Amara's, held with her doubt; Tendai only
+    # reported it, so Tendai's own different view is a conflict between two people.
+    _replay(tmp_path, "another's belief", """@friend Tendai
+[Tendai arrives]
+Tendai: Amara believes that Jabu is from Ghana.
+L: So Amara thinks that Jabu is from Ghana.
+Tendai: Where is Jabu from?
+L: Amara thinks that Jabu is from Ghana, but she is not sure.
+Tendai: Jabu is from Togo.
+L: I am surprised.
+L: Jabu is from Ghana, says Amara.
+L: Jabu is from Togo, says Tendai.
+""")
