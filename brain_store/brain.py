@@ -147,12 +147,19 @@ class Brain:
         return self.tallies.get(tallies.PARTNERS, lambda: people.partner_count(self.backend))
 
     def _recent_partners(self, few: int) -> list[str]:
-        # Kept by the tallies as chats start (read from the chats' times when not known); a
-        # backend that does not report its writes reads them each time.
-        if self.tallies is None or few > tallies.RECENT_KEPT:
-            iris = people.recent_partner_iris(self.backend, few)
+        return self.talked_to_page(0, few)
+
+    def talked_to_page(self, start: int, count: int) -> list[str]:
+        """The names of the people she talked to, most recent first, from the ``start``-th (0: the
+        last) on, at most ``count``: a page of "who have you talked to", as long as it asks."""
+        end = start + count
+        # Kept by the tallies as chats start (read from the chats' times when not known), as far
+        # as they keep; past that, and on a backend that does not report its writes, read from
+        # the chats' times (every chat).
+        if self.tallies is None or end > tallies.RECENT_KEPT:
+            iris = people.recent_partner_iris(self.backend, count, start)
         else:
-            iris = self.tallies.recent_partners(lambda n: people.recent_partner_iris(self.backend, n))[:few]
+            iris = self.tallies.recent_partners(lambda n: people.recent_partner_iris(self.backend, n))[start:end]
         return people.partner_names(self.backend, iris)
 
     def chat_count(self, name: str) -> int:

@@ -34,13 +34,13 @@ def partner_count(backend: Backend) -> int:
 # beyond the millisecond, so they say nothing of order across processes).
 RECENT_PARTNERS = queries.P + """SELECT ?f (MAX(?t) AS ?last) WHERE {
     GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f ; sem:hasBeginTimeStamp ?t }
-} GROUP BY ?f ORDER BY DESC(?last) LIMIT %d"""
+} GROUP BY ?f ORDER BY DESC(?last) LIMIT %d OFFSET %d"""
 
 
-def recent_partner_iris(backend: Backend, few: int) -> list[str]:
-    """The IRIs of the ``few`` people the robot talked to last, most recent first (reads every
-    chat: what the tallies keep, `brain_store.tallies`)."""
-    return [r["f"].value for r in backend.select(RECENT_PARTNERS % max(1, int(few)))]
+def recent_partner_iris(backend: Backend, few: int, start: int = 0) -> list[str]:
+    """The IRIs of the ``few`` people the robot talked to last, most recent first, from the
+    ``start``-th on (reads every chat: what the tallies keep, `brain_store.tallies`)."""
+    return [r["f"].value for r in backend.select(RECENT_PARTNERS % (max(1, int(few)), max(0, int(start))))]
 
 
 def partner_names(backend: Backend, iris: list[str]) -> list[str]:

@@ -36,7 +36,7 @@ PARTNERS = "partners"
 TRUST = "trust"  # by source: its `TrustTally` (absent: not known, unless every source's is)
 ALL_TRUST = "trust-complete"  # every source's tally is known (a source absent has said nothing)
 RECENT = "recent-partners"  # the IRIs of the people she talked to last, newest first
-RECENT_KEPT = 16
+RECENT_KEPT = 256  # 25 pages of "who else?" (`leolani_cli/dialogue/pages.py`) before a read of every chat
 
 EXISTING_CLAIMS = P + "SELECT ?claim WHERE { GRAPH leolaniWorld:Claims { ?claim a gaf:Assertion } }"
 CLAIM_TRIPLE = P + "SELECT ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } }"

@@ -9,6 +9,7 @@ from brain_store.model import Certainty, Polarity
 from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue import when
+from leolani_cli.dialogue import pages
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.clock import Clock, WallClock
 from leolani_cli.dialogue.identity import load_self, self_facts
@@ -68,7 +69,7 @@ class Answerer:
             "thanks": self._topic_thanks, "time": self._topic_time, "date": self._topic_date,
             "who-told": self._topic_who_told, "when-told": self._topic_when_told,
             "why-believe": self._topic_why_believe, "when-met": self._topic_when_met,
-            "last-claim": self._topic_last_claim,
+            "last-claim": self._topic_last_claim, "more": self._topic_more,
         }
         check_topics(self.topics, self.speech.grammar)  # a topic the grammar asks with no answer here
 
@@ -81,6 +82,8 @@ class Answerer:
         self._about_cache: dict[str, list] = {}  # a subject's claims, read once a reply
         self.beliefs.last_answer = []
         act = analysis.act.value
+        if not (act == "knowledge-question" and analysis.topic == "more"):
+            self.beliefs.paged = None  # "who else?" follows the list said last, if this is one
         if act == "knowledge-question" and analysis.topic in self.topics:
             return self.topics[analysis.topic](analysis, speaker)
         if analysis.source == ASKED:
@@ -253,7 +256,17 @@ class Answerer:
                         hedged=join_names(unsure), think=think, pronoun=pronoun, be=be)
 
     def _all_claim_lines(self, answers, speaker: str) -> list[str]:
-        return [line for answer in answers for line in self.claim_lines(answer, speaker)]
+        if len(answers) <= pages.PAGE:
+            return [line for answer in answers for line in self.claim_lines(answer, speaker)]
+        # Many claims: a page of them, one a line, and the rest on request ("What else?").
+        kept = list(answers)
+        self.beliefs.paged = pages.Paged(
+            "thing", len(kept), lambda start, count: self._all_claim_lines(kept[start:start + count], speaker), lines=True)
+        return self.beliefs.paged.next_page() + [self._lines_more(self.beliefs.paged)]
+
+    def _lines_more(self, paged: pages.Paged) -> str:
+        n = paged.remaining
+        return self.say("page_lines_more", rest=f"{when.number_word(n)} more {morph.plural(paged.noun, n)}") if n else ""
 
     def _who(self, source: str, speaker: str, subject: str | None = None) -> str:
         """The source as the listener hears it: "you" only when they spoke about themselves."""
@@ -680,6 +693,10 @@ class Answerer:
     def _count_line(self, names: list[str], noun: str) -> str:
         if not names:
             return self.say("count_known_none", kind=noun)
+        if len(names) > pages.PAGE:  # how many, the first few, and the rest on request
+            self.beliefs.paged = pages.of_items(names, morph.singular(noun), pages.PAGE)
+            return self.say("count_known_many", things=self._counted(len(names), noun),
+                            names=join_names(names[:pages.PAGE]))
         return self.say("count_known", things=self._counted(len(names), noun), names=join_names(names))
 
     # --- knowledge questions -----------------------------------------------------------------
@@ -734,6 +751,9 @@ class Answerer:
         friends.sort(key=lambda f: (f == you, f.casefold()))
         if not friends:
             return [self.say("friends_none")]
+        if len(friends) > pages.PAGE:  # how many, the first few, and the rest on request
+            self.beliefs.paged = pages.of_items(friends, "friend", pages.PAGE)
+            return [self.say("friends_many", count=len(friends), names=join_names(friends[:pages.PAGE]))]
         return [self.say("friends_list", names=join_names(friends))]
 
     def _topic_about(self, analysis, speaker: str) -> list[str]:
@@ -770,11 +790,31 @@ class Answerer:
         count, recent = self.brain.talked_to(TALKED_TO_NAMED)
         if count == 0:
             return [self.say("talked_to_nobody")]
-        names = [(you if n.casefold() == speaker.casefold() else n) for n in recent]
+        def as_heard(found: list[str]) -> list[str]:
+            return [(you if n.casefold() == speaker.casefold() else n) for n in found]
+
+        names = as_heard(recent)
         if count > len(names) or count > TALKED_TO_NAMED:
+            # The rest a page at a time, on request, each page read when it is said.
+            self.beliefs.paged = pages.Paged("person", count, lambda start, n: as_heard(self.brain.talked_to_page(start, n)),
+                                             shown=len(names))
             return [self.say("talked_to_many", count=count, names=join_names(names))]
         names.sort(key=lambda n: (n == you, n.casefold()))
         return [self.say("talked_to", names=join_names(names))]
+
+    def _topic_more(self, analysis, speaker: str) -> list[str]:
+        """The next page of the long list she said last ("Who else?"), and how many remain."""
+        paged = self.beliefs.paged
+        items = paged.next_page() if isinstance(paged, pages.Paged) else []
+        if not items:
+            self.beliefs.paged = None
+            return [self.say("more_none")]
+        if paged.lines:
+            return items + ([self._lines_more(paged)] if paged.remaining else [])
+        if paged.remaining:
+            return [self.say("page_more", names=join_names(items), rest=self._counted(paged.remaining, paged.noun))]
+        self.beliefs.paged = None
+        return [self.say("page_last", names=join_names(items))]
 
     def _topic_likes(self, analysis, speaker: str) -> list[str]:
         found = self._person_claims(ROBOT, "like", None)

@@ -85,6 +85,8 @@ class Beliefs:
             statement), until they say which holds.
         pending_spelling: a statement with a misspelt word she asked about ("Do you mean 'likes'?").
         recent_groups: groups of people mentioned together, most recent last (for they, them).
+        paged: the long list she said last in part, and where it stopped (`pages.Paged`), for
+            "Who else?"; None when her last answer was not such a list.
     """
 
     in_view: dict[str, Face] = field(default_factory=dict)
@@ -104,6 +106,7 @@ class Beliefs:
     pending_spelling: tuple | None = None
     last_claim: tuple[str, str, str] | None = None  # the claim "that" stands for: last said or answered  # (who, the analysis with a guessed correction)
     recent_groups: list[tuple[str, ...]] = field(default_factory=list)
+    paged: object | None = None
 
     def mention(self, label: str, person: bool) -> None:
         target = self.recent_people if person else self.recent_entities
