@@ -178,6 +178,17 @@ class Brain:
         """The names of the robot's friends, in alphabetical order whatever their case."""
         return people.friends(self.backend)
 
+    def friend_count(self) -> int:
+        """How many friends the robot has (a tally kept as friends are made, when it can be)."""
+        if self.tallies is None:
+            return people.friend_count(self.backend)
+        return self.tallies.get(tallies.FRIENDS, lambda: people.friend_count(self.backend))
+
+    def friends_page(self, start: int, count: int) -> list[str]:
+        """The names of ``count`` of her friends from the ``start``-th, in the store's order (not
+        sorted: a page reads what it names)."""
+        return people.friends_page(self.backend, start, count)
+
     # --- what people say ---------------------------------------------------------------------
 
     def statement_quads(
@@ -282,6 +293,21 @@ class Brain:
     def people_from(self, place: str) -> list[str]:
         """Who is said, positively, to be from this place."""
         return self.subjects_with("be-from", place)
+
+    def count_subjects_with(self, predicate: str, obj: str) -> int:
+        """How many are said, positively, to have this predicate and object (as `subjects_with`
+        finds them): a count kept as the brain changes, when the backend reports its writes
+        (counted once, the first time a pair is asked about); else counted."""
+        def count() -> int:
+            return len(self.subjects_with(predicate, obj))
+
+        if self.tallies is None:
+            return count()
+        return self.tallies.get(tallies.subjects_key(grasp.predicate_iri(predicate), grasp.entity_iri(obj)), count)
+
+    def count_people_from(self, place: str) -> int:
+        """How many are said, positively, to be from this place."""
+        return self.count_subjects_with("be-from", place)
 
     def entity_label(self, label: str) -> str:
         """The label the brain knows an entity by ("Bram" for "bram"), else the label given."""

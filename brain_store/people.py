@@ -64,5 +64,23 @@ def is_friend(backend: Backend, name: str) -> bool:
 
 def friends(backend: Backend) -> list[str]:
     """The names of the robot's friends, in alphabetical order whatever their case."""
-    rows = backend.select(queries.FRIENDS)
-    return sorted({label_text(r["f"], r.get("l")) for r in rows}, key=str.casefold)
+    # One name a friend: the label the brain shows (a friend met as "kofi" and "Kofi" is one).
+    iris = list(dict.fromkeys(r["f"].value for r in backend.select(queries.FRIENDS)))
+    return sorted(set(partner_names(backend, iris)), key=str.casefold)
+
+
+FRIEND_COUNT = queries.P + "SELECT (COUNT(?f) AS ?n) WHERE { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } }"
+# A page of friends in the store's order (no sort: a page reads what it names, not every friend).
+FRIENDS_PAGE = queries.P + """SELECT ?f WHERE { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } } LIMIT %d OFFSET %d"""
+
+
+def friend_count(backend: Backend) -> int:
+    """How many friends the robot has, counted over every friend (what the tally keeps)."""
+    rows = backend.select(FRIEND_COUNT)
+    return int(rows[0]["n"].value) if rows else 0
+
+
+def friends_page(backend: Backend, start: int, count: int) -> list[str]:
+    """The names of ``count`` friends from the ``start``-th, in the store's order."""
+    iris = [r["f"].value for r in backend.select(FRIENDS_PAGE % (max(1, int(count)), max(0, int(start))))]
+    return partner_names(backend, iris)

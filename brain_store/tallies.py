@@ -26,6 +26,7 @@ from pyoxigraph import NamedNode, Quad
 from brain_store import grasp, reading, thinking, thoughts
 from brain_store.backends import Backend
 from brain_store.digests import DIGEST, read_digest
+from brain_store.model import ClaimAnswer, Polarity
 from brain_store.ontology import Ontology
 from brain_store.queries import P
 from brain_store.thinking import TrustTally
@@ -175,6 +176,9 @@ class Tallies:
             partners = {q.object for q in actors if q.subject in chats}
             gained[PARTNERS] = sum(1 for f in partners if not self.backend.ask(HAS_CHAT_WITH, {"f": f}))
         unheld = {c.value for c in claims} - existing  # claims the write makes: no mentions yet
+        gained.update(subjects_changes(self.backend, counts, digests))
+        if FRIENDS in counts:
+            gained[FRIENDS] = new_friends(self.backend, quads)
         trust = self._trust_changes(digests, graphs, unheld) if tracking_trust and digests else {}
         started = [q.object.value for q in actors if q.subject in chats]  # the chats' partners, in order
         if not any(gained.values()) and not trust and not (started and self._recent is not None):
@@ -254,6 +258,64 @@ class Tallies:
             os.replace(tmp, self.path)
         except OSError:
             pass  # a cache: counted again next time
+
+
+# Issue 16: how many friends she has ("How many people do you know?"), kept as friends are made.
+FRIENDS = "friends"
+IS_FRIEND = P + "ASK { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } }"
+
+
+def new_friends(backend: Backend, quads: Sequence[Quad]) -> int:
+    """How many people a write makes friends who were not (one bound lookup each)."""
+    made = {q.subject for q in quads if q.predicate == grasp.A and q.object == grasp.FRIEND}
+    return sum(1 for f in made if not backend.ask(IS_FRIEND, {"f": f}))
+
+
+# Issue 16: how many subjects are said, positively, to have a predicate and object ("How many
+# people are from Ghana?", the reply to "I am from Ghana"), one count a pair asked about, by the
+# rule of `Brain.subjects_with`: a claim counts when its latest mention by each source makes it
+# positive (`ClaimAnswer.polarity`) and someone besides herself holds it.
+SUBJECTS = "subjects"
+
+
+def subjects_key(predicate: NamedNode, obj: NamedNode) -> str:
+    """The name of the kept count of subjects with this predicate and object."""
+    return f"{SUBJECTS} {predicate.value} {obj.value}"
+
+
+def subjects_changes(backend: Backend, counts: dict[str, int], digests: list[str]) -> dict[str, int]:
+    """How a write changes the kept subject counts: for each claim it mentions on a counted
+    predicate and object, whether it counts after the write less whether it did before (its
+    mentions before, one bound lookup for all such claims)."""
+    if not any(k.startswith(SUBJECTS + " ") for k in counts):
+        return {}
+    new: dict[str, list] = {}
+    keys: dict[str, str] = {}
+    for text in digests:
+        digest = read_digest(text, grasp.perspective_of)
+        if digest is None or not digest.object_is_iri:
+            continue
+        key = f"{SUBJECTS} {digest.predicate} {digest.obj}"
+        if key in counts:
+            new.setdefault(digest.claim, []).append(digest.mention)
+            keys[digest.claim] = key
+    if not new:
+        return {}
+    before = reading.mentions(backend, [NamedNode(c) for c in new])
+    changes: dict[str, int] = {}
+    for claim, added in new.items():
+        old = before.get(claim, [])
+        known = {m.mention for m in old}
+        delta = _counts_as_subject(old + [m for m in added if m.mention not in known]) - _counts_as_subject(old)
+        if delta:
+            changes[keys[claim]] = changes.get(keys[claim], 0) + delta
+    return changes
+
+
+def _counts_as_subject(mentions: list) -> int:
+    if not any(m.source_kind != "self" for m in mentions):
+        return 0  # no mentions, or only her own facts
+    return int(ClaimAnswer("", "", "", "", tuple(mentions)).polarity is Polarity.POSITIVE)
 
 
 def attach(backend: Backend, ontology: Ontology, fresh: bool) -> Tallies | None:

@@ -683,6 +683,11 @@ class Answerer:
             claim = self.voice.clause(subject, t.predicate, self._counted(len(found), noun), listener=speaker)
             return [self.say("count_claims", claim=claim, items=objects)]
         if _robot(subject) and people:
+            count = self.brain.friend_count()
+            if count > pages.PAGE:  # how many, a page of them, the rest on request: each page read when said
+                self.beliefs.paged = pages.Paged(morph.singular(noun), count, self.brain.friends_page, pages.PAGE)
+                return [self.say("count_known_many", things=self._counted(count, noun),
+                                 names=join_names(self.brain.friends_page(0, pages.PAGE)))]
             return [self._count_line(self.brain.friends(), noun)]
         return None
 
@@ -733,27 +738,38 @@ class Answerer:
         return [self.say("doubt", object=obj, reason=reasons)]
 
     def _topic_count_people(self, analysis, speaker: str) -> list[str]:
-        return [self.say("count_people", count=len(self.brain.friends()))]
+        return [self.say("count_people", count=self.brain.friend_count())]  # kept: not a read of every friend
 
     def _topic_count_from(self, analysis, speaker: str) -> list[str]:
         place = analysis.place or ""
-        people = set(self.brain.people_from(place))
-        for article in self.speech.grammar.words["kept_articles"]:
-            people |= set(self.brain.people_from(f"{article} {place}"))
+        # Kept counts, one a place as written ("Netherlands", "the Netherlands"); only someone
+        # said to be from two of them needs their names read, to count them once.
+        named = [place] + [f"{article} {place}" for article in self.speech.grammar.words["kept_articles"]]
+        counted = {p: self.brain.count_people_from(p) for p in named}
+        found = [p for p, n in counted.items() if n]
+        count = counted[found[0]] if len(found) == 1 else len({who for p in found for who in self.brain.people_from(p)})
         label = self.brain.entity_label(place) if self.brain.knows(place) else display_label(place, True)
-        if not people:
+        if not count:
             return [self.say("count_from_none", place=label)]
-        return [self.say("count_from", count=len(people), place=label)]
+        return [self.say("count_from", count=count, place=label)]
 
     def _topic_friends(self, analysis, speaker: str) -> list[str]:
         you = self.speech.listener
-        friends = [(you if f.casefold() == speaker.casefold() else f) for f in self.brain.friends()]
+
+        def as_heard(found: list[str]) -> list[str]:
+            return [(you if f.casefold() == speaker.casefold() else f) for f in found]
+
+        count = self.brain.friend_count()
+        if count > pages.PAGE:
+            # How many, a page of them (in the store's order: sorting would read every friend),
+            # and the rest on request, each page read when it is said.
+            self.beliefs.paged = pages.Paged("friend", count, lambda start, n: as_heard(self.brain.friends_page(start, n)),
+                                             pages.PAGE)
+            return [self.say("friends_many", count=count, names=join_names(as_heard(self.brain.friends_page(0, pages.PAGE))))]
+        friends = as_heard(self.brain.friends())
         friends.sort(key=lambda f: (f == you, f.casefold()))
         if not friends:
             return [self.say("friends_none")]
-        if len(friends) > pages.PAGE:  # how many, the first few, and the rest on request
-            self.beliefs.paged = pages.of_items(friends, "friend", pages.PAGE)
-            return [self.say("friends_many", count=len(friends), names=join_names(friends[:pages.PAGE]))]
         return [self.say("friends_list", names=join_names(friends))]
 
     def _topic_about(self, analysis, speaker: str) -> list[str]:

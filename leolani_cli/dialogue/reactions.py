@@ -123,11 +123,11 @@ class Reactions:
         if relative:
             return [relative]
         if p == "be-from" and not negative and s.casefold() == speaker.casefold():
-            people = self.brain.people_from(o)
+            count = self.brain.count_people_from(o)  # kept as the brain changes: not a read of them all
             place = self.brain.entity_label(o)
-            if len(people) == 1 and speaker not in self.beliefs.met:
+            if count == 1 and speaker not in self.beliefs.met:
                 return [say("first_from_place", place=place)]
-            return [say("know_from_place", count=len(people), place=place)]
+            return [say("know_from_place", count=count, place=place)]
         if self.voice.is_person(triple.subject) and s.casefold() not in (speaker.casefold(), ROBOT):
             template = "told_about_other" if statement.perspective.certainty is Certainty.CERTAIN else "thinks_about_other"
             if statement.attributed_to is not None:

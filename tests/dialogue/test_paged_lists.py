@@ -65,9 +65,10 @@ def test_another_question_ends_the_list_and_a_new_one_starts_over(tmp_path):
 def test_the_same_follow_up_pages_her_friends_and_what_someone_likes(tmp_path):
     _replay(tmp_path, [
         "Mira: Who are your friends?",
-        "L: I have 31 friends, among them Ada, Arno, Bea, Bodil, Cai, Cosmo, Dagny, Dov, Eli and Fen.",
+        # Not sorted: a page in the store's order reads only the friends it names.
+        "L: I have 31 friends, among them you, Dagny, Cosmo, Bodil, Arno, Zoe, Yao, Xia, Wen and Vik.",
         "Mira: Name all of them.",
-        "L: Then Gia, Hal, Ida, Jon, Kai, Lia, Max, Nia, Oto and Pia. That leaves eleven friends.",
+        "L: Then Uma, Tam, Sol, Rui, Quin, Pia, Oto, Nia, Max and Lia. That leaves eleven friends.",
         "Mira: What do I like?",
         "L: You like bread, you said.",
         "L: You like clocks, you said.",
@@ -90,6 +91,10 @@ def test_the_same_follow_up_pages_her_friends_and_what_someone_likes(tmp_path):
 
 def test_a_short_list_is_said_whole_and_has_no_rest(tmp_path):
     _replay(tmp_path, [
+        "Mira: How many people do you know?",
+        "L: I know 31 people.",
+        "Mira: How many friends are from Ghana?",
+        "L: I know 10 people from Ghana.",
         "Mira: How many people from Ghana do you know?",
         "L: I know of ten people: Ada, Bodil, Dov, Gia, Jon, Max, Pia, Sol, Vik and Yao.",
         "Mira: Who else?",
