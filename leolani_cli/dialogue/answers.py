@@ -53,10 +53,11 @@ class Answerer:
         self.speech = voice.speech
         self.people = voice.people
         self.beliefs = beliefs
-        self.own = load_self(ROBOT)
         if not brain.knows_self():
             # A new brain, or one made before she knew herself: her facts become claims of hers.
-            brain.know_self(self_facts(self.own, voice.entity))
+            # (Parsed only then: a brain that knows them answers from its claims, and parsing
+            # self.toml with the grammar is a fifth of a `leolani query`'s start.)
+            brain.know_self(self_facts(load_self(ROBOT), voice.entity))
         self.clock = clock or WallClock()
         self.previous_answer: list = []
         self._about_cache: dict[str, list] = {}

@@ -11,12 +11,12 @@ Pronouns are left for the dialogue to resolve (it knows who was talked about).
 from __future__ import annotations
 
 import re
-import tomllib
 from dataclasses import dataclass, field, replace
 from functools import cache, lru_cache
 
 from grammars import language_dir
 
+from leolani_cli.language.grammar import parse_toml
 from leolani_cli.language.morphology import verb_lemma
 
 _WORD = re.compile(r"[\w']+|&")
@@ -110,7 +110,7 @@ def event_grammar() -> EventGrammar:
         ValueError: a section the module needs is missing.
     """
     path = language_dir("en") / "events.toml"
-    data = tomllib.loads(path.read_text(encoding="utf-8"))
+    data = parse_toml(path, path.read_text(encoding="utf-8"))  # parsed once, then from the cache
     try:
         pronouns = {w: kind for kind, words in data["pronouns"].items() for w in words}
         prepositions = {k: _phrases(v) for k, v in data["prepositions"].items()}

@@ -5,12 +5,15 @@ Nothing is read at import time: `load_grammar` reads the files on first use and 
 
 from __future__ import annotations
 
+import marshal
+import os
 import re
 import string
 import tomllib
+import zlib
 from collections.abc import Collection
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 
 from grammars import language_dir
@@ -42,10 +45,21 @@ class ActPattern:
     topic: str | None
     parse: bool
     source: str
-    regex: re.Pattern[str]
+    expression: str  # the regular expression, compiled when first tried (`regex`)
     name_slots: tuple[str, ...]
     path: Path
     line: int | None
+    first: frozenset[str] | None = None  # the words it can start with (None: any word)
+
+    @cached_property
+    def regex(self) -> re.Pattern[str]:
+        # Compiled on first use: an utterance tries only the patterns its first word can start
+        # (`first`), and compiling all of them was a sixth of a `leolani query`'s start.
+        return re.compile(self.expression)
+
+    def may_match(self, first_word: str) -> bool:
+        """Whether an utterance starting with this word can match (a cheap test before `regex`)."""
+        return self.first is None or first_word in self.first
 
 
 @dataclass(frozen=True)
@@ -141,10 +155,44 @@ def _read(path: Path) -> tuple[dict, str]:
     except OSError as exc:
         raise GrammarError(path, None, "-", f"cannot read: {exc.strerror}") from exc
     try:
-        return tomllib.loads(text), text
+        return parse_toml(path, text), text
     except tomllib.TOMLDecodeError as exc:
         match = re.search(r"line (\d+)", str(exc))
         raise GrammarError(path, int(match.group(1)) if match else None, "-", str(exc)) from exc
+
+
+def _cache_dir() -> Path:
+    base = os.environ.get("LEOLANI_CACHE") or os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "leolani" if not os.environ.get("LEOLANI_CACHE") else Path(base)
+
+
+def parse_toml(path: Path, text: str) -> dict:
+    """``tomllib.loads(text)``, from a cache of the parsed file when its text is unchanged.
+
+    Parsing the grammar's TOML is a tenth of every `leolani query`'s start; the parsed data is
+    kept (marshal: plain dicts, lists, strings and numbers) under the user's cache directory,
+    keyed by the file's path and checked against its text's length and CRC-32, so an edited
+    grammar is parsed again. A cache that cannot be read or written is ignored.
+    """
+    data = text.encode("utf-8")
+    stamp = (len(data), zlib.crc32(data))
+    cached = _cache_dir() / f"{zlib.crc32(str(path.resolve()).encode()):08x}-{path.name}.marshal"
+    try:
+        kept_stamp, parsed = marshal.loads(cached.read_bytes())
+        if tuple(kept_stamp) == stamp:
+            return parsed
+    except (OSError, ValueError, EOFError, TypeError):
+        pass
+    parsed = tomllib.loads(text)
+    try:
+        blob = marshal.dumps((stamp, parsed))
+        cached.parent.mkdir(parents=True, exist_ok=True)
+        tmp = cached.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_bytes(blob)
+        os.replace(tmp, cached)
+    except (OSError, ValueError):
+        pass  # a datetime in the data (marshal cannot keep it) or a read-only home: parsed each time
+    return parsed
 
 
 def _strings(path: Path, text: str, table: dict, key: str, where: str) -> frozenset[str]:
@@ -172,6 +220,11 @@ def compile_pattern(pattern: str) -> tuple[re.Pattern[str], tuple[str, ...]]:
     Raises:
         ValueError: the pattern is malformed.
     """
+    source, names = _pattern_source(pattern)
+    return re.compile(source), names
+
+
+def _pattern_source(pattern: str) -> tuple[str, tuple[str, ...]]:
     parts: list[str] = []
     names: list[str] = []
     depth: list[str] = []
@@ -206,7 +259,86 @@ def compile_pattern(pattern: str) -> tuple[re.Pattern[str], tuple[str, ...]]:
     if depth:
         raise ValueError(f"unclosed bracket in {pattern!r}")
     # Every literal ends with a space; the matched text gets one appended too.
-    return re.compile("".join(parts)), tuple(names)
+    return "".join(parts), tuple(names)
+
+
+def pattern_expression(pattern: str) -> tuple[str, tuple[str, ...], frozenset[str] | None]:
+    """An act pattern's regular expression (not compiled), its slots, and the words it can start
+    with (None: any, for a pattern that can start with a slot or ``*`` or match nothing).
+
+    Raises:
+        ValueError: the pattern is malformed.
+    """
+    source, names = _pattern_source(pattern)
+    return source, names, _first_words(_PATTERN_TOKEN.findall(pattern))
+
+
+def _first_words(tokens: list[str]) -> frozenset[str] | None:
+    """The words a sequence of pattern tokens can start with; None when it can start with any
+    word (a slot, ``*``) or match nothing at all (then what follows it decides)."""
+    words: set[str] = set()
+    i = 0
+    while i < len(tokens):
+        token = tokens[i]
+        if token in ("(", "["):
+            end, alternatives = _group(tokens, i)
+            nullable = token == "["
+            for alternative in alternatives:
+                first = _first_words(alternative)
+                if first is None:
+                    if alternative and _nullable(alternative):
+                        nullable = True
+                        continue
+                    return None
+                words |= first
+            if not nullable:
+                return frozenset(words)
+            i = end + 1
+            continue
+        if token == "*" or token.startswith("{"):
+            return None
+        words.add(token)
+        return frozenset(words)
+    return None  # every part optional: it can match with any following word first
+
+
+def _nullable(tokens: list[str]) -> bool:
+    i = 0
+    while i < len(tokens):
+        token = tokens[i]
+        if token == "[" or token == "*":
+            i = _group(tokens, i)[0] + 1 if token == "[" else i + 1
+            continue
+        if token == "(":
+            end, alternatives = _group(tokens, i)
+            if not any(_nullable(a) for a in alternatives):
+                return False
+            i = end + 1
+            continue
+        return False
+    return True
+
+
+def _group(tokens: list[str], start: int) -> tuple[int, list[list[str]]]:
+    """The index of the bracket closing the one at ``start``, and the group's alternatives."""
+    depth, alternatives, current = 0, [], []
+    for i in range(start, len(tokens)):
+        token = tokens[i]
+        if token in ("(", "["):
+            depth += 1
+            if depth == 1:
+                continue
+        elif token in (")", "]"):
+            depth -= 1
+            if depth == 0:
+                alternatives.append(current)
+                return i, alternatives
+        elif token == "|" and depth == 1:
+            alternatives.append(current)
+            current = []
+            continue
+        current.append(token)
+    raise ValueError("unclosed bracket")
 
 
 def _load_acts(path: Path) -> tuple[ActPattern, ...]:
@@ -226,14 +358,14 @@ def _load_acts(path: Path) -> tuple[ActPattern, ...]:
             raise GrammarError(path, line, name, "patterns must be a non-empty list of strings")
         for pattern in patterns:
             try:
-                regex, names = compile_pattern(pattern)
+                expression, names, first = pattern_expression(pattern)
             except (ValueError, re.error) as exc:
                 raise GrammarError(path, _line_of(text, pattern) or line, name, str(exc)) from exc
             out.append(ActPattern(
                 rule=name, act=act, topic=rule.get("topic"), parse=bool(rule.get("parse", False)),
-                source=pattern, regex=regex,
+                source=pattern, expression=expression,
                 name_slots=tuple(n for n in names if n.startswith(("person", "name"))),
-                path=path, line=line,
+                path=path, line=line, first=first,
             ))
     return tuple(out)
 

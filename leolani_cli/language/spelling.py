@@ -9,8 +9,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from rapidfuzz import fuzz, process
-
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.grammar import Grammar
 
@@ -60,6 +58,8 @@ def correct(tokens: list[str], capitalised: set[str], grammar: Grammar) -> tuple
     for i, word in enumerate(tokens):
         if i == 0 or len(word) < MIN_LENGTH or not word.isalpha() or word in capitalised or morph.is_known(word):
             continue
+        from rapidfuzz import fuzz, process  # on first use: most utterances have no unknown word to correct
+
         match = process.extractOne(word, forms, scorer=fuzz.ratio, score_cutoff=POSSIBLE)
         if match is None:
             continue

@@ -68,7 +68,10 @@ def _closed_class(word: str, grammar: Grammar) -> bool:
 
 def _match_act(tokens: list[str], capitalised: set[str], grammar: Grammar, context: Context):
     joined = " ".join(tokens) + " "
+    first = tokens[0] if tokens else ""
     for pattern in grammar.acts:
+        if not pattern.may_match(first):
+            continue
         match = pattern.regex.fullmatch(joined)
         if not match:
             continue
