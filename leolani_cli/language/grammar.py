@@ -6,7 +6,6 @@ Nothing is read at import time: `load_grammar` reads the files on first use and 
 from __future__ import annotations
 
 import marshal
-import os
 import re
 import string
 import tomllib
@@ -17,6 +16,7 @@ from functools import cached_property, lru_cache
 from pathlib import Path
 
 from grammars import language_dir
+from leolani_cli.language.cache import cache_dir, write_atomically
 
 ACTS = {
     "greeting", "farewell", "introduction", "confirmation", "denial", "correction", "retraction",
@@ -161,22 +161,22 @@ def _read(path: Path) -> tuple[dict, str]:
         raise GrammarError(path, int(match.group(1)) if match else None, "-", str(exc)) from exc
 
 
-def _cache_dir() -> Path:
-    base = os.environ.get("LEOLANI_CACHE") or os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "leolani" if not os.environ.get("LEOLANI_CACHE") else Path(base)
-
-
-def parse_toml(path: Path, text: str) -> dict:
+def parse_toml(path: Path, text: str, kept: bool | None = None) -> dict:
     """``tomllib.loads(text)``, from a cache of the parsed file when its text is unchanged.
 
     Parsing the grammar's TOML is a tenth of every `leolani query`'s start; the parsed data is
-    kept (marshal: plain dicts, lists, strings and numbers) under the user's cache directory,
-    keyed by the file's path and checked against its text's length and CRC-32, so an edited
-    grammar is parsed again. A cache that cannot be read or written is ignored.
+    kept (marshal: plain dicts, lists, strings and numbers) in `cache.cache_dir`, keyed by the
+    file's path and checked against its text's length and CRC-32, so an edited grammar is parsed
+    again. Only the shipped grammar is kept (``kept`` None), or any file when ``kept`` is true: a
+    grammar a test writes to a temporary folder would leave an entry behind for each run.
     """
+    if kept is None:
+        kept = path.resolve().is_relative_to(language_dir("en").parent.resolve())
+    if not kept:
+        return tomllib.loads(text)
     data = text.encode("utf-8")
     stamp = (len(data), zlib.crc32(data))
-    cached = _cache_dir() / f"{zlib.crc32(str(path.resolve()).encode()):08x}-{path.name}.marshal"
+    cached = cache_dir() / f"{zlib.crc32(str(path.resolve()).encode()):08x}-{path.name}.marshal"
     try:
         kept_stamp, parsed = marshal.loads(cached.read_bytes())
         if tuple(kept_stamp) == stamp:
@@ -185,13 +185,9 @@ def parse_toml(path: Path, text: str) -> dict:
         pass
     parsed = tomllib.loads(text)
     try:
-        blob = marshal.dumps((stamp, parsed))
-        cached.parent.mkdir(parents=True, exist_ok=True)
-        tmp = cached.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_bytes(blob)
-        os.replace(tmp, cached)
-    except (OSError, ValueError):
-        pass  # a datetime in the data (marshal cannot keep it) or a read-only home: parsed each time
+        write_atomically(cached, marshal.dumps((stamp, parsed)))
+    except ValueError:
+        pass  # a datetime in the data (marshal cannot keep it): parsed each time
     return parsed
 
 

@@ -15,6 +15,8 @@ from functools import cache
 from importlib.util import find_spec
 from pathlib import Path
 
+from leolani_cli.language.cache import cache_dir, write_atomically
+
 # The tags lemminflect's tables can answer for a lemma's own capitalisation; the proper-noun tags
 # (NNP, NNPS) take a different path in lemminflect and are left to it.
 TABLE_TAGS = frozenset({"VB", "VBD", "VBG", "VBN", "VBP", "VBZ", "NN", "NNS", "JJ", "JJR", "JJS", "RB", "RBR", "RBS"})
@@ -155,12 +157,29 @@ def _resources() -> Path:
 # Its order is lemminflect's; the tests check that the tables are still sorted.
 @cache
 def _lemma_table() -> str:
-    return gzip.decompress((_resources() / "lemma_lu.csv.gz").read_bytes()).decode()
+    return _decompressed(_resources() / "lemma_lu.csv.gz")
 
 
 @cache
 def _inflection_table() -> str:
-    return gzip.decompress((_resources() / "infl_lu.csv.gz").read_bytes()).decode()
+    return _decompressed(_resources() / "infl_lu.csv.gz")
+
+
+def _decompressed(path: Path) -> str:
+    # Decompressing both tables was a tenth of every `leolani query`'s start: the text is kept
+    # in the cache (`cache.cache_dir`), named by the file's size and modification time, so
+    # another lemminflect's tables are decompressed again.
+    kept = None
+    try:
+        stat = path.stat()
+        kept = cache_dir() / f"lemminflect-{path.stem}-{stat.st_size}-{stat.st_mtime_ns}"
+        return kept.read_text(encoding="utf-8")
+    except OSError:
+        pass
+    text = gzip.decompress(path.read_bytes()).decode()
+    if kept is not None:
+        write_atomically(kept, text.encode("utf-8"))
+    return text
 
 
 @cache
