@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -46,13 +47,26 @@ def command_for(tree: str | None) -> list[str]:
 def time_query(leolani: list[str] | str, question: str, brain: str, env: dict[str, str]) -> tuple[float, str]:
     """Runs one ``leolani query`` in a new process; returns its wall time and its output."""
     command = [leolani] if isinstance(leolani, str) else leolani
+    used = _children_cpu()
     start = time.perf_counter()
     done = subprocess.run(command + ["query", question, "--brain", brain], capture_output=True, text=True, check=False,
                           env=env)
     elapsed = time.perf_counter() - start
+    LAST_CPU[0] = _children_cpu() - used
     if done.returncode != 0:
         raise SystemExit(f"leolani query {question!r} failed ({done.returncode}): {done.stderr.strip()}")
     return elapsed, done.stdout
+
+
+# The CPU time (user and system) of the last run: what a start costs whatever else the machine
+# runs, beside the wall time a person waits (which a busy machine stretches).
+LAST_CPU = [0.0]
+CPU: dict[str, list[float]] = {}
+
+
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def cold_starts(brain: str, questions: list[str], runs: int, env: dict[str, str],
@@ -63,6 +77,7 @@ def cold_starts(brain: str, questions: list[str], runs: int, env: dict[str, str]
     key = (lambda tree, q: q) if len(trees) == 1 else (lambda tree, q: f"{tree or 'this tree'}: {q}")
     expected = {(t, q): time_query(c, q, brain, env)[1] for t, c in commands.items() for q in questions}
     times: dict[str, list[float]] = {key(t, q): [] for t in trees for q in questions}
+    CPU.clear()
     for _ in range(runs):
         for question in questions:
             for tree, command in commands.items():
@@ -70,6 +85,7 @@ def cold_starts(brain: str, questions: list[str], runs: int, env: dict[str, str]
                 if output != expected[tree, question]:
                     raise SystemExit(f"leolani query {question!r} answered differently between runs")
                 times[key(tree, question)].append(elapsed)
+                CPU.setdefault(key(tree, question), []).append(LAST_CPU[0])
     return times
 
 
@@ -81,7 +97,9 @@ def report(title: str, times: dict[str, list[float]], trees: list[str | None] = 
         prefix = f"{tree or 'this tree'}: "
         every = [t for k, values in times.items() if len(trees) == 1 or k.startswith(prefix) for t in values]
         label = "all" if len(trees) == 1 else f"all, {tree or 'this tree'}"
-        print(f"  {label}: median {statistics.median(every):.3f} s, min {min(every):.3f} s over {len(every)} runs", flush=True)
+        cpu = [t for k, values in CPU.items() if len(trees) == 1 or k.startswith(prefix) for t in values]
+        print(f"  {label}: median {statistics.median(every):.3f} s, min {min(every):.3f} s over {len(every)} runs"
+              f" (CPU median {statistics.median(cpu):.3f} s, min {min(cpu):.3f} s)", flush=True)
 
 
 def measure(brain: str, questions: list[str], runs: int, trees: list[str | None] = [None]) -> None:

@@ -36,3 +36,27 @@ def test_the_whole_app_answers_help_and_mistyped_commands(capsys):
     assert all(name in listed for name in COMMANDS)
     assert run(["quer", "x"]) == 2
     assert "query" in capsys.readouterr().err
+
+
+def test_a_plain_query_runs_without_typer_and_answers_as_typer_would(tmp_path):
+    brain = str(tmp_path / "brain")
+    code, modules = _modules_after(["query", "who likes rabbits", "--as", "Bram", "--json", "--brain", brain],
+                                   ("typer", "click"))
+    assert (code, modules) == ("0", "[]")
+    # Anything but the plain shape is Typer's: help, a missing question, an unknown option.
+    for argv in (["query", "--help"], ["query"], ["query", "x", "--nope"], ["query", "--as", "--json", "x"]):
+        _, modules = _modules_after(argv + ["--brain", brain] if argv[-1] != "--help" else argv, ("typer",))
+        assert "typer" in modules, argv
+
+
+def test_a_plain_query_and_typer_print_the_same(tmp_path, capsys, monkeypatch):
+    from leolani_cli.commands import query_run
+
+    brain = str(tmp_path / "brain")
+    argv = ["query", "who are your friends", "--as", "Bram", "--brain", brain]
+    assert run(argv) == 0
+    plain = capsys.readouterr().out
+    monkeypatch.setattr(query_run, "plain_query", lambda args: None)  # every command line to Typer
+    assert run(argv) == 0
+    assert capsys.readouterr().out == plain
+    assert run(["query", "", "--brain", brain]) == 4  # the same one-line error either way
