@@ -36,6 +36,9 @@ def percentile(values: list[float], p: float) -> float:
     return ordered[min(len(ordered) - 1, int(round(p / 100 * (len(ordered) - 1))))]
 
 
+EXTRA: list[Path] = []  # --transcripts: more transcripts replayed after the goldens (each round)
+
+
 def turn_latencies(brain, slowest: list | None = None, floor=None, floor_times: list | None = None) -> list[float]:
     """Replays every transcript on the brain; returns each turn's latency in seconds (and, into
     ``slowest`` when given, each turn's latency, transcript and event). With a `bench.floor.Floor`,
@@ -65,7 +68,7 @@ def turn_latencies(brain, slowest: list | None = None, floor=None, floor_times: 
 
     TranscriptSource.feed = timed
     try:
-        for path in sorted((ROOT / "transcripts").glob("*.txt")):
+        for path in sorted((ROOT / "transcripts").glob("*.txt")) + [p for d in EXTRA for p in sorted(d.glob("*.txt"))]:
             current[0] = path.name
             run_transcript(read_transcript(path), brain=brain)
     finally:
@@ -122,7 +125,10 @@ def main() -> None:
     parser.add_argument("--over", type=float, default=50.0, help="list every turn slower than this (ms)")
     parser.add_argument("--watch", action="append", default=[],
                         help="report the turns whose text starts with this (repeatable; default: the answers issue 16 bounds)")
+    parser.add_argument("--transcripts", action="append", default=[], type=Path, metavar="DIR",
+                        help="also replay the transcripts in DIR (e.g. bench/transcripts: questions in the benchmark brain's words)")
     args = parser.parse_args()
+    EXTRA.extend(args.transcripts)
     from bench.build_brain import people_for, things
     from bench.build_brain import build
     from bench.floor import Floor, load
