@@ -8,7 +8,7 @@ from pyoxigraph import NamedNode
 
 from brain_store import grasp, queries, reading
 from brain_store.backends import Backend
-from brain_store.labels import label_text
+from brain_store.labels import label_text, shown_labels
 
 
 def chats_per_partner(backend: Backend) -> dict[str, int]:
@@ -64,9 +64,12 @@ def is_friend(backend: Backend, name: str) -> bool:
 
 def friends(backend: Backend) -> list[str]:
     """The names of the robot's friends, in alphabetical order whatever their case."""
-    # One name a friend: the label the brain shows (a friend met as "kofi" and "Kofi" is one).
-    iris = list(dict.fromkeys(r["f"].value for r in backend.select(queries.FRIENDS)))
-    return sorted(set(partner_names(backend, iris)), key=str.casefold)
+    # One name a friend, the label the brain shows (a friend met as "kofi" and "Kofi" is one),
+    # from the one query that reads them with their labels.
+    rows = backend.select(queries.FRIENDS)
+    shown = shown_labels((r["f"].value, r["l"]) for r in rows if r.get("l") is not None)
+    friends = {r["f"].value: r["f"] for r in rows}
+    return sorted({label_text(f, shown.get(iri)) for iri, f in friends.items()}, key=str.casefold)
 
 
 FRIEND_COUNT = queries.P + "SELECT (COUNT(?f) AS ?n) WHERE { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } }"
