@@ -305,6 +305,26 @@ class Brain:
             return count()
         return self.tallies.get(tallies.subjects_key(grasp.predicate_iri(predicate), grasp.entity_iri(obj)), count)
 
+    def subjects_reader(self, predicate: str, obj: str) -> Callable[[int, int], list[str]]:
+        """A reader of pages of those `subjects_with` finds, ``read(start, count)``, in the store's
+        order (not sorted): a page reads the mentions of about as many claims as it names, and
+        what earlier pages read is kept for the next."""
+        bindings = {"p": grasp.predicate_iri(predicate), "o": grasp.entity_iri(obj)}
+        names: list[str] = []
+        state = {"offset": 0, "done": False}
+
+        def read(start: int, count: int) -> list[str]:
+            chunk = max(8, count)
+            while len(names) < start + count and not state["done"]:
+                rows = self.backend.select(queries.MATCHING_CLAIMS + f" LIMIT {chunk} OFFSET {state['offset']}", bindings)
+                names.extend(a.subject for a in reading.answers(self.backend, rows) if a.polarity is Polarity.POSITIVE
+                             and any(m.source_kind != "self" for m in a.mentions))
+                state["offset"] += len(rows)
+                state["done"] = len(rows) < chunk
+            return names[start:start + count]
+
+        return read
+
     def count_people_from(self, place: str) -> int:
         """How many are said, positively, to be from this place."""
         return self.count_subjects_with("be-from", place)

@@ -655,8 +655,13 @@ class Answerer:
         noun = matching.asked_noun(analysis.utterance) or noun
         people = matching.is_a(noun, "person") or matching.is_a(noun, "people")
         if extra and extra[0] in g["prepositions"] and people:
-            names = self.brain.subjects_with(f"be-{extra[0]}", " ".join(extra[1:]))
-            return [self._count_line(names, noun)]
+            predicate, place = f"be-{extra[0]}", " ".join(extra[1:])
+            count = self.brain.count_subjects_with(predicate, place)
+            if count > pages.PAGE:  # how many (kept), a page of them, the rest on request: each page read when said
+                read = self.brain.subjects_reader(predicate, place)
+                self.beliefs.paged = pages.Paged(morph.singular(noun), count, read, pages.PAGE)
+                return [self.say("count_known_many", things=self._counted(count, noun), names=join_names(read(0, pages.PAGE)))]
+            return [self._count_line(self.brain.subjects_with(predicate, place), noun)]
         rest = phrase[end:]
         if "who" in rest and people:  # "how many people do you know who live in tromsø"
             inner = understand(" ".join(rest[rest.index("who"):]), make_context(speaker=speaker, robot=ROBOT))

@@ -18,13 +18,13 @@ PARTNERS = ["Ada", "Bea", "Cai", "Dov", "Eli", "Fen", "Gia", "Hal", "Ida", "Jon"
 THINGS = ["jazz", "tea", "chess", "rain", "maps", "owls", "figs", "kites", "boats", "snow", "clocks", "bread"]
 
 
-def _replay(tmp_path, body: list[str]) -> None:
+def _replay(tmp_path, body: list[str], told: tuple[str, ...] = ()) -> None:
     # Thirty people each told her something in a chat of their own, a second apart, then Mira
     # told her twelve things she likes; Mira is the one asking.
     lines = ["@date 2018-06-04T09:00"]
     lines += [f"@told {n}: I am from Ghana." if i % 3 == 0 else f"@told {n}: I like {THINGS[i % len(THINGS)]}."
               for i, n in enumerate(PARTNERS)]
-    lines += [f"@told Mira: I like {t}." for t in THINGS]
+    lines += [f"@told Mira: I like {t}." for t in THINGS] + list(told)
     lines += ["@friend Mira", "[Mira arrives]", "L: Greetings Mira. Nice to see you again."] + body
     path = tmp_path / "paged.txt"
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
@@ -126,3 +126,15 @@ def test_pages_of_partners_come_from_the_kept_tallies_not_a_read_of_every_chat()
     assert said[3] == ["Then " + ", ".join(f"Person{i}" for i in range(15, 6, -1)) + " and Person6. That leaves six people."]
     # The newest partners are kept as chats start: no page reads the chats' times.
     assert not any(people.RECENT_PARTNERS.split("LIMIT")[0] in q for q in asked)
+
+
+def test_the_people_from_a_place_are_counted_and_named_a_page_at_a_time(tmp_path):
+    from_peru = [f"@told {n}: I am from Peru." for n in PARTNERS[:13]]
+    lines_before = [f"@told {n}: I am not from Peru." for n in PARTNERS[13:15]]  # denied: not counted
+    _replay(tmp_path, [
+        "Mira: How many people from Peru do you know?",
+        # In the store's order: a page reads the claims it names, not all of them to sort.
+        "L: I know of 13 people, among them Fen, Gia, Hal, Ida, Jon, Kai, Lia, Max, Ada and Bea.",
+        "Mira: And who else?",
+        "L: Then Cai, Dov and Eli. That is all of them.",
+    ], told=tuple(from_peru + lines_before))
