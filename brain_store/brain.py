@@ -147,12 +147,19 @@ class Brain:
         return self.tallies.get(tallies.PARTNERS, lambda: people.partner_count(self.backend))
 
     def _recent_partners(self, few: int) -> list[str]:
-        # Kept by the tallies as chats start (read from the chats' times when not known); a
-        # backend that does not report its writes reads them each time.
-        if self.tallies is None or few > tallies.RECENT_KEPT:
-            iris = people.recent_partner_iris(self.backend, few)
+        return self.talked_to_page(0, few)
+
+    def talked_to_page(self, start: int, count: int) -> list[str]:
+        """The names of the people she talked to, most recent first, from the ``start``-th (0: the
+        last) on, at most ``count``: a page of "who have you talked to", as long as it asks."""
+        end = start + count
+        # Kept by the tallies as chats start (read from the chats' times when not known), as far
+        # as they keep; past that, and on a backend that does not report its writes, read from
+        # the chats' times (every chat).
+        if self.tallies is None or end > tallies.RECENT_KEPT:
+            iris = people.recent_partner_iris(self.backend, count, start)
         else:
-            iris = self.tallies.recent_partners(lambda n: people.recent_partner_iris(self.backend, n))[:few]
+            iris = self.tallies.recent_partners(lambda n: people.recent_partner_iris(self.backend, n))[start:end]
         return people.partner_names(self.backend, iris)
 
     def chat_count(self, name: str) -> int:
@@ -170,6 +177,17 @@ class Brain:
     def friends(self) -> list[str]:
         """The names of the robot's friends, in alphabetical order whatever their case."""
         return people.friends(self.backend)
+
+    def friend_count(self) -> int:
+        """How many friends the robot has (a tally kept as friends are made, when it can be)."""
+        if self.tallies is None:
+            return people.friend_count(self.backend)
+        return self.tallies.get(tallies.FRIENDS, lambda: people.friend_count(self.backend))
+
+    def friends_page(self, start: int, count: int) -> list[str]:
+        """The names of ``count`` of her friends from the ``start``-th, in the store's order (not
+        sorted: a page reads what it names)."""
+        return people.friends_page(self.backend, start, count)
 
     # --- what people say ---------------------------------------------------------------------
 
@@ -275,6 +293,41 @@ class Brain:
     def people_from(self, place: str) -> list[str]:
         """Who is said, positively, to be from this place."""
         return self.subjects_with("be-from", place)
+
+    def count_subjects_with(self, predicate: str, obj: str) -> int:
+        """How many are said, positively, to have this predicate and object (as `subjects_with`
+        finds them): a count kept as the brain changes, when the backend reports its writes
+        (counted once, the first time a pair is asked about); else counted."""
+        def count() -> int:
+            return len(self.subjects_with(predicate, obj))
+
+        if self.tallies is None:
+            return count()
+        return self.tallies.get(tallies.subjects_key(grasp.predicate_iri(predicate), grasp.entity_iri(obj)), count)
+
+    def subjects_reader(self, predicate: str, obj: str) -> Callable[[int, int], list[str]]:
+        """A reader of pages of those `subjects_with` finds, ``read(start, count)``, in the store's
+        order (not sorted): a page reads the mentions of about as many claims as it names, and
+        what earlier pages read is kept for the next."""
+        bindings = {"p": grasp.predicate_iri(predicate), "o": grasp.entity_iri(obj)}
+        names: list[str] = []
+        state = {"offset": 0, "done": False}
+
+        def read(start: int, count: int) -> list[str]:
+            chunk = max(8, count)
+            while len(names) < start + count and not state["done"]:
+                rows = self.backend.select(queries.MATCHING_CLAIMS + f" LIMIT {chunk} OFFSET {state['offset']}", bindings)
+                names.extend(a.subject for a in reading.answers(self.backend, rows) if a.polarity is Polarity.POSITIVE
+                             and any(m.source_kind != "self" for m in a.mentions))
+                state["offset"] += len(rows)
+                state["done"] = len(rows) < chunk
+            return names[start:start + count]
+
+        return read
+
+    def count_people_from(self, place: str) -> int:
+        """How many are said, positively, to be from this place."""
+        return self.count_subjects_with("be-from", place)
 
     def entity_label(self, label: str) -> str:
         """The label the brain knows an entity by ("Bram" for "bram"), else the label given."""

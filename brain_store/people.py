@@ -8,7 +8,7 @@ from pyoxigraph import NamedNode
 
 from brain_store import grasp, queries, reading
 from brain_store.backends import Backend
-from brain_store.labels import label_text
+from brain_store.labels import label_text, shown_labels
 
 
 def chats_per_partner(backend: Backend) -> dict[str, int]:
@@ -34,13 +34,13 @@ def partner_count(backend: Backend) -> int:
 # beyond the millisecond, so they say nothing of order across processes).
 RECENT_PARTNERS = queries.P + """SELECT ?f (MAX(?t) AS ?last) WHERE {
     GRAPH leolaniTalk:Interactions { ?c a grasp:Chat ; sem:hasActor ?f ; sem:hasBeginTimeStamp ?t }
-} GROUP BY ?f ORDER BY DESC(?last) LIMIT %d"""
+} GROUP BY ?f ORDER BY DESC(?last) LIMIT %d OFFSET %d"""
 
 
-def recent_partner_iris(backend: Backend, few: int) -> list[str]:
-    """The IRIs of the ``few`` people the robot talked to last, most recent first (reads every
-    chat: what the tallies keep, `brain_store.tallies`)."""
-    return [r["f"].value for r in backend.select(RECENT_PARTNERS % max(1, int(few)))]
+def recent_partner_iris(backend: Backend, few: int, start: int = 0) -> list[str]:
+    """The IRIs of the ``few`` people the robot talked to last, most recent first, from the
+    ``start``-th on (reads every chat: what the tallies keep, `brain_store.tallies`)."""
+    return [r["f"].value for r in backend.select(RECENT_PARTNERS % (max(1, int(few)), max(0, int(start))))]
 
 
 def partner_names(backend: Backend, iris: list[str]) -> list[str]:
@@ -64,5 +64,26 @@ def is_friend(backend: Backend, name: str) -> bool:
 
 def friends(backend: Backend) -> list[str]:
     """The names of the robot's friends, in alphabetical order whatever their case."""
+    # One name a friend, the label the brain shows (a friend met as "kofi" and "Kofi" is one),
+    # from the one query that reads them with their labels.
     rows = backend.select(queries.FRIENDS)
-    return sorted({label_text(r["f"], r.get("l")) for r in rows}, key=str.casefold)
+    shown = shown_labels((r["f"].value, r["l"]) for r in rows if r.get("l") is not None)
+    friends = {r["f"].value: r["f"] for r in rows}
+    return sorted({label_text(f, shown.get(iri)) for iri, f in friends.items()}, key=str.casefold)
+
+
+FRIEND_COUNT = queries.P + "SELECT (COUNT(?f) AS ?n) WHERE { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } }"
+# A page of friends in the store's order (no sort: a page reads what it names, not every friend).
+FRIENDS_PAGE = queries.P + """SELECT ?f WHERE { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } } LIMIT %d OFFSET %d"""
+
+
+def friend_count(backend: Backend) -> int:
+    """How many friends the robot has, counted over every friend (what the tally keeps)."""
+    rows = backend.select(FRIEND_COUNT)
+    return int(rows[0]["n"].value) if rows else 0
+
+
+def friends_page(backend: Backend, start: int, count: int) -> list[str]:
+    """The names of ``count`` friends from the ``start``-th, in the store's order."""
+    iris = [r["f"].value for r in backend.select(FRIENDS_PAGE % (max(1, int(count)), max(0, int(start))))]
+    return partner_names(backend, iris)

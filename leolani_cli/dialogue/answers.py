@@ -9,6 +9,7 @@ from brain_store.model import Certainty, Polarity
 from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue import when
+from leolani_cli.dialogue import pages
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.clock import Clock, WallClock
 from leolani_cli.dialogue.identity import load_self, self_facts
@@ -52,10 +53,11 @@ class Answerer:
         self.speech = voice.speech
         self.people = voice.people
         self.beliefs = beliefs
-        self.own = load_self(ROBOT)
         if not brain.knows_self():
             # A new brain, or one made before she knew herself: her facts become claims of hers.
-            brain.know_self(self_facts(self.own, voice.entity))
+            # (Parsed only then: a brain that knows them answers from its claims, and parsing
+            # self.toml with the grammar is a fifth of a `leolani query`'s start.)
+            brain.know_self(self_facts(load_self(ROBOT), voice.entity))
         self.clock = clock or WallClock()
         self.previous_answer: list = []
         self._about_cache: dict[str, list] = {}
@@ -68,7 +70,7 @@ class Answerer:
             "thanks": self._topic_thanks, "time": self._topic_time, "date": self._topic_date,
             "who-told": self._topic_who_told, "when-told": self._topic_when_told,
             "why-believe": self._topic_why_believe, "when-met": self._topic_when_met,
-            "last-claim": self._topic_last_claim,
+            "last-claim": self._topic_last_claim, "more": self._topic_more,
         }
         check_topics(self.topics, self.speech.grammar)  # a topic the grammar asks with no answer here
 
@@ -81,6 +83,8 @@ class Answerer:
         self._about_cache: dict[str, list] = {}  # a subject's claims, read once a reply
         self.beliefs.last_answer = []
         act = analysis.act.value
+        if not (act == "knowledge-question" and analysis.topic == "more"):
+            self.beliefs.paged = None  # "who else?" follows the list said last, if this is one
         if act == "knowledge-question" and analysis.topic in self.topics:
             return self.topics[analysis.topic](analysis, speaker)
         if analysis.source == ASKED:
@@ -253,7 +257,17 @@ class Answerer:
                         hedged=join_names(unsure), think=think, pronoun=pronoun, be=be)
 
     def _all_claim_lines(self, answers, speaker: str) -> list[str]:
-        return [line for answer in answers for line in self.claim_lines(answer, speaker)]
+        if len(answers) <= pages.PAGE:
+            return [line for answer in answers for line in self.claim_lines(answer, speaker)]
+        # Many claims: a page of them, one a line, and the rest on request ("What else?").
+        kept = list(answers)
+        self.beliefs.paged = pages.Paged(
+            "thing", len(kept), lambda start, count: self._all_claim_lines(kept[start:start + count], speaker), lines=True)
+        return self.beliefs.paged.next_page() + [self._lines_more(self.beliefs.paged)]
+
+    def _lines_more(self, paged: pages.Paged) -> str:
+        n = paged.remaining
+        return self.say("page_lines_more", rest=f"{when.number_word(n)} more {morph.plural(paged.noun, n)}") if n else ""
 
     def _who(self, source: str, speaker: str, subject: str | None = None) -> str:
         """The source as the listener hears it: "you" only when they spoke about themselves."""
@@ -641,8 +655,13 @@ class Answerer:
         noun = matching.asked_noun(analysis.utterance) or noun
         people = matching.is_a(noun, "person") or matching.is_a(noun, "people")
         if extra and extra[0] in g["prepositions"] and people:
-            names = self.brain.subjects_with(f"be-{extra[0]}", " ".join(extra[1:]))
-            return [self._count_line(names, noun)]
+            predicate, place = f"be-{extra[0]}", " ".join(extra[1:])
+            count = self.brain.count_subjects_with(predicate, place)
+            if count > pages.PAGE:  # how many (kept), a page of them, the rest on request: each page read when said
+                read = self.brain.subjects_reader(predicate, place)
+                self.beliefs.paged = pages.Paged(morph.singular(noun), count, read, pages.PAGE)
+                return [self.say("count_known_many", things=self._counted(count, noun), names=join_names(read(0, pages.PAGE)))]
+            return [self._count_line(self.brain.subjects_with(predicate, place), noun)]
         rest = phrase[end:]
         if "who" in rest and people:  # "how many people do you know who live in tromsø"
             inner = understand(" ".join(rest[rest.index("who"):]), make_context(speaker=speaker, robot=ROBOT))
@@ -670,6 +689,11 @@ class Answerer:
             claim = self.voice.clause(subject, t.predicate, self._counted(len(found), noun), listener=speaker)
             return [self.say("count_claims", claim=claim, items=objects)]
         if _robot(subject) and people:
+            count = self.brain.friend_count()
+            if count > pages.PAGE:  # how many, a page of them, the rest on request: each page read when said
+                self.beliefs.paged = pages.Paged(morph.singular(noun), count, self.brain.friends_page, pages.PAGE)
+                return [self.say("count_known_many", things=self._counted(count, noun),
+                                 names=join_names(self.brain.friends_page(0, pages.PAGE)))]
             return [self._count_line(self.brain.friends(), noun)]
         return None
 
@@ -680,6 +704,10 @@ class Answerer:
     def _count_line(self, names: list[str], noun: str) -> str:
         if not names:
             return self.say("count_known_none", kind=noun)
+        if len(names) > pages.PAGE:  # how many, the first few, and the rest on request
+            self.beliefs.paged = pages.of_items(names, morph.singular(noun), pages.PAGE)
+            return self.say("count_known_many", things=self._counted(len(names), noun),
+                            names=join_names(names[:pages.PAGE]))
         return self.say("count_known", things=self._counted(len(names), noun), names=join_names(names))
 
     # --- knowledge questions -----------------------------------------------------------------
@@ -716,21 +744,35 @@ class Answerer:
         return [self.say("doubt", object=obj, reason=reasons)]
 
     def _topic_count_people(self, analysis, speaker: str) -> list[str]:
-        return [self.say("count_people", count=len(self.brain.friends()))]
+        return [self.say("count_people", count=self.brain.friend_count())]  # kept: not a read of every friend
 
     def _topic_count_from(self, analysis, speaker: str) -> list[str]:
         place = analysis.place or ""
-        people = set(self.brain.people_from(place))
-        for article in self.speech.grammar.words["kept_articles"]:
-            people |= set(self.brain.people_from(f"{article} {place}"))
+        # Kept counts, one a place as written ("Netherlands", "the Netherlands"); only someone
+        # said to be from two of them needs their names read, to count them once.
+        named = [place] + [f"{article} {place}" for article in self.speech.grammar.words["kept_articles"]]
+        counted = {p: self.brain.count_people_from(p) for p in named}
+        found = [p for p, n in counted.items() if n]
+        count = counted[found[0]] if len(found) == 1 else len({who for p in found for who in self.brain.people_from(p)})
         label = self.brain.entity_label(place) if self.brain.knows(place) else display_label(place, True)
-        if not people:
+        if not count:
             return [self.say("count_from_none", place=label)]
-        return [self.say("count_from", count=len(people), place=label)]
+        return [self.say("count_from", count=count, place=label)]
 
     def _topic_friends(self, analysis, speaker: str) -> list[str]:
         you = self.speech.listener
-        friends = [(you if f.casefold() == speaker.casefold() else f) for f in self.brain.friends()]
+
+        def as_heard(found: list[str]) -> list[str]:
+            return [(you if f.casefold() == speaker.casefold() else f) for f in found]
+
+        count = self.brain.friend_count()
+        if count > pages.PAGE:
+            # How many, a page of them (in the store's order: sorting would read every friend),
+            # and the rest on request, each page read when it is said.
+            self.beliefs.paged = pages.Paged("friend", count, lambda start, n: as_heard(self.brain.friends_page(start, n)),
+                                             pages.PAGE)
+            return [self.say("friends_many", count=count, names=join_names(as_heard(self.brain.friends_page(0, pages.PAGE))))]
+        friends = as_heard(self.brain.friends())
         friends.sort(key=lambda f: (f == you, f.casefold()))
         if not friends:
             return [self.say("friends_none")]
@@ -770,11 +812,31 @@ class Answerer:
         count, recent = self.brain.talked_to(TALKED_TO_NAMED)
         if count == 0:
             return [self.say("talked_to_nobody")]
-        names = [(you if n.casefold() == speaker.casefold() else n) for n in recent]
+        def as_heard(found: list[str]) -> list[str]:
+            return [(you if n.casefold() == speaker.casefold() else n) for n in found]
+
+        names = as_heard(recent)
         if count > len(names) or count > TALKED_TO_NAMED:
+            # The rest a page at a time, on request, each page read when it is said.
+            self.beliefs.paged = pages.Paged("person", count, lambda start, n: as_heard(self.brain.talked_to_page(start, n)),
+                                             shown=len(names))
             return [self.say("talked_to_many", count=count, names=join_names(names))]
         names.sort(key=lambda n: (n == you, n.casefold()))
         return [self.say("talked_to", names=join_names(names))]
+
+    def _topic_more(self, analysis, speaker: str) -> list[str]:
+        """The next page of the long list she said last ("Who else?"), and how many remain."""
+        paged = self.beliefs.paged
+        items = paged.next_page() if isinstance(paged, pages.Paged) else []
+        if not items:
+            self.beliefs.paged = None
+            return [self.say("more_none")]
+        if paged.lines:
+            return items + ([self._lines_more(paged)] if paged.remaining else [])
+        if paged.remaining:
+            return [self.say("page_more", names=join_names(items), rest=self._counted(paged.remaining, paged.noun))]
+        self.beliefs.paged = None
+        return [self.say("page_last", names=join_names(items))]
 
     def _topic_likes(self, analysis, speaker: str) -> list[str]:
         found = self._person_claims(ROBOT, "like", None)
