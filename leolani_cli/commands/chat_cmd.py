@@ -61,21 +61,21 @@ def run_piped(session: ChatSession, lines: Iterable[str | bytes], out: TextIO = 
     """Feeds transcript lines; prints the robot's lines as ``L: …`` and what a slash command shows.
 
     Lines given as bytes are decoded as UTF-8; one that is not UTF-8 is read with replacement
-    characters, and the chat says which line it was and goes on. Returns the exit code.
+    characters, and the chat says which line it was and goes on. Returns the exit code: 0 when
+    the input ran out or was quit, also after lines it reported and went past — a chat that
+    handled a bad line has done its job (input that stops a command, such as a brain that cannot
+    be opened, raises before or out of this loop and gets its own status).
     """
-    errors = 0
     for number, raw in enumerate(lines, start=1):
         if isinstance(raw, bytes):
             try:
                 raw = raw.decode("utf-8")
             except UnicodeDecodeError:
                 raw = raw.decode("utf-8", errors="replace")
-                errors += 1
                 print(f"leolani: error: {session.source}:{number}: not UTF-8; read with replacement characters",
                       file=err)
         reply = session.feed(raw.rstrip("\r\n"))
         if reply.error:
-            errors += 1
             print(f"leolani: error: {terminal_safe(reply.error)}", file=err)
         for line in reply.info:
             print(terminal_safe(line), file=out)
@@ -85,7 +85,7 @@ def run_piped(session: ChatSession, lines: Iterable[str | bytes], out: TextIO = 
             print(f"L: {terminal_safe(line)}", file=out, flush=True)
         if reply.quit:
             break
-    return int(ExitStatus.INPUT if errors else ExitStatus.OK)
+    return int(ExitStatus.OK)
 
 
 def _print_why(why: dict, out: TextIO) -> None:
@@ -200,7 +200,7 @@ def run_spoken(session: ChatSession, utterances: Iterable, out: TextIO = sys.std
     """A spoken conversation: each utterance heard is shown with its confidence, then her replies.
 
     Returns:
-        The exit code (0; a file that could not be heard is counted by the caller).
+        The exit code (0, also when a file could not be heard: that is told and the turns go on).
     """
     loop = session.transcript.loop
     for utterance in utterances:
@@ -223,10 +223,10 @@ def _spoken(session: ChatSession, mic: bool, audio: list[Path] | None, asr: str,
 
     if mic and audio:
         raise InputError("--mic and --audio: choose one")
-    failed = []
 
     def told(exc: Exception) -> None:
-        failed.append(exc)
+        # A file that cannot be heard is told and the turns go on: like a line that cannot be
+        # read, it does not make the chat fail (see `run_piped`).
         print(f"leolani: error: {terminal_safe(str(exc))}", file=err)
 
     try:
@@ -244,7 +244,7 @@ def _spoken(session: ChatSession, mic: bool, audio: list[Path] | None, asr: str,
         code = run_spoken(session, events)
     except SensorError as exc:
         raise InputError(str(exc)) from None
-    return int(ExitStatus.INPUT) if failed else code
+    return code
 
 
 def register(app: typer.Typer) -> None:

@@ -204,7 +204,7 @@ def test_a_brain_path_that_is_a_file_is_a_one_line_error(tmp_path):
 def test_piped_chat_reports_malformed_lines_and_keeps_the_rest(tmp_path):
     brain = str(tmp_path / "brain")
     done = leolani("chat", "--brain", brain, stdin="@friend Bram\n[Bram dances]\n\n[Bram arrives]\n/nonsense\nBram: I like cats.\n")
-    assert done.returncode == 4
+    assert done.returncode == 0  # each bad line is told and the chat goes on: it has done its job
     assert "<stdin>:2: unknown event" in done.stderr
     assert "unknown command /nonsense" in done.stderr
     assert "Traceback" not in done.stderr
@@ -215,7 +215,7 @@ def test_piped_chat_reports_malformed_lines_and_keeps_the_rest(tmp_path):
 def test_piped_chat_reads_a_line_that_is_not_utf8_with_replacements_and_goes_on():
     done = subprocess.run([LEOLANI, "chat", "--brain", "memory:"], capture_output=True, timeout=120,
                           input=b"@friend Bram\nBram: I like \xff\xfe cats.\nBram: I am from Italy.\nWhere is Bram from?\n")
-    assert done.returncode == 4
+    assert done.returncode == 0
     assert done.stderr.decode() == "leolani: error: <stdin>:2: not UTF-8; read with replacement characters\n"
     assert done.stdout.decode().splitlines()[-1] == "L: You are from Italy, you said."
 

@@ -172,7 +172,7 @@ def test_invalid_utf8_in_a_chat_names_its_line_and_the_chat_goes_on():
     done = leolani("chat", "--brain", "memory:", stdin=b"@friend Ann\n[Ann arrives]\nAnn: I like \xff cats\nAnn: I am from Paris\n")
     assert done.stderr.decode() == "leolani: error: <stdin>:3: not UTF-8; read with replacement characters\n"
     assert done.stdout.decode().splitlines()[-1] == "L: Nice, I did not know anybody from Paris yet."
-    assert done.returncode == 4  # the line is reported; the conversation went on
+    assert done.returncode == 0  # the line is reported and the conversation went on: the chat succeeded
 
 
 def test_replay_names_the_line_that_is_not_utf8(tmp_path):

@@ -1,6 +1,6 @@
 """Fuzz: random bytes, random UTF-8 and hostile payloads piped through `leolani chat` never end
-it. Each bad line is reported on its own line (exit 4 then, as for any reported line) or taken as
-data (exit 0); never an internal error (70), a traceback or a hang; the brain stays consistent and
+it. Each bad line is reported on its own line or taken as data, and the chat exits 0 (it handled
+every line); never an internal error (70), a traceback or a hang; the brain stays consistent and
 the conversation's last, plain line is still answered."""
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ def test_fuzzed_lines_never_end_a_chat(seed, tmp_path):
     done = subprocess.run([LEOLANI, "chat", "--brain", brain], input=b"\n".join(lines) + b"\n",
                           capture_output=True, timeout=240)
     err = done.stderr.decode("utf-8", "replace")
-    assert done.returncode in (0, 4), err
+    assert done.returncode == 0, err
     assert "Traceback" not in err and "internal error" not in err
     assert all(line.startswith("leolani: error: <stdin>:") for line in err.splitlines()), err
     out = done.stdout.decode("utf-8")

@@ -35,7 +35,7 @@ def test_meeting_a_new_person_from_audio_files_with_the_replies_written_as_wav(t
 
 def test_a_file_that_cannot_be_heard_is_told_and_the_turns_go_on():
     done = chat("--audio", str(DATA / "silence.wav"), "--audio", str(SELENE))
-    assert done.returncode == 4
+    assert done.returncode == 0  # told, and the turns went on: as a line that cannot be read
     assert done.stderr.startswith("leolani: error: no speech heard in") and done.stderr.count("\n") == 1
     assert "L: Hi there, I would like to know you." in done.stdout.splitlines()
 
