@@ -22,6 +22,7 @@ from brain_store import (
     transfer,
 )
 from brain_store.backends import Backend, open_backend
+from brain_store.labels import add_keeping_first_labels
 from brain_store.model import (
     BrainStats,
     ClaimAnswer,
@@ -90,7 +91,7 @@ class Brain:
 
     def _install_ontology(self) -> None:
         quads = self.ontology.graph_quads + grasp.robot_quads()
-        self.backend.add(quads)
+        add_keeping_first_labels(self.backend, quads)
 
     @property
     def location(self) -> str:
@@ -123,7 +124,7 @@ class Brain:
         number of clients may start chats in one brain at once; chats are ordered by their times.
         """
         chat = ids.new_id(time)
-        self.backend.add(grasp.person_source_quads(speaker) + grasp.chat_quads(chat, speaker, time))
+        add_keeping_first_labels(self.backend, grasp.person_source_quads(speaker) + grasp.chat_quads(chat, speaker, time))
         return chat
 
     def chats_per_partner(self) -> dict[str, int]:
@@ -161,7 +162,7 @@ class Brain:
 
     def add_friend(self, name: str) -> None:
         """Records that the robot has met this person and knows them as a friend."""
-        self.backend.add(grasp.person_source_quads(name, friend=True))
+        add_keeping_first_labels(self.backend, grasp.person_source_quads(name, friend=True))
 
     def is_friend(self, name: str) -> bool:
         """Whether the robot knows this person as a friend (whatever the case of the name)."""

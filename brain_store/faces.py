@@ -25,6 +25,7 @@ from pyoxigraph import Literal, NamedNode, Quad
 
 from brain_store.errors import FormatError
 from brain_store.grasp import person_source_quads, sensor_quads
+from brain_store.labels import add_keeping_first_labels
 from brain_store.namespaces import LF, LI, LW, N2MU, PROV, RDF, SPARQL_PREFIXES, XSD, slug
 
 FACES = "http://cltl.nl/leolani/faces/"
@@ -73,7 +74,7 @@ def enrol_face(brain, name: str, vectors: Sequence[Sequence[float]], model: str,
     quads = person_source_quads(name, friend=True) + sensor_quads(sensor)
     for vector in vectors:
         quads += face_quads(name, vector, model, sensor, time)
-    brain.backend.add(quads)
+    add_keeping_first_labels(brain.backend, quads)
 
 
 def known_faces(brain, model: str | None = None) -> dict[str, list[tuple[float, ...]]]:

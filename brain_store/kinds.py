@@ -7,11 +7,9 @@ and the GRaSP quads are used.
 
 from __future__ import annotations
 
-from pyoxigraph import NamedNode, Quad
-
 from brain_store.errors import BrainError
-from brain_store.grasp import A, entity_iri, instance_quads
-from brain_store.namespaces import INSTANCES_GRAPH, N2MU
+from brain_store.grasp import entity_iri, instance_quads
+from brain_store.labels import add_keeping_first_labels
 
 
 def record_kind(brain, label: str, cls: str) -> None:
@@ -23,7 +21,5 @@ def record_kind(brain, label: str, cls: str) -> None:
     if not brain.ontology.is_class(cls):
         raise BrainError(f"{cls!r} is not a class of the brain's ontology")
     iri = entity_iri(label)
-    quads = [Quad(iri, A, NamedNode(N2MU + cls), INSTANCES_GRAPH)]
-    if not brain.backend.ask("ASK { GRAPH ?g { ?e ?p ?o } }", {"e": iri}):
-        quads = instance_quads(iri, label, [cls])
-    brain.backend.add(quads)
+    # Written whole whether or not the entity is known (no read first): its label only if it has none.
+    add_keeping_first_labels(brain.backend, instance_quads(iri, label, [cls]))

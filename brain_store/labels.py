@@ -1,18 +1,38 @@
 """How the brain shows entities and sources: by their label, with one rule when there are several.
 
-An entity keeps the label it was first given (the writers add no second one, see
-`brain_store.mentions`), but old or imported data may hold several for one entity. Then the least
-in code-point order is shown, so every store, and every reading (digests or GRaSP graphs), shows
-the same one. `shown_labels` is that rule; every reading of labels goes through it.
+An entity keeps the label it was first given: every write of the brain's goes through
+`add_keeping_first_labels`, which hands the labels to the backend as first values (written in the
+same atomic write, each only if the entity has no label yet; see `Backend.add`), so no writer
+reads the store to decide, and concurrent writers cannot give one entity two labels. Old or
+imported data may still hold several for one entity. Then the least in code-point order is shown,
+so every store, and every reading (digests or GRaSP graphs), shows the same one. `shown_labels`
+is that rule; every reading of labels goes through it.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 
-from pyoxigraph import Literal, NamedNode
+from pyoxigraph import Literal, NamedNode, Quad
 
-from brain_store.namespaces import local_name, unslug
+from brain_store.backends.base import Backend
+from brain_store.namespaces import INSTANCES_GRAPH, RDFS, local_name, unslug
+
+LABEL = NamedNode(RDFS + "label")
+
+
+def is_entity_label(quad: Quad) -> bool:
+    """Whether the quad gives an entity or a source its label (in the instances graph)."""
+    return quad.predicate == LABEL and quad.graph_name == INSTANCES_GRAPH
+
+
+def add_keeping_first_labels(backend: Backend, quads: Sequence[Quad]) -> None:
+    """Writes the quads in one atomic write, each entity label only if the entity has none yet.
+
+    Raises:
+        BrainError: the brain could not be written.
+    """
+    backend.add([q for q in quads if not is_entity_label(q)], first_values=[q for q in quads if is_entity_label(q)])
 
 
 def shown_labels(pairs: Iterable[tuple[str, Literal]]) -> dict[str, Literal]:

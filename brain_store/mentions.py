@@ -93,7 +93,12 @@ def capture_quads(capture: Capture, labels: dict[str, str]) -> tuple[NamedNode, 
 
 def keep_first_labels(quads: list[Quad], labels: dict[str, str]) -> list[Quad]:
     """The quads without a second label for an entity: those in ``labels`` (already labelled)
-    lose theirs, and the first label of each other one is added to ``labels``."""
+    lose theirs, and the first label of each other one is added to ``labels``.
+
+    Leaving out the labels the brain was read to hold saves writing them, never changes what is
+    written: the write gives every label as a first value (`labels.add_keeping_first_labels`),
+    which a labelled entity ignores, and a label is never removed (but the greater of two that
+    racing writers gave). Whether an entity is labelled is decided by that write, not this read."""
     kept = []
     for q in quads:
         if q.predicate == grasp.LABEL and q.graph_name == INSTANCES_GRAPH:

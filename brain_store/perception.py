@@ -18,7 +18,7 @@ from brain_store import grasp, ids, queries, reading
 from brain_store.backends import Backend
 from brain_store.backends.base import Row
 from brain_store.errors import BrainError
-from brain_store.labels import label_text
+from brain_store.labels import add_keeping_first_labels, label_text
 from brain_store.mentions import Capture, capture_quads, entity_instance
 from brain_store.model import (
     Certainty, Entity, Observation, ObservedObject, Perspective, Polarity, Relabelling, Statement, Triple,
@@ -59,7 +59,7 @@ def capture_observation(backend: Backend, ontology: Ontology, observation: Obser
         confidence=obs.confidence,
     )
     _, quads = capture_quads(capture, labels)
-    backend.add(quads)
+    add_keeping_first_labels(backend, quads)
     if obs.face:
         return ObservedObject(object_id, obs.label, obs.sensor, obs.confidence, obs.time, obs.time)
     return observed_object(backend, object_id)
@@ -87,7 +87,7 @@ def relabel(backend: Backend, ontology: Ontology, relabelling: Relabelling) -> O
         grasp.object_iri(r.object_id), grasp.entity_iri(old), grasp.entity_iri(r.new_label),
         grasp.friend_iri(r.source), grasp.entity_iri(r.source),
     ])
-    backend.add([q for _, _, quads in turn_quads(ontology, statements, labels) for q in quads])
+    add_keeping_first_labels(backend, [q for _, _, quads in turn_quads(ontology, statements, labels) for q in quads])
     return observed_object(backend, r.object_id)
 
 

@@ -20,6 +20,7 @@ from pyoxigraph import NamedNode, Quad
 
 from brain_store import grasp, reading
 from brain_store.backends import Backend
+from brain_store.labels import add_keeping_first_labels
 from brain_store.mentions import Capture, capture_quads, entity_instance
 from brain_store.model import Perspective, Triple
 from brain_store.namespaces import INSTANCES_GRAPH, INTERACTIONS_GRAPH, LTALK, local_name
@@ -93,7 +94,7 @@ def capture_self(backend: Backend, ontology: Ontology, facts: Sequence[SelfFact]
     mentions, quads = self_quads(ontology, facts, labels)
     if all(m.value in held for m in mentions):
         return False
-    backend.add(quads)  # quads it already holds are not added twice (a store is a set)
+    add_keeping_first_labels(backend, quads)  # quads it already holds are not added twice (a store is a set)
     return True
 
 

@@ -19,6 +19,7 @@ from pyoxigraph import Literal, NamedNode, Quad
 
 from brain_store import grasp
 from brain_store.backends import Backend
+from brain_store.labels import add_keeping_first_labels
 from brain_store.model import Certainty, Perspective, Polarity
 from brain_store.namespaces import CLAIMS_GRAPH, LW, N2MU, PERSPECTIVES_GRAPH, XSD, slug
 from brain_store.ontology import Ontology
@@ -124,7 +125,7 @@ def event_quads(ontology: Ontology, event: SituationEvent, classes: dict[str, st
 def capture_event(backend: Backend, ontology: Ontology, event: SituationEvent, classes: dict[str, str]) -> str:
     """Stores one event in one write; returns its claim IRI."""
     claim, quads = event_quads(ontology, event, classes)
-    backend.add(quads)
+    add_keeping_first_labels(backend, quads)
     return claim.value
 
 
@@ -150,4 +151,4 @@ def belief_quads(belief: HeldBelief, index: int) -> list[Quad]:
 
 def capture_belief(backend: Backend, belief: HeldBelief, index: int) -> None:
     """Stores one derived belief in one write."""
-    backend.add(belief_quads(belief, index))
+    add_keeping_first_labels(backend, belief_quads(belief, index))

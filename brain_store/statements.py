@@ -8,6 +8,7 @@ from pyoxigraph import NamedNode, Quad
 
 from brain_store import grasp, reading, thinking, thoughts
 from brain_store.backends import Backend
+from brain_store.labels import add_keeping_first_labels
 from brain_store.mentions import Capture, capture_quads, entity_instance
 from brain_store.model import Statement, Thoughts
 from brain_store.namespaces import INSTANCES_GRAPH, local_name
@@ -84,7 +85,7 @@ def capture_statements(backend: Backend, ontology: Ontology, statements: Sequenc
     ]
     made = turn_quads(ontology, statements, labels)
     quads = [q for _, _, batch in made for q in batch]
-    backend.add(quads)
+    add_keeping_first_labels(backend, quads)
     for q in quads:
         if q.predicate == grasp.A and q.subject in types and q.graph_name == INSTANCES_GRAPH:
             types[q.subject].add(q.object.value)

@@ -29,8 +29,14 @@ class Backend(Protocol):
     # then data the brain derives and stores beside the record (mention digests) is never stale.
     sole_writer: bool
 
-    def add(self, quads: Sequence[Quad]) -> None:
-        """Adds all the quads or, on any failure, none of them."""
+    def add(self, quads: Sequence[Quad], first_values: Sequence[Quad] = ()) -> None:
+        """Adds all the quads or, on any failure, none of them.
+
+        ``first_values`` (quads in named graphs) are written in the same write, each only if its
+        subject has no value yet for its predicate in its graph: an entity keeps its first label
+        without the writer reading the store first (see `brain_store.labels`). Where two writers
+        race to give the first value, the least in code-point order is the one kept.
+        """
 
     def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
         """Runs a SELECT; each row maps variable names to terms (unbound ones are absent)."""
@@ -98,6 +104,18 @@ def chunked(quads: Iterable[Quad], size: int) -> Iterable[list[Quad]]:
             batch = []
     if batch:
         yield batch
+
+
+def first_per_key(quads: Iterable[Quad]) -> list[Quad]:
+    """The first of the quads for each (graph, subject, predicate), in their order: the value a
+    first-value write gives (see `Backend.add`)."""
+    seen, kept = set(), []
+    for q in quads:
+        key = (q.graph_name, q.subject, q.predicate)
+        if key not in seen:
+            seen.add(key)
+            kept.append(q)
+    return kept
 
 
 def _prefix_arg(fmt: RdfFormat, prefixes: dict[str, str] | None) -> dict:

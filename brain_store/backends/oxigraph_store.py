@@ -18,7 +18,7 @@ from pathlib import Path
 
 from pyoxigraph import Quad, QueryBoolean, RdfFormat, Store, parse
 
-from brain_store.backends.base import Row, Term, _prefix_arg, bind_values
+from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, first_per_key
 from brain_store.errors import BrainBusy, BrainCorrupt, BrainError, BrainNotFound, FormatError
 
 MARKER = "leolani-brain.json"
@@ -51,7 +51,13 @@ class OxigraphBackend:
         close."""
         self._watcher = watcher
 
-    def add(self, quads: Sequence[Quad]) -> None:
+    def add(self, quads: Sequence[Quad], first_values: Sequence[Quad] = ()) -> None:
+        if first_values:
+            # The sole writer (RocksDB's lock, or one process in memory): what it reads here no
+            # other writer can change before the write below.
+            quads = [*quads, *(q for q in first_per_key(first_values)
+                               if next(self.store.quads_for_pattern(q.subject, q.predicate, None, q.graph_name), None)
+                               is None)]
         landed = self._watcher.before_write(quads) if self._watcher is not None else None
         # Store.extend is one transaction: all the quads land or none do.
         try:

@@ -12,7 +12,7 @@ from collections.abc import Mapping, Sequence
 import rdflib
 from pyoxigraph import BlankNode, DefaultGraph, Literal, NamedNode, Quad, RdfFormat, Store, parse
 
-from brain_store.backends.base import Row, Term, _prefix_arg, bind_values
+from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, first_per_key
 from brain_store.errors import FormatError
 
 
@@ -53,7 +53,11 @@ class RdflibBackend:
             return self.dataset.default_graph
         return self.dataset.graph(_to_rdflib(graph_name))
 
-    def add(self, quads: Sequence[Quad]) -> None:
+    def add(self, quads: Sequence[Quad], first_values: Sequence[Quad] = ()) -> None:
+        if first_values:
+            # One process holds this store: nothing can change between this look and the write.
+            quads = [*quads, *(q for q in first_per_key(first_values) if next(self._graph(q.graph_name).triples(
+                (_to_rdflib(q.subject), _to_rdflib(q.predicate), None)), None) is None)]
         # Converted first, so a term rdflib cannot take fails the batch before anything is added.
         converted = [
             (_to_rdflib(q.subject), _to_rdflib(q.predicate), _to_rdflib(q.object), self._graph(q.graph_name))

@@ -20,7 +20,7 @@ from pyoxigraph import (
     DefaultGraph, Quad, QueryBoolean, QueryResultsFormat, QuerySolutions, RdfFormat, Store, parse, parse_query_results,
 )
 
-from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, chunked
+from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, chunked, first_per_key
 from brain_store.errors import EndpointError, FormatError
 
 # The whole of one request, connection to last byte (a dripping server times out), in seconds;
@@ -59,6 +59,25 @@ def insert_data(quads: Sequence[Quad]) -> str:
         body = "\n".join(triples)
         blocks.append(f"GRAPH {graph} {{\n{body}\n}}" if graph else body)
     return "INSERT DATA {\n" + "\n".join(blocks) + "\n}"
+
+
+def insert_first_values(quads: Sequence[Quad]) -> str:
+    """The update that writes each quad unless its subject has a value of its predicate in its
+    graph already: the check and the write are one operation, no read before it."""
+    rows = " ".join(f"({q.graph_name} {q.subject} {q.predicate} {q.object})" for q in quads)
+    return ("INSERT { GRAPH ?g { ?s ?p ?o } } WHERE {\n"
+            f"  VALUES (?g ?s ?p ?o) {{ {rows} }}\n"
+            "  FILTER NOT EXISTS { GRAPH ?g { ?s ?p ?any } }\n}")
+
+
+def keep_least_values(quads: Sequence[Quad]) -> str:
+    """The update that leaves each of these subjects one value of its predicate, the least in
+    code-point order: run after a first-value write, it undoes what two racing writers gave."""
+    rows = " ".join(f"({q.graph_name} {q.subject} {q.predicate})" for q in quads)
+    return ("DELETE { GRAPH ?g { ?s ?p ?o } } WHERE {\n"
+            f"  VALUES (?g ?s ?p) {{ {rows} }}\n"
+            "  GRAPH ?g { ?s ?p ?o . ?s ?p ?less }\n"
+            "  FILTER (STR(?less) < STR(?o))\n}")
 
 
 class SparqlBackend:
@@ -102,9 +121,18 @@ class SparqlBackend:
     def update(self, update: str) -> None:
         self._post(self.update_url, "update", update)
 
-    def add(self, quads: Sequence[Quad]) -> None:
-        if quads:
-            self.update(insert_data(quads))
+    def add(self, quads: Sequence[Quad], first_values: Sequence[Quad] = ()) -> None:
+        first = first_per_key(first_values)
+        operations = ([insert_data(quads)] if quads else []) + ([insert_first_values(first)] if first else [])
+        if not operations:
+            return
+        self.update(" ;\n".join(operations))  # one request: all of it or nothing
+        if first:
+            # A server whose updates see a snapshot (Oxigraph server does) lets two writers that
+            # give one new entity its first value at once both pass the FILTER. Once its own
+            # write has landed, each writer removes every value but the least, so the last to
+            # finish sees both and the entity is left with one, whichever order they came in.
+            self.update(keep_least_values(first))
 
     def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
         solutions = self._query(bind_values(query, bindings))
