@@ -18,6 +18,7 @@ from urllib.parse import urlencode, urlparse
 
 from pyoxigraph import (
     DefaultGraph, Quad, QueryBoolean, QueryResultsFormat, QuerySolutions, RdfFormat, Store, parse, parse_query_results,
+    serialize,
 )
 
 from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, chunked, first_per_key
@@ -35,7 +36,7 @@ def _timeout() -> float:
 
 TIMEOUT = _timeout()
 MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
-ATOMIC_LOAD_LIMIT = 200_000  # quads sent in one update; a larger import is chunked (see `_chunked_load`)
+ATOMIC_LOAD_LIMIT = 200_000  # quads sent in one update; a larger one goes to a transactional Graph Store, else in chunks
 
 
 def update_url_for(query_url: str) -> str:
@@ -46,6 +47,15 @@ def update_url_for(query_url: str) -> str:
     if len(parts) >= 2 and parts[-2] == "repositories":
         return query_url.rstrip("/") + "/statements"
     return query_url
+
+
+def graph_store_url_for(url: str) -> str | None:
+    """The Graph Store URL beside a ``…/query`` or ``…/update`` URL (``…/store``), else None."""
+    path = urlparse(url).path.rstrip("/")
+    for end in ("/query", "/update"):
+        if path.endswith(end):
+            return url.rstrip("/")[: -len(end)] + "/store"
+    return None
 
 
 def insert_data(quads: Sequence[Quad]) -> str:
@@ -178,8 +188,62 @@ class SparqlBackend:
         if len(quads) <= ATOMIC_LOAD_LIMIT:
             self.add(quads)  # one update: all or nothing
             return len(quads)
-        self._chunked_load(quads)
+        store = self._transactional_store()
+        if store is not None:
+            self._store_load(store, quads)
+        else:
+            self._chunked_load(quads)
         return len(quads)
+
+    def _transactional_store(self) -> str | None:
+        """The endpoint's Graph Store URL when it loads a whole dataset in one transaction, else None.
+
+        Oxigraph server's ``/store`` (beside ``/query`` and ``/update``) does: a POST of N-Quads
+        is one transaction unless ``?no_transaction`` is asked for. It is recognised by its
+        ``Server`` header on a HEAD, which changes nothing; of other servers the brain does not
+        know that their Graph Store is transactional (Virtuoso's is per graph, and not).
+        """
+        if hasattr(self, "_graph_store"):
+            return self._graph_store
+        found = None
+        url = graph_store_url_for(self.update_url) or graph_store_url_for(self.query_url)
+        if url is not None:
+            try:
+                request = urllib.request.Request(url, method="HEAD")
+                with urllib.request.urlopen(request, timeout=TIMEOUT) as response:
+                    if response.headers.get("Server", "").startswith("Oxigraph/"):
+                        found = url
+            except urllib.error.HTTPError:
+                pass  # no Graph Store there: the chunked import
+            except (OSError, ValueError, http.client.HTTPException) as exc:
+                raise EndpointError(f"cannot reach SPARQL endpoint {url}: {exc}; nothing was imported") from exc
+        self._graph_store = found
+        return found
+
+    def _store_load(self, url: str, quads: list[Quad]) -> None:
+        """All the quads in one Graph Store request, one transaction on the server: all or nothing.
+
+        Raises:
+            EndpointError: nothing landed (the server refused), or the answer was lost, and then
+                all landed or none did; saying which, and that importing again is safe.
+        """
+        body = serialize(quads, format=RdfFormat.N_QUADS)
+        # A large load takes the server seconds per 100k quads: the deadline grows with it.
+        timeout = max(TIMEOUT, len(quads) / 5_000)
+        request = urllib.request.Request(url, data=body, method="POST",
+                                         headers={"Content-Type": "application/n-quads"})
+        try:
+            with urllib.request.urlopen(request, timeout=timeout) as response:
+                _read_until(response, time.monotonic() + timeout, url)
+        except urllib.error.HTTPError as exc:
+            detail = exc.read(300).decode("utf-8", "replace").strip().splitlines()
+            raise EndpointError(f"{url} refused the import (HTTP {exc.code}: {detail[0] if detail else exc.reason}); "
+                                f"nothing was imported") from exc
+        except (OSError, ValueError, http.client.HTTPException, EndpointError) as exc:
+            raise EndpointError(
+                f"import interrupted: {url} loads it in one transaction, so all {len(quads):,} quads landed or none "
+                f"did; import the same data again to be sure (what landed is not doubled): {exc}"
+            ) from exc
 
     def _chunked_load(self, quads: list[Quad]) -> None:
         """An import too large for one update, in updates of `ATOMIC_LOAD_LIMIT` quads, each all

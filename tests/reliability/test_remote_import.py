@@ -1,12 +1,16 @@
-"""A remote import too large for one update goes in chunks, each all or nothing: when the server
-is killed in the middle, the importer says exactly how much landed, the brain (restarted on its
-database) holds just that and is consistent, and importing again finishes it."""
+"""A remote import too large for one update: on a server whose Graph Store loads a dataset in one
+transaction (Oxigraph server's ``/store``) it is one request, all or nothing, even when the server
+is killed in the middle. Elsewhere it goes in chunks, each all or nothing: when the server is
+killed in the middle, the importer says exactly how much landed, the brain (restarted on its
+database) holds just that and is consistent, and importing again finishes it. (The chunked tests
+run on Oxigraph server with its Graph Store hidden, as a server without one.)"""
 
 from __future__ import annotations
 
 import random
 import subprocess
 import sys
+import threading
 import time
 
 from pyoxigraph import RdfFormat, serialize
@@ -40,6 +44,7 @@ def _count(location: str, tag: str) -> int:
 def test_a_chunked_import_lands_whole(tmp_path, monkeypatch):
     server = servers.start_oxigraph(tmp_path)
     monkeypatch.setattr(sparql, "ATOMIC_LOAD_LIMIT", CHUNK)
+    monkeypatch.setattr(sparql, "graph_store_url_for", lambda url: None)
     try:
         with open_brain(server.location) as brain:
             assert brain.import_data(_data("a"), "nquads") == QUADS
@@ -54,6 +59,7 @@ import sys
 from brain_store import open_brain
 from brain_store.backends import sparql
 sparql.ATOMIC_LOAD_LIMIT = int(sys.argv[2])
+sparql.graph_store_url_for = lambda url: None  # as a server without a transactional Graph Store
 with open_brain(sys.argv[1]) as brain:
     brain.import_data(open(sys.argv[3], "rb").read(), "nquads")
 """
@@ -99,3 +105,60 @@ def test_a_server_killed_mid_import_holds_what_the_importer_says_landed_and_a_se
         finally:
             server.stop()
     assert stopped  # the kills landed mid-import
+
+
+def _import_in_background(location: str, data: bytes) -> tuple[threading.Thread, dict]:
+    outcome: dict = {}
+
+    def run() -> None:
+        try:
+            with open_brain(location) as brain:
+                outcome["read"] = brain.import_data(data, "nquads")
+        except Exception as exc:  # noqa: BLE001 - the test reads it
+            outcome["error"] = exc
+
+    thread = threading.Thread(target=run)
+    thread.start()
+    return thread, outcome
+
+
+def test_an_import_through_the_graph_store_is_all_or_nothing_when_the_server_is_killed(tmp_path, monkeypatch):
+    monkeypatch.setattr(sparql, "ATOMIC_LOAD_LIMIT", CHUNK)
+    data = _data("a")
+    server = servers.start_oxigraph(tmp_path / "whole")
+    try:
+        with open_brain(server.location) as brain:
+            assert brain.backend._transactional_store() is not None  # the one-request path is the one taken
+        start = time.monotonic()
+        thread, outcome = _import_in_background(server.location, data)
+        thread.join(timeout=300)
+        took = time.monotonic() - start
+        assert outcome == {"read": QUADS} and _count(server.location, "a") == QUADS
+    finally:
+        server.stop()
+    rng = random.Random(11)
+    interrupted = 0
+    for trial in range(4):
+        workdir = tmp_path / f"t{trial}"
+        server = servers.start_oxigraph(workdir)
+        thread, outcome = _import_in_background(server.location, data)
+        time.sleep(rng.uniform(0.1, 0.9) * took)
+        server.kill()
+        thread.join(timeout=300)
+        server = servers.start_oxigraph(workdir)  # on its database, on a new port
+        try:
+            held = _count(server.location, "a")
+            assert held in (0, QUADS), held  # never part of it
+            if "error" in outcome:
+                interrupted += 1
+                message = str(outcome["error"])
+                assert "all 30,000 quads landed or none did" in message or "cannot reach" in message, message
+            else:
+                assert held == QUADS
+            assert load.check(server.location) == []
+            with open_brain(server.location) as brain:
+                brain.import_data(data, "nquads")
+            assert _count(server.location, "a") == QUADS
+        finally:
+            server.stop()
+    assert interrupted  # the kills landed mid-import
