@@ -16,17 +16,20 @@ import rdflib
 
 from brain_store.ids import ID_PATTERN
 
-_MINTED = re.compile(r"(?:chat|context|_signal|object-|#)(" + ID_PATTERN.pattern + r")")
+# Case-insensitive: an object's id is in its IRI case-folded (``object-01cd…``, a slug) and in
+# its label as minted (``#01CD…``); both are the one id.
+_MINTED = re.compile(r"(?:chat|context|_signal|object-|#)(" + ID_PATTERN.pattern + r")", re.IGNORECASE)
 
 
 def canonical_ids(data: bytes) -> bytes:
     """The data with its minted ids renamed ID1, ID2, ... in sorted (time) order."""
     text = data.decode("utf-8")
-    found = sorted(set(_MINTED.findall(text)))
+    found = sorted({m.upper() for m in _MINTED.findall(text)})
     names = {minted: f"ID{i}" for i, minted in enumerate(found, 1)}
     if not names:
         return data
-    return re.sub("|".join(map(re.escape, found)), lambda m: names[m.group(0)], text).encode("utf-8")
+    pattern = re.compile("|".join(map(re.escape, found)), re.IGNORECASE)
+    return pattern.sub(lambda m: names[m.group(0).upper()], text).encode("utf-8")
 from rdflib.compare import graph_diff, to_isomorphic
 
 

@@ -17,7 +17,7 @@ from collections.abc import Mapping, Sequence
 from urllib.parse import urlencode, urlparse
 
 from pyoxigraph import (
-    DefaultGraph, Quad, QueryBoolean, QueryResultsFormat, QuerySolutions, RdfFormat, Store, parse, parse_query_results,
+    DefaultGraph, Literal, Quad, QueryBoolean, QueryResultsFormat, QuerySolutions, RdfFormat, Store, parse, parse_query_results,
     serialize,
 )
 
@@ -35,6 +35,8 @@ def _timeout() -> float:
 
 
 TIMEOUT = _timeout()
+# Every graph the brain writes is named in the lab's namespace (see `SparqlBackend._all_quads`).
+BRAIN_GRAPHS = "http://cltl.nl/leolani/"
 MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
 ATOMIC_LOAD_LIMIT = 200_000  # quads sent in one update; a larger one goes to a transactional Graph Store, else in chunks
 
@@ -170,10 +172,18 @@ class SparqlBackend:
         raise EndpointError(f"{self.query_url} answered an ASK with {_kind(answer)}, not true or false")
 
     def _all_quads(self) -> list[Quad]:
+        """The brain's quads: those of its named graphs, all in the lab's namespace.
+
+        An endpoint is not the brain alone: Virtuoso keeps graphs of its own on it (its schema
+        graph, OWL, LDP: 2,656 quads, some with blank nodes its JSON names as no parser takes),
+        and answers for its default graph the union of every graph; other clients may keep
+        theirs. The brain writes only named graphs of its own namespace, so those are its dump.
+        """
         rows = self.select(
-            "SELECT ?g ?s ?p ?o WHERE { { GRAPH ?g { ?s ?p ?o } } UNION { ?s ?p ?o } }"
+            "SELECT ?g ?s ?p ?o WHERE { GRAPH ?g { ?s ?p ?o } FILTER STRSTARTS(STR(?g), ?ns) }",
+            {"ns": Literal(BRAIN_GRAPHS)},
         )
-        return [Quad(r["s"], r["p"], r["o"], r.get("g", DefaultGraph())) for r in rows]
+        return [Quad(r["s"], r["p"], r["o"], r["g"]) for r in rows]
 
     def dump(self, fmt: RdfFormat, prefixes: dict[str, str] | None = None) -> bytes:
         local = Store()
