@@ -279,11 +279,15 @@ class SparqlBackend:
             landed += len(batch)
 
     def clear(self) -> None:
-        self.update("CLEAR ALL")
+        # The brain's graphs only (see `_all_quads`): CLEAR ALL would take the endpoint's own
+        # graphs (Virtuoso's schema graph among them) and other clients' data with it.
+        self.update("DELETE { GRAPH ?g { ?s ?p ?o } } WHERE { GRAPH ?g { ?s ?p ?o } "
+                    f"FILTER STRSTARTS(STR(?g), {Literal(BRAIN_GRAPHS)}) }}")
 
     def count(self) -> int:
         rows = self.select(
-            "SELECT (COUNT(*) AS ?n) WHERE { { GRAPH ?g { ?s ?p ?o } } UNION { ?s ?p ?o } }"
+            "SELECT (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } FILTER STRSTARTS(STR(?g), ?ns) }",
+            {"ns": Literal(BRAIN_GRAPHS)},
         )
         return int(rows[0]["n"].value) if rows else 0
 

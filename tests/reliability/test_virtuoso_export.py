@@ -72,3 +72,18 @@ def test_an_export_from_virtuoso_is_pure_grasp_and_round_trips(virtuoso, tmp_pat
     assert check.returncode == 0, check.stdout + check.stderr
     answer = leolani("query", "who likes cats", "--brain", fresh)
     assert answer.stdout == "Bram likes cats, Lenka said.\n", answer
+
+
+def test_a_reset_through_virtuoso_forgets_the_brain_and_keeps_the_servers_own_graphs(virtuoso):
+    from brain_store import open_brain
+
+    with open_brain(virtuoso.location) as brain:
+        own = "SELECT (COUNT(*) AS ?n) WHERE { GRAPH <http://www.openlinksw.com/schemas/virtrdf#> { ?s ?p ?o } }"
+        before = int(brain.backend.select(own)[0]["n"].value)
+        assert before > 0
+        brain.add_friend("Lenka")
+        brain.reset()
+        assert not brain.is_friend("Lenka") and brain.stats().claims == 0
+        assert int(brain.backend.select(own)[0]["n"].value) == before
+        # What `brain stats` counts is what an export holds: the ontology, her own instance.
+        assert brain.backend.count() == len(list(parse(brain.export("nquads"), format=RdfFormat.N_QUADS))) > 0
