@@ -3,7 +3,7 @@ entity different labels at the same moment, on one `oxigraph serve`, leave it on
 every client reads, and a consistent brain.
 
 Oxigraph server evaluates an update on a snapshot, so a FILTER NOT EXISTS alone lets racing
-writers both pass (measured: 27 of 300 new entities got two labels from 8 threads); the tidy-up
+writers both pass (measured: 8 threads gave 300 new entities 327 labels); the tidy-up
 update after it (`keep_least_values`) is what this test can catch failing.
 """
 
