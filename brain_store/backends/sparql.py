@@ -17,8 +17,8 @@ from collections.abc import Mapping, Sequence
 from urllib.parse import urlencode, urlparse
 
 from pyoxigraph import (
-    DefaultGraph, Literal, Quad, QueryBoolean, QueryResultsFormat, QuerySolutions, RdfFormat, Store, parse, parse_query_results,
-    serialize,
+    DefaultGraph, Literal, Quad, QueryBoolean, QueryResultsFormat, QuerySolutions, RdfFormat, Store, parse,
+    parse_query_results, serialize,
 )
 
 from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, chunked, first_per_key
@@ -38,7 +38,8 @@ TIMEOUT = _timeout()
 # Every graph the brain writes is named in the lab's namespace (see `SparqlBackend._all_quads`).
 BRAIN_GRAPHS = "http://cltl.nl/leolani/"
 MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
-ATOMIC_LOAD_LIMIT = 200_000  # quads sent in one update; a larger one goes to a transactional Graph Store, else in chunks
+# Quads sent in one update; a larger import goes to a transactional Graph Store, else in chunks.
+ATOMIC_LOAD_LIMIT = 200_000
 
 
 def update_url_for(query_url: str) -> str:

@@ -216,13 +216,19 @@ def _spoken(session: ChatSession, mic: bool, audio: list[Path] | None, asr: str,
     """Sets up the speech of a chat; runs it when it is spoken (returns its exit code), else None.
 
     Raises:
-        InputError: --mic with --audio, or a recogniser, voice or device that cannot be had.
+        InputError: --mic with --audio, an audio file that is not there, or a recogniser, voice or
+            device that cannot be had.
     """
     from leolani_cli.dialogue.port import SensorError
     from leolani_cli.senses.spoken import SpokenChat
 
     if mic and audio:
         raise InputError("--mic and --audio: choose one")
+    # A file named that is not there stops the chat before it starts (as any missing input file);
+    # one that is there but cannot be heard is told, and the turns go on.
+    missing = next((path for path in audio or () if not path.is_file()), None)
+    if missing is not None:
+        raise InputError(f"no such audio file: {missing}")
 
     def told(exc: Exception) -> None:
         # A file that cannot be heard is told and the turns go on: like a line that cannot be

@@ -39,8 +39,8 @@ def server(tmp_path_factory):
 
 
 def _labels(brain, iri: NamedNode) -> list[str]:
-    rows = brain.backend.select("SELECT ?l WHERE { GRAPH <%s> { ?e <%s> ?l } }" % (INSTANCES_GRAPH.value, grasp.LABEL.value),
-                                {"e": iri})
+    query = f"SELECT ?l WHERE {{ GRAPH {INSTANCES_GRAPH} {{ ?e {grasp.LABEL} ?l }} }}"
+    rows = brain.backend.select(query, {"e": iri})
     return sorted(r["l"].value for r in rows)
 
 
