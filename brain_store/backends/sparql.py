@@ -17,10 +17,11 @@ from collections.abc import Mapping, Sequence
 from urllib.parse import urlencode, urlparse
 
 from pyoxigraph import (
-    DefaultGraph, Quad, QueryBoolean, QueryResultsFormat, QuerySolutions, RdfFormat, Store, parse, parse_query_results,
+    DefaultGraph, Literal, Quad, QueryBoolean, QueryResultsFormat, QuerySolutions, RdfFormat, Store, parse,
+    parse_query_results, serialize,
 )
 
-from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, chunked
+from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, chunked, first_per_key
 from brain_store.errors import EndpointError, FormatError
 
 # The whole of one request, connection to last byte (a dripping server times out), in seconds;
@@ -34,8 +35,11 @@ def _timeout() -> float:
 
 
 TIMEOUT = _timeout()
+# Every graph the brain writes is named in the lab's namespace (see `SparqlBackend._all_quads`).
+BRAIN_GRAPHS = "http://cltl.nl/leolani/"
 MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
-ATOMIC_LOAD_LIMIT = 200_000  # quads sent in one update; a larger import is chunked (see `_chunked_load`)
+# Quads sent in one update; a larger import goes to a transactional Graph Store, else in chunks.
+ATOMIC_LOAD_LIMIT = 200_000
 
 
 def update_url_for(query_url: str) -> str:
@@ -46,6 +50,15 @@ def update_url_for(query_url: str) -> str:
     if len(parts) >= 2 and parts[-2] == "repositories":
         return query_url.rstrip("/") + "/statements"
     return query_url
+
+
+def graph_store_url_for(url: str) -> str | None:
+    """The Graph Store URL beside a ``…/query`` or ``…/update`` URL (``…/store``), else None."""
+    path = urlparse(url).path.rstrip("/")
+    for end in ("/query", "/update"):
+        if path.endswith(end):
+            return url.rstrip("/")[: -len(end)] + "/store"
+    return None
 
 
 def insert_data(quads: Sequence[Quad]) -> str:
@@ -59,6 +72,25 @@ def insert_data(quads: Sequence[Quad]) -> str:
         body = "\n".join(triples)
         blocks.append(f"GRAPH {graph} {{\n{body}\n}}" if graph else body)
     return "INSERT DATA {\n" + "\n".join(blocks) + "\n}"
+
+
+def insert_first_values(quads: Sequence[Quad]) -> str:
+    """The update that writes each quad unless its subject has a value of its predicate in its
+    graph already: the check and the write are one operation, no read before it."""
+    rows = " ".join(f"({q.graph_name} {q.subject} {q.predicate} {q.object})" for q in quads)
+    return ("INSERT { GRAPH ?g { ?s ?p ?o } } WHERE {\n"
+            f"  VALUES (?g ?s ?p ?o) {{ {rows} }}\n"
+            "  FILTER NOT EXISTS { GRAPH ?g { ?s ?p ?any } }\n}")
+
+
+def keep_least_values(quads: Sequence[Quad]) -> str:
+    """The update that leaves each of these subjects one value of its predicate, the least in
+    code-point order: run after a first-value write, it undoes what two racing writers gave."""
+    rows = " ".join(f"({q.graph_name} {q.subject} {q.predicate})" for q in quads)
+    return ("DELETE { GRAPH ?g { ?s ?p ?o } } WHERE {\n"
+            f"  VALUES (?g ?s ?p) {{ {rows} }}\n"
+            "  GRAPH ?g { ?s ?p ?o . ?s ?p ?less }\n"
+            "  FILTER (STR(?less) < STR(?o))\n}")
 
 
 class SparqlBackend:
@@ -102,9 +134,18 @@ class SparqlBackend:
     def update(self, update: str) -> None:
         self._post(self.update_url, "update", update)
 
-    def add(self, quads: Sequence[Quad]) -> None:
-        if quads:
-            self.update(insert_data(quads))
+    def add(self, quads: Sequence[Quad], first_values: Sequence[Quad] = ()) -> None:
+        first = first_per_key(first_values)
+        operations = ([insert_data(quads)] if quads else []) + ([insert_first_values(first)] if first else [])
+        if not operations:
+            return
+        self.update(" ;\n".join(operations))  # one request: all of it or nothing
+        if first:
+            # A server whose updates see a snapshot (Oxigraph server does) lets two writers that
+            # give one new entity its first value at once both pass the FILTER. Once its own
+            # write has landed, each writer removes every value but the least, so the last to
+            # finish sees both and the entity is left with one, whichever order they came in.
+            self.update(keep_least_values(first))
 
     def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
         solutions = self._query(bind_values(query, bindings))
@@ -132,10 +173,18 @@ class SparqlBackend:
         raise EndpointError(f"{self.query_url} answered an ASK with {_kind(answer)}, not true or false")
 
     def _all_quads(self) -> list[Quad]:
+        """The brain's quads: those of its named graphs, all in the lab's namespace.
+
+        An endpoint is not the brain alone: Virtuoso keeps graphs of its own on it (its schema
+        graph, OWL, LDP: 2,656 quads, some with blank nodes its JSON names as no parser takes),
+        and answers for its default graph the union of every graph; other clients may keep
+        theirs. The brain writes only named graphs of its own namespace, so those are its dump.
+        """
         rows = self.select(
-            "SELECT ?g ?s ?p ?o WHERE { { GRAPH ?g { ?s ?p ?o } } UNION { ?s ?p ?o } }"
+            "SELECT ?g ?s ?p ?o WHERE { GRAPH ?g { ?s ?p ?o } FILTER STRSTARTS(STR(?g), ?ns) }",
+            {"ns": Literal(BRAIN_GRAPHS)},
         )
-        return [Quad(r["s"], r["p"], r["o"], r.get("g", DefaultGraph())) for r in rows]
+        return [Quad(r["s"], r["p"], r["o"], r["g"]) for r in rows]
 
     def dump(self, fmt: RdfFormat, prefixes: dict[str, str] | None = None) -> bytes:
         local = Store()
@@ -150,8 +199,62 @@ class SparqlBackend:
         if len(quads) <= ATOMIC_LOAD_LIMIT:
             self.add(quads)  # one update: all or nothing
             return len(quads)
-        self._chunked_load(quads)
+        store = self._transactional_store()
+        if store is not None:
+            self._store_load(store, quads)
+        else:
+            self._chunked_load(quads)
         return len(quads)
+
+    def _transactional_store(self) -> str | None:
+        """The endpoint's Graph Store URL when it loads a whole dataset in one transaction, else None.
+
+        Oxigraph server's ``/store`` (beside ``/query`` and ``/update``) does: a POST of N-Quads
+        is one transaction unless ``?no_transaction`` is asked for. It is recognised by its
+        ``Server`` header on a HEAD, which changes nothing; of other servers the brain does not
+        know that their Graph Store is transactional (Virtuoso's is per graph, and not).
+        """
+        if hasattr(self, "_graph_store"):
+            return self._graph_store
+        found = None
+        url = graph_store_url_for(self.update_url) or graph_store_url_for(self.query_url)
+        if url is not None:
+            try:
+                request = urllib.request.Request(url, method="HEAD")
+                with urllib.request.urlopen(request, timeout=TIMEOUT) as response:
+                    if response.headers.get("Server", "").startswith("Oxigraph/"):
+                        found = url
+            except urllib.error.HTTPError:
+                pass  # no Graph Store there: the chunked import
+            except (OSError, ValueError, http.client.HTTPException) as exc:
+                raise EndpointError(f"cannot reach SPARQL endpoint {url}: {exc}; nothing was imported") from exc
+        self._graph_store = found
+        return found
+
+    def _store_load(self, url: str, quads: list[Quad]) -> None:
+        """All the quads in one Graph Store request, one transaction on the server: all or nothing.
+
+        Raises:
+            EndpointError: nothing landed (the server refused), or the answer was lost, and then
+                all landed or none did; saying which, and that importing again is safe.
+        """
+        body = serialize(quads, format=RdfFormat.N_QUADS)
+        # A large load takes the server seconds per 100k quads: the deadline grows with it.
+        timeout = max(TIMEOUT, len(quads) / 5_000)
+        request = urllib.request.Request(url, data=body, method="POST",
+                                         headers={"Content-Type": "application/n-quads"})
+        try:
+            with urllib.request.urlopen(request, timeout=timeout) as response:
+                _read_until(response, time.monotonic() + timeout, url)
+        except urllib.error.HTTPError as exc:
+            detail = exc.read(300).decode("utf-8", "replace").strip().splitlines()
+            raise EndpointError(f"{url} refused the import (HTTP {exc.code}: {detail[0] if detail else exc.reason}); "
+                                f"nothing was imported") from exc
+        except (OSError, ValueError, http.client.HTTPException, EndpointError) as exc:
+            raise EndpointError(
+                f"import interrupted: {url} loads it in one transaction, so all {len(quads):,} quads landed or none "
+                f"did; import the same data again to be sure (what landed is not doubled): {exc}"
+            ) from exc
 
     def _chunked_load(self, quads: list[Quad]) -> None:
         """An import too large for one update, in updates of `ATOMIC_LOAD_LIMIT` quads, each all
@@ -177,11 +280,15 @@ class SparqlBackend:
             landed += len(batch)
 
     def clear(self) -> None:
-        self.update("CLEAR ALL")
+        # The brain's graphs only (see `_all_quads`): CLEAR ALL would take the endpoint's own
+        # graphs (Virtuoso's schema graph among them) and other clients' data with it.
+        self.update("DELETE { GRAPH ?g { ?s ?p ?o } } WHERE { GRAPH ?g { ?s ?p ?o } "
+                    f"FILTER STRSTARTS(STR(?g), {Literal(BRAIN_GRAPHS)}) }}")
 
     def count(self) -> int:
         rows = self.select(
-            "SELECT (COUNT(*) AS ?n) WHERE { { GRAPH ?g { ?s ?p ?o } } UNION { ?s ?p ?o } }"
+            "SELECT (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } FILTER STRSTARTS(STR(?g), ?ns) }",
+            {"ns": Literal(BRAIN_GRAPHS)},
         )
         return int(rows[0]["n"].value) if rows else 0
 
