@@ -10,9 +10,8 @@ from __future__ import annotations
 
 import http.client
 import os
+import threading
 import time
-import urllib.error
-import urllib.request
 from collections.abc import Mapping, Sequence
 from urllib.parse import urlencode, urlparse
 
@@ -68,6 +67,7 @@ class SparqlBackend:
         self.name = "sparql"
         self.location = query_url
         self.sole_writer = False  # anyone may write to an endpoint, without digests
+        self._connections = Connections()
 
     def _post(self, url: str, field: str, text: str, accept: str | None = None) -> bytes:
         # The SPARQL 1.1 protocol's form-encoded POST (``query=`` or ``update=``): every server
@@ -76,17 +76,11 @@ class SparqlBackend:
         if accept:
             headers["Accept"] = accept
         body = urlencode({field: text}).encode("ascii")
-        request = urllib.request.Request(url, data=body, headers=headers, method="POST")
         deadline = time.monotonic() + TIMEOUT
         try:
-            with urllib.request.urlopen(request, timeout=TIMEOUT) as response:
-                return _read_until(response, deadline, url)
-        except urllib.error.HTTPError as exc:
-            detail = exc.read(300).decode("utf-8", "replace").strip().splitlines()
-            reason = detail[0] if detail else exc.reason
-            raise EndpointError(f"{url} answered HTTP {exc.code}: {reason}") from exc
-        except urllib.error.URLError as exc:
-            raise EndpointError(f"cannot reach SPARQL endpoint {url}: {exc.reason}") from exc
+            return self._connections.post(url, body, headers, deadline)
+        except EndpointError:
+            raise
         except (TimeoutError, OSError, ValueError) as exc:
             raise EndpointError(f"cannot reach SPARQL endpoint {url}: {exc}") from exc
         except http.client.HTTPException as exc:
@@ -186,7 +180,71 @@ class SparqlBackend:
         return int(rows[0]["n"].value) if rows else 0
 
     def close(self) -> None:
-        pass
+        self._connections.close()
+
+
+class Connections:
+    """One kept-alive HTTP connection per server (query and update URLs may name two), reused by
+    every request: a new TCP connection and urllib's machinery cost more than a small query's
+    evaluation on loopback. A connection the server closed while idle (keep-alive timeouts,
+    restarts) is opened again once; a failure on a new connection is reported. A connection is
+    never shared between threads (the robot's senses may ask from their own)."""
+
+    def __init__(self) -> None:
+        self._open: dict[tuple[int, str, str, int | None], http.client.HTTPConnection] = {}
+
+    def post(self, url: str, body: bytes, headers: dict[str, str], deadline: float) -> bytes:
+        """The answer's body to a POST, read until `deadline`.
+
+        Raises:
+            EndpointError: the server answered an HTTP error, too much, or too slowly.
+            OSError, http.client.HTTPException: the connection failed (the caller says so).
+        """
+        parsed = urlparse(url)
+        key = (threading.get_ident(), parsed.scheme, parsed.hostname or "", parsed.port)
+        target = (parsed.path or "/") + (f"?{parsed.query}" if parsed.query else "")
+        for attempt in (0, 1):
+            connection = self._open.get(key)
+            reused = connection is not None
+            if connection is None:
+                kind = http.client.HTTPSConnection if parsed.scheme == "https" else http.client.HTTPConnection
+                connection = self._open[key] = kind(parsed.hostname, parsed.port, timeout=TIMEOUT)
+            try:
+                connection.request("POST", target, body, headers)
+                response = connection.getresponse()
+            except (ConnectionError, http.client.RemoteDisconnected, http.client.CannotSendRequest) as exc:
+                self.drop(key)
+                # A kept connection the server closed since its last answer: once more, anew.
+                # (Re-sending is safe: what the brain writes lands once however often it is sent.)
+                if reused and attempt == 0 and not isinstance(exc, ConnectionRefusedError):
+                    continue
+                raise
+            except BaseException:
+                self.drop(key)
+                raise
+            try:
+                if response.status >= 300:
+                    detail = response.read(300).decode("utf-8", "replace").strip().splitlines()
+                    reason = detail[0] if detail else response.reason
+                    raise EndpointError(f"{url} answered HTTP {response.status}: {reason}")
+                data = _read_until(response, deadline, url)
+                response.read()  # the end of the answer read: the connection is ready for the next
+            except BaseException:
+                self.drop(key)  # a half-read answer leaves the connection unusable
+                raise
+            if response.will_close:
+                self.drop(key)
+            return data
+        raise AssertionError("unreachable")
+
+    def drop(self, key: tuple[int, str, str, int | None]) -> None:
+        connection = self._open.pop(key, None)
+        if connection is not None:
+            connection.close()
+
+    def close(self) -> None:
+        for key in list(self._open):
+            self.drop(key)
 
 
 def _kind(answer: object) -> str:
