@@ -18,8 +18,8 @@ from pathlib import Path
 from pyoxigraph import NamedNode, Quad
 
 from brain_store import (
-    consistency, grasp, ids, people, perception, queries, reading, selfknowledge, situations, tallies, thoughts,
-    transfer,
+    consistency, grasp, ids, people, perception, queries, reading, selfknowledge, situations, stored_tallies, tallies,
+    thoughts, transfer,
 )
 from brain_store.backends import Backend, open_backend
 from brain_store.model import (
@@ -81,8 +81,12 @@ class Brain:
         self.backend = backend
         self.ontology = ontology
         fresh = not backend.ask(queries.HAS_ONTOLOGY)
-        # Counts kept as the brain changes (None: the backend cannot follow its writes).
-        self.tallies = tallies.attach(backend, ontology, fresh)
+        # Counts kept as the brain changes (None: the backend cannot follow its writes); a
+        # remote brain keeps them on its server (`brain_store.stored_tallies`).
+        if getattr(backend, "tallies_in_store", False):
+            self.tallies = stored_tallies.attach(backend, ontology, fresh)
+        else:
+            self.tallies = tallies.attach(backend, ontology, fresh)
         if fresh:
             self._install_ontology()
 

@@ -33,6 +33,8 @@ def _timeout() -> float:
 
 
 TIMEOUT = _timeout()
+# The tallies' graph is a cache on the server, not the brain: never exported, nor counted.
+_NOT_TALLIES = "FILTER (?g != <http://cltl.nl/leolani/tallies/Tallies>)"
 MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
 ATOMIC_LOAD_LIMIT = 200_000  # quads sent in one update; a larger import is chunked (see `_chunked_load`)
 
@@ -68,6 +70,20 @@ class SparqlBackend:
         self.location = query_url
         self.sole_writer = False  # anyone may write to an endpoint, without digests
         self._connections = Connections()
+        # Its tallies are kept on the server, each change sent with the write it counts
+        # (`brain_store.stored_tallies`); `watcher` gives the operations.
+        self.tallies_in_store = True
+        self._watcher = None
+
+    @property
+    def watcher(self):
+        """Who gives each write the tally operations to send with it (None: nobody)."""
+        return self._watcher
+
+    def watch(self, watcher) -> None:
+        """Sends ``watcher.operations(quads)`` (SPARQL update operations, read before the write)
+        first in the request of every write."""
+        self._watcher = watcher
 
     def _post(self, url: str, field: str, text: str, accept: str | None = None) -> bytes:
         # The SPARQL 1.1 protocol's form-encoded POST (``query=`` or ``update=``): every server
@@ -98,7 +114,9 @@ class SparqlBackend:
 
     def add(self, quads: Sequence[Quad]) -> None:
         if quads:
-            self.update(insert_data(quads))
+            # One request: the tallies' changes, then the write; the server applies it whole.
+            counted = self._watcher.operations(quads) if self._watcher is not None else ""
+            self.update(counted + insert_data(quads))
 
     def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
         solutions = self._query(bind_values(query, bindings))
@@ -127,7 +145,7 @@ class SparqlBackend:
 
     def _all_quads(self) -> list[Quad]:
         rows = self.select(
-            "SELECT ?g ?s ?p ?o WHERE { { GRAPH ?g { ?s ?p ?o } } UNION { ?s ?p ?o } }"
+            f"SELECT ?g ?s ?p ?o WHERE {{ {{ GRAPH ?g {{ ?s ?p ?o }} {_NOT_TALLIES} }} UNION {{ ?s ?p ?o }} }}"
         )
         return [Quad(r["s"], r["p"], r["o"], r.get("g", DefaultGraph())) for r in rows]
 
@@ -175,7 +193,7 @@ class SparqlBackend:
 
     def count(self) -> int:
         rows = self.select(
-            "SELECT (COUNT(*) AS ?n) WHERE { { GRAPH ?g { ?s ?p ?o } } UNION { ?s ?p ?o } }"
+            f"SELECT (COUNT(*) AS ?n) WHERE {{ {{ GRAPH ?g {{ ?s ?p ?o }} {_NOT_TALLIES} }} UNION {{ ?s ?p ?o }} }}"
         )
         return int(rows[0]["n"].value) if rows else 0
 
