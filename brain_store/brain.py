@@ -345,6 +345,13 @@ class Brain:
         """Every consistency rule the brain breaks, none for a sound one (`brain_store.consistency`)."""
         return consistency.check(self.backend)
 
+    def repair_tallies(self) -> list[str]:
+        """Recounts a remote brain's tallies from the GRaSP graphs, repairing those wrong or
+        missing (`brain_store.stored_tallies`); says what it repaired. An embedded brain's are
+        counted again whenever its tallies.json is missing: nothing to repair."""
+        repair = getattr(self.tallies, "repair", None)
+        return repair() if repair is not None else []
+
     def export(self, fmt: str = "trig") -> bytes:
         """The whole brain in an RDF format: trig, nquads, jsonld, or turtle (graphs merged)."""
         return transfer.export(self.backend, fmt)

@@ -140,6 +140,35 @@ class StoredTallies(Tallies):
     def save(self) -> None:
         """Nothing to write at close: every change went with its write."""
 
+    def repair(self) -> list[str]:
+        """Recounts the tallies from the GRaSP graphs and repairs those that are wrong or missing;
+        says what it repaired. The last partners, ordered by the chats started, are kept unless
+        they are broken (not partners, or ranked twice); the trust tallies are forgotten, each
+        counted again when first asked."""
+        repaired = []
+        for name, count in COUNTS.items():
+            rows = self.backend.select(P + count)
+            counted = int(rows[0]["n"].value) if rows else 0
+            kept = self.backend.select(P + f"SELECT ?v WHERE {{ GRAPH {G} {{ {node(name)} {VALUE} ?v }} }}")
+            if [r["v"].value for r in kept] != [str(counted)]:
+                shown = ", ".join(r["v"].value for r in kept) or "missing"
+                self.backend.update(P + f"""DELETE WHERE {{ GRAPH {G} {{ {node(name)} {VALUE} ?v }} }} ;
+                    INSERT DATA {{ GRAPH {G} {{ {node(name)} {VALUE} {counted} }} }}""")
+                repaired.append(f"tally of {name}: {shown} → {counted}")
+        broken = self.backend.select(P + f"""SELECT ?x WHERE {{
+            {{ GRAPH {G} {{ ?x {RANK} ?r }} FILTER NOT EXISTS {{ GRAPH leolaniTalk:Interactions {{ ?c sem:hasActor ?x }} }} }}
+            UNION {{ GRAPH {G} {{ ?x {RANK} ?r1, ?r2 }} FILTER (?r1 != ?r2) }}
+            UNION {{ GRAPH {G} {{ ?x {VALUE} ?n1, ?n2 }} FILTER (?x = {STARTED} && ?n1 != ?n2) }} }} LIMIT 1""")
+        if broken:
+            self.backend.update(f"""DELETE WHERE {{ GRAPH {G} {{ ?x {RANK} ?r }} }} ;
+                DELETE WHERE {{ GRAPH {G} {{ {STARTED} {VALUE} ?n }} }}""")
+            self.recent_partners(lambda n: people.recent_partner_iris(self.backend, n))
+            repaired.append("tally of the last partners: broken → read from the chats' times")
+        if self.backend.ask(f"ASK {{ GRAPH {G} {{ {{ ?t {FIELDS[0]} ?v }} UNION {{ {TRUST_COMPLETE} {VALUE} ?v }} }} }}"):
+            self.backend.update(P + _forget_trust().rstrip(" ;"))
+            repaired.append("trust tallies: forgotten, each counted again from the claims when asked")
+        return repaired
+
     def before_write(self, quads: Sequence[Quad]) -> None:
         raise TypeError("a remote brain's tallies go with the write: use `operations`")
 

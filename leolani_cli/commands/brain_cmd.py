@@ -44,6 +44,8 @@ def check(brain: BrainOption = None) -> None:
     with open_brain(brain, create=False) as b:
         problems = b.check()
         location = b.location
+        for line in b.repair_tallies():
+            print(f"{location}: repaired {line}")
     if not problems:
         print(f"{location}: consistent")
         return

@@ -1,0 +1,117 @@
+"""A remote brain's tallies, kept on the server (`brain_store.stored_tallies`, issue 16 point 5):
+right after concurrent writers that say the same claims, repaired by `leolani brain check`, never
+in an export; and a remote brain answers a conversation as an embedded one does."""
+
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from brain_store import open_brain, people, queries, selfknowledge, stored_tallies, thoughts
+from tests.reliability import load, servers
+
+ROOT = Path(__file__).resolve().parents[2]
+WRITERS = 6
+SHARED = ("cats", "tea", "snow")  # said of Bram by every writer: one claim each, counted once
+
+
+@pytest.fixture()
+def server(tmp_path):
+    started = servers.start_oxigraph(tmp_path / "oxigraph")
+    yield started
+    started.stop()
+
+
+def kept(brain, name: str) -> list[str]:
+    """The values the server holds for one tally (more than one: broken)."""
+    rows = brain.backend.select(queries.P + f"SELECT ?v WHERE {{ GRAPH {stored_tallies.G} {{ "
+                                f"{stored_tallies.node(name)} {stored_tallies.VALUE} ?v }} }}")
+    return sorted(r["v"].value for r in rows)
+
+
+def counted(brain, query: str) -> str:
+    return brain.backend.select(query)[0]["n"].value
+
+
+def test_tallies_are_right_after_concurrent_writers_saying_the_same_claims(server):
+    with open_brain(server.location) as brain:
+        brain.reset()  # a fresh brain: every tally known from the start
+    talks = [load.Conversation(load.NAMES[i], (f"I like {load.THINGS[i]}", *(f"Bram likes {t}" for t in SHARED),
+                                                f"Bram lives in {('Paris', 'Rome')[i % 2]}"))
+             for i in range(WRITERS)]
+    processes = [load.start_writer(server.location, t) for t in talks]
+    for p, t in zip(processes, talks):
+        _, err = p.communicate(t.transcript(), timeout=300)
+        assert p.returncode == 0, err
+    with open_brain(server.location, create=False) as brain:
+        claims = counted(brain, queries.CLAIM_COUNT)
+        assert int(claims) >= WRITERS + len(SHARED) + 2  # each own like, the shared ones, two homes
+        assert kept(brain, "claims") == [claims]
+        assert kept(brain, "partners") == [counted(brain, people.PARTNER_COUNT)] == [str(WRITERS)]
+        # The last partners are the writers, each once; trust as counted from the claims.
+        recent = brain._recent_partners(16)
+        assert sorted(recent) == sorted(t.name for t in talks)
+        for talk in talks:
+            tally = brain.tallies.trust_tally(talk.name, lambda: None)
+            assert tally == thoughts.trust_tally_of(brain.backend, brain.ontology, talk.name), talk.name
+            assert tally.corroborated >= len(SHARED)  # every other writer said the same of Bram
+        assert brain.claim_count() == int(claims) - selfknowledge.self_counts(brain.backend)[0]
+
+
+def test_a_wrong_or_missing_tally_is_repaired_by_brain_check(server):
+    talk = load.conversation(0, 3)
+    with open_brain(server.location) as brain:
+        brain.reset()
+    process = load.start_writer(server.location, talk)
+    _, err = process.communicate(talk.transcript(), timeout=120)
+    assert process.returncode == 0, err
+    with open_brain(server.location, create=False) as brain:
+        right = counted(brain, queries.CLAIM_COUNT)
+        g, value = stored_tallies.G, stored_tallies.VALUE
+        # One tally lost, another doubled with a wrong value, as a crashed or foreign writer leaves them.
+        brain.backend.update(f"DELETE WHERE {{ GRAPH {g} {{ {stored_tallies.node('claims')} {value} ?v }} }} ; "
+                             f"INSERT DATA {{ GRAPH {g} {{ {stored_tallies.node('partners')} {value} 41 }} }}")
+        assert kept(brain, "claims") == [] and kept(brain, "partners") == ["1", "41"]
+    done = subprocess.run([load.LEOLANI, "brain", "check", "--brain", server.location], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "repaired tally of claims: missing → " + right in done.stdout
+    assert "repaired tally of partners: 1, 41 → 1" in done.stdout
+    assert done.stdout.rstrip().endswith(": consistent")
+    with open_brain(server.location, create=False) as brain:
+        assert kept(brain, "claims") == [right] and kept(brain, "partners") == ["1"]
+        assert brain.partner_count() == 1
+    again = subprocess.run([load.LEOLANI, "brain", "check", "--brain", server.location], capture_output=True, text=True)
+    assert "tally of" not in again.stdout  # nothing left to repair
+
+
+def test_tallies_are_never_exported_nor_counted_as_quads(server):
+    talk = load.conversation(1, 2)
+    with open_brain(server.location) as brain:
+        brain.reset()
+    process = load.start_writer(server.location, talk)
+    process.communicate(talk.transcript(), timeout=120)
+    with open_brain(server.location, create=False) as brain:
+        assert kept(brain, "claims") != []  # they are on the server
+        for fmt in ("trig", "nquads"):
+            assert stored_tallies.NS.encode() not in brain.export(fmt)
+        every = int(brain.backend.select("SELECT (COUNT(*) AS ?n) WHERE { { GRAPH ?g { ?s ?p ?o } } UNION { ?s ?p ?o } }")[0]["n"].value)
+        in_tallies = int(brain.backend.select(f"SELECT (COUNT(*) AS ?n) WHERE {{ GRAPH {stored_tallies.G} {{ ?s ?p ?o }} }}")[0]["n"].value)
+        assert in_tallies > 0 and brain.stats().triples == every - in_tallies
+
+
+def test_a_remote_brain_answers_every_transcript_as_an_embedded_one(server, tmp_path):
+    from leolani_cli.dialogue.replay import run_transcript
+    from leolani_cli.dialogue.transcript import read_transcript
+
+    said = {}
+    for kind, location in (("embedded", str(tmp_path / "embedded")), ("remote", server.location)):
+        with open_brain(location) as brain:
+            if kind == "remote":
+                brain.reset()
+            # All the transcripts on one brain, one after another: later ones meet what earlier
+            # ones left (counts, partners, trust), as a long-lived brain does.
+            said[kind] = [[line for block in run_transcript(read_transcript(path), brain=brain).blocks for line in block.said]
+                          for path in sorted((ROOT / "transcripts").glob("*.txt"))]
+    assert said["remote"] == said["embedded"]
