@@ -10,6 +10,7 @@ moves data in and out; `tallies` keeps counts (claims, chat partners, trust) as 
 
 from __future__ import annotations
 
+import contextlib
 import os
 from collections.abc import Callable, Sequence
 from datetime import datetime
@@ -117,6 +118,13 @@ class Brain:
         if self.tallies is not None:
             self.tallies.reset()
         self._install_ontology()
+
+    def turn(self) -> contextlib.AbstractContextManager:
+        """One turn of a conversation (a context): a remote brain answers a read asked again
+        within it without asking its server again, until the turn writes
+        (`SparqlBackend.one_turn`); an embedded one reads its store each time, as cheap."""
+        one = getattr(self.backend, "one_turn", None)
+        return one() if one is not None else contextlib.nullcontext()
 
     # --- people and chats --------------------------------------------------------------------
 

@@ -33,6 +33,12 @@ MENTIONS_OF_CLAIM = (
     + "} GROUP BY ?claim ?m ?src ?conf ?time ?text ?chat"
 )
 
+# The labels of the sources of claims' mentions: asked with MENTIONS_OF_CLAIM in one request to a
+# remote store (`reading.mention_rows`), where the labels of the sources it names would be another.
+SOURCE_LABELS_OF_CLAIM = P + """SELECT DISTINCT ?e ?l WHERE {
+    GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim ; grasp:wasAttributedTo ?e }
+    GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } }"""
+
 # The mention digests of claims (see brain_store/digests.py).
 DIGESTS_OF_CLAIM = P + "SELECT ?claim ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?claim leolaniTalk:mentionDigest ?d } }"
 

@@ -16,7 +16,7 @@ from pyoxigraph import Literal, NamedNode
 
 from brain_store import grasp, queries
 from brain_store.backends import Backend
-from brain_store.backends.base import Row
+from brain_store.backends.base import Row, select_all
 from brain_store.digests import Digest, read_digest
 from brain_store.labels import label_text, shown_labels
 from brain_store.model import ClaimAnswer, MentionInfo, Perspective
@@ -105,19 +105,39 @@ def labels_of(backend: Backend, terms: Iterable[object], known: dict[str, Litera
     return found
 
 
-def mention_rows(backend: Backend, claims: list[NamedNode], labels: dict[str, Literal] | None = None) -> list[Row]:
-    """MENTIONS_OF_CLAIM rows of these claims, each with its source's label (``srcl``) if known."""
+def mention_rows(backend: Backend, claims: list[NamedNode], labels: dict[str, Literal] | None = None,
+                 terms: Iterable[object] = ()) -> list[Row]:
+    """MENTIONS_OF_CLAIM rows of these claims, each with its source's label (``srcl``) if known;
+    with the labels of ``terms`` too, into ``labels`` (a dict), when given.
+
+    A remote store is asked all of it in one request (`select_all`): the mentions, their sources'
+    labels reached through the claims, and the terms' labels; a local one, as cheap, is asked
+    for the mentions, then the labels it lacks."""
     rows: list[Row] = []
-    for batch in range(0, len(claims), BATCH):
-        rows += backend.select(queries.MENTIONS_OF_CLAIM, {"claim": claims[batch:batch + BATCH]})
-    labels = labels_of(backend, [r["src"] for r in rows], labels)
+    wanted = list({t.value: t for t in terms if isinstance(t, NamedNode)}.values())
+    if getattr(backend, "select_many", None) is not None and len(claims) <= BATCH and len(wanted) <= BATCH:
+        reads = [(queries.MENTIONS_OF_CLAIM, {"claim": claims}), (queries.SOURCE_LABELS_OF_CLAIM, {"claim": claims})]
+        if wanted:
+            reads.append((queries.LABELS, {"e": wanted}))
+        rows, *found = select_all(backend, reads)
+        shown = shown_labels((r["e"].value, r["l"]) for rs in found for r in rs)
+        if labels is not None:
+            shown.update(labels)
+            labels.update(shown)
+    else:
+        for batch in range(0, len(claims), BATCH):
+            rows += backend.select(queries.MENTIONS_OF_CLAIM, {"claim": claims[batch:batch + BATCH]})
+        if labels is not None and wanted:
+            labels.update(labels_of(backend, wanted, labels))
+        shown = labels_of(backend, [r["src"] for r in rows], labels)
     for row in rows:
-        if row["src"].value in labels:
-            row["srcl"] = labels[row["src"].value]
+        if row["src"].value in shown:
+            row["srcl"] = shown[row["src"].value]
     return rows
 
 
-def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Literal] | None = None) -> dict[str, list[MentionInfo]]:
+def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Literal] | None = None,
+             terms: Iterable[object] = ()) -> dict[str, list[MentionInfo]]:
     """Every mention of each of these claims, oldest first, by claim IRI.
 
     A brain that is its store's sole writer reads the mention digests (one lookup per claim);
@@ -127,7 +147,10 @@ def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Litera
         backend: the store to read.
         claims: the claims' IRIs.
         labels: labels already looked up (the sources' are looked up only when missing).
+        terms: entities whose labels are wanted too: looked up into ``labels`` (with the
+            mentions, in the same request, from a remote store).
     """
+    terms = list(terms)
     found: dict[str, dict[str, MentionInfo]] = defaultdict(dict)
     rest = claims
     if backend.sole_writer:
@@ -138,11 +161,13 @@ def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Litera
         rest = [c for c in claims if c.value not in found]
     if rest:
         by_claim: dict[str, list[Row]] = defaultdict(list)
-        for row in mention_rows(backend, rest, labels):
+        for row in mention_rows(backend, rest, labels, terms):
             by_claim[row["claim"].value].append(row)
         for claim, claim_rows in by_claim.items():
             for info in fold_mentions(claim_rows):
                 found[claim].setdefault(info.mention, info)
+    elif terms and labels is not None:
+        labels.update(labels_of(backend, terms, labels))
     return {claim: oldest_first(infos.values()) for claim, infos in found.items()}
 
 
@@ -217,14 +242,22 @@ def answers(backend: Backend, claims: list[Row],
     if not claims:
         return []
     heads = {r["claim"].value: r for r in claims}
-    labels = labels_of(backend, (t for r in heads.values() for t in (r["s"], r["o"])))
-    if keep is not None:
-        heads = {c: r for c, r in heads.items()
-                 if keep(label_text(r["s"], labels.get(r["s"].value)), local_name(r["p"].value),
-                         label_text(r["o"], labels.get(r["o"].value)))}
-        if not heads:
-            return []
+    terms = [t for r in heads.values() for t in (r["s"], r["o"])]
+    if keep is None:  # the labels with the mentions (one request to a remote store)
+        labels: dict[str, Literal] = {}
+        found = mentions(backend, [r["claim"] for r in heads.values()], labels, terms)
+        return _answers(heads, labels, found)
+    labels = labels_of(backend, terms)
+    heads = {c: r for c, r in heads.items()
+             if keep(label_text(r["s"], labels.get(r["s"].value)), local_name(r["p"].value),
+                     label_text(r["o"], labels.get(r["o"].value)))}
+    if not heads:
+        return []
     found = mentions(backend, [r["claim"] for r in heads.values()], labels)
+    return _answers(heads, labels, found)
+
+
+def _answers(heads: dict[str, Row], labels: dict[str, Literal], found: dict[str, list[MentionInfo]]) -> list[ClaimAnswer]:
     return by_first_mention([
         ClaimAnswer(
             claim=c,

@@ -88,6 +88,15 @@ def bind_values(query: str, bindings: Mapping[str, Term | Sequence[Term]] | None
     return f"{query[:end]}\n    {values}\n{query[end:]}"
 
 
+def select_all(backend: Backend, reads: Sequence[tuple[str, Mapping[str, Term] | None]]) -> list[list[Row]]:
+    """The rows of several independent SELECTs, in order: in one request to a backend that can
+    (``select_many``: a remote store, where each request is a round trip), else one by one."""
+    many = getattr(backend, "select_many", None)
+    if many is not None:
+        return many(reads)
+    return [backend.select(query, bindings) for query, bindings in reads]
+
+
 def chunked(quads: Iterable[Quad], size: int) -> Iterable[list[Quad]]:
     """The quads in lists of ``size`` (the last one shorter), for stores that limit a write."""
     batch: list[Quad] = []

@@ -8,11 +8,12 @@ SPARQL 1.1 servers apply atomically.
 
 from __future__ import annotations
 
+import contextlib
 import http.client
 import os
 import threading
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from urllib.parse import urlencode, urlparse
 
 from pyoxigraph import (
@@ -21,6 +22,7 @@ from pyoxigraph import (
 
 from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, chunked
 from brain_store.errors import EndpointError, FormatError
+from brain_store.namespaces import SPARQL_PREFIXES
 
 # The whole of one request, connection to last byte (a dripping server times out), in seconds;
 # LEOLANI_SPARQL_TIMEOUT sets another (a slow server, or a test that must not wait 30 s).
@@ -33,6 +35,7 @@ def _timeout() -> float:
 
 
 TIMEOUT = _timeout()
+_BRANCH = "leolaniBranch"  # the variable `select_many` numbers its subqueries' rows with
 # The tallies' graph is a cache on the server, not the brain: never exported, nor counted.
 _NOT_TALLIES = "FILTER (?g != <http://cltl.nl/leolani/tallies/Tallies>)"
 MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
@@ -74,6 +77,34 @@ class SparqlBackend:
         # (`brain_store.stored_tallies`); `watcher` gives the operations.
         self.tallies_in_store = True
         self._watcher = None
+        self._memo: dict[tuple[str, str], object] | None = None  # `one_turn`'s answers
+        self._memo_thread = 0
+
+    @contextlib.contextmanager
+    def one_turn(self) -> Iterator[None]:
+        """One turn of a conversation: within it, a read asked again (the same query bound to the
+        same values) is answered as it was the first time, until this client writes. A turn's
+        phrasing asks the types of the same few entities a dozen times, each a round trip to the
+        server; so a turn reads one state of the brain for what it asks twice (another client's
+        write in between is seen by the next turn). Only the thread that opened the turn reads
+        from it."""
+        if self._memo is not None:
+            yield
+            return
+        self._memo, self._memo_thread = {}, threading.get_ident()
+        try:
+            yield
+        finally:
+            self._memo = None
+
+    def _remembered(self, kind: str, text: str, read):
+        memo = self._memo
+        if memo is None or self._memo_thread != threading.get_ident():
+            return read(text)
+        key = (kind, text)
+        if key not in memo:
+            memo[key] = read(text)
+        return memo[key]
 
     @property
     def watcher(self):
@@ -110,6 +141,8 @@ class SparqlBackend:
             raise EndpointError(f"{self.query_url} answered with unreadable results: {exc}") from exc
 
     def update(self, update: str) -> None:
+        if self._memo is not None:
+            self._memo.clear()  # what this turn read before may have changed
         self._post(self.update_url, "update", update)
 
     def add(self, quads: Sequence[Quad]) -> None:
@@ -119,7 +152,11 @@ class SparqlBackend:
             self.update(counted + insert_data(quads))
 
     def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
-        solutions = self._query(bind_values(query, bindings))
+        rows = self._remembered("select", bind_values(query, bindings), self._select)
+        return [dict(r) for r in rows]  # callers may change what they get
+
+    def _select(self, text: str) -> list[Row]:
+        solutions = self._query(text)
         if not isinstance(solutions, QuerySolutions):
             raise EndpointError(f"{self.query_url} answered a SELECT with a {_kind(solutions)}, not rows")
         names = [v.value for v in solutions.variables]
@@ -128,8 +165,32 @@ class SparqlBackend:
             rows.append({n: solution[n] for n in names if solution[n] is not None})
         return rows
 
+    def select_many(self, reads: Sequence[tuple[str, Mapping[str, Term] | None]]) -> list[list[Row]]:
+        """The rows of several independent SELECTs in one request: each a subquery of one
+        UNION, its rows told apart by a number bound beside them. (Queries without the brain's
+        prefixes are asked one by one.)"""
+        texts = [bind_values(query, bindings) for query, bindings in reads]
+        if len(texts) < 2 or not all(t.startswith(SPARQL_PREFIXES) for t in texts):
+            return [self.select(q, b) for q, b in reads]
+        memo = self._memo if self._memo_thread == threading.get_ident() else None
+        wanted = [t for t in dict.fromkeys(texts) if memo is None or ("select", t) not in memo]
+        found: dict[str, list[Row]] = {t: [] for t in wanted}
+        if len(wanted) == 1:
+            found[wanted[0]] = self._select(wanted[0])
+        elif wanted:
+            branches = " UNION ".join(
+                f"{{ {{ {t[len(SPARQL_PREFIXES):]} }} BIND({i} AS ?{_BRANCH}) }}" for i, t in enumerate(wanted))
+            for row in self._select(SPARQL_PREFIXES + f"SELECT * WHERE {{ {branches} }}"):
+                found[wanted[int(row.pop(_BRANCH).value)]].append(row)
+        if memo is not None:
+            memo.update({("select", t): rows for t, rows in found.items()})
+        return [[dict(r) for r in (found[t] if t in found else memo[("select", t)])] for t in texts]
+
     def ask(self, query: str, bindings: Mapping[str, Term] | None = None) -> bool:
-        answer = self._query(bind_values(query, bindings))
+        return self._remembered("ask", bind_values(query, bindings), self._ask)
+
+    def _ask(self, text: str) -> bool:
+        answer = self._query(text)
         if isinstance(answer, QueryBoolean):
             return bool(answer)
         # Virtuoso 7 answers an ASK with rows: one of one integer, 1 or 0, or none for false.

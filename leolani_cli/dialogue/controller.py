@@ -77,7 +77,8 @@ class Controller:
         handler = self._handlers.get(type(event))
         if handler is None:
             raise TypeError(f"not an event: {event!r}")
-        return handler(event)
+        with self.brain.turn():  # a remote brain asks its server once for what a turn asks twice
+            return handler(event)
 
     # --- what she was told or saw before (a transcript's directives) ------------------------
 
