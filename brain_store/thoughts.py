@@ -13,6 +13,8 @@ from pyoxigraph import NamedNode
 
 from brain_store import grasp, queries, reading, thinking
 from brain_store.backends import Backend
+from brain_store.backends.base import select_all
+from brain_store.labels import shown_labels
 from brain_store.model import EntityNovelty, Gap, Overlap, Perspective, Thoughts, Triple, Trust, ValueSources
 from brain_store.namespaces import local_name
 from brain_store.ontology import Ontology
@@ -43,58 +45,96 @@ def think(
     o = grasp.entity_iri(triple.object.label)
     p = grasp.predicate_iri(triple.predicate)
     functional = ontology.is_functional(local_name(p.value))
-    values = values_of(backend, s, p, fresh) if functional else []
-    named, overlap_count = overlaps_of(backend, s, p, o)
+    # The reads that do not depend on each other, asked together (one request to a remote
+    # store, `select_all`): the others sharing predicate and object, the known predicates of
+    # subject and object, and the subject's values of a one-valued predicate (or, when the
+    # tallies read those at the write, their labels).
+    bound = {"s": s, "p": p, "o": o}
+    reads = [(queries.OVERLAP_COUNT, bound), (queries.OVERLAPPING_CLAIMS, bound)]
+    sides = [(triple.subject.label, s, gap_candidates(ontology, reading.classes(ontology, types[s]))),
+             (triple.object.label, o, gap_candidates(ontology, reading.classes(ontology, types[o])))]
+    reads += [gap_read(iri, candidates) for _, iri, candidates in sides if candidates]
+    value_claims = fresh.claims.get((s.value, p.value)) if functional and fresh is not None else None
+    if functional and value_claims is None:
+        reads.append((queries.MATCHING_CLAIMS, {"s": s, "p": p}))
+    elif value_claims:
+        reads.append((queries.LABELS, {"e": list({r["o"].value: r["o"] for r in value_claims if isinstance(r["o"], NamedNode)}.values())}))
+    answers = select_all(backend, reads)
+    overlap_rows, rest = answers[:2], iter(answers[2:])
+    gaps = [thinking.gaps(label, candidates, {local_name(r["p"].value) for r in next(rest)}) if candidates else []
+            for label, _, candidates in sides]
+    values: list[ValueSources] = []
+    if functional and value_claims is None:
+        values = values_of(backend, s, p, fresh, claims=next(rest))
+    elif functional:
+        labels = shown_labels((r["e"].value, r["l"]) for r in next(rest, [])) if value_claims else {}
+        values = values_of(backend, s, p, fresh, claims=value_claims, labels=labels)
+    named, overlap_count = overlaps_of(backend, s, p, o, overlap_rows)
     return Thoughts(
         claim=claim.value,
         statement_novelty=earlier,
         entity_novelty=novelty,
         negation_conflicts=thinking.negation_conflicts(earlier, perspective.polarity),
         cardinality_conflicts=thinking.cardinality_conflicts(values, functional),
-        subject_gaps=tuple(gaps_of(backend, ontology, triple.subject.label, s, reading.classes(ontology, types[s]))),
-        object_gaps=tuple(gaps_of(backend, ontology, triple.object.label, o, reading.classes(ontology, types[o]))),
+        subject_gaps=tuple(gaps[0]),
+        object_gaps=tuple(gaps[1]),
         overlaps=tuple(named),
         overlap_count=overlap_count,
         trust_of=lambda: trust_in(backend, ontology, source),
     )
 
 
-def values_of(backend: Backend, s: NamedNode, p: NamedNode, fresh=None) -> list[ValueSources]:
+def values_of(backend: Backend, s: NamedNode, p: NamedNode, fresh=None, claims: list | None = None,
+              labels: dict | None = None) -> list[ValueSources]:
     """The values claimed for a subject's predicate, each with the sources asserting it (from
-    what the tallies read at the write, ``fresh``, when they read it)."""
-    claims = fresh.claims.get((s.value, p.value)) if fresh is not None else None
+    what the tallies read at the write, ``fresh``, when they read it; ``claims``, the subject's
+    claims of the predicate, and ``labels``, their objects', when read already)."""
+    if claims is None:
+        claims = fresh.claims.get((s.value, p.value)) if fresh is not None else None
     if claims is None:
         claims = backend.select(queries.MATCHING_CLAIMS, {"s": s, "p": p})
-    labels = reading.labels_of(backend, (r["o"] for r in claims))
     mentions = fresh.mentions_of([r["claim"] for r in claims]) if fresh is not None else None
     if mentions is None:
-        mentions = reading.mentions(backend, [r["claim"] for r in claims], labels)
+        # The objects' labels with the mentions (one request to a remote store).
+        labels = dict(labels or {})
+        mentions = reading.mentions(backend, [r["claim"] for r in claims], labels, (r["o"] for r in claims))
+    elif labels is None:
+        labels = reading.labels_of(backend, (r["o"] for r in claims))
     return thinking.claimed_values(claims, mentions, labels)
 
 
-def overlaps_of(backend: Backend, s: NamedNode, p: NamedNode, o: NamedNode) -> tuple[list[Overlap], int]:
-    """A few others with the same predicate and object, with their sources, and how many in all."""
+def overlaps_of(backend: Backend, s: NamedNode, p: NamedNode, o: NamedNode,
+                rows: list[list] | None = None) -> tuple[list[Overlap], int]:
+    """A few others with the same predicate and object, with their sources, and how many in all
+    (``rows``: the answers to OVERLAP_COUNT and OVERLAPPING_CLAIMS, when read already)."""
     bound = {"s": s, "p": p, "o": o}
-    rows = backend.select(queries.OVERLAP_COUNT, bound)
-    total = int(rows[0]["n"].value) if rows else 0
+    counted, claims = rows if rows is not None else (backend.select(queries.OVERLAP_COUNT, bound), None)
+    total = int(counted[0]["n"].value) if counted else 0
     if not total:
         return [], 0
-    claims = backend.select(queries.OVERLAPPING_CLAIMS, bound)
-    labels = reading.labels_of(backend, (r["x"] for r in claims))
-    mentions = reading.mentions(backend, [r["claim"] for r in claims], labels)
+    if claims is None:
+        claims = backend.select(queries.OVERLAPPING_CLAIMS, bound)
+    labels: dict = {}
+    mentions = reading.mentions(backend, [r["claim"] for r in claims], labels, (r["x"] for r in claims))
     return thinking.overlaps(claims, mentions, labels), total
+
+
+def gap_candidates(ontology: Ontology, classes: frozenset[str]) -> list:
+    """The predicates the ontology gives an entity of these classes, worth asking about."""
+    return ontology.predicates_for(classes, "subject") if classes else []
+
+
+def gap_read(iri: NamedNode, candidates: list) -> tuple[str, dict]:
+    """The read of which of these predicates the entity has (only they, bound: cheap on any brain)."""
+    return queries.SUBJECT_PREDICATES, {"e": iri, "p": [grasp.predicate_iri(info.name) for info in candidates]}
 
 
 def gaps_of(backend: Backend, ontology: Ontology, label: str, iri: NamedNode, classes: frozenset[str]) -> list[Gap]:
     """What the ontology says an entity of these classes can have that the brain does not know."""
-    if not classes:
-        return []
-    candidates = ontology.predicates_for(classes, "subject")
+    candidates = gap_candidates(ontology, classes)
     if not candidates:
         return []
-    # Only the predicates worth asking about are looked up, each bound: cheap on any brain.
-    bound = {"e": iri, "p": [grasp.predicate_iri(info.name) for info in candidates]}
-    known = {local_name(r["p"].value) for r in backend.select(queries.SUBJECT_PREDICATES, bound)}
+    known = {local_name(r["p"].value) for r in backend.select(*gap_read(iri, candidates))}
     return thinking.gaps(label, candidates, known)
 
 
