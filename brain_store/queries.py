@@ -39,6 +39,10 @@ SOURCE_LABELS_OF_CLAIM = P + """SELECT DISTINCT ?e ?l WHERE {
     GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim ; grasp:wasAttributedTo ?e }
     GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } }"""
 
+# The mentions of claims, by IRI alone: what a remote brain checks its digests against
+# (`reading.mentions`).
+MENTIONS_DENOTING = P + "SELECT ?claim ?m WHERE { GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim } }"
+
 # The mention digests of claims (see brain_store/digests.py).
 DIGESTS_OF_CLAIM = P + "SELECT ?claim ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?claim leolaniTalk:mentionDigest ?d } }"
 

@@ -159,6 +159,9 @@ def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Litera
             if read is not None and read.claim == row["claim"].value:
                 found[read.claim].setdefault(read.mention.mention, read.mention)
         rest = [c for c in claims if c.value not in found]
+    elif getattr(backend, "select_many", None) is not None and claims and len(terms) <= BATCH:
+        rest = _checked_digests(backend, claims, found, labels, terms)
+        terms = []  # read with them
     if rest:
         by_claim: dict[str, list[Row]] = defaultdict(list)
         for row in mention_rows(backend, rest, labels, terms):
@@ -169,6 +172,33 @@ def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Litera
     elif terms and labels is not None:
         labels.update(labels_of(backend, terms, labels))
     return {claim: oldest_first(infos.values()) for claim, infos in found.items()}
+
+
+def _checked_digests(backend: Backend, claims: list[NamedNode], found: dict[str, dict[str, MentionInfo]],
+                     labels: dict[str, Literal] | None, terms: list) -> list[NamedNode]:
+    """A remote brain's digests, checked: others may write the store without them, so a claim's
+    digests are read only when they are of every mention the store holds of it (the mentions'
+    IRIs read beside them, and the terms' labels, in one request); returns the claims to read
+    from the GRaSP graphs instead (a claim with no mention at all has nothing to read)."""
+    reads = [(queries.DIGESTS_OF_CLAIM, {"claim": claims}), (queries.MENTIONS_DENOTING, {"claim": claims})]
+    wanted = list({t.value: t for t in terms if isinstance(t, NamedNode) and t.value not in (labels or {})}.values())
+    if wanted and labels is not None:
+        reads.append((queries.LABELS, {"e": wanted}))
+    digests, denoting, *label_rows = select_all(backend, reads)
+    held: dict[str, set[str]] = defaultdict(set)
+    for row in denoting:
+        held[row["claim"].value].add(row["m"].value)
+    read: dict[str, dict[str, MentionInfo]] = defaultdict(dict)
+    for row in digests:
+        digest = read_digest(row["d"].value, grasp.perspective_of)
+        if digest is not None and digest.claim == row["claim"].value:
+            read[digest.claim].setdefault(digest.mention.mention, digest.mention)
+    for claim, infos in read.items():
+        if set(infos) == held.get(claim):
+            found[claim] = infos
+    if label_rows and labels is not None:
+        labels.update({k: v for k, v in shown_labels((r["e"].value, r["l"]) for r in label_rows[0]).items() if k not in labels})
+    return [c for c in claims if c.value in held and c.value not in found]
 
 
 def answer(backend: Backend, subject: str | None, predicate: str | None, obj: str | None) -> list[ClaimAnswer]:

@@ -115,3 +115,30 @@ def test_a_remote_brain_answers_every_transcript_as_an_embedded_one(server, tmp_
             said[kind] = [[line for block in run_transcript(read_transcript(path), brain=brain).blocks for line in block.said]
                           for path in sorted((ROOT / "transcripts").glob("*.txt"))]
     assert said["remote"] == said["embedded"]
+
+
+def test_a_mention_another_client_wrote_without_digests_is_read_from_the_graphs(server):
+    """A remote brain reads its mention digests only when they are of every mention the store
+    holds: a client that writes plain GRaSP (no digests) is not missed."""
+    from brain_store import Entity, Perspective, Statement, Triple
+    from brain_store.backends.sparql import SparqlBackend, insert_data, update_url_for
+    from brain_store.digests import DIGESTS_GRAPH
+    from tests.brain.helpers import at
+
+    def statement(source: str, second: int) -> Statement:
+        return Statement(Triple(Entity("Ann"), "like", Entity("cats")), source=source, chat="c1", turn=second,
+                         time=at(second), utterance="Ann likes cats", perspective=Perspective())
+
+    with open_brain(server.location) as brain:
+        brain.reset()
+        brain.capture_statement(statement("Ann", 1))
+        claim, _, quads = brain.statement_quads(statement("Bob", 2))
+        plain = [q for q in quads if q.graph_name != DIGESTS_GRAPH]
+        assert len(plain) < len(quads)  # the brain's own write has digests; the other client's has none
+        foreign = SparqlBackend(server.location, update_url_for(server.location))
+        foreign.update(insert_data(plain))
+        foreign.close()
+        with brain.turn():
+            found = brain.answer("Ann", "like", "cats")
+        assert sorted(m.source for a in found for m in a.mentions) == ["Ann", "Bob"]
+        assert sorted(m.source for m in brain.mentions_of(claim.value)) == ["Ann", "Bob"]
