@@ -118,9 +118,11 @@ def mention_rows(backend: Backend, claims: list[NamedNode], labels: dict[str, Li
     if getattr(backend, "select_many", None) is not None and len(claims) <= BATCH and len(wanted) <= BATCH:
         reads = [(queries.MENTIONS_OF_CLAIM, {"claim": claims}), (queries.SOURCE_LABELS_OF_CLAIM, {"claim": claims})]
         if wanted:
-            reads.append((queries.LABELS, {"e": wanted}))
-        rows, *found = select_all(backend, reads)
-        shown = shown_labels((r["e"].value, r["l"]) for rs in found for r in rs)
+            reads.append(_facts_read(wanted))
+        rows, sources, *facts = select_all(backend, reads)
+        shown = shown_labels((r["e"].value, r["l"]) for r in sources)
+        if facts:
+            shown.update({k: v for k, v in _take_facts(backend, wanted, facts[0]).items() if k not in shown or v.value < shown[k].value})
         if labels is not None:
             shown.update(labels)
             labels.update(shown)
@@ -183,8 +185,8 @@ def _checked_digests(backend: Backend, claims: list[NamedNode], found: dict[str,
     reads = [(queries.DIGESTS_OF_CLAIM, {"claim": claims}), (queries.MENTIONS_DENOTING, {"claim": claims})]
     wanted = list({t.value: t for t in terms if isinstance(t, NamedNode) and t.value not in (labels or {})}.values())
     if wanted and labels is not None:
-        reads.append((queries.LABELS, {"e": wanted}))
-    digests, denoting, *label_rows = select_all(backend, reads)
+        reads.append(_facts_read(wanted))
+    digests, denoting, *facts = select_all(backend, reads)
     held: dict[str, set[str]] = defaultdict(set)
     for row in denoting:
         held[row["claim"].value].add(row["m"].value)
@@ -196,9 +198,29 @@ def _checked_digests(backend: Backend, claims: list[NamedNode], found: dict[str,
     for claim, infos in read.items():
         if set(infos) == held.get(claim):
             found[claim] = infos
-    if label_rows and labels is not None:
-        labels.update({k: v for k, v in shown_labels((r["e"].value, r["l"]) for r in label_rows[0]).items() if k not in labels})
+    if facts and labels is not None:
+        labels.update({k: v for k, v in _take_facts(backend, wanted, facts[0]).items() if k not in labels})
     return [c for c in claims if c.value in held and c.value not in found]
+
+
+def _facts_read(entities: list[NamedNode]) -> tuple[str, dict]:
+    """The labels of entities read with their types (ENTITY_FACTS), for `_take_facts`."""
+    return queries.ENTITY_FACTS, {"e": entities}
+
+
+def _take_facts(backend: Backend, entities: list[NamedNode], rows: list[Row]) -> dict[str, Literal]:
+    """The labels of ENTITY_FACTS rows; their types kept for the turn, where the backend keeps a
+    turn's reads (`SparqlBackend.remember`): the phrasing of the answer asks each entity's types
+    (`types_of`), each a round trip."""
+    remember = getattr(backend, "remember", None)
+    if remember is not None:
+        types: dict[str, list[Row]] = {e.value: [] for e in entities}
+        for row in rows:
+            if "t" in row:
+                types[row["e"].value].append({"t": row["t"]})
+        for e in entities:
+            remember(queries.ENTITY_CLASSES, {"e": e}, types[e.value])
+    return shown_labels((r["e"].value, r["l"]) for r in rows if "l" in r)
 
 
 def answer(backend: Backend, subject: str | None, predicate: str | None, obj: str | None) -> list[ClaimAnswer]:

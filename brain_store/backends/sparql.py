@@ -97,6 +97,12 @@ class SparqlBackend:
         finally:
             self._memo = None
 
+    def remember(self, query: str, bindings: Mapping[str, Term] | None, rows: list[Row]) -> None:
+        """Within a turn, answers a later ``select(query, bindings)`` with ``rows``: what another
+        read of the turn found of it (an entity's types, read with its labels)."""
+        if self._memo is not None and self._memo_thread == threading.get_ident():
+            self._memo.setdefault(("select", bind_values(query, bindings)), rows)
+
     def _remembered(self, kind: str, text: str, read):
         memo = self._memo
         if memo is None or self._memo_thread != threading.get_ident():
