@@ -79,6 +79,7 @@ class SparqlBackend:
         self._watcher = None
         self._memo: dict[tuple[str, str], object] | None = None  # `one_turn`'s answers
         self._memo_thread = 0
+        self._writes = 0  # updates sent, for `_remembered`
 
     @contextlib.contextmanager
     def one_turn(self) -> Iterator[None]:
@@ -108,9 +109,13 @@ class SparqlBackend:
         if memo is None or self._memo_thread != threading.get_ident():
             return read(text)
         key = (kind, text)
-        if key not in memo:
-            memo[key] = read(text)
-        return memo[key]
+        if key in memo:
+            return memo[key]
+        writes = self._writes
+        answer = read(text)
+        if writes == self._writes:  # kept unless a write (another thread's) came in between
+            memo[key] = answer
+        return answer
 
     @property
     def watcher(self):
@@ -147,6 +152,7 @@ class SparqlBackend:
             raise EndpointError(f"{self.query_url} answered with unreadable results: {exc}") from exc
 
     def update(self, update: str) -> None:
+        self._writes += 1
         if self._memo is not None:
             self._memo.clear()  # what this turn read before may have changed
         self._post(self.update_url, "update", update)
@@ -179,8 +185,10 @@ class SparqlBackend:
         if len(texts) < 2 or not all(t.startswith(SPARQL_PREFIXES) for t in texts):
             return [self.select(q, b) for q, b in reads]
         memo = self._memo if self._memo_thread == threading.get_ident() else None
-        wanted = [t for t in dict.fromkeys(texts) if memo is None or ("select", t) not in memo]
+        known = {t: rows for t in texts if memo is not None and (rows := memo.get(("select", t))) is not None}
+        wanted = [t for t in dict.fromkeys(texts) if t not in known]
         found: dict[str, list[Row]] = {t: [] for t in wanted}
+        writes = self._writes
         if len(wanted) == 1:
             found[wanted[0]] = self._select(wanted[0])
         elif wanted:
@@ -188,9 +196,9 @@ class SparqlBackend:
                 f"{{ {{ {t[len(SPARQL_PREFIXES):]} }} BIND({i} AS ?{_BRANCH}) }}" for i, t in enumerate(wanted))
             for row in self._select(SPARQL_PREFIXES + f"SELECT * WHERE {{ {branches} }}"):
                 found[wanted[int(row.pop(_BRANCH).value)]].append(row)
-        if memo is not None:
+        if memo is not None and writes == self._writes:
             memo.update({("select", t): rows for t, rows in found.items()})
-        return [[dict(r) for r in (found[t] if t in found else memo[("select", t)])] for t in texts]
+        return [[dict(r) for r in (found[t] if t in found else known[t])] for t in texts]
 
     def ask(self, query: str, bindings: Mapping[str, Term] | None = None) -> bool:
         return self._remembered("ask", bind_values(query, bindings), self._ask)
