@@ -62,6 +62,21 @@ NOT_A_CLAIM_GRAPH = """FILTER(?claim NOT IN (leolaniWorld:Ontology, leolaniWorld
 
 MATCHING_CLAIMS = P + "SELECT ?claim ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } " + NOT_A_CLAIM_GRAPH + " }"
 
+# What a remote brain reads of the claims matching a pattern in the same request as the claims
+# (`reading.answer`): their digests, their mentions' IRIs, and their entities' types and labels.
+_MATCHING = "GRAPH ?claim { ?s ?p ?o } " + NOT_A_CLAIM_GRAPH
+DIGESTS_OF_MATCHING = P + "SELECT ?claim ?d WHERE { " + _MATCHING + """
+    GRAPH leolaniTalk:MentionDigests { ?claim leolaniTalk:mentionDigest ?d } }"""
+MENTIONS_OF_MATCHING = P + "SELECT ?claim ?m WHERE { " + _MATCHING + """
+    GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim } }"""
+# (The subject's and the object's as two queries, the pattern's ?s or ?o named ?e: a BIND in a
+# UNION branch would not see the pattern's variables.)
+_FACTS_OF_E = " GRAPH leolaniWorld:Instances { { ?e a ?t } UNION { ?e rdfs:label ?l } } }"
+FACTS_OF_MATCHING_SUBJECT = (P + "SELECT DISTINCT ?e ?t ?l WHERE { GRAPH ?claim { ?e ?p ?o } "
+                             + NOT_A_CLAIM_GRAPH + _FACTS_OF_E)
+FACTS_OF_MATCHING_OBJECT = (P + "SELECT DISTINCT ?e ?t ?l WHERE { GRAPH ?claim { ?s ?p ?e } "
+                            + NOT_A_CLAIM_GRAPH + _FACTS_OF_E)
+
 # The claims one source mentioned; `Brain.told_by` then lists every mention of each.
 CLAIMS_TOLD_BY = (
     P

@@ -187,6 +187,15 @@ def _checked_digests(backend: Backend, claims: list[NamedNode], found: dict[str,
     if wanted and labels is not None:
         reads.append(_facts_read(wanted))
     digests, denoting, *facts = select_all(backend, reads)
+    if facts and labels is not None:
+        labels.update({k: v for k, v in _take_facts(backend, wanted, facts[0]).items() if k not in labels})
+    return _digests_checked(claims, digests, denoting, found)
+
+
+def _digests_checked(claims: list[NamedNode], digests: list[Row], denoting: list[Row],
+                     found: dict[str, dict[str, MentionInfo]]) -> list[NamedNode]:
+    """Into ``found``, the mentions of each claim whose digests (rows ``?claim ?d``) are of every
+    mention the store holds of it (rows ``?claim ?m``); returns the claims with mentions left."""
     held: dict[str, set[str]] = defaultdict(set)
     for row in denoting:
         held[row["claim"].value].add(row["m"].value)
@@ -198,8 +207,6 @@ def _checked_digests(backend: Backend, claims: list[NamedNode], found: dict[str,
     for claim, infos in read.items():
         if set(infos) == held.get(claim):
             found[claim] = infos
-    if facts and labels is not None:
-        labels.update({k: v for k, v in _take_facts(backend, wanted, facts[0]).items() if k not in labels})
     return [c for c in claims if c.value in held and c.value not in found]
 
 
@@ -216,7 +223,7 @@ def _take_facts(backend: Backend, entities: list[NamedNode], rows: list[Row]) ->
     if remember is not None:
         types: dict[str, list[Row]] = {e.value: [] for e in entities}
         for row in rows:
-            if "t" in row:
+            if "t" in row and row["e"].value in types:
                 types[row["e"].value].append({"t": row["t"]})
         for e in entities:
             remember(queries.ENTITY_CLASSES, {"e": e}, types[e.value])
@@ -238,7 +245,33 @@ def answer(backend: Backend, subject: str | None, predicate: str | None, obj: st
         about = answers_about(backend, bindings["s"], bindings.get("o"))
         if about is not None:
             return about
+    if not backend.sole_writer and getattr(backend, "select_many", None) is not None:
+        return _remote_answer(backend, bindings)
     return answers(backend, backend.select(queries.MATCHING_CLAIMS, bindings))
+
+
+def _remote_answer(backend: Backend, bindings: dict) -> list[ClaimAnswer]:
+    """`answer` from a remote store in one request: the claims matching, their digests, their
+    mentions' IRIs (the digests are checked against them, as in `_checked_digests`) and their
+    entities' types and labels; only claims whose digests fall short are read again."""
+    as_subject = {("e" if k == "s" else k): v for k, v in bindings.items()}
+    as_object = {("e" if k == "o" else k): v for k, v in bindings.items()}
+    claim_rows, digests, denoting, subjects, objects = select_all(backend, [
+        (queries.MATCHING_CLAIMS, bindings), (queries.DIGESTS_OF_MATCHING, bindings),
+        (queries.MENTIONS_OF_MATCHING, bindings), (queries.FACTS_OF_MATCHING_SUBJECT, as_subject),
+        (queries.FACTS_OF_MATCHING_OBJECT, as_object)])
+    facts = subjects + objects
+    if not claim_rows:
+        return []
+    heads = {r["claim"].value: r for r in claim_rows}
+    entities = list({t.value: t for r in heads.values() for t in (r["s"], r["o"]) if isinstance(t, NamedNode)}.values())
+    labels = _take_facts(backend, entities, facts)
+    found: dict[str, dict[str, MentionInfo]] = defaultdict(dict)
+    rest = _digests_checked([r["claim"] for r in heads.values()], digests, denoting, found)
+    mentions_found = {claim: oldest_first(infos.values()) for claim, infos in found.items()}
+    if rest:
+        mentions_found.update(mentions(backend, rest, labels))
+    return _answers(heads, labels, mentions_found)
 
 
 def answer_any(backend: Backend, subject: str | None, predicates: list[str], obj: str | None,
