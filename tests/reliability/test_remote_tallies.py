@@ -142,3 +142,32 @@ def test_a_mention_another_client_wrote_without_digests_is_read_from_the_graphs(
             found = brain.answer("Ann", "like", "cats")
         assert sorted(m.source for a in found for m in a.mentions) == ["Ann", "Bob"]
         assert sorted(m.source for m in brain.mentions_of(claim.value)) == ["Ann", "Bob"]
+
+
+def test_a_kept_connection_the_server_closed_is_opened_again(tmp_path):
+    """The backend keeps one connection alive; a server restarted between two requests (its end of
+    the connection gone) is asked again on a new one, and a server that is down is still one clear
+    error."""
+    from brain_store import EndpointError
+
+    workdir = tmp_path / "restarted"
+    first = servers.start_oxigraph(workdir)
+    port = int(first.location.rsplit(":", 1)[1].split("/")[0])
+    brain = open_brain(first.location)
+    try:
+        brain.reset()
+        brain.add_friend("Ann")
+        assert brain.is_friend("Ann")
+        first.stop()
+        with pytest.raises(EndpointError, match="cannot reach SPARQL endpoint"):
+            brain.is_friend("Ann")
+        again = servers.start_oxigraph(workdir, port)
+        try:
+            assert brain.is_friend("Ann") and brain.friends() == ["Ann"]
+            again.stop()
+            again = servers.start_oxigraph(workdir, port)
+            assert brain.is_friend("Ann")  # the kept connection was closed by the restart: a new one
+        finally:
+            again.stop()
+    finally:
+        brain.close()
