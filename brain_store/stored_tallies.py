@@ -143,8 +143,9 @@ class StoredTallies(Tallies):
     def repair(self) -> list[str]:
         """Recounts the tallies from the GRaSP graphs and repairs those that are wrong or missing;
         says what it repaired. The last partners, ordered by the chats started, are kept unless
-        they are broken (not partners, or ranked twice); the trust tallies are forgotten, each
-        counted again when first asked."""
+        they are broken (not partners, or ranked twice); the trust tallies, when one is broken, are
+        forgotten, each counted again when first asked (a tally kept as the brain changed is not
+        checked against a recount: see `tallies.Tallies`)."""
         repaired = []
         for name, count in COUNTS.items():
             rows = self.backend.select(P + count)
@@ -164,9 +165,17 @@ class StoredTallies(Tallies):
                 DELETE WHERE {{ GRAPH {G} {{ {STARTED} {VALUE} ?n }} }}""")
             self.recent_partners(lambda n: people.recent_partner_iris(self.backend, n))
             repaired.append("tally of the last partners: broken → read from the chats' times")
-        if self.backend.ask(f"ASK {{ GRAPH {G} {{ {{ ?t {FIELDS[0]} ?v }} UNION {{ {TRUST_COMPLETE} {VALUE} ?v }} }} }}"):
+        # A source's tally with a field missing or given twice (a writer that died between, or
+        # wrote by hand) is broken: then all are forgotten, each counted again when first asked.
+        fields = " ".join(f"OPTIONAL {{ ?t {f} ?v{i} }}" for i, f in enumerate(FIELDS))
+        doubled = " || ".join(f"?n{i} != 1" for i in range(len(FIELDS)))
+        counts = " ".join(f"(COUNT(?v{i}) AS ?n{i})" for i in range(len(FIELDS)))
+        broken = self.backend.select(P + f"""SELECT ?t WHERE {{ {{ SELECT ?t {counts} WHERE {{ GRAPH {G} {{
+            {{ SELECT DISTINCT ?t WHERE {{ ?t ?field ?x FILTER (?field IN ({", ".join(FIELDS)})) }} }} {fields} }} }}
+            GROUP BY ?t }} FILTER ({doubled}) }} LIMIT 1""")
+        if broken:
             self.backend.update(P + _forget_trust().rstrip(" ;"))
-            repaired.append("trust tallies: forgotten, each counted again from the claims when asked")
+            repaired.append("trust tallies: broken, forgotten; each counted again from the claims when asked")
         return repaired
 
     def before_write(self, quads: Sequence[Quad]) -> None:

@@ -83,7 +83,16 @@ def test_a_wrong_or_missing_tally_is_repaired_by_brain_check(server):
         assert kept(brain, "claims") == [right] and kept(brain, "partners") == ["1"]
         assert brain.partner_count() == 1
     again = subprocess.run([load.LEOLANI, "brain", "check", "--brain", server.location], capture_output=True, text=True)
-    assert "tally of" not in again.stdout  # nothing left to repair
+    assert again.stdout == f"{server.location}: consistent\n"  # nothing left to repair
+    # A source's trust tally given a field twice is broken: forgotten, then counted when asked.
+    with open_brain(server.location, create=False) as brain:
+        tally = brain.tallies.trust_tally(talk.name, lambda: None)
+        brain.backend.update(f"INSERT DATA {{ GRAPH {g} {{ {stored_tallies.source_node(talk.name.casefold())} "
+                             f"{stored_tallies.FIELDS[0]} 99 }} }}")
+    done = subprocess.run([load.LEOLANI, "brain", "check", "--brain", server.location], capture_output=True, text=True)
+    assert "repaired trust tallies: broken, forgotten" in done.stdout
+    with open_brain(server.location, create=False) as brain:
+        assert brain.tallies.trust_tally(talk.name, lambda: thoughts.trust_tally_of(brain.backend, brain.ontology, talk.name)) == tally
 
 
 def test_tallies_are_never_exported_nor_counted_as_quads(server):
