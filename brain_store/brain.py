@@ -10,6 +10,7 @@ moves data in and out; `tallies` keeps counts (claims, chat partners, trust) as 
 
 from __future__ import annotations
 
+import contextlib
 import os
 from collections.abc import Callable, Sequence
 from datetime import datetime
@@ -18,8 +19,8 @@ from pathlib import Path
 from pyoxigraph import NamedNode, Quad
 
 from brain_store import (
-    consistency, grasp, ids, people, perception, queries, reading, selfknowledge, situations, tallies, thoughts,
-    transfer,
+    consistency, grasp, ids, people, perception, queries, reading, selfknowledge, situations, stored_tallies, tallies,
+    thoughts, transfer,
 )
 from brain_store.backends import Backend, open_backend
 from brain_store.labels import add_keeping_first_labels
@@ -82,8 +83,12 @@ class Brain:
         self.backend = backend
         self.ontology = ontology
         fresh = not backend.ask(queries.HAS_ONTOLOGY)
-        # Counts kept as the brain changes (None: the backend cannot follow its writes).
-        self.tallies = tallies.attach(backend, ontology, fresh)
+        # Counts kept as the brain changes (None: the backend cannot follow its writes); a
+        # remote brain keeps them on its server (`brain_store.stored_tallies`).
+        if getattr(backend, "tallies_in_store", False):
+            self.tallies = stored_tallies.attach(backend, ontology, fresh)
+        else:
+            self.tallies = tallies.attach(backend, ontology, fresh)
         if fresh:
             self._install_ontology()
 
@@ -114,6 +119,13 @@ class Brain:
         if self.tallies is not None:
             self.tallies.reset()
         self._install_ontology()
+
+    def turn(self) -> contextlib.AbstractContextManager:
+        """One turn of a conversation (a context): a remote brain answers a read asked again
+        within it without asking its server again, until the turn writes
+        (`SparqlBackend.one_turn`); an embedded one reads its store each time, as cheap."""
+        one = getattr(self.backend, "one_turn", None)
+        return one() if one is not None else contextlib.nullcontext()
 
     # --- people and chats --------------------------------------------------------------------
 
@@ -394,6 +406,13 @@ class Brain:
     def check(self) -> list["consistency.Problem"]:
         """Every consistency rule the brain breaks, none for a sound one (`brain_store.consistency`)."""
         return consistency.check(self.backend)
+
+    def repair_tallies(self) -> list[str]:
+        """Recounts a remote brain's tallies from the GRaSP graphs, repairing those wrong or
+        missing (`brain_store.stored_tallies`); says what it repaired. An embedded brain's are
+        counted again whenever its tallies.json is missing: nothing to repair."""
+        repair = getattr(self.tallies, "repair", None)
+        return repair() if repair is not None else []
 
     def export(self, fmt: str = "trig") -> bytes:
         """The whole brain in an RDF format: trig, nquads, jsonld, or turtle (graphs merged)."""

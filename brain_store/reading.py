@@ -16,7 +16,7 @@ from pyoxigraph import Literal, NamedNode
 
 from brain_store import grasp, queries
 from brain_store.backends import Backend
-from brain_store.backends.base import Row
+from brain_store.backends.base import Row, select_all
 from brain_store.digests import Digest, read_digest
 from brain_store.labels import label_text, shown_labels
 from brain_store.model import ClaimAnswer, MentionInfo, Perspective
@@ -105,19 +105,41 @@ def labels_of(backend: Backend, terms: Iterable[object], known: dict[str, Litera
     return found
 
 
-def mention_rows(backend: Backend, claims: list[NamedNode], labels: dict[str, Literal] | None = None) -> list[Row]:
-    """MENTIONS_OF_CLAIM rows of these claims, each with its source's label (``srcl``) if known."""
+def mention_rows(backend: Backend, claims: list[NamedNode], labels: dict[str, Literal] | None = None,
+                 terms: Iterable[object] = ()) -> list[Row]:
+    """MENTIONS_OF_CLAIM rows of these claims, each with its source's label (``srcl``) if known;
+    with the labels of ``terms`` too, into ``labels`` (a dict), when given.
+
+    A remote store is asked all of it in one request (`select_all`): the mentions, their sources'
+    labels reached through the claims, and the terms' labels; a local one, as cheap, is asked
+    for the mentions, then the labels it lacks."""
     rows: list[Row] = []
-    for batch in range(0, len(claims), BATCH):
-        rows += backend.select(queries.MENTIONS_OF_CLAIM, {"claim": claims[batch:batch + BATCH]})
-    labels = labels_of(backend, [r["src"] for r in rows], labels)
+    wanted = list({t.value: t for t in terms if isinstance(t, NamedNode)}.values())
+    if getattr(backend, "select_many", None) is not None and len(claims) <= BATCH and len(wanted) <= BATCH:
+        reads = [(queries.MENTIONS_OF_CLAIM, {"claim": claims}), (queries.SOURCE_LABELS_OF_CLAIM, {"claim": claims})]
+        if wanted:
+            reads.append(_facts_read(wanted))
+        rows, sources, *facts = select_all(backend, reads)
+        shown = shown_labels((r["e"].value, r["l"]) for r in sources)
+        if facts:
+            shown.update({k: v for k, v in _take_facts(backend, wanted, facts[0]).items() if k not in shown or v.value < shown[k].value})
+        if labels is not None:
+            shown.update(labels)
+            labels.update(shown)
+    else:
+        for batch in range(0, len(claims), BATCH):
+            rows += backend.select(queries.MENTIONS_OF_CLAIM, {"claim": claims[batch:batch + BATCH]})
+        if labels is not None and wanted:
+            labels.update(labels_of(backend, wanted, labels))
+        shown = labels_of(backend, [r["src"] for r in rows], labels)
     for row in rows:
-        if row["src"].value in labels:
-            row["srcl"] = labels[row["src"].value]
+        if row["src"].value in shown:
+            row["srcl"] = shown[row["src"].value]
     return rows
 
 
-def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Literal] | None = None) -> dict[str, list[MentionInfo]]:
+def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Literal] | None = None,
+             terms: Iterable[object] = ()) -> dict[str, list[MentionInfo]]:
     """Every mention of each of these claims, oldest first, by claim IRI.
 
     A brain that is its store's sole writer reads the mention digests (one lookup per claim);
@@ -127,7 +149,10 @@ def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Litera
         backend: the store to read.
         claims: the claims' IRIs.
         labels: labels already looked up (the sources' are looked up only when missing).
+        terms: entities whose labels are wanted too: looked up into ``labels`` (with the
+            mentions, in the same request, from a remote store).
     """
+    terms = list(terms)
     found: dict[str, dict[str, MentionInfo]] = defaultdict(dict)
     rest = claims
     if backend.sole_writer:
@@ -136,14 +161,73 @@ def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Litera
             if read is not None and read.claim == row["claim"].value:
                 found[read.claim].setdefault(read.mention.mention, read.mention)
         rest = [c for c in claims if c.value not in found]
+    elif getattr(backend, "select_many", None) is not None and claims and len(terms) <= BATCH:
+        rest = _checked_digests(backend, claims, found, labels, terms)
+        terms = []  # read with them
     if rest:
         by_claim: dict[str, list[Row]] = defaultdict(list)
-        for row in mention_rows(backend, rest, labels):
+        for row in mention_rows(backend, rest, labels, terms):
             by_claim[row["claim"].value].append(row)
         for claim, claim_rows in by_claim.items():
             for info in fold_mentions(claim_rows):
                 found[claim].setdefault(info.mention, info)
+    elif terms and labels is not None:
+        labels.update(labels_of(backend, terms, labels))
     return {claim: oldest_first(infos.values()) for claim, infos in found.items()}
+
+
+def _checked_digests(backend: Backend, claims: list[NamedNode], found: dict[str, dict[str, MentionInfo]],
+                     labels: dict[str, Literal] | None, terms: list) -> list[NamedNode]:
+    """A remote brain's digests, checked: others may write the store without them, so a claim's
+    digests are read only when they are of every mention the store holds of it (the mentions'
+    IRIs read beside them, and the terms' labels, in one request); returns the claims to read
+    from the GRaSP graphs instead (a claim with no mention at all has nothing to read)."""
+    reads = [(queries.DIGESTS_OF_CLAIM, {"claim": claims}), (queries.MENTIONS_DENOTING, {"claim": claims})]
+    wanted = list({t.value: t for t in terms if isinstance(t, NamedNode) and t.value not in (labels or {})}.values())
+    if wanted and labels is not None:
+        reads.append(_facts_read(wanted))
+    digests, denoting, *facts = select_all(backend, reads)
+    if facts and labels is not None:
+        labels.update({k: v for k, v in _take_facts(backend, wanted, facts[0]).items() if k not in labels})
+    return _digests_checked(claims, digests, denoting, found)
+
+
+def _digests_checked(claims: list[NamedNode], digests: list[Row], denoting: list[Row],
+                     found: dict[str, dict[str, MentionInfo]]) -> list[NamedNode]:
+    """Into ``found``, the mentions of each claim whose digests (rows ``?claim ?d``) are of every
+    mention the store holds of it (rows ``?claim ?m``); returns the claims with mentions left."""
+    held: dict[str, set[str]] = defaultdict(set)
+    for row in denoting:
+        held[row["claim"].value].add(row["m"].value)
+    read: dict[str, dict[str, MentionInfo]] = defaultdict(dict)
+    for row in digests:
+        digest = read_digest(row["d"].value, grasp.perspective_of)
+        if digest is not None and digest.claim == row["claim"].value:
+            read[digest.claim].setdefault(digest.mention.mention, digest.mention)
+    for claim, infos in read.items():
+        if set(infos) == held.get(claim):
+            found[claim] = infos
+    return [c for c in claims if c.value in held and c.value not in found]
+
+
+def _facts_read(entities: list[NamedNode]) -> tuple[str, dict]:
+    """The labels of entities read with their types (ENTITY_FACTS), for `_take_facts`."""
+    return queries.ENTITY_FACTS, {"e": entities}
+
+
+def _take_facts(backend: Backend, entities: list[NamedNode], rows: list[Row]) -> dict[str, Literal]:
+    """The labels of ENTITY_FACTS rows; their types kept for the turn, where the backend keeps a
+    turn's reads (`SparqlBackend.remember`): the phrasing of the answer asks each entity's types
+    (`types_of`), each a round trip."""
+    remember = getattr(backend, "remember", None)
+    if remember is not None:
+        types: dict[str, list[Row]] = {e.value: [] for e in entities}
+        for row in rows:
+            if "t" in row and row["e"].value in types:
+                types[row["e"].value].append({"t": row["t"]})
+        for e in entities:
+            remember(queries.ENTITY_CLASSES, {"e": e}, types[e.value])
+    return shown_labels((r["e"].value, r["l"]) for r in rows if "l" in r)
 
 
 def answer(backend: Backend, subject: str | None, predicate: str | None, obj: str | None) -> list[ClaimAnswer]:
@@ -161,7 +245,33 @@ def answer(backend: Backend, subject: str | None, predicate: str | None, obj: st
         about = answers_about(backend, bindings["s"], bindings.get("o"))
         if about is not None:
             return about
+    if not backend.sole_writer and getattr(backend, "select_many", None) is not None:
+        return _remote_answer(backend, bindings)
     return answers(backend, backend.select(queries.MATCHING_CLAIMS, bindings))
+
+
+def _remote_answer(backend: Backend, bindings: dict) -> list[ClaimAnswer]:
+    """`answer` from a remote store in one request: the claims matching, their digests, their
+    mentions' IRIs (the digests are checked against them, as in `_checked_digests`) and their
+    entities' types and labels; only claims whose digests fall short are read again."""
+    as_subject = {("e" if k == "s" else k): v for k, v in bindings.items()}
+    as_object = {("e" if k == "o" else k): v for k, v in bindings.items()}
+    claim_rows, digests, denoting, subjects, objects = select_all(backend, [
+        (queries.MATCHING_CLAIMS, bindings), (queries.DIGESTS_OF_MATCHING, bindings),
+        (queries.MENTIONS_OF_MATCHING, bindings), (queries.FACTS_OF_MATCHING_SUBJECT, as_subject),
+        (queries.FACTS_OF_MATCHING_OBJECT, as_object)])
+    facts = subjects + objects
+    if not claim_rows:
+        return []
+    heads = {r["claim"].value: r for r in claim_rows}
+    entities = list({t.value: t for r in heads.values() for t in (r["s"], r["o"]) if isinstance(t, NamedNode)}.values())
+    labels = _take_facts(backend, entities, facts)
+    found: dict[str, dict[str, MentionInfo]] = defaultdict(dict)
+    rest = _digests_checked([r["claim"] for r in heads.values()], digests, denoting, found)
+    mentions_found = {claim: oldest_first(infos.values()) for claim, infos in found.items()}
+    if rest:
+        mentions_found.update(mentions(backend, rest, labels))
+    return _answers(heads, labels, mentions_found)
 
 
 def answer_any(backend: Backend, subject: str | None, predicates: list[str], obj: str | None,
@@ -217,14 +327,22 @@ def answers(backend: Backend, claims: list[Row],
     if not claims:
         return []
     heads = {r["claim"].value: r for r in claims}
-    labels = labels_of(backend, (t for r in heads.values() for t in (r["s"], r["o"])))
-    if keep is not None:
-        heads = {c: r for c, r in heads.items()
-                 if keep(label_text(r["s"], labels.get(r["s"].value)), local_name(r["p"].value),
-                         label_text(r["o"], labels.get(r["o"].value)))}
-        if not heads:
-            return []
+    terms = [t for r in heads.values() for t in (r["s"], r["o"])]
+    if keep is None:  # the labels with the mentions (one request to a remote store)
+        labels: dict[str, Literal] = {}
+        found = mentions(backend, [r["claim"] for r in heads.values()], labels, terms)
+        return _answers(heads, labels, found)
+    labels = labels_of(backend, terms)
+    heads = {c: r for c, r in heads.items()
+             if keep(label_text(r["s"], labels.get(r["s"].value)), local_name(r["p"].value),
+                     label_text(r["o"], labels.get(r["o"].value)))}
+    if not heads:
+        return []
     found = mentions(backend, [r["claim"] for r in heads.values()], labels)
+    return _answers(heads, labels, found)
+
+
+def _answers(heads: dict[str, Row], labels: dict[str, Literal], found: dict[str, list[MentionInfo]]) -> list[ClaimAnswer]:
     return by_first_mention([
         ClaimAnswer(
             claim=c,

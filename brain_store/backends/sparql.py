@@ -8,12 +8,12 @@ SPARQL 1.1 servers apply atomically.
 
 from __future__ import annotations
 
+import contextlib
 import http.client
 import os
+import threading
 import time
-import urllib.error
-import urllib.request
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from urllib.parse import urlencode, urlparse
 
 from pyoxigraph import (
@@ -23,6 +23,7 @@ from pyoxigraph import (
 
 from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, chunked, first_per_key
 from brain_store.errors import EndpointError, FormatError
+from brain_store.namespaces import SPARQL_PREFIXES
 
 # The whole of one request, connection to last byte (a dripping server times out), in seconds;
 # LEOLANI_SPARQL_TIMEOUT sets another (a slow server, or a test that must not wait 30 s).
@@ -37,6 +38,9 @@ def _timeout() -> float:
 TIMEOUT = _timeout()
 # Every graph the brain writes is named in the lab's namespace (see `SparqlBackend._all_quads`).
 BRAIN_GRAPHS = "http://cltl.nl/leolani/"
+_BRANCH = "leolaniBranch"  # the variable `select_many` numbers its subqueries' rows with
+# The tallies' graph is a cache on the server, not the brain: never exported, nor counted.
+_NOT_TALLIES = "FILTER (?g != <http://cltl.nl/leolani/tallies/Tallies>)"
 MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
 # Quads sent in one update; a larger import goes to a transactional Graph Store, else in chunks.
 ATOMIC_LOAD_LIMIT = 200_000
@@ -100,6 +104,60 @@ class SparqlBackend:
         self.name = "sparql"
         self.location = query_url
         self.sole_writer = False  # anyone may write to an endpoint, without digests
+        self._connections = Connections()
+        # Its tallies are kept on the server, each change sent with the write it counts
+        # (`brain_store.stored_tallies`); `watcher` gives the operations.
+        self.tallies_in_store = True
+        self._watcher = None
+        self._memo: dict[tuple[str, str], object] | None = None  # `one_turn`'s answers
+        self._memo_thread = 0
+        self._writes = 0  # updates sent, for `_remembered`
+
+    @contextlib.contextmanager
+    def one_turn(self) -> Iterator[None]:
+        """One turn of a conversation: within it, a read asked again (the same query bound to the
+        same values) is answered as it was the first time, until this client writes. A turn's
+        phrasing asks the types of the same few entities a dozen times, each a round trip to the
+        server; so a turn reads one state of the brain for what it asks twice (another client's
+        write in between is seen by the next turn). Only the thread that opened the turn reads
+        from it."""
+        if self._memo is not None:
+            yield
+            return
+        self._memo, self._memo_thread = {}, threading.get_ident()
+        try:
+            yield
+        finally:
+            self._memo = None
+
+    def remember(self, query: str, bindings: Mapping[str, Term] | None, rows: list[Row]) -> None:
+        """Within a turn, answers a later ``select(query, bindings)`` with ``rows``: what another
+        read of the turn found of it (an entity's types, read with its labels)."""
+        if self._memo is not None and self._memo_thread == threading.get_ident():
+            self._memo.setdefault(("select", bind_values(query, bindings)), rows)
+
+    def _remembered(self, kind: str, text: str, read):
+        memo = self._memo
+        if memo is None or self._memo_thread != threading.get_ident():
+            return read(text)
+        key = (kind, text)
+        if key in memo:
+            return memo[key]
+        writes = self._writes
+        answer = read(text)
+        if writes == self._writes:  # kept unless a write (another thread's) came in between
+            memo[key] = answer
+        return answer
+
+    @property
+    def watcher(self):
+        """Who gives each write the tally operations to send with it (None: nobody)."""
+        return self._watcher
+
+    def watch(self, watcher) -> None:
+        """Sends ``watcher.operations(quads)`` (SPARQL update operations, read before the write)
+        first in the request of every write."""
+        self._watcher = watcher
 
     def _post(self, url: str, field: str, text: str, accept: str | None = None) -> bytes:
         # The SPARQL 1.1 protocol's form-encoded POST (``query=`` or ``update=``): every server
@@ -108,17 +166,11 @@ class SparqlBackend:
         if accept:
             headers["Accept"] = accept
         body = urlencode({field: text}).encode("ascii")
-        request = urllib.request.Request(url, data=body, headers=headers, method="POST")
         deadline = time.monotonic() + TIMEOUT
         try:
-            with urllib.request.urlopen(request, timeout=TIMEOUT) as response:
-                return _read_until(response, deadline, url)
-        except urllib.error.HTTPError as exc:
-            detail = exc.read(300).decode("utf-8", "replace").strip().splitlines()
-            reason = detail[0] if detail else exc.reason
-            raise EndpointError(f"{url} answered HTTP {exc.code}: {reason}") from exc
-        except urllib.error.URLError as exc:
-            raise EndpointError(f"cannot reach SPARQL endpoint {url}: {exc.reason}") from exc
+            return self._connections.post(url, body, headers, deadline)
+        except EndpointError:
+            raise
         except (TimeoutError, OSError, ValueError) as exc:
             raise EndpointError(f"cannot reach SPARQL endpoint {url}: {exc}") from exc
         except http.client.HTTPException as exc:
@@ -132,11 +184,20 @@ class SparqlBackend:
             raise EndpointError(f"{self.query_url} answered with unreadable results: {exc}") from exc
 
     def update(self, update: str) -> None:
+        self._writes += 1
+        if self._memo is not None:
+            self._memo.clear()  # what this turn read before may have changed
         self._post(self.update_url, "update", update)
 
     def add(self, quads: Sequence[Quad], first_values: Sequence[Quad] = ()) -> None:
         first = first_per_key(first_values)
-        operations = ([insert_data(quads)] if quads else []) + ([insert_first_values(first)] if first else [])
+        operations = []
+        if quads:
+            # The tallies' changes, then the write; the server applies the request whole.
+            counted = self._watcher.operations(quads) if self._watcher is not None else ""
+            operations.append(counted + insert_data(quads))
+        if first:
+            operations.append(insert_first_values(first))
         if not operations:
             return
         self.update(" ;\n".join(operations))  # one request: all of it or nothing
@@ -148,7 +209,11 @@ class SparqlBackend:
             self.update(keep_least_values(first))
 
     def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
-        solutions = self._query(bind_values(query, bindings))
+        rows = self._remembered("select", bind_values(query, bindings), self._select)
+        return [dict(r) for r in rows]  # callers may change what they get
+
+    def _select(self, text: str) -> list[Row]:
+        solutions = self._query(text)
         if not isinstance(solutions, QuerySolutions):
             raise EndpointError(f"{self.query_url} answered a SELECT with a {_kind(solutions)}, not rows")
         names = [v.value for v in solutions.variables]
@@ -157,8 +222,34 @@ class SparqlBackend:
             rows.append({n: solution[n] for n in names if solution[n] is not None})
         return rows
 
+    def select_many(self, reads: Sequence[tuple[str, Mapping[str, Term] | None]]) -> list[list[Row]]:
+        """The rows of several independent SELECTs in one request: each a subquery of one
+        UNION, its rows told apart by a number bound beside them. (Queries without the brain's
+        prefixes are asked one by one.)"""
+        texts = [bind_values(query, bindings) for query, bindings in reads]
+        if len(texts) < 2 or not all(t.startswith(SPARQL_PREFIXES) for t in texts):
+            return [self.select(q, b) for q, b in reads]
+        memo = self._memo if self._memo_thread == threading.get_ident() else None
+        known = {t: rows for t in texts if memo is not None and (rows := memo.get(("select", t))) is not None}
+        wanted = [t for t in dict.fromkeys(texts) if t not in known]
+        found: dict[str, list[Row]] = {t: [] for t in wanted}
+        writes = self._writes
+        if len(wanted) == 1:
+            found[wanted[0]] = self._select(wanted[0])
+        elif wanted:
+            branches = " UNION ".join(
+                f"{{ {{ {t[len(SPARQL_PREFIXES):]} }} BIND({i} AS ?{_BRANCH}) }}" for i, t in enumerate(wanted))
+            for row in self._select(SPARQL_PREFIXES + f"SELECT * WHERE {{ {branches} }}"):
+                found[wanted[int(row.pop(_BRANCH).value)]].append(row)
+        if memo is not None and writes == self._writes:
+            memo.update({("select", t): rows for t, rows in found.items()})
+        return [[dict(r) for r in (found[t] if t in found else known[t])] for t in texts]
+
     def ask(self, query: str, bindings: Mapping[str, Term] | None = None) -> bool:
-        answer = self._query(bind_values(query, bindings))
+        return self._remembered("ask", bind_values(query, bindings), self._ask)
+
+    def _ask(self, text: str) -> bool:
+        answer = self._query(text)
         if isinstance(answer, QueryBoolean):
             return bool(answer)
         # Virtuoso 7 answers an ASK with rows: one of one integer, 1 or 0, or none for false.
@@ -181,7 +272,7 @@ class SparqlBackend:
         theirs. The brain writes only named graphs of its own namespace, so those are its dump.
         """
         rows = self.select(
-            "SELECT ?g ?s ?p ?o WHERE { GRAPH ?g { ?s ?p ?o } FILTER STRSTARTS(STR(?g), ?ns) }",
+            f"SELECT ?g ?s ?p ?o WHERE {{ GRAPH ?g {{ ?s ?p ?o }} FILTER STRSTARTS(STR(?g), ?ns) {_NOT_TALLIES} }}",
             {"ns": Literal(BRAIN_GRAPHS)},
         )
         return [Quad(r["s"], r["p"], r["o"], r["g"]) for r in rows]
@@ -287,13 +378,77 @@ class SparqlBackend:
 
     def count(self) -> int:
         rows = self.select(
-            "SELECT (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } FILTER STRSTARTS(STR(?g), ?ns) }",
+            f"SELECT (COUNT(*) AS ?n) WHERE {{ GRAPH ?g {{ ?s ?p ?o }} FILTER STRSTARTS(STR(?g), ?ns) {_NOT_TALLIES} }}",
             {"ns": Literal(BRAIN_GRAPHS)},
         )
         return int(rows[0]["n"].value) if rows else 0
 
     def close(self) -> None:
-        pass
+        self._connections.close()
+
+
+class Connections:
+    """One kept-alive HTTP connection per server (query and update URLs may name two), reused by
+    every request: a new TCP connection and urllib's machinery cost more than a small query's
+    evaluation on loopback. A connection the server closed while idle (keep-alive timeouts,
+    restarts) is opened again once; a failure on a new connection is reported. A connection is
+    never shared between threads (the robot's senses may ask from their own)."""
+
+    def __init__(self) -> None:
+        self._open: dict[tuple[int, str, str, int | None], http.client.HTTPConnection] = {}
+
+    def post(self, url: str, body: bytes, headers: dict[str, str], deadline: float) -> bytes:
+        """The answer's body to a POST, read until `deadline`.
+
+        Raises:
+            EndpointError: the server answered an HTTP error, too much, or too slowly.
+            OSError, http.client.HTTPException: the connection failed (the caller says so).
+        """
+        parsed = urlparse(url)
+        key = (threading.get_ident(), parsed.scheme, parsed.hostname or "", parsed.port)
+        target = (parsed.path or "/") + (f"?{parsed.query}" if parsed.query else "")
+        for attempt in (0, 1):
+            connection = self._open.get(key)
+            reused = connection is not None
+            if connection is None:
+                kind = http.client.HTTPSConnection if parsed.scheme == "https" else http.client.HTTPConnection
+                connection = self._open[key] = kind(parsed.hostname, parsed.port, timeout=TIMEOUT)
+            try:
+                connection.request("POST", target, body, headers)
+                response = connection.getresponse()
+            except (ConnectionError, http.client.RemoteDisconnected, http.client.CannotSendRequest) as exc:
+                self.drop(key)
+                # A kept connection the server closed since its last answer: once more, anew.
+                # (Re-sending is safe: what the brain writes lands once however often it is sent.)
+                if reused and attempt == 0 and not isinstance(exc, ConnectionRefusedError):
+                    continue
+                raise
+            except BaseException:
+                self.drop(key)
+                raise
+            try:
+                if response.status >= 300:
+                    detail = response.read(300).decode("utf-8", "replace").strip().splitlines()
+                    reason = detail[0] if detail else response.reason
+                    raise EndpointError(f"{url} answered HTTP {response.status}: {reason}")
+                data = _read_until(response, deadline, url)
+                response.read()  # the end of the answer read: the connection is ready for the next
+            except BaseException:
+                self.drop(key)  # a half-read answer leaves the connection unusable
+                raise
+            if response.will_close:
+                self.drop(key)
+            return data
+        raise AssertionError("unreachable")
+
+    def drop(self, key: tuple[int, str, str, int | None]) -> None:
+        connection = self._open.pop(key, None)
+        if connection is not None:
+            connection.close()
+
+    def close(self) -> None:
+        for key in list(self._open):
+            self.drop(key)
 
 
 def _kind(answer: object) -> str:
