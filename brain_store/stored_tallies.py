@@ -55,7 +55,7 @@ HELD = {CLAIMS: "OPTIONAL { GRAPH leolaniWorld:Claims { ?x a ?held } FILTER (?he
 
 
 def node(name: str) -> str:
-    return f"<{NS}{name}>"
+    return f"<{NS}{quote(name, safe='')}>"
 
 
 def source_node(key: str) -> str:
@@ -82,12 +82,14 @@ class StoredTallies(Tallies):
         return int(rows[0]["v"].value) if rows else None
 
     def get(self, name: str, count: Callable[[], int]) -> int:
-        """The tally ``name`` from the server; counted there, and kept, when not known."""
+        """The tally ``name`` from the server; counted there, and kept, when not known. A count
+        the server does not keep (friends, the people from a place: embedded only so far) is
+        counted each time."""
+        if name not in COUNTS:
+            return count()
         value = self._value(name)
         if value is not None:
             return value
-        if name not in COUNTS:
-            return count()
         # Counted and stored in one request, only if no other client stored it meanwhile.
         self.backend.update(P + f"""INSERT {{ GRAPH {G} {{ {node(name)} {VALUE} ?n }} }} WHERE {{
             FILTER NOT EXISTS {{ GRAPH {G} {{ {node(name)} {VALUE} ?v }} }}
