@@ -13,6 +13,8 @@ import http.client
 import os
 import threading
 import time
+import urllib.error
+import urllib.request
 from collections.abc import Iterator, Mapping, Sequence
 from urllib.parse import urlencode, urlparse
 
