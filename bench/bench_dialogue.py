@@ -15,7 +15,6 @@ store) is timed, so each figure is printed with its ratio to the floor measured 
 from __future__ import annotations
 
 import argparse
-import shutil
 import statistics
 import subprocess
 import sys

@@ -10,8 +10,6 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import replace
 
-from dataclasses import replace
-
 from brain_store.model import Certainty, Entity, Observation, Perspective, Relabelling, Statement, Triple
 
 from leolani_cli.dialogue import language

@@ -512,7 +512,7 @@ def _state(r: _Reader, agents: tuple[Phrase, ...]) -> Narration | None:
 
 
 def _question(r: _Reader) -> StoryQuestion | None:
-    g, q = r.g, r.g.questions
+    q = r.g.questions
     if r.take(q["where"]):
         r.take(q["auxiliaries"])
         located = _located(r)
@@ -541,7 +541,7 @@ def _question(r: _Reader) -> StoryQuestion | None:
 
 def _located(r: _Reader) -> StoryQuestion | None:
     """What follows "where AUX": a thing and its time, or a believer and what they believe."""
-    g, q = r.g, r.g.questions
+    q = r.g.questions
     subject = r.phrase()
     if subject is None:
         return None

@@ -6,7 +6,6 @@ names and wordings of its own; the lines listed must come as written.
 
 from __future__ import annotations
 
-import pytest
 
 from leolani_cli.dialogue.replay import replay_file
 
