@@ -11,6 +11,7 @@ moves data in and out; `tallies` keeps counts (claims, chat partners, trust) as 
 from __future__ import annotations
 
 import os
+import sys
 from collections.abc import Callable, Sequence
 from datetime import datetime
 from pathlib import Path
@@ -18,7 +19,7 @@ from pathlib import Path
 from pyoxigraph import NamedNode, Quad
 
 from brain_store import (
-    consistency, grasp, ids, people, perception, queries, reading, selfknowledge, situations, tallies, thoughts,
+    consistency, digests, grasp, ids, people, perception, queries, reading, selfknowledge, situations, tallies, thoughts,
     transfer,
 )
 from brain_store.backends import Backend, open_backend
@@ -80,6 +81,8 @@ class Brain:
     def __init__(self, backend: Backend, ontology: Ontology):
         self.backend = backend
         self.ontology = ontology
+        # A brain of an earlier version keeps its mention digests in two quads each: one, once.
+        digests.upgrade(backend, lambda message: print(f"leolani: {message}", file=sys.stderr))
         fresh = not backend.ask(queries.HAS_ONTOLOGY)
         # Counts kept as the brain changes (None: the backend cannot follow its writes).
         self.tallies = tallies.attach(backend, ontology, fresh)

@@ -58,7 +58,7 @@ RULES: tuple[Rule, ...] = (
         FILTER NOT EXISTS { GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?x } } }"""),
     Rule("mention of a claim the brain does not hold", P + """SELECT DISTINCT ?x WHERE {
         GRAPH leolaniTalk:Perspectives { ?x gaf:denotes ?c }
-        FILTER NOT EXISTS { GRAPH leolaniWorld:Claims { ?c gaf:denotedBy ?x } } }"""),
+        FILTER NOT EXISTS { GRAPH leolaniWorld:Claims { ?c a gaf:Assertion } } }"""),
 )
 
 

@@ -5,15 +5,19 @@ from the GRaSP graphs, every mention costs about ten index lookups (its source, 
 utterance, time, text, chat, the source's label), and each lookup into a large on-disk store costs
 tens of microseconds: 50 ms for one answer. So each capture also writes one literal per mention,
 in the graph ``leolaniTalk:MentionDigests``, holding those fields and the claim's triple as JSON
-(``rdf:JSON``), twice: with the claim as subject (``leolaniTalk:mentionDigest``: a claim's mentions
-are one lookup) and with the claim's subject as subject (``leolaniTalk:aboutDigest``: everything
-said about an entity is one lookup, where the claims' IRIs, being hashed by the store, lie
-scattered). The store keeps the literal once; the second quad costs only its index entries.
+(``rdf:JSON``), in **one quad**: the claim's subject as subject and the claim itself as predicate,
+``leolaniWorld:bram leolaniWorld:bram_like_cats "{…}"``. The store indexes every quad by each of
+its terms, so both readings are one range scan of one index: a claim's mentions (predicate bound)
+and everything said about an entity (subject bound), where the claims' own IRIs, hashed by the
+store, lie scattered. (Before, each digest was two quads, under the claim and under the subject;
+`upgrade` rewrites such a brain once, when it is opened.)
 
-Digests are derived data, never the record: the GRaSP graphs stay complete on their own, and a
-digest repeats what its mention says at capture time. A mention never changes after it is made, so
-a digest never goes stale; mentions imported without digests (from another Leolani brain) get them
-on import. Only a brain that is its store's sole writer reads them (see `Backend.sole_writer`).
+Digests are derived data, never the record: the GRaSP graphs stay complete on their own, a digest
+repeats what its mention says at capture time, and exports leave them out. A mention never
+changes after it is made, so a digest never goes stale (which one literal a claim, rewritten on
+each new mention, could: two writers adding mentions at once); mentions imported without digests
+(from another GRaSP brain, or any export) get them on import. Only a brain that is its store's
+sole writer reads them (see `Backend.sole_writer`).
 """
 
 from __future__ import annotations
@@ -29,9 +33,10 @@ from brain_store.namespaces import GRASPE, GRASPF, GRASPS, LC, LF, LI, LTALK, LW
 from brain_store.model import MentionInfo
 
 DIGESTS_GRAPH = n(LTALK, "MentionDigests")
-DIGEST = NamedNode(LTALK + "mentionDigest")
-ABOUT = NamedNode(LTALK + "aboutDigest")
 JSON = NamedNode(RDF + "JSON")
+# The layout of earlier versions: each digest twice, under the claim and under its subject.
+LEGACY_DIGEST = NamedNode(LTALK + "mentionDigest")
+LEGACY_ABOUT = NamedNode(LTALK + "aboutDigest")
 
 
 class Digest(NamedTuple):
@@ -83,12 +88,11 @@ def digest_quads(
     chat: str | None = None,
     reporter: str | None = None,
 ) -> list[Quad]:
-    """The two digest quads of one mention. ``labels`` are the subject's and object's labels (an
+    """The digest quad of one mention (its claim's subject, the claim, the JSON). ``labels`` are the subject's and object's labels (an
     entity keeps the label it was first given, so they never change); ``time`` and ``confidence``
     are the literals the mention's own quads hold, so both readings give the same values."""
     subject, predicate, obj = triple
     data: dict[str, object] = {
-        "c": _short(claim.value),
         "p": _short(predicate.value),
         "o": _short(obj.value) if isinstance(obj, NamedNode) else None,
         "m": _short(mention.value),
@@ -102,11 +106,16 @@ def digest_quads(
                 "cf": confidence.value if confidence is not None else None, "ch": chat, "r": reporter}
     data.update((k, v) for k, v in optional.items() if v is not None)
     literal = Literal(json.dumps(data, ensure_ascii=False, separators=(",", ":"), sort_keys=True), datatype=JSON)
-    return [Quad(claim, DIGEST, literal, DIGESTS_GRAPH), Quad(subject, ABOUT, literal, DIGESTS_GRAPH)]
+    return [Quad(subject, claim, literal, DIGESTS_GRAPH)]
 
 
-def read_digest(text: str, fold) -> Digest | None:
-    """What a digest says, or None for a digest this version cannot read.
+def is_digest(quad: Quad) -> bool:
+    return quad.graph_name == DIGESTS_GRAPH and quad.predicate not in (LEGACY_DIGEST, LEGACY_ABOUT)
+
+
+def read_digest(text: str, fold, claim: str) -> Digest | None:
+    """What a digest of this claim (its quad's predicate) says, or None for a digest this version
+    cannot read.
 
     ``fold`` turns attribution values (a tuple of IRIs) into a `Perspective` (the brain's own
     rule, shared with the GRaSP reading).
@@ -128,7 +137,9 @@ def read_digest(text: str, fold) -> Digest | None:
         )
         is_iri = data["o"] is not None
         obj = _long(data["o"]) if is_iri else data["ot"]
-        return Digest(_long(data["c"]), data.get("sl"), _long(data["p"]), obj, is_iri, data.get("ol"), info)
+        if "c" in data and _long(data["c"]) != claim:  # an upgraded earlier digest names its claim
+            return None
+        return Digest(claim, data.get("sl"), _long(data["p"]), obj, is_iri, data.get("ol"), info)
     except (ValueError, KeyError, TypeError, AttributeError):
         return None
 
@@ -140,3 +151,27 @@ def _time(value: str | None) -> datetime | None:
         return datetime.fromisoformat(value)
     except ValueError:
         return None
+
+
+_HAS_LEGACY = ("ASK { GRAPH <%s> { ?c <%s> ?d } }" % (DIGESTS_GRAPH.value, LEGACY_DIGEST.value))
+# The earlier layout's two quads of a digest share its literal: one quad of the new layout each.
+_UPGRADE = ("DELETE { GRAPH <{g}> { ?c <{d}> ?j . ?s <{a}> ?j } } INSERT { GRAPH <{g}> { ?s ?c ?j } } "
+            "WHERE { GRAPH <{g}> { ?c <{d}> ?j . ?s <{a}> ?j } } ; "
+            "DELETE WHERE { GRAPH <{g}> { ?c <{d}> ?j } } ; DELETE WHERE { GRAPH <{g}> { ?s <{a}> ?j } }"
+            ).replace("{g}", DIGESTS_GRAPH.value).replace("{d}", LEGACY_DIGEST.value).replace("{a}", LEGACY_ABOUT.value)
+
+
+def upgrade(backend, say) -> bool:
+    """Rewrites the digests of a brain of an earlier version (two quads each) in this layout (one),
+    in one update of the store, telling ``say`` first; returns whether there were any.
+
+    Only an embedded or in-memory Oxigraph store is upgraded (one SPARQL update on the store): the
+    only backends that keep a brain across versions and read digests (a remote store's are never
+    read). A brain with digests of both layouts cannot arise: the upgrade runs when it is opened,
+    before anything is written."""
+    store = getattr(backend, "store", None)
+    if not backend.sole_writer or store is None or not hasattr(store, "update") or not backend.ask(_HAS_LEGACY):
+        return False
+    say(f"upgrading the mention digests of brain {backend.location} to one quad a mention (once)")
+    store.update(_UPGRADE)
+    return True

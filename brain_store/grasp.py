@@ -8,6 +8,14 @@ Graphs:
     <claim IRI>                 the claim's own triple ``s n2mu:pred o``
     leolaniTalk:Interactions    contexts, chats, utterances and sensor signals, with actors and time
     leolaniTalk:Perspectives    mentions and their attributions (who says it, and how)
+
+The brain stores GRaSP without what the model implies (`full_grasp` writes it back, for exports):
+a claim's ``sem:Event`` type and its label (its IRI's local name), the inverse links
+``gaf:denotedBy`` and ``grasp:isAttributionFor``, a mention's ``gaf:containsDenotation`` (its
+claim's subject and object), the span of a mention that covers its whole utterance, and the
+``sem:Event`` type of utterances, chats and signals (each has its own GRaSP class). A mention's
+attribution is one of a few shared nodes, one per perspective (``leolaniTalk:perspective-CERTAIN-
+POSITIVE-NEUTRAL``), holding its values: the values are all an attribution says. See docs/BRAIN.md.
 """
 
 from __future__ import annotations
@@ -189,6 +197,23 @@ def _perspective_of(values: frozenset[str]) -> Perspective:
     return Perspective(*fields)
 
 
+PERSPECTIVE_PREFIX = LTALK + "perspective-"
+_FIXED_GRAPHS = {CLAIMS_GRAPH, INSTANCES_GRAPH, INTERACTIONS_GRAPH, PERSPECTIVES_GRAPH,
+                 NamedNode(LW + "Ontology"), NamedNode(LTALK + "MentionDigests")}  # the graphs that are no claim's
+
+
+def attribution_iri(perspective: Perspective) -> NamedNode:
+    """The shared attribution node of a perspective, named by its values in a fixed order."""
+    return NamedNode(PERSPECTIVE_PREFIX + "-".join(local_name(v.value) for v in perspective_values(perspective)))
+
+
+def attribution_quads(perspective: Perspective) -> list[Quad]:
+    """The shared attribution of a perspective: written with each mention that takes it (quads are
+    a set: the store holds it once)."""
+    a, g = attribution_iri(perspective), PERSPECTIVES_GRAPH
+    return [Quad(a, A, ATTRIBUTION, g), *(Quad(a, VALUE, v, g) for v in perspective_values(perspective))]
+
+
 def instance_quads(iri: NamedNode, label: str, classes: Iterable[str]) -> list[Quad]:
     g = INSTANCES_GRAPH
     quads = [Quad(iri, A, INSTANCE, g), Quad(iri, LABEL, Literal(label), g)]
@@ -230,7 +255,6 @@ def chat_quads(chat: str, speaker: str, time: datetime) -> list[Quad]:
         Quad(ctx, A, EVENT, g),
         Quad(ctx, BEGIN, time_literal(time), g),
         Quad(c, A, CHAT, g),
-        Quad(c, A, EVENT, g),
         Quad(c, HAS_ACTOR, friend_iri(speaker), g),
         Quad(c, BEGIN, time_literal(time), g),
         Quad(c, SUB_EVENT_OF, ctx, g),
@@ -244,7 +268,6 @@ def utterance_quads(
     u = utterance_iri(chat, turn)
     quads = [
         Quad(u, A, UTTERANCE, g),
-        Quad(u, A, EVENT, g),
         Quad(u, SUB_EVENT_OF, chat_iri(chat), g),
         Quad(u, HAS_ACTOR, friend_iri(speaker), g),
         Quad(u, TIMESTAMP, time_literal(time), g),
@@ -259,24 +282,14 @@ def signal_quads(signal: NamedNode, sensor: str, time: datetime) -> list[Quad]:
     g = INTERACTIONS_GRAPH
     return [
         Quad(signal, A, SIGNAL, g),
-        Quad(signal, A, EVENT, g),
         Quad(signal, HAS_ACTOR, sensor_iri(sensor), g),
         Quad(signal, TIMESTAMP, time_literal(time), g),
     ]
 
 
-def claim_quads(
-    claim: NamedNode, subject: NamedNode, predicate: NamedNode, obj: NamedNode, mention: NamedNode
-) -> list[Quad]:
-    g = CLAIMS_GRAPH
-    label = Literal(claim.value[len(LW):])
-    return [
-        Quad(claim, A, ASSERTION, g),
-        Quad(claim, A, EVENT, g),
-        Quad(claim, LABEL, label, g),
-        Quad(claim, DENOTED_BY, mention, g),
-        Quad(subject, predicate, obj, claim),
-    ]
+def claim_quads(claim: NamedNode, subject: NamedNode, predicate: NamedNode, obj: NamedNode) -> list[Quad]:
+    """The claim: its type and its triple in its own graph (its mentions denote it)."""
+    return [Quad(claim, A, ASSERTION, CLAIMS_GRAPH), Quad(subject, predicate, obj, claim)]
 
 
 def mention_quads(
@@ -284,30 +297,150 @@ def mention_quads(
     claim: NamedNode,
     signal: NamedNode,
     source: NamedNode,
-    entities: Iterable[NamedNode],
     perspective: Perspective,
     span: tuple[int, int] | None,
     confidence: float | None,
+    text_length: int | None = None,
 ) -> list[Quad]:
+    """A mention of a claim, derived from a signal, attributed to a source, with its perspective's
+    shared attribution. ``text_length``: the length of the utterance it is derived from; a span
+    covering all of it is not written (`full_grasp` writes it back)."""
     g = PERSPECTIVES_GRAPH
-    attribution = NamedNode(mention.value + "_ATTR")
+    attribution = attribution_iri(perspective)
     quads = [
         Quad(mention, A, MENTION, g),
         Quad(mention, DENOTES, claim, g),
         Quad(mention, DERIVED_FROM, signal, g),
         Quad(mention, ATTRIBUTED_TO, source, g),
         Quad(mention, HAS_ATTRIBUTION, attribution, g),
-        Quad(attribution, A, ATTRIBUTION, g),
-        Quad(attribution, IS_ATTRIBUTION_FOR, mention, g),
+        *attribution_quads(perspective),
     ]
-    quads.extend(Quad(mention, CONTAINS_DENOTATION, e, g) for e in dict.fromkeys(entities))
-    quads.extend(Quad(attribution, VALUE, v, g) for v in perspective_values(perspective))
-    if span is not None:
-        quads.append(Quad(mention, BEGIN_INDEX, Literal(str(span[0]), datatype=NamedNode(XSD + "integer")), g))
-        quads.append(Quad(mention, END_INDEX, Literal(str(span[1]), datatype=NamedNode(XSD + "integer")), g))
+    if span is not None and span != (0, text_length):
+        quads.append(Quad(mention, BEGIN_INDEX, integer_literal(span[0]), g))
+        quads.append(Quad(mention, END_INDEX, integer_literal(span[1]), g))
     if confidence is not None:
         quads.append(Quad(mention, CONFIDENCE, decimal_literal(confidence), g))
     return quads
+
+
+def integer_literal(value: int) -> Literal:
+    return Literal(str(value), datatype=NamedNode(XSD + "integer"))
+
+
+def full_grasp(quads: Iterable[Quad]) -> list[Quad]:
+    """The quads with what the stored layout leaves implied written out (see the module's
+    docstring): GRaSP as the lab's brains hold it, for exports. Quads already in the full layout
+    (a brain of an earlier version, data imported from elsewhere) are kept as they are; the
+    result has each quad once."""
+    quads = list(quads)
+    claims: set = set()
+    triples: dict = {}
+    texts: dict = {}
+    shared: dict = {}
+    mentions: dict = {}  # mention -> [claim, signal, attribution, has a span]
+    for q in quads:
+        g, p = q.graph_name, q.predicate
+        if g == CLAIMS_GRAPH and p == A and q.object == ASSERTION:
+            claims.add(q.subject)
+        elif g == INTERACTIONS_GRAPH and p == VALUE:
+            texts[q.subject] = len(q.object.value)
+        elif g == PERSPECTIVES_GRAPH:
+            if p == VALUE and q.subject.value.startswith(PERSPECTIVE_PREFIX):
+                shared.setdefault(q.subject, []).append(q.object)
+            elif p in (DENOTES, DERIVED_FROM, HAS_ATTRIBUTION, BEGIN_INDEX):
+                fields = mentions.setdefault(q.subject, [None, None, None, False])
+                fields[(DENOTES, DERIVED_FROM, HAS_ATTRIBUTION, BEGIN_INDEX).index(p)] = q.object if p != BEGIN_INDEX else True
+        elif isinstance(g, NamedNode) and q.subject != g:
+            triples.setdefault(g, (q.subject, q.object))
+    out: dict[Quad, None] = {}
+    for q in quads:
+        if q.graph_name == PERSPECTIVES_GRAPH and q.subject.value.startswith(PERSPECTIVE_PREFIX):
+            continue  # shared attributions: each mention gets its own below
+        if q.predicate == HAS_ATTRIBUTION and q.object.value.startswith(PERSPECTIVE_PREFIX):
+            continue
+        out[q] = None
+        if q.graph_name == INTERACTIONS_GRAPH and q.predicate == A and q.object in (UTTERANCE, CHAT, SIGNAL):
+            out[Quad(q.subject, A, EVENT, q.graph_name)] = None
+    for claim in claims:
+        out[Quad(claim, A, EVENT, CLAIMS_GRAPH)] = None
+        out[Quad(claim, LABEL, Literal(claim.value[len(LW):]), CLAIMS_GRAPH)] = None
+    g = PERSPECTIVES_GRAPH
+    for m, (claim, signal, attribution, has_span) in mentions.items():
+        if claim is None:
+            continue
+        out[Quad(claim, DENOTED_BY, m, CLAIMS_GRAPH)] = None
+        for e in dict.fromkeys(triples.get(claim, ())):
+            out[Quad(m, CONTAINS_DENOTATION, e, g)] = None
+        if attribution is not None and attribution.value.startswith(PERSPECTIVE_PREFIX):
+            own = NamedNode(m.value + "_ATTR")
+            out[Quad(m, HAS_ATTRIBUTION, own, g)] = None
+            out[Quad(own, A, ATTRIBUTION, g)] = None
+            out[Quad(own, IS_ATTRIBUTION_FOR, m, g)] = None
+            for v in shared.get(attribution, ()):
+                out[Quad(own, VALUE, v, g)] = None
+        if not has_span and signal in texts:
+            out[Quad(m, BEGIN_INDEX, integer_literal(0), g)] = None
+            out[Quad(m, END_INDEX, integer_literal(texts[signal]), g)] = None
+    return list(out)
+
+
+def compact_grasp(quads: Iterable[Quad]) -> list[Quad]:
+    """The quads in the stored layout: the inverse of `full_grasp`, for imports. What the data
+    itself implies is left out (a claim's inverse link only when its mention's ``gaf:denotes`` is
+    in the data too, and so on); an attribution becomes its perspective's shared node only when its
+    values are exactly a perspective's; anything else is kept as it is."""
+    quads = list(dict.fromkeys(quads))
+    typed: dict = {}
+    texts: dict = {}
+    triples: dict = {}
+    denotes: dict = {}
+    derived: dict = {}
+    values: dict = {}
+    spans: dict = {}
+    for q in quads:
+        g, p = q.graph_name, q.predicate
+        if p == A:
+            typed.setdefault(q.subject, set()).add(q.object)
+        if g == INTERACTIONS_GRAPH and p == VALUE:
+            texts[q.subject] = len(q.object.value)
+        elif g == PERSPECTIVES_GRAPH and p == DENOTES:
+            denotes[q.subject] = q.object
+        elif g == PERSPECTIVES_GRAPH and p == DERIVED_FROM:
+            derived[q.subject] = q.object
+        elif g == PERSPECTIVES_GRAPH and p == VALUE:
+            values.setdefault(q.subject, []).append(q.object)
+        elif g == PERSPECTIVES_GRAPH and p in (BEGIN_INDEX, END_INDEX):
+            spans.setdefault(q.subject, {})[p] = q.object.value
+        elif isinstance(g, NamedNode) and g not in _FIXED_GRAPHS and q.subject != g:
+            triples.setdefault(g, (q.subject, q.object))
+    # Per-mention attributions whose values are exactly a perspective's become its shared node.
+    shared: dict = {}
+    for a, vals in values.items():
+        if ATTRIBUTION in typed.get(a, ()) and not a.value.startswith(PERSPECTIVE_PREFIX):
+            perspective = perspective_of(v.value for v in vals)
+            if {v.value for v in perspective_values(perspective)} == {v.value for v in vals}:
+                shared[a] = perspective
+    out: dict[Quad, None] = {}
+    for q in quads:
+        g, p, s_, o = q.graph_name, q.predicate, q.subject, q.object
+        if p == A and o == EVENT and typed.get(s_, set()) & {UTTERANCE, CHAT, SIGNAL, ASSERTION}:
+            continue
+        if g == CLAIMS_GRAPH and ASSERTION in typed.get(s_, ()) and (
+                (p == LABEL and o.value == s_.value[len(LW):]) or (p == DENOTED_BY and denotes.get(o) == s_)):
+            continue
+        if p == CONTAINS_DENOTATION and o in triples.get(denotes.get(s_), ()):
+            continue
+        if s_ in shared:
+            continue  # the attribution's own quads: its shared node's are added below
+        if p == HAS_ATTRIBUTION and o in shared:
+            for shared_quad in (Quad(s_, HAS_ATTRIBUTION, attribution_iri(shared[o]), g), *attribution_quads(shared[o])):
+                out[shared_quad] = None
+            continue
+        if p in (BEGIN_INDEX, END_INDEX) and derived.get(s_) in texts and spans.get(s_) == {
+                BEGIN_INDEX: "0", END_INDEX: str(texts[derived[s_]])}:
+            continue  # a span covering its whole utterance
+        out[q] = None
+    return list(out)
 
 
 def entity_classes(entity: Entity, implied: str | None, is_class) -> list[str]:

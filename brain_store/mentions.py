@@ -76,9 +76,10 @@ def capture_quads(capture: Capture, labels: dict[str, str]) -> tuple[NamedNode, 
     c = capture
     claim = grasp.claim_iri(c.subject, c.predicate, c.obj)
     quads = [*c.entity_quads, *c.signal_quads]
-    quads += grasp.claim_quads(claim, c.subject, c.predicate, c.obj, c.mention)
+    quads += grasp.claim_quads(claim, c.subject, c.predicate, c.obj)
     quads += grasp.mention_quads(
-        c.mention, claim, c.signal, c.source, (c.subject, c.obj), c.perspective, c.span, c.confidence
+        c.mention, claim, c.signal, c.source, c.perspective, c.span, c.confidence,
+        len(c.text) if c.text is not None else None,
     )
     quads = keep_first_labels(quads, labels)
     quads += digest_quads(

@@ -33,10 +33,10 @@ MENTIONS_OF_CLAIM = (
     + "} GROUP BY ?claim ?m ?src ?conf ?time ?text ?chat"
 )
 
-# The mention digests of claims (see brain_store/digests.py).
-DIGESTS_OF_CLAIM = P + "SELECT ?claim ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?claim leolaniTalk:mentionDigest ?d } }"
-
-DIGESTS_ABOUT = P + "SELECT ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?s leolaniTalk:aboutDigest ?d } }"
+# The mention digests (see brain_store/digests.py): one quad each, the claim's subject, the claim
+# and the JSON. Bound to claims: their mentions; bound to a subject: everything said about it.
+DIGESTS = P + "SELECT ?claim ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?s ?claim ?d } }"
+DIGESTS_OF_CLAIM = DIGESTS_ABOUT = DIGESTS
 
 CLAIM_TRIPLE = P + "SELECT ?claim ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } }"
 

@@ -132,8 +132,8 @@ def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Litera
     rest = claims
     if backend.sole_writer:
         for row in backend.select(queries.DIGESTS_OF_CLAIM, {"claim": claims}):
-            read = read_digest(row["d"].value, grasp.perspective_of)
-            if read is not None and read.claim == row["claim"].value:
+            read = read_digest(row["d"].value, grasp.perspective_of, row["claim"].value)
+            if read is not None:
                 found[read.claim].setdefault(read.mention.mention, read.mention)
         rest = [c for c in claims if c.value not in found]
     if rest:
@@ -190,7 +190,7 @@ def answers_about(backend: Backend, s: NamedNode, o: NamedNode | None = None) ->
         return None
     claims: dict[str, tuple[Digest, dict[str, MentionInfo]]] = {}
     for row in rows:
-        digest = read_digest(row["d"].value, grasp.perspective_of)
+        digest = read_digest(row["d"].value, grasp.perspective_of, row["claim"].value)
         if digest is None:
             return None
         if o is not None and digest.object_term() != o:

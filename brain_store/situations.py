@@ -110,14 +110,14 @@ def event_quads(ontology: Ontology, event: SituationEvent, classes: dict[str, st
     mention = grasp.mention_iri(utterance, (0, len(e.text)))
     quads = [*s_quads, *o_quads, *_source(e.narrator)]
     quads += grasp.utterance_quads(e.chat, e.turn, e.narrator, e.time, e.text, 1.0)
-    quads += grasp.claim_quads(claim, s, grasp.predicate_iri(e.predicate), o, mention)
+    quads += grasp.claim_quads(claim, s, grasp.predicate_iri(e.predicate), o)
     quads.append(Quad(claim, STORY_ORDER, Literal(str(e.order), datatype=NamedNode(XSD + "integer")), CLAIMS_GRAPH))
     quads.append(Quad(claim, grasp.TIMESTAMP, grasp.time_literal(e.time), CLAIMS_GRAPH))
     for actor in e.actors:
         quads.append(Quad(claim, grasp.HAS_ACTOR, grasp.entity_iri(actor), CLAIMS_GRAPH))
     perspective = Perspective(polarity=Polarity.NEGATIVE if e.negated else Polarity.POSITIVE)
-    quads += grasp.mention_quads(mention, claim, utterance, grasp.friend_iri(e.narrator), (s, o), perspective,
-                                 (0, len(e.text)), None)
+    quads += grasp.mention_quads(mention, claim, utterance, grasp.friend_iri(e.narrator), perspective,
+                                 (0, len(e.text)), None, len(e.text))
     return claim, quads
 
 
@@ -137,9 +137,9 @@ def belief_quads(belief: HeldBelief, index: int) -> list[Quad]:
     mention = NamedNode(f"{LW}belief_{chain}_{index}")
     signal = NamedNode(b.evidence) if b.evidence else claim
     source = grasp.friend_iri(b.holders[-1])
-    quads = grasp.claim_quads(claim, thing, grasp.predicate_iri(BE_IN), place, mention)
+    quads = grasp.claim_quads(claim, thing, grasp.predicate_iri(BE_IN), place)
     perspective = Perspective() if b.certain else Perspective(certainty=Certainty.PROBABLE)
-    quads += grasp.mention_quads(mention, claim, signal, source, (thing, place), perspective, None, None)
+    quads += grasp.mention_quads(mention, claim, signal, source, perspective, None, None)
     for h in b.holders:
         quads += _source(h)
     quads.extend(Quad(mention, SEEN_BY, grasp.friend_iri(h), PERSPECTIVES_GRAPH) for h in b.holders[:-1])

@@ -25,7 +25,7 @@ from pyoxigraph import NamedNode, Quad
 
 from brain_store import grasp, reading, thinking, thoughts
 from brain_store.backends import Backend
-from brain_store.digests import DIGEST, read_digest
+from brain_store.digests import DIGESTS_GRAPH, read_digest
 from brain_store.ontology import Ontology
 from brain_store.queries import P
 from brain_store.thinking import TrustTally
@@ -155,15 +155,15 @@ class Tallies:
         graphs: dict[str, Quad] = {}
         for q in quads:
             predicate = q.predicate
-            if predicate == grasp.A:
+            if q.graph_name == DIGESTS_GRAPH:
+                digests.append((predicate.value, q.object.value))
+            elif predicate == grasp.A:
                 if q.object == grasp.ASSERTION and q.graph_name == grasp.CLAIMS_GRAPH:
                     claims.add(q.subject)
                 elif q.object == grasp.CHAT:
                     chats.add(q.subject)
             elif predicate == grasp.HAS_ACTOR:
                 actors.append(q)
-            elif predicate == DIGEST:
-                digests.append(q.object.value)
             elif isinstance(q.graph_name, NamedNode) and q.subject != q.graph_name:
                 graphs.setdefault(q.graph_name.value, q)
         # The claims the store holds already (one lookup for all of them).
@@ -194,7 +194,7 @@ class Tallies:
 
         return commit
 
-    def _trust_changes(self, digests: list[str], graphs: dict[str, Quad], unheld: set[str]) -> dict[str, TrustTally]:
+    def _trust_changes(self, digests: list[tuple[str, str]], graphs: dict[str, Quad], unheld: set[str]) -> dict[str, TrustTally]:
         """How the write changes each source's trust tally: for each group of claims it mentions
         (`thoughts.claim_group`), the group's tallies with its new mentions less those without.
 
@@ -202,8 +202,8 @@ class Tallies:
         lands: kept in `fresh` for the capture's thoughts, which would read the same again. A claim
         the store does not hold yet has no mentions to read."""
         new: dict[str, list] = {}
-        for text in digests:
-            digest = read_digest(text, grasp.perspective_of)
+        for claim, text in digests:
+            digest = read_digest(text, grasp.perspective_of, claim)
             if digest is not None:
                 new.setdefault(digest.claim, []).append(digest.mention)
         groups: dict[tuple[str, ...], tuple[list, bool]] = {}

@@ -9,7 +9,7 @@ from pyoxigraph import DefaultGraph, Literal, NamedNode, Quad, RdfFormat, Store,
 
 from brain_store import grasp, ids, queries, reading
 from brain_store.backends import Backend, open_backend
-from brain_store.digests import DIGEST, DIGESTS_GRAPH, digest_quads, read_digest
+from brain_store.digests import DIGESTS_GRAPH, digest_quads, is_digest, read_digest
 from brain_store.errors import FormatError
 from brain_store.labels import label_text
 from brain_store.literals import check_literals
@@ -49,14 +49,20 @@ def export(backend: Backend, fmt: str = "trig") -> bytes:
         FormatError: the format is unknown.
     """
     chosen = rdf_format(fmt)
+    # Pure GRaSP: without the digests (a cache, rebuilt on import), with what the stored layout
+    # leaves implied written out (`grasp.full_grasp`).
+    quads = grasp.full_grasp(q for q in parse(backend.dump(RdfFormat.N_QUADS), format=RdfFormat.N_QUADS)
+                             if q.graph_name != DIGESTS_GRAPH)
     if chosen.supports_datasets:
-        return backend.dump(chosen, PREFIXES)
+        full = open_backend("memory:")
+        try:
+            full.add(quads)
+            return full.dump(chosen, PREFIXES)
+        finally:
+            full.close()
     # Turtle has no graphs: the triples of every graph, merged.
     merged = Store()
-    merged.extend(
-        Quad(q.subject, q.predicate, q.object, DefaultGraph())
-        for q in parse(backend.dump(RdfFormat.N_QUADS), format=RdfFormat.N_QUADS)
-    )
+    merged.extend(Quad(q.subject, q.predicate, q.object, DefaultGraph()) for q in quads)
     return merged.dump(format=chosen, from_graph=DefaultGraph(), prefixes=PREFIXES)
 
 
@@ -76,24 +82,33 @@ def import_data(backend: Backend, data: bytes, fmt: str = "trig") -> int:
     except MemoryError as exc:  # the parser's buffer limit: one term longer than 16 MB
         raise FormatError(f"cannot parse {chosen.name} data: {exc}; nothing was imported") from exc
     check_literals(quads)
+    read = len(quads)
     quads, renamed = fresh_legacy_ids(quads, _held(backend, quads))
-    digests = missing_digests(quads)
-    if digests or renamed:
-        backend.load(serialize(quads + digests, format=RdfFormat.N_QUADS), RdfFormat.N_QUADS)
-    else:
-        backend.load(data, chosen)
-    return len(quads)
+    # Stored in the brain's layout (an export writes out what it leaves implied: `grasp.full_grasp`);
+    # digests of an earlier version's layout are written again in this one.
+    quads = grasp.compact_grasp(q for q in quads if q.graph_name != DIGESTS_GRAPH or is_digest(q))
+    digests = missing_digests(quads, backend)
+    backend.load(serialize(quads + digests, format=RdfFormat.N_QUADS), RdfFormat.N_QUADS)
+    return read
 
 
-def missing_digests(quads: list[Quad]) -> list[Quad]:
+def missing_digests(quads: list[Quad], backend: Backend | None = None) -> list[Quad]:
     """Digests for the mentions among these quads that come without one (data from another GRaSP
-    brain), read from the quads themselves in a scratch in-memory brain."""
+    brain, or an export: exports hold none) and that ``backend`` does not hold already, read from
+    the quads themselves in a scratch in-memory brain."""
     denoted = {q.subject.value: q.object for q in quads if q.predicate == grasp.DENOTES and q.graph_name == PERSPECTIVES_GRAPH}
+    if backend is not None and denoted:
+        # A mention the brain holds has its digest, written when it was captured (hers keep the
+        # fact as she wrote it, which no graph holds).
+        known = [NamedNode(m) for m in denoted]
+        for start in range(0, len(known), reading.BATCH):
+            for r in backend.select(_HELD_MENTIONS, {"m": known[start:start + reading.BATCH]}):
+                denoted.pop(r["m"].value, None)
     if not denoted:
         return []
     for q in quads:
-        if q.predicate == DIGEST and isinstance(q.object, Literal):
-            read = read_digest(q.object.value, grasp.perspective_of)
+        if is_digest(q) and isinstance(q.object, Literal):
+            read = read_digest(q.object.value, grasp.perspective_of, q.predicate.value)
             if read is not None:
                 denoted.pop(read.mention.mention, None)
     if not denoted:
@@ -133,6 +148,7 @@ def _digests_of(scratch: Backend, denoted: dict[str, object]) -> list[Quad]:
 _LEGACY_CHAT = re.compile("^" + re.escape(LTALK) + r"chat(\d+)(?=_|$)")
 _LEGACY_CONTEXT = re.compile("^" + re.escape(LC) + r"context(\d+)$")
 _LEGACY_SIGNAL = re.compile("^(" + re.escape(LI) + r"[^/_]*_signal)(\d{8}T\d{6,12}(?:-\d+)?)(?=_|$)")
+_HELD_MENTIONS = queries.P + "SELECT ?m WHERE { GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?c } }"
 _HELD = queries.P + "SELECT ?x WHERE { GRAPH leolaniTalk:Interactions { ?x a ?t } }"
 
 

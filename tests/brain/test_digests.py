@@ -17,7 +17,7 @@ from brain_store import (
     Entity,
     open_brain,
 )
-from brain_store.digests import DIGEST, DIGESTS_GRAPH
+from brain_store.digests import DIGESTS_GRAPH
 from tests.brain.helpers import at, say
 
 
@@ -64,15 +64,18 @@ def test_answers_about_a_subject_read_from_its_digests_equal_answers_read_from_t
     assert [len(_answers_both_ways(brain, *p)[0]) for p in patterns] == [1, 2, 2, 1, 0, 1, 1, 0]
 
 
-def test_every_mention_gets_two_digests_in_their_own_graph(brain):
-    from brain_store.digests import ABOUT
-
+def test_every_mention_gets_one_digest_in_their_own_graph_under_its_claims_subject(brain):
     _varied(brain)
-    for predicate in (DIGEST, ABOUT):
-        rows = brain.backend.select(
-            "SELECT ?claim ?d WHERE { GRAPH ?g { ?claim ?p ?d } }", {"g": DIGESTS_GRAPH, "p": predicate}
-        )
-        assert len(rows) == brain.stats().mentions == 8
+    rows = brain.backend.select("SELECT ?s ?claim ?d WHERE { GRAPH ?g { ?s ?claim ?d } }", {"g": DIGESTS_GRAPH})
+    assert len(rows) == brain.stats().mentions == 8
+    triples = {r["claim"].value: r["s"] for r in brain.backend.select(
+        "SELECT ?claim ?s WHERE { GRAPH ?claim { ?s ?p ?o } FILTER(?claim != ?g) }", {"g": DIGESTS_GRAPH})}
+    assert all(triples[r["claim"].value] == r["s"] for r in rows)
+
+
+def test_exports_hold_no_digests(brain):
+    _varied(brain)
+    assert not [q for q in parse(brain.export("nquads"), format=RdfFormat.N_QUADS) if q.graph_name == DIGESTS_GRAPH]
 
 
 def test_mentions_imported_without_digests_get_them(tmp_path):
@@ -82,7 +85,7 @@ def test_mentions_imported_without_digests_get_them(tmp_path):
     foreign = [q for q in parse(source.export("nquads"), format=RdfFormat.N_QUADS) if q.graph_name != DIGESTS_GRAPH]
     target = open_brain(str(tmp_path / "brain"))
     target.import_data(serialize(foreign, format=RdfFormat.TRIG), "trig")
-    assert len(target.backend.select("SELECT ?d WHERE { GRAPH ?g { ?c ?p ?d } }", {"g": DIGESTS_GRAPH, "p": DIGEST})) == 8
+    assert len(target.backend.select("SELECT ?d WHERE { GRAPH ?g { ?s ?c ?d } }", {"g": DIGESTS_GRAPH})) == 8
     assert target.answer(None, None, None) == expected
     target.close()
 
@@ -94,9 +97,10 @@ def test_a_claim_whose_only_digest_is_unreadable_is_read_from_the_graphs(brain):
 
     say(brain, "Lenka", "Lenka", "be-from", "Serbia", second=3)
     expected = brain.answer("Lenka", "be-from", "Serbia")
-    quads = [q for q in parse(brain.export("nquads"), format=RdfFormat.N_QUADS) if q.graph_name != DIGESTS_GRAPH]
-    claim = next(q.subject for q in parse(brain.export("nquads"), format=RdfFormat.N_QUADS) if q.predicate == DIGEST)
+    held = list(parse(brain.backend.dump(RdfFormat.N_QUADS), format=RdfFormat.N_QUADS))
+    [digest] = [q for q in held if q.graph_name == DIGESTS_GRAPH]
     brain.backend.clear()
-    brain.backend.add(quads + [Quad(claim, DIGEST, Literal("{not json", datatype=JSON), DIGESTS_GRAPH)])
+    brain.backend.add([q for q in held if q != digest]
+                      + [Quad(digest.subject, digest.predicate, Literal("{not json", datatype=JSON), DIGESTS_GRAPH)])
     assert brain.answer("Lenka", "be-from", "Serbia") == expected
     assert expected[0].mentions[0].time == at(3)
