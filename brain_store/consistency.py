@@ -28,31 +28,38 @@ class Rule:
 def _more_than_one(graph: str, kind: str, predicate: str) -> str:
     return P + f"""SELECT ?x WHERE {{ {{
         SELECT ?x (COUNT(DISTINCT ?v) AS ?n) WHERE {{
-            GRAPH {graph} {{ ?x a {kind} ; {predicate} ?v }} }} GROUP BY ?x
+            GRAPH {graph} {{ {kind} ; {predicate} ?v }} }} GROUP BY ?x
     }} FILTER (?n > 1) }}"""
 
 
 def _none(graph: str, kind: str, predicate: str) -> str:
-    return P + f"""SELECT ?x WHERE {{ GRAPH {graph} {{ ?x a {kind} }}
+    return P + f"""SELECT DISTINCT ?x WHERE {{ GRAPH {graph} {{ {kind} }}
         FILTER NOT EXISTS {{ GRAPH {graph} {{ ?x {predicate} ?v }} }} }}"""
 
 
 _PERSP, _TALK = "leolaniTalk:Perspectives", "leolaniTalk:Interactions"
+# What makes ?x a thing of its kind, for the rules that need it. The brain stores no gaf:Mention
+# nor grasp:Utterance types (docs/BRAIN.md; brains of earlier versions have them): a mention is
+# what has an attribution; an utterance what has a text in the interactions, or is in a chat (each
+# rule finds the utterances by the field it does not check).
+_MENTION, _CHAT = "?x grasp:hasAttribution ?k", "?x a grasp:Chat"
+_UTTERANCE = "?x rdf:value ?k"
+_IN_A_CHAT = "?x sem:subEventOf ?chat . ?chat a grasp:Chat"
 
 RULES: tuple[Rule, ...] = (
-    Rule("mention denoting more than one claim", _more_than_one(_PERSP, "gaf:Mention", "gaf:denotes")),
-    Rule("mention denoting no claim", _none(_PERSP, "gaf:Mention", "gaf:denotes")),
-    Rule("mention attributed to more than one source", _more_than_one(_PERSP, "gaf:Mention", "grasp:wasAttributedTo")),
-    Rule("mention attributed to no source", _none(_PERSP, "gaf:Mention", "grasp:wasAttributedTo")),
-    Rule("mention derived from more than one signal", _more_than_one(_PERSP, "gaf:Mention", "prov:wasDerivedFrom")),
-    Rule("mention with more than one attribution", _more_than_one(_PERSP, "gaf:Mention", "grasp:hasAttribution")),
-    Rule("utterance with more than one text", _more_than_one(_TALK, "grasp:Utterance", "rdf:value")),
-    Rule("utterance with no text", _none(_TALK, "grasp:Utterance", "rdf:value")),
-    Rule("utterance with more than one speaker", _more_than_one(_TALK, "grasp:Utterance", "sem:hasActor")),
-    Rule("utterance in more than one chat", _more_than_one(_TALK, "grasp:Utterance", "sem:subEventOf")),
-    Rule("utterance in no chat", _none(_TALK, "grasp:Utterance", "sem:subEventOf")),
-    Rule("chat with more than one partner", _more_than_one(_TALK, "grasp:Chat", "sem:hasActor")),
-    Rule("chat with more than one start", _more_than_one(_TALK, "grasp:Chat", "sem:hasBeginTimeStamp")),
+    Rule("mention denoting more than one claim", _more_than_one(_PERSP, _MENTION, "gaf:denotes")),
+    Rule("mention denoting no claim", _none(_PERSP, _MENTION, "gaf:denotes")),
+    Rule("mention attributed to more than one source", _more_than_one(_PERSP, _MENTION, "grasp:wasAttributedTo")),
+    Rule("mention attributed to no source", _none(_PERSP, _MENTION, "grasp:wasAttributedTo")),
+    Rule("mention derived from more than one signal", _more_than_one(_PERSP, _MENTION, "prov:wasDerivedFrom")),
+    Rule("mention with more than one attribution", _more_than_one(_PERSP, "?x gaf:denotes ?k", "grasp:hasAttribution")),
+    Rule("utterance with more than one text", _more_than_one(_TALK, _UTTERANCE, "rdf:value")),
+    Rule("utterance with no text", _none(_TALK, _IN_A_CHAT, "rdf:value")),
+    Rule("utterance with more than one speaker", _more_than_one(_TALK, _UTTERANCE, "sem:hasActor")),
+    Rule("utterance in more than one chat", _more_than_one(_TALK, _UTTERANCE, "sem:subEventOf")),
+    Rule("utterance in no chat", _none(_TALK, _UTTERANCE, "sem:subEventOf")),
+    Rule("chat with more than one partner", _more_than_one(_TALK, _CHAT, "sem:hasActor")),
+    Rule("chat with more than one start", _more_than_one(_TALK, _CHAT, "sem:hasBeginTimeStamp")),
     Rule("claim denoted by a mention that does not denote it", P + """SELECT DISTINCT ?x WHERE {
         GRAPH leolaniWorld:Claims { ?x gaf:denotedBy ?m }
         FILTER NOT EXISTS { GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?x } } }"""),

@@ -23,13 +23,14 @@ sole writer reads them (see `Backend.sole_writer`).
 from __future__ import annotations
 
 import json
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from typing import NamedTuple
 from datetime import datetime
 
 from pyoxigraph import Literal, NamedNode, Quad
 
 from brain_store.namespaces import GRASPE, GRASPF, GRASPS, LC, LF, LI, LTALK, LW, N2MU, RDF, SEM, n, source_kind
+from brain_store.backends import Backend
 from brain_store.model import MentionInfo
 
 DIGESTS_GRAPH = n(LTALK, "MentionDigests")
@@ -154,24 +155,31 @@ def _time(value: str | None) -> datetime | None:
 
 
 _HAS_LEGACY = ("ASK { GRAPH <%s> { ?c <%s> ?d } }" % (DIGESTS_GRAPH.value, LEGACY_DIGEST.value))
-# The earlier layout's two quads of a digest share its literal: one quad of the new layout each.
-_UPGRADE = ("DELETE { GRAPH <{g}> { ?c <{d}> ?j . ?s <{a}> ?j } } INSERT { GRAPH <{g}> { ?s ?c ?j } } "
-            "WHERE { GRAPH <{g}> { ?c <{d}> ?j . ?s <{a}> ?j } } ; "
-            "DELETE WHERE { GRAPH <{g}> { ?c <{d}> ?j } } ; DELETE WHERE { GRAPH <{g}> { ?s <{a}> ?j } }"
-            ).replace("{g}", DIGESTS_GRAPH.value).replace("{d}", LEGACY_DIGEST.value).replace("{a}", LEGACY_ABOUT.value)
+# The earlier layout's two quads of a digest share its literal: one quad of the new layout each,
+# a batch at a time (one transaction each, so a million-claim brain's upgrade is bounded in memory;
+# an interrupted upgrade goes on at the next open). Then what had no pair (unreadable) goes.
+_UPGRADE_BATCH = ("DELETE { GRAPH <{g}> { ?c <{d}> ?j . ?s <{a}> ?j } } INSERT { GRAPH <{g}> { ?s ?c ?j } } "
+                  "WHERE { { SELECT ?c ?s ?j WHERE { GRAPH <{g}> { ?c <{d}> ?j . ?s <{a}> ?j } } LIMIT 100000 } }")
+_UPGRADE_REST = "DELETE WHERE { GRAPH <{g}> { ?c <{d}> ?j } } ; DELETE WHERE { GRAPH <{g}> { ?s <{a}> ?j } }"
+_HAS_PAIR = "ASK { GRAPH <{g}> { ?c <{d}> ?j . ?s <{a}> ?j } }"
+_UPGRADE_BATCH, _UPGRADE_REST, _HAS_PAIR = (
+    q.replace("{g}", DIGESTS_GRAPH.value).replace("{d}", LEGACY_DIGEST.value).replace("{a}", LEGACY_ABOUT.value)
+    for q in (_UPGRADE_BATCH, _UPGRADE_REST, _HAS_PAIR))
 
 
-def upgrade(backend, say) -> bool:
+def upgrade(backend: Backend, say: Callable[[str], None]) -> bool:
     """Rewrites the digests of a brain of an earlier version (two quads each) in this layout (one),
-    in one update of the store, telling ``say`` first; returns whether there were any.
+    in updates of the store, telling ``say`` first; returns whether there were any.
 
-    Only an embedded or in-memory Oxigraph store is upgraded (one SPARQL update on the store): the
+    Only an embedded or in-memory Oxigraph store is upgraded (SPARQL updates on the store): the
     only backends that keep a brain across versions and read digests (a remote store's are never
-    read). A brain with digests of both layouts cannot arise: the upgrade runs when it is opened,
-    before anything is written."""
+    read). The upgrade runs when the brain is opened, before anything is written, so no claim has
+    digests of both layouts (which would hide its older mentions)."""
     store = getattr(backend, "store", None)
     if not backend.sole_writer or store is None or not hasattr(store, "update") or not backend.ask(_HAS_LEGACY):
         return False
     say(f"upgrading the mention digests of brain {backend.location} to one quad a mention (once)")
-    store.update(_UPGRADE)
+    while backend.ask(_HAS_PAIR):
+        store.update(_UPGRADE_BATCH)
+    store.update(_UPGRADE_REST)
     return True

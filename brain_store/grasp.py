@@ -10,7 +10,9 @@ Graphs:
     leolaniTalk:Perspectives    mentions and their attributions (who says it, and how)
 
 The brain stores GRaSP without what the model implies (`full_grasp` writes it back, for exports):
-a claim's ``sem:Event`` type and its label (its IRI's local name), the inverse links
+a mention's ``gaf:Mention`` type (GAF's ``gaf:denotes`` implies it), an utterance's
+``grasp:Utterance`` type (it is what has a text in a chat, in the interactions), a claim's ``sem:Event`` type and
+its label (its IRI's local name), the inverse links
 ``gaf:denotedBy`` and ``grasp:isAttributionFor``, a mention's ``gaf:containsDenotation`` (its
 claim's subject and object), the span of a mention that covers its whole utterance, and the
 ``sem:Event`` type of utterances, chats and signals (each has its own GRaSP class). A mention's
@@ -267,7 +269,6 @@ def utterance_quads(
     g = INTERACTIONS_GRAPH
     u = utterance_iri(chat, turn)
     quads = [
-        Quad(u, A, UTTERANCE, g),
         Quad(u, SUB_EVENT_OF, chat_iri(chat), g),
         Quad(u, HAS_ACTOR, friend_iri(speaker), g),
         Quad(u, TIMESTAMP, time_literal(time), g),
@@ -308,7 +309,6 @@ def mention_quads(
     g = PERSPECTIVES_GRAPH
     attribution = attribution_iri(perspective)
     quads = [
-        Quad(mention, A, MENTION, g),
         Quad(mention, DENOTES, claim, g),
         Quad(mention, DERIVED_FROM, signal, g),
         Quad(mention, ATTRIBUTED_TO, source, g),
@@ -338,12 +338,16 @@ def full_grasp(quads: Iterable[Quad]) -> list[Quad]:
     texts: dict = {}
     shared: dict = {}
     mentions: dict = {}  # mention -> [claim, signal, attribution, has a span]
+    in_chat: set = set()  # what is a sub-event of something, in the interactions
+    typed: set = set()  # what has a type there
     for q in quads:
         g, p = q.graph_name, q.predicate
         if g == CLAIMS_GRAPH and p == A and q.object == ASSERTION:
             claims.add(q.subject)
         elif g == INTERACTIONS_GRAPH and p == VALUE:
             texts[q.subject] = len(q.object.value)
+        elif g == INTERACTIONS_GRAPH and p in (SUB_EVENT_OF, A):
+            (in_chat if p == SUB_EVENT_OF else typed).add(q.subject)
         elif g == PERSPECTIVES_GRAPH:
             if p == VALUE and q.subject.value.startswith(PERSPECTIVE_PREFIX):
                 shared.setdefault(q.subject, []).append(q.object)
@@ -361,6 +365,9 @@ def full_grasp(quads: Iterable[Quad]) -> list[Quad]:
         out[q] = None
         if q.graph_name == INTERACTIONS_GRAPH and q.predicate == A and q.object in (UTTERANCE, CHAT, SIGNAL):
             out[Quad(q.subject, A, EVENT, q.graph_name)] = None
+    for u in texts.keys() & in_chat - typed:  # utterances: a text, in a chat, and no other class
+        out[Quad(u, A, UTTERANCE, INTERACTIONS_GRAPH)] = None
+        out[Quad(u, A, EVENT, INTERACTIONS_GRAPH)] = None
     for claim in claims:
         out[Quad(claim, A, EVENT, CLAIMS_GRAPH)] = None
         out[Quad(claim, LABEL, Literal(claim.value[len(LW):]), CLAIMS_GRAPH)] = None
@@ -368,6 +375,7 @@ def full_grasp(quads: Iterable[Quad]) -> list[Quad]:
     for m, (claim, signal, attribution, has_span) in mentions.items():
         if claim is None:
             continue
+        out[Quad(m, A, MENTION, g)] = None
         out[Quad(claim, DENOTED_BY, m, CLAIMS_GRAPH)] = None
         for e in dict.fromkeys(triples.get(claim, ())):
             out[Quad(m, CONTAINS_DENOTATION, e, g)] = None
@@ -397,12 +405,15 @@ def compact_grasp(quads: Iterable[Quad]) -> list[Quad]:
     derived: dict = {}
     values: dict = {}
     spans: dict = {}
+    in_chat: set = set()
     for q in quads:
         g, p = q.graph_name, q.predicate
         if p == A:
             typed.setdefault(q.subject, set()).add(q.object)
         if g == INTERACTIONS_GRAPH and p == VALUE:
             texts[q.subject] = len(q.object.value)
+        elif g == INTERACTIONS_GRAPH and p == SUB_EVENT_OF:
+            in_chat.add(q.subject)
         elif g == PERSPECTIVES_GRAPH and p == DENOTES:
             denotes[q.subject] = q.object
         elif g == PERSPECTIVES_GRAPH and p == DERIVED_FROM:
@@ -425,6 +436,11 @@ def compact_grasp(quads: Iterable[Quad]) -> list[Quad]:
         g, p, s_, o = q.graph_name, q.predicate, q.subject, q.object
         if p == A and o == EVENT and typed.get(s_, set()) & {UTTERANCE, CHAT, SIGNAL, ASSERTION}:
             continue
+        if p == A and o == MENTION and g == PERSPECTIVES_GRAPH and s_ in denotes:
+            continue
+        if (p == A and o == UTTERANCE and g == INTERACTIONS_GRAPH and s_ in texts and s_ in in_chat
+                and typed[s_] <= {UTTERANCE, EVENT}):
+            continue  # an utterance is what has a text in a chat (`full_grasp`)
         if g == CLAIMS_GRAPH and ASSERTION in typed.get(s_, ()) and (
                 (p == LABEL and o.value == s_.value[len(LW):]) or (p == DENOTED_BY and denotes.get(o) == s_)):
             continue

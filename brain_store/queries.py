@@ -161,7 +161,7 @@ STATS = (
     {
         GRAPH leolaniWorld:Claims { ?x a gaf:Assertion } BIND("claims" AS ?kind)
     } UNION {
-        GRAPH leolaniTalk:Perspectives { ?x a gaf:Mention } BIND("mentions" AS ?kind)
+        GRAPH leolaniTalk:Perspectives { ?x gaf:denotes ?c } BIND("mentions" AS ?kind)  # one claim each
     } UNION {
         GRAPH leolaniWorld:Instances { ?x a n2mu:person } FILTER(STRSTARTS(STR(?x), STR(leolaniWorld:)))
         BIND("people" AS ?kind)

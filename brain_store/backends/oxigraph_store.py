@@ -94,7 +94,9 @@ class OxigraphBackend:
         """Loads a large file fast, without one transaction (for building benchmark brains)."""
         if self._watcher is not None:
             self._watcher.forget()
-        self.store.bulk_load(path=path, format=fmt)
+        # Lenient: the file is quads this brain serialized itself (bench/build_brain.py), valid
+        # already; checking each IRI again costs a third of the load.
+        self.store.bulk_load(path=path, format=fmt, lenient=True)
 
     def optimize(self) -> None:
         """Compacts the store. A bulk load leaves many overlapping files that every lookup must

@@ -104,3 +104,40 @@ def test_a_claim_whose_only_digest_is_unreadable_is_read_from_the_graphs(brain):
                       + [Quad(digest.subject, digest.predicate, Literal("{not json", datatype=JSON), DIGESTS_GRAPH)])
     assert brain.answer("Lenka", "be-from", "Serbia") == expected
     assert expected[0].mentions[0].time == at(3)
+
+
+def test_a_brain_with_digests_of_the_earlier_layout_is_upgraded_when_opened(tmp_path, capsys):
+    """Earlier versions kept each digest twice, under the claim and under its subject, each naming
+    its claim: opening such a brain rewrites them in one quad each, once, and answers stay the same."""
+    import json
+
+    from pyoxigraph import Literal, NamedNode, Quad
+
+    from brain_store.digests import JSON, LEGACY_ABOUT, LEGACY_DIGEST
+    from brain_store.namespaces import LW
+
+    location = str(tmp_path / "brain")
+    brain = open_brain(location)
+    _varied(brain)
+    expected = brain.answer(None, None, None), brain.answer("Bram", None, None)
+    held = list(parse(brain.backend.dump(RdfFormat.N_QUADS), format=RdfFormat.N_QUADS))
+    digests = [q for q in held if q.graph_name == DIGESTS_GRAPH]
+    legacy = []
+    for q in digests:
+        data = {**json.loads(q.object.value), "c": "w:" + q.predicate.value[len(LW):]}
+        old = Literal(json.dumps(data, separators=(",", ":"), sort_keys=True), datatype=JSON)
+        legacy += [Quad(NamedNode(q.predicate.value), LEGACY_DIGEST, old, DIGESTS_GRAPH), Quad(q.subject, LEGACY_ABOUT, old, DIGESTS_GRAPH)]
+    brain.backend.clear()
+    brain.backend.add([q for q in held if q.graph_name != DIGESTS_GRAPH] + legacy)
+    brain.close()
+
+    brain = open_brain(location)
+    assert "upgrading the mention digests" in capsys.readouterr().err
+    now = list(parse(brain.backend.dump(RdfFormat.N_QUADS), format=RdfFormat.N_QUADS))
+    assert not [q for q in now if q.predicate in (LEGACY_DIGEST, LEGACY_ABOUT)]
+    assert len([q for q in now if q.graph_name == DIGESTS_GRAPH]) == len(digests) == 8
+    assert (brain.answer(None, None, None), brain.answer("Bram", None, None)) == expected
+    brain.close()
+    brain = open_brain(location)
+    assert "upgrading" not in capsys.readouterr().err
+    brain.close()
