@@ -84,15 +84,36 @@ def conversation_statements(n_claims: int, seed: int = 7) -> Iterator[Statement]
 
 
 def quads_for(brain: Brain, statements) -> Iterator[Quad]:
-    seen_chats: set[int] = set()
-    from brain_store import grasp
+    """The brain's quads for these statements, each once, as an export holds them.
 
+    Each statement's quads repeat its entities, its speaker, its perspective's attribution and
+    its claim (a capture writes them with every mention; the store keeps one): written once, so the
+    import figure counts the brain's quads, not the repeats. Those are the only quads two
+    statements share (an utterance or a mention is its own)."""
+    from brain_store import grasp
+    from brain_store.namespaces import CLAIMS_GRAPH, INSTANCES_GRAPH, PERSPECTIVES_GRAPH
+
+    shared_prefix = getattr(grasp, "PERSPECTIVE_PREFIX", None)  # None: a brain of before the compact store
+    seen_chats: set[int] = set()
+    seen_claims: set[str] = set()
+    shared: set[Quad] = set()
     for st in statements:
         if st.chat not in seen_chats:
             seen_chats.add(st.chat)
             yield from grasp.chat_quads(st.chat, st.source, st.time)
-        _, _, quads = brain.statement_quads(st)
-        yield from quads
+        claim, _, quads = brain.statement_quads(st)
+        known_claim = claim.value in seen_claims
+        seen_claims.add(claim.value)
+        for q in quads:
+            if q.graph_name in (CLAIMS_GRAPH, claim) and q.predicate != grasp.DENOTED_BY:
+                if known_claim:
+                    continue
+            elif q.graph_name == INSTANCES_GRAPH or (
+                    shared_prefix and q.graph_name == PERSPECTIVES_GRAPH and q.subject.value.startswith(shared_prefix)):
+                if q in shared:
+                    continue
+                shared.add(q)
+            yield q
 
 
 def build(location: str, n_claims: int, seed: int = 7) -> dict:

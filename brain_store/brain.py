@@ -19,8 +19,8 @@ from pathlib import Path
 from pyoxigraph import NamedNode, Quad
 
 from brain_store import (
-    consistency, digests, grasp, ids, people, perception, queries, reading, selfknowledge, situations, tallies, thoughts,
-    transfer,
+    consistency, digests, grasp, ids, people, perception, queries, reading, repair, selfknowledge, situations, tallies,
+    thoughts, transfer,
 )
 from brain_store.backends import Backend, open_backend
 from brain_store.model import (
@@ -343,6 +343,11 @@ class Brain:
     def check(self) -> list["consistency.Problem"]:
         """Every consistency rule the brain breaks, none for a sound one (`brain_store.consistency`)."""
         return consistency.check(self.backend)
+
+    def repair_digests(self) -> int:
+        """Writes the mention digests the brain lacks, read from the GRaSP graphs; returns how many
+        (`brain_store.repair`)."""
+        return repair.repair_digests(self.backend)
 
     def export(self, fmt: str = "trig") -> bytes:
         """The whole brain in an RDF format: trig, nquads, jsonld, or turtle (graphs merged)."""

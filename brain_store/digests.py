@@ -145,6 +145,14 @@ def read_digest(text: str, fold, claim: str) -> Digest | None:
         return None
 
 
+def mention_of(text: str) -> str | None:
+    """The IRI of the mention a digest is of, or None for a digest this version cannot read."""
+    try:
+        return _long(json.loads(text)["m"])
+    except (ValueError, KeyError, TypeError, AttributeError):
+        return None
+
+
 def _time(value: str | None) -> datetime | None:
     if value is None:
         return None

@@ -116,13 +116,14 @@ def missing_digests(quads: list[Quad], backend: Backend | None = None) -> list[Q
     scratch = open_backend("memory:")
     try:
         scratch.add(quads)
-        return _digests_of(scratch, denoted)
+        return digests_of(scratch, denoted)
     finally:
         scratch.close()
 
 
-def _digests_of(scratch: Backend, denoted: dict[str, object]) -> list[Quad]:
-    """The digests of these mentions (mention IRI -> the claim it denotes), read from ``scratch``."""
+def digests_of(scratch: Backend, denoted: dict[str, object]) -> list[Quad]:
+    """The digests of these mentions (mention IRI -> the claim it denotes), read from the GRaSP
+    graphs of ``scratch`` (a scratch brain of imported data, or the brain itself: `repair`)."""
     claims = list({c.value: c for c in denoted.values() if isinstance(c, NamedNode)}.values())
     triples = {r["claim"].value: (r["s"], r["p"], r["o"]) for r in scratch.select(queries.CLAIM_TRIPLE, {"claim": claims})}
     labels = reading.labels_of(scratch, (t for s, _, o in triples.values() for t in (s, o)))

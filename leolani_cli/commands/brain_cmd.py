@@ -36,12 +36,17 @@ def stats(brain: BrainOption = None) -> None:
 
 
 @brain_app.command("check")
-def check(brain: BrainOption = None) -> None:
+def check(
+    brain: BrainOption = None,
+    repair: Annotated[bool, typer.Option("--repair", help="First write the mention digests the brain lacks, from the GRaSP graphs (the digests are a cache).")] = False,
+) -> None:
     """Check the brain's consistency: every mention one claim and one source, every utterance
     one text, one speaker and one chat. Exit 1 and list what is wrong, if anything."""
     from brain_store import open_brain
 
     with open_brain(brain, create=False) as b:
+        if repair:
+            print(f"{b.location}: {b.repair_digests()} mention digests written")
         problems = b.check()
         location = b.location
     if not problems:

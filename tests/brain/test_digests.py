@@ -141,3 +141,31 @@ def test_a_brain_with_digests_of_the_earlier_layout_is_upgraded_when_opened(tmp_
     brain = open_brain(location)
     assert "upgrading" not in capsys.readouterr().err
     brain.close()
+
+
+def test_repair_writes_the_digests_a_brain_lacks_from_the_graphs(brain):
+    _varied(brain)
+    expected = brain.answer(None, None, None), brain.answer("Bram", None, None)
+    held = list(parse(brain.backend.dump(RdfFormat.N_QUADS), format=RdfFormat.N_QUADS))
+    lost = next(q for q in held if q.graph_name == DIGESTS_GRAPH and '"n":"Bram"' in q.object.value)  # of a claim Lenka said too
+    brain.backend.clear()
+    brain.backend.add([q for q in held if q != lost])
+    assert brain.answer("Bram", None, None) != expected[1] or not brain.backend.sole_writer  # a mention unread
+    assert brain.repair_digests() == (1 if brain.backend.sole_writer else 0)
+    assert (brain.answer(None, None, None), brain.answer("Bram", None, None)) == expected
+    assert brain.repair_digests() == 0
+
+
+def test_brain_check_repair_says_how_many_digests_it_wrote(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    location = str(tmp_path / "brain")
+    b = open_brain(location)
+    _varied(b)
+    b.close()
+    leolani = str(Path(sys.executable).with_name("leolani"))
+    done = subprocess.run([leolani, "brain", "check", "--repair", "--brain", location], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "0 mention digests written" in done.stdout and "consistent" in done.stdout

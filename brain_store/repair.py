@@ -1,0 +1,39 @@
+"""Rebuilding the mention digests from the GRaSP graphs: the digests are a cache, and this is how
+`leolani brain check --repair` refills it.
+
+A mention without a digest is read from the graphs only when none of its claim's mentions has one
+(`reading.mentions`), so a claim whose digests lack a mention would be answered without it: the
+repair writes the digest of every mention that has none, read from the graphs as an import does
+(`transfer.missing_digests`), in one write. A digest that names no mention the brain holds is
+left: readers key digests by mention, and it answers nothing but its own mention.
+"""
+
+from __future__ import annotations
+
+from pyoxigraph import NamedNode
+
+from brain_store import queries, transfer
+from brain_store.backends import Backend
+from brain_store.digests import mention_of
+
+_ALL_DIGESTS = queries.P + "SELECT ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?s ?claim ?d } }"
+_ALL_MENTIONS = queries.P + "SELECT ?m ?claim WHERE { GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim } }"
+
+
+def missing(backend: Backend) -> dict[str, NamedNode]:
+    """The mentions without a readable digest (mention IRI -> its claim)."""
+    digested = {mention_of(row["d"].value) for row in backend.select(_ALL_DIGESTS)}  # None: unreadable
+    return {r["m"].value: r["claim"] for r in backend.select(_ALL_MENTIONS) if r["m"].value not in digested}
+
+
+def repair_digests(backend: Backend) -> int:
+    """Writes the digest of every mention that has none, in one write; returns how many. Only a
+    brain that is its store's sole writer reads (and so keeps) digests: elsewhere, none."""
+    if not backend.sole_writer:
+        return 0
+    lacking = missing(backend)
+    if not lacking:
+        return 0
+    quads = transfer.digests_of(backend, lacking)
+    backend.add(quads)
+    return len(quads)
