@@ -4,20 +4,21 @@ Pure functions from the brain's values (`brain_store.model`) to pyoxigraph quads
 
 Graphs:
     leolaniWorld:Instances      entities (gaf:Instance plus their n2mu class, rdfs:label), friends
-    leolaniWorld:Claims         claims (gaf:Assertion, sem:Event) with gaf:denotedBy their mentions
+    leolaniWorld:Claims         claims (gaf:Assertion; exports add sem:Event, gaf:denotedBy their mentions)
     <claim IRI>                 the claim's own triple ``s n2mu:pred o``
     leolaniTalk:Interactions    contexts, chats, utterances and sensor signals, with actors and time
     leolaniTalk:Perspectives    mentions and their attributions (who says it, and how)
 
-The brain stores GRaSP without what the model implies (`full_grasp` writes it back, for exports):
-a mention's ``gaf:Mention`` type (GAF's ``gaf:denotes`` implies it), an utterance's
-``grasp:Utterance`` type (it is what has a text in a chat, in the interactions), a claim's ``sem:Event`` type and
-its label (its IRI's local name), the inverse links
-``gaf:denotedBy`` and ``grasp:isAttributionFor``, a mention's ``gaf:containsDenotation`` (its
-claim's subject and object), the span of a mention that covers its whole utterance, and the
+The brain stores GRaSP without what the model implies (`full_grasp` writes it back, for exports;
+`compact_grasp` leaves it out again, for imports): a mention's ``gaf:Mention`` type (GAF's
+``gaf:denotes`` implies it); an utterance's ``grasp:Utterance`` type (it is what has a text in a
+chat); a claim's ``sem:Event`` type and its label (its IRI's local name); the inverse links
+``gaf:denotedBy`` and ``grasp:isAttributionFor``; a mention's ``gaf:containsDenotation`` (its
+claim's subject and object); the span of a mention that covers its whole utterance; and the
 ``sem:Event`` type of utterances, chats and signals (each has its own GRaSP class). A mention's
-attribution is one of a few shared nodes, one per perspective (``leolaniTalk:perspective-CERTAIN-
-POSITIVE-NEUTRAL``), holding its values: the values are all an attribution says. See docs/BRAIN.md.
+attribution is one of a few shared nodes, one per perspective
+(``leolaniTalk:perspective-CERTAIN-POSITIVE-NEUTRAL``), holding its values: the values are all an
+attribution says. See docs/BRAIN.md, "The stored layout and exports".
 """
 
 from __future__ import annotations
@@ -354,7 +355,7 @@ def full_grasp(quads: Iterable[Quad]) -> list[Quad]:
             elif p in (DENOTES, DERIVED_FROM, HAS_ATTRIBUTION, BEGIN_INDEX):
                 fields = mentions.setdefault(q.subject, [None, None, None, False])
                 fields[(DENOTES, DERIVED_FROM, HAS_ATTRIBUTION, BEGIN_INDEX).index(p)] = q.object if p != BEGIN_INDEX else True
-        elif isinstance(g, NamedNode) and q.subject != g:
+        elif isinstance(g, NamedNode) and g not in _FIXED_GRAPHS and q.subject != g:
             triples.setdefault(g, (q.subject, q.object))
     out: dict[Quad, None] = {}
     for q in quads:
@@ -365,7 +366,7 @@ def full_grasp(quads: Iterable[Quad]) -> list[Quad]:
         out[q] = None
         if q.graph_name == INTERACTIONS_GRAPH and q.predicate == A and q.object in (UTTERANCE, CHAT, SIGNAL):
             out[Quad(q.subject, A, EVENT, q.graph_name)] = None
-    for u in texts.keys() & in_chat - typed:  # utterances: a text, in a chat, and no other class
+    for u in (texts.keys() & in_chat) - typed:  # utterances: a text, in a chat, and no other class
         out[Quad(u, A, UTTERANCE, INTERACTIONS_GRAPH)] = None
         out[Quad(u, A, EVENT, INTERACTIONS_GRAPH)] = None
     for claim in claims:
