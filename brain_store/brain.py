@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import sys
 from collections.abc import Callable, Sequence
 from datetime import datetime
 from pathlib import Path
@@ -19,7 +20,8 @@ from pathlib import Path
 from pyoxigraph import NamedNode, Quad
 
 from brain_store import (
-    consistency, grasp, ids, people, perception, queries, reading, selfknowledge, situations, stored_tallies, tallies,
+    consistency, digests, grasp, ids, people, perception, queries, reading, repair, selfknowledge, situations, stored_tallies,
+    tallies,
     thoughts, transfer,
 )
 from brain_store.backends import Backend, open_backend
@@ -82,6 +84,8 @@ class Brain:
     def __init__(self, backend: Backend, ontology: Ontology):
         self.backend = backend
         self.ontology = ontology
+        # A brain of an earlier version keeps its mention digests in two quads each: one, once.
+        digests.upgrade(backend, lambda message: print(f"leolani: {message}", file=sys.stderr))
         fresh = not backend.ask(queries.HAS_ONTOLOGY)
         # Counts kept as the brain changes (None: the backend cannot follow its writes); a
         # remote brain keeps them on its server (`brain_store.stored_tallies`).
@@ -413,6 +417,11 @@ class Brain:
         counted again whenever its tallies.json is missing: nothing to repair."""
         repair = getattr(self.tallies, "repair", None)
         return repair() if repair is not None else []
+
+    def repair_digests(self) -> int:
+        """Writes the mention digests the brain lacks, read from the GRaSP graphs; returns how many
+        (`brain_store.repair`)."""
+        return repair.repair_digests(self.backend)
 
     def export(self, fmt: str = "trig") -> bytes:
         """The whole brain in an RDF format: trig, nquads, jsonld, or turtle (graphs merged)."""

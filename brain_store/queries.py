@@ -43,10 +43,10 @@ SOURCE_LABELS_OF_CLAIM = P + """SELECT DISTINCT ?e ?l WHERE {
 # (`reading.mentions`).
 MENTIONS_DENOTING = P + "SELECT ?claim ?m WHERE { GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim } }"
 
-# The mention digests of claims (see brain_store/digests.py).
-DIGESTS_OF_CLAIM = P + "SELECT ?claim ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?claim leolaniTalk:mentionDigest ?d } }"
-
-DIGESTS_ABOUT = P + "SELECT ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?s leolaniTalk:aboutDigest ?d } }"
+# The mention digests (see brain_store/digests.py): one quad each, the claim's subject, the claim
+# and the JSON. Bound to claims: their mentions; bound to a subject: everything said about it.
+DIGESTS = P + "SELECT ?claim ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?s ?claim ?d } }"
+DIGESTS_OF_CLAIM = DIGESTS_ABOUT = DIGESTS
 
 CLAIM_TRIPLE = P + "SELECT ?claim ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } }"
 
@@ -66,7 +66,7 @@ MATCHING_CLAIMS = P + "SELECT ?claim ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } 
 # (`reading.answer`): their digests, their mentions' IRIs, and their entities' types and labels.
 _MATCHING = "GRAPH ?claim { ?s ?p ?o } " + NOT_A_CLAIM_GRAPH
 DIGESTS_OF_MATCHING = P + "SELECT ?claim ?d WHERE { " + _MATCHING + """
-    GRAPH leolaniTalk:MentionDigests { ?claim leolaniTalk:mentionDigest ?d } }"""
+    GRAPH leolaniTalk:MentionDigests { ?s ?claim ?d } }"""
 MENTIONS_OF_MATCHING = P + "SELECT ?claim ?m WHERE { " + _MATCHING + """
     GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim } }"""
 # (The subject's and the object's as two queries, the pattern's ?s or ?o named ?e: a BIND in a
@@ -186,7 +186,7 @@ STATS = (
     {
         GRAPH leolaniWorld:Claims { ?x a gaf:Assertion } BIND("claims" AS ?kind)
     } UNION {
-        GRAPH leolaniTalk:Perspectives { ?x a gaf:Mention } BIND("mentions" AS ?kind)
+        GRAPH leolaniTalk:Perspectives { ?x gaf:denotes ?c } BIND("mentions" AS ?kind)  # one claim each
     } UNION {
         GRAPH leolaniWorld:Instances { ?x a n2mu:person } FILTER(STRSTARTS(STR(?x), STR(leolaniWorld:)))
         BIND("people" AS ?kind)

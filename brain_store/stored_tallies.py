@@ -28,7 +28,7 @@ from pyoxigraph import NamedNode, Quad
 
 from brain_store import grasp, people, queries, thinking
 from brain_store.backends import Backend
-from brain_store.digests import DIGEST
+from brain_store.digests import DIGESTS_GRAPH
 from brain_store.ontology import Ontology
 from brain_store.queries import P
 from brain_store.tallies import CLAIMS, PARTNERS, RECENT_KEPT, Fresh, Tallies
@@ -191,7 +191,7 @@ class StoredTallies(Tallies):
         claims: set = set()
         chats: set = set()
         actors: list[Quad] = []
-        digests: list[str] = []
+        digests: list[tuple[str, str]] = []
         mentions: set = set()
         graphs: dict[str, Quad] = {}
         for q in quads:
@@ -203,8 +203,8 @@ class StoredTallies(Tallies):
                     chats.add(q.subject)
             elif predicate == grasp.HAS_ACTOR:
                 actors.append(q)
-            elif predicate == DIGEST:
-                digests.append(q.object.value)
+            elif q.graph_name == DIGESTS_GRAPH:  # (subject, claim, JSON): see brain_store/digests.py
+                digests.append((predicate.value, q.object.value))
             elif predicate == grasp.DENOTES:
                 mentions.add(q.subject)
             elif isinstance(q.graph_name, NamedNode) and q.subject != q.graph_name:
