@@ -512,7 +512,7 @@ def _state(r: _Reader, agents: tuple[Phrase, ...]) -> Narration | None:
 
 
 def _question(r: _Reader) -> StoryQuestion | None:
-    q = r.g.questions
+    g, q = r.g, r.g.questions
     if r.take(q["where"]):
         r.take(q["auxiliaries"])
         located = _located(r)
