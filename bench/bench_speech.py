@@ -4,7 +4,8 @@ The person lines of transcripts/*.txt are synthesised with espeak-ng in two voic
 temporary directory, never committed), cut by WebRTC VAD as `leolani listen` does, and
 recognised. The word error rate counts names (the people of the transcripts, the hardest words
 for a recogniser) apart from the other words. The real-time factor is recognition time over audio
-time, the median of several runs over all the utterances.
+time, the median of several runs over all the utterances; beside it the CPU time per audio second
+(all threads of this process), which a busy machine disturbs less, and the load average.
 
     python bench/bench_speech.py [--asr whisper vosk:ko] [--voices en-us en-gb-x-rp] [--runs 3] [--limit 40]
                                  [--hints none names]
@@ -20,6 +21,7 @@ Needs the speech extra and Debian's espeak-ng. Vosk has no English model on PyPI
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import statistics
 import subprocess
@@ -150,13 +152,15 @@ def bench(spec: str, utterances, names: set[str], runs: int, hints: str = "none"
     for voice, text, path in utterances:
         speech, _ = speech_of(read_wav(path))
         prepared.append((voice, text, speech))
-    rtfs, per_voice, misheard = [], {}, []
+    rtfs, cpus, per_voice, misheard = [], [], {}, []
+    loads = [os.getloadavg()[0]]
     for run in range(runs):
-        spent = audio = 0.0
+        spent = cpu = audio = 0.0
         for voice, text, speech in prepared:
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             heard = recogniser.transcribe(speech)
             spent += time.perf_counter() - t0
+            cpu += time.process_time() - c0
             audio += speech.seconds
             if run == 0:
                 counts = errors(normalise(text), normalise(heard.text), names)
@@ -166,12 +170,15 @@ def bench(spec: str, utterances, names: set[str], runs: int, hints: str = "none"
                 if counts["word_errors"] or counts["name_errors"]:
                     misheard.append((voice, text, heard.text))
         rtfs.append(spent / audio)
+        cpus.append(cpu / audio)
+        loads.append(os.getloadavg()[0])
     met = {"right": 0, "as someone known": 0, "other": 0}
     for voice, name, path in strangers:
         heard = normalise(recogniser.transcribe(speech_of(read_wav(path))[0]).text)
         kind = "right" if name.casefold() in heard else "as someone known" if names & set(heard) else "other"
         met[kind] += 1
-    return {"strangers": met,"recogniser": recogniser.name + (" + names" if hinted else ""), "load_seconds": load, "rtf_runs": rtfs, "voices": per_voice,
+    return {"strangers": met,"recogniser": recogniser.name + (" + names" if hinted else ""), "load_seconds": load, "rtf_runs": rtfs,
+            "cpu_runs": cpus, "loads": loads, "voices": per_voice,
             "misheard": misheard, "utterances": len(prepared), "audio_seconds": audio}
 
 
@@ -205,11 +212,14 @@ def main() -> None:
                       f"{rate(c['name_errors'], c['names'])} | "
                       f"{rate(c['word_errors'] + c['name_errors'], c['words'] + c['names'])} |")
         print()
-        print("| recogniser | real-time factor, median of runs | runs | model load |")
-        print("|---|---|---|---|")
+        print("| recogniser | real-time factor, median of runs | runs | CPU s per audio s, median | "
+              "load average (1 min) | model load |")
+        print("|---|---|---|---|---|---|")
         for result in results:
             runs = ", ".join(f"{r:.3f}" for r in result["rtf_runs"])
+            loads = result["loads"]
             print(f"| {result['recogniser']} | {statistics.median(result['rtf_runs']):.3f} | {runs} | "
+                  f"{statistics.median(result['cpu_runs']):.3f} | {min(loads):.1f}-{max(loads):.1f} | "
                   f"{result['load_seconds']:.1f} s |")
         print()
         print(f"| recogniser | {len(strangers)} strangers saying \"My name is NAME.\": name heard right | "

@@ -43,6 +43,18 @@ def joined(*parts: Path | float) -> Audio:
     return Audio(np.concatenate(pieces), "joined")
 
 
+def _contractions() -> dict[str, str]:
+    import tomllib
+
+    with (Path(__file__).parents[2] / "grammars" / "en" / "lexicon.toml").open("rb") as f:
+        return tomllib.load(f)["contractions"]
+
+
+CONTRACTIONS = _contractions()
+
+
 def words(text: str) -> list[str]:
-    """A transcript's words, without case or punctuation."""
-    return "".join(c for c in text.casefold() if c.isalnum() or c.isspace()).split()
+    """A transcript's words as she reads them: without case or punctuation, the grammar's
+    contractions expanded ("I'm from Mexico" is "i am from mexico", as Whisper may write either)."""
+    kept = "".join(c for c in text.casefold().replace("\u2019", "'") if c.isalnum() or c.isspace() or c == "'")
+    return [part for word in kept.split() for part in CONTRACTIONS.get(word, word).replace("'", "").split()]

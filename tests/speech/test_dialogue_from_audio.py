@@ -76,7 +76,7 @@ def test_a_file_that_cannot_be_heard_is_reported_and_the_turns_go_on(brain, cloc
                              on_error=problems.append))
     assert [str(p) for p in problems] == [f"{tmp_path / 'empty.wav'} is empty",
                                           f"no speech heard in {DATA / 'silence.wav'} (it is silent or holds only noise)"]
-    assert [t.text for t in turns] == ["I am from Mexico."]
+    assert [words(t.text) for t in turns] == [["i", "am", "from", "mexico"]]
     with pytest.raises(AudioError, match="is empty"):
         list(audio_turns([tmp_path / "empty.wav"], whisper))
 

@@ -5,14 +5,15 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from leolani_cli.senses.errors import RecogniserError
-from leolani_cli.senses.hearing.audio import read_wav
+from leolani_cli.senses.hearing.audio import RATE, read_wav
 from leolani_cli.senses.hearing.listening import speech_of
 from leolani_cli.senses.hearing.recognition import RECOGNISERS, Transcript, open_recogniser, parse_spec, text_confidence
 
-from tests.speech.conftest import DATA, MEXICO, SELENE, YES, words
+from tests.speech.conftest import DATA, MEXICO, SELENE, YES, joined, words
 
 
 @pytest.fixture(params=sorted(RECOGNISERS))
@@ -144,3 +145,53 @@ def test_a_closing_segment_whisper_thinks_silent_is_made_up_and_a_sure_one_is_no
     assert _made_up(segment(0.72, -0.98)) and _made_up(segment(0.62, -0.66))  # "Thank you.", "We'll see you..."
     assert _made_up(segment(0.34, -1.0))  # maybe silence, and unsure of its words
     assert not _made_up(segment(0.34, -0.4)) and not _made_up(segment(0.05, -1.2))  # speech Whisper is sure of
+
+
+class _Counted:
+    """The real CTranslate2 model, counting the calls of its encoder and decoder."""
+
+    def __init__(self, model) -> None:
+        self._model = model
+        self.calls = {"encode": 0, "generate": 0}
+
+    def __getattr__(self, name: str):
+        method = getattr(self._model, name)
+        if name not in self.calls:
+            return method
+
+        def counted(*args, **kwargs):
+            self.calls[name] += 1
+            return method(*args, **kwargs)
+        return counted
+
+
+def test_whisper_encodes_and_decodes_an_utterance_once_with_names_expected_or_not(whisper):
+    # The names as a prompt used to make faster-whisper's loop start a second 30 s window after the
+    # speech, encoding and decoding silence: twice the time for the same words.
+    from leolani_cli.senses.hearing.recognition import expect
+
+    speeches = [speech_of(read_wav(path))[0] for path in (SELENE, YES, MEXICO)]
+    model = whisper._model.model
+    counted = whisper._model.model = _Counted(model)
+    try:
+        for hints in ([], ["Selene", "Bram", "Lenka", "Piek", "Jaap", "Suzana", "Thomas", "Maria", "Ann"]):
+            expect(whisper, hints)
+            for speech in speeches:
+                assert whisper.transcribe(speech).text
+        assert counted.calls == {"encode": 6, "generate": 6}
+    finally:
+        whisper._model.model = model
+
+
+def test_whisper_hears_no_words_in_silence(whisper):
+    from leolani_cli.senses.hearing.audio import Audio
+
+    assert whisper.transcribe(Audio(np.zeros(RATE, np.float32))).text == ""
+
+
+def test_whisper_hears_audio_longer_than_its_window_to_the_end(whisper):
+    # 13 sentences over 45 s: beyond one 30 s window, faster-whisper's own loop takes over.
+    audio = joined(*[part for _ in range(13) for part in (MEXICO, 2.0)])
+    transcript = whisper.transcribe(audio)
+    assert audio.seconds > 40 and words(transcript.text).count("mexico") >= 12
+    assert transcript.words[-1].end > 40
