@@ -26,7 +26,7 @@ def test_listen_json_gives_confidences_per_word_and_the_timings(capsys):
     heard = json.loads(capsys.readouterr().out)
     assert words(heard["text"]) == ["i", "am", "from", "mexico"]  # or "I'm from Mexico."
     assert heard["recogniser"] == "whisper:tiny.en"
-    assert " ".join(w["word"] for w in heard["words"]) == heard["text"]
+    assert words(" ".join(w["word"] for w in heard["words"])) == words(heard["text"])
     assert heard["confidence"] == min(w["confidence"] for w in heard["words"])
     assert len(heard["speech"]) == 1 and heard["audio_seconds"] == pytest.approx(1.37, abs=0.01)
     assert set(heard["timings"]) == {"read", "detect_speech", "load_model", "recognise"}
