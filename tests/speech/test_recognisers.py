@@ -195,3 +195,17 @@ def test_whisper_hears_audio_longer_than_its_window_to_the_end(whisper):
     transcript = whisper.transcribe(audio)
     assert audio.seconds > 40 and words(transcript.text).count("mexico") >= 12
     assert transcript.words[-1].end > 40
+
+
+def test_encoding_only_the_speech_hears_what_the_whole_window_hears(whisper):
+    # The rest of the 30 s window is the encoding of silence alone: on these sentences it changes no word.
+    for path in (SELENE, YES, MEXICO):
+        speech = speech_of(read_wav(path))[0]
+        short = whisper.transcribe(speech)
+        whisper.short_window = False
+        try:
+            whole = whisper.transcribe(speech)
+        finally:
+            whisper.short_window = True
+        # (A word's probability may move: "is" in "Yes, that is my name." is 0.95 against 0.55.)
+        assert words(short.text) == words(whole.text)
