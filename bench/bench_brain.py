@@ -44,7 +44,7 @@ def _du(path: Path) -> int:
 def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, reuse: str | None = None) -> dict:
     from bench.build_brain import COUNTRIES, build, people_for, person, things
     from bench.floor import Floor, timed
-    from brain_store import Entity, Statement, Triple, open_brain
+    from brain_store import Entity, Statement, Triple, open_brain, tallies
 
     location = str(workdir / f"brain-{n_claims}") if backend == "oxigraph" else "rdflib:"
     if reuse:
@@ -102,6 +102,10 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, 
     cap50, cap95 = _percentiles(capture_ms)
     q50, q95 = _percentiles(question_ms)
     brain.close()
+    if backend == "oxigraph":
+        # The floor's captures wrote the store behind the brain's back: its kept counts no
+        # longer hold, so they are counted again when the brain is next opened.
+        (Path(location) / tallies.FILE).unlink(missing_ok=True)
     disk = _du(Path(location)) if backend == "oxigraph" else None
     if reuse:
         shutil.rmtree(location, ignore_errors=True)
