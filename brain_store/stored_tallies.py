@@ -26,12 +26,11 @@ from urllib.parse import quote
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import grasp, people, queries, thinking
+from brain_store import people, queries, thinking
 from brain_store.backends import Backend
-from brain_store.digests import DIGESTS_GRAPH
 from brain_store.ontology import Ontology
 from brain_store.queries import P
-from brain_store.tallies import CLAIMS, PARTNERS, RECENT_KEPT, Fresh, Tallies
+from brain_store.tallies import CLAIMS, PARTNERS, RECENT_KEPT, Fresh, Tallies, scan
 from brain_store.thinking import TrustTally
 
 NS = "http://cltl.nl/leolani/tallies/"
@@ -188,27 +187,7 @@ class StoredTallies(Tallies):
         change the store; sent first in the request that writes them, so they read the store as
         it was before the write."""
         self.fresh = Fresh()
-        claims: set = set()
-        chats: set = set()
-        actors: list[Quad] = []
-        digests: list[tuple[str, str]] = []
-        mentions: set = set()
-        graphs: dict[str, Quad] = {}
-        for q in quads:
-            predicate = q.predicate
-            if predicate == grasp.A:
-                if q.object == grasp.ASSERTION and q.graph_name == grasp.CLAIMS_GRAPH:
-                    claims.add(q.subject)
-                elif q.object == grasp.CHAT:
-                    chats.add(q.subject)
-            elif predicate == grasp.HAS_ACTOR:
-                actors.append(q)
-            elif q.graph_name == DIGESTS_GRAPH:  # (subject, claim, JSON): see brain_store/digests.py
-                digests.append((predicate.value, q.object.value))
-            elif predicate == grasp.DENOTES:
-                mentions.add(q.subject)
-            elif isinstance(q.graph_name, NamedNode) and q.subject != q.graph_name:
-                graphs.setdefault(q.graph_name.value, q)
+        claims, chats, actors, digests, mentions, graphs = scan(quads)
         ops = []
         started = [q.object for q in actors if q.subject in chats]
         for name, new in ((CLAIMS, list(claims)), (PARTNERS, list(dict.fromkeys(started)))):

@@ -19,6 +19,7 @@ from __future__ import annotations
 import json
 import os
 from collections.abc import Callable, Sequence
+from typing import NamedTuple
 from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
@@ -57,6 +58,39 @@ class Fresh:
         if not all(c.value in self.mentions for c in claims):
             return None
         return {c.value: self.mentions[c.value] for c in claims if self.mentions[c.value]}
+
+
+class Write(NamedTuple):
+    """What one write brings that the tallies count (`scan`)."""
+
+    claims: set  # the claims' IRIs
+    chats: set
+    actors: list  # the actor quads (of chats, among others)
+    digests: list  # (claim IRI, JSON) of each mention digest
+    mentions: set
+    graphs: dict  # graph IRI -> one triple of it (a claim's graph: the claim's triple)
+
+
+def scan(quads: Sequence[Quad]) -> Write:
+    """One pass over a write: its claims, chats and their actors, mention digests, mentions, and
+    a triple of each graph (shared by the embedded and the server's tallies)."""
+    found = Write(set(), set(), [], [], set(), {})
+    for q in quads:
+        predicate = q.predicate
+        if predicate == grasp.A:
+            if q.object == grasp.ASSERTION and q.graph_name == grasp.CLAIMS_GRAPH:
+                found.claims.add(q.subject)
+            elif q.object == grasp.CHAT:
+                found.chats.add(q.subject)
+        elif predicate == grasp.HAS_ACTOR:
+            found.actors.append(q)
+        elif q.graph_name == DIGESTS_GRAPH:  # (subject, claim, JSON): see brain_store/digests.py
+            found.digests.append((predicate.value, q.object.value))
+        elif predicate == grasp.DENOTES:
+            found.mentions.add(q.subject)
+        elif isinstance(q.graph_name, NamedNode) and q.subject != q.graph_name:
+            found.graphs.setdefault(q.graph_name.value, q)
+    return found
 
 
 class Tallies:
@@ -148,25 +182,7 @@ class Tallies:
         tracking_trust = bool(self._trust or self.all_trust)
         if not counts and not tracking_trust and self._recent is None:
             return None
-        # One pass over the write: its claims, chats and their actors, mention digests, triples.
-        claims: set = set()
-        chats: set = set()
-        actors: list = []
-        digests: list = []
-        graphs: dict[str, Quad] = {}
-        for q in quads:
-            predicate = q.predicate
-            if q.graph_name == DIGESTS_GRAPH:
-                digests.append((predicate.value, q.object.value))
-            elif predicate == grasp.A:
-                if q.object == grasp.ASSERTION and q.graph_name == grasp.CLAIMS_GRAPH:
-                    claims.add(q.subject)
-                elif q.object == grasp.CHAT:
-                    chats.add(q.subject)
-            elif predicate == grasp.HAS_ACTOR:
-                actors.append(q)
-            elif isinstance(q.graph_name, NamedNode) and q.subject != q.graph_name:
-                graphs.setdefault(q.graph_name.value, q)
+        claims, chats, actors, digests, _, graphs = scan(quads)
         # The claims the store holds already (one lookup for all of them).
         existing = {r["claim"].value for r in self.backend.select(EXISTING_CLAIMS, {"claim": list(claims)})} if claims else set()
         gained: dict[str, int] = {}
