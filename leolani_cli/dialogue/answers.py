@@ -878,8 +878,10 @@ class Answerer:
 
     def _topic_who_told(self, analysis, speaker: str) -> list[str]:
         found, spelled = self._spelled_claims(analysis, speaker)
-        if found and not spelled:
-            return self._who_said(analysis, speaker)  # a bare "that": the sources, the claim not repeated
+        if not spelled and (found or self.beliefs.last_statement):
+            # A bare "that": the sources of her last answer, or of the last claim told her, the
+            # claim not repeated.
+            return self._who_said(analysis, speaker)
         if not found:
             return [self.say("answer_unknown", question=self.speech.grammar.dialogue_words["embedded"]["asked_subject"]
                              + " " + analysis.utterance.rstrip("?!. ").split(None, 1)[-1].casefold())]

@@ -100,3 +100,14 @@ L: I am surprised.
 L: Jabu is from Ghana, says Amara.
 L: Jabu is from Togo, says Tendai.
 """)
+
+
+def test_who_told_you_that_right_after_a_statement_names_its_source(tmp_path):
+    _replay(tmp_path, "who told you that, after a statement", """@friend Tendai
+@friend Amara
+[Tendai arrives]
+[Amara arrives]
+Amara: Jabu plays the flute.
+Tendai: Who told you that?
+L: Amara told me that.
+""")
