@@ -20,6 +20,7 @@ from leolani_cli.language.grammar import parse_toml
 from leolani_cli.language.morphology import verb_lemma
 
 _WORD = re.compile(r"[\w']+|&")
+_WORD_OR_COMMA = re.compile(_WORD.pattern + "|,")  # the words, and the commas between them
 
 
 @dataclass(frozen=True)
@@ -328,7 +329,7 @@ def parse_story(text: str) -> Narration | StoryQuestion | None:
 def _commas(text: str) -> frozenset[int]:
     """The positions in the sentence's words that a comma stands before."""
     at, found = 0, set()
-    for token in re.findall(r"[\w']+|&|,", text.replace("\u2019", "'")):
+    for token in _WORD_OR_COMMA.findall(text.replace("\u2019", "'")):
         if token == ",":
             found.add(at)
         else:
