@@ -88,10 +88,14 @@ class Pyttsx3:
         with tempfile.TemporaryDirectory(prefix="leolani-pyttsx3-") as tmp, _ENGINE_LOCK:
             path = Path(tmp) / "reply.wav"
             # Another Pyttsx3 in this process shares the engine: its voice and rate are set again.
-            self._configure()
-            with contextlib.redirect_stdout(io.StringIO()):
-                self._engine.save_to_file(text, str(path))
-                self._engine.runAndWait()
+            # pyttsx3's espeak driver now and then ends the run before it wrote the file: once more.
+            for _ in range(3):
+                self._configure()
+                with contextlib.redirect_stdout(io.StringIO()):
+                    self._engine.save_to_file(text, str(path))
+                    self._engine.runAndWait()
+                if path.is_file() and path.stat().st_size > 44:
+                    break
             if not path.is_file() or path.stat().st_size <= 44:
                 raise VoiceError(f"pyttsx3 wrote no speech for {text[:40]!r} with voice {self.voice or 'default'!r}")
             audio = read_wav(path)
