@@ -65,7 +65,7 @@ def measure(backend: str, n_claims: int, workdir: Path, samples: int = SAMPLES, 
     clock = datetime(2019, 1, 1)
     chat = brain.start_chat("benchmark", clock)
     # The plain-store floor on the same store, one sample after each of the product's (oxigraph only).
-    floor = Floor(brain.backend.store, people, len(liked)) if hasattr(brain.backend, "store") else None
+    floor = Floor(brain.backend.store, people, len(liked), folded=brain.backend.folded) if hasattr(brain.backend, "store") else None
     floor_capture_ms: list[float] = []
     floor_by_kind: dict[str, list[float]] = {"s_p": [], "s": [], "p_o": []}
     capture_ms = []

@@ -152,7 +152,7 @@ def main() -> None:
                 brain = open_brain(location, create=False)
             else:
                 brain = build(location, size)["brain"]
-            floor = Floor(brain.backend.store, people_for(size), len(things(size)))
+            floor = Floor(brain.backend.store, people_for(size), len(things(size)), folded=brain.backend.folded)
             turn_latencies(brain, floor=floor, floor_times=[])  # warm: lemminflect tables, grammar, query plans
             results, over, every_turn = [], [], []
             print(f"{size} claims ({brain.backend.count()} quads), load {load()}:", flush=True)

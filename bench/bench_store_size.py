@@ -6,7 +6,8 @@
 
 A quad's kind is its graph's role (ontology, instances, claims, a claim's own graph,
 interactions, perspectives, digests) with its predicate, and for ``rdf:type`` the class: the
-table says which kinds carry the store's size. Bytes are the store's directory after
+table says which kinds carry the store's size (by GRaSP graph, also for the mentions and
+utterances an embedded brain keeps in the default graph). Bytes are the store's directory after
 ``optimize`` (a built or replayed brain is compacted first; one given by --brain is measured as it
 lies, and its page of figures says so).
 """
@@ -26,6 +27,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from pyoxigraph import NamedNode, Store  # noqa: E402
 
+from brain_store.backends import folding  # noqa: E402
 from brain_store.namespaces import PREFIXES  # noqa: E402
 
 _RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
@@ -67,7 +69,9 @@ def breakdown(store_dir: Path) -> dict:
     store = Store.read_only(str(store_dir))
     kinds: Counter[str] = Counter()
     claims = 0
-    for q in store.quads_for_pattern(None, None, None, None):
+    # By the GRaSP graph each quad belongs to, also where an embedded brain keeps two of them in
+    # the default graph (`brain_store.backends.folding`).
+    for q in folding.unfold(store):
         k = kind(q)
         kinds[k] += 1
         if k == "Claims: a gaf:Assertion":

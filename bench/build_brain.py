@@ -122,7 +122,10 @@ def build(location: str, n_claims: int, seed: int = 7) -> dict:
     brain = open_brain(location)
     nq = Path(location + ".nq") if not location.endswith(":") else Path(f"/tmp/leolani-bench-{n_claims}.nq")
     with nq.open("wb") as out:
-        serialize(quads_for(brain, conversation_statements(n_claims, seed)), out, format=RdfFormat.N_QUADS)
+        quads = quads_for(brain, conversation_statements(n_claims, seed))
+        # In the store's own layout, which a bulk load takes (`OxigraphBackend.stored`).
+        stored = getattr(brain.backend, "stored", None)
+        serialize(stored(quads) if stored is not None else quads, out, format=RdfFormat.N_QUADS)
     generated = time.perf_counter() - t0
     size = nq.stat().st_size
     t1 = time.perf_counter()

@@ -20,6 +20,7 @@ from collections.abc import Callable, Mapping
 from pyoxigraph import Literal, NamedNode, Quad, Store
 
 from brain_store import queries
+from brain_store.backends import folding
 from brain_store.backends.base import bind_values
 from brain_store.namespaces import GAF, GRASP, GRASPF, LTALK, LW, N2MU, PROV, RDF, SEM, XSD
 
@@ -45,11 +46,27 @@ def _run(store: Store, query: str, bindings: Mapping[str, object]) -> None:
             solution[name]
 
 
-class Floor:
-    """The store's floor on one brain of ``people`` people and ``things`` things."""
+class _FoldedStore:
+    """A store in the embedded brain's folded layout (`brain_store.backends.folding`), as the
+    brain's backend reads and writes it: the floor works on the same indexes as the product."""
 
-    def __init__(self, store: Store, people: int, things: int, seed: int = 5):
+    def __init__(self, store: Store):
         self.store = store
+
+    def query(self, text: str):
+        # The floor binds only its own IRIs, so the bound text may be folded whole.
+        return self.store.query(folding.fold_query(text))
+
+    def extend(self, quads) -> None:
+        self.store.extend(folding.folded(quads))
+
+
+class Floor:
+    """The store's floor on one brain of ``people`` people and ``things`` things (``folded``: the
+    store is in the embedded brain's folded layout, `OxigraphBackend.folded`)."""
+
+    def __init__(self, store: Store, people: int, things: int, seed: int = 5, folded: bool = False):
+        self.store = _FoldedStore(store) if folded else store
         self.people = people
         self.things = things
         self.rng = random.Random(seed)

@@ -28,7 +28,7 @@ class Rule:
 def _more_than_one(graph: str, kind: str, predicate: str) -> str:
     return P + f"""SELECT ?x WHERE {{ {{
         SELECT ?x (COUNT(DISTINCT ?v) AS ?n) WHERE {{
-            GRAPH {graph} {{ {kind} ; {predicate} ?v }} }} GROUP BY ?x
+            GRAPH {graph} {{ {kind} . ?x {predicate} ?v }} }} GROUP BY ?x
     }} FILTER (?n > 1) }}"""
 
 
@@ -43,7 +43,9 @@ _PERSP, _TALK = "leolaniTalk:Perspectives", "leolaniTalk:Interactions"
 # what has an attribution; an utterance what has a text in the interactions, or is in a chat (each
 # rule finds the utterances by the field it does not check).
 _MENTION, _CHAT = "?x grasp:hasAttribution ?k", "?x a grasp:Chat"
-_UTTERANCE = "?x rdf:value ?k"
+# (A text is a literal: an attribution's values, which an embedded brain keeps in the same graph
+# as the utterances, `brain_store.backends.folding`, are not.)
+_UTTERANCE = "?x rdf:value ?k FILTER(isLITERAL(?k))"
 _IN_A_CHAT = "?x sem:subEventOf ?chat . ?chat a grasp:Chat"
 
 RULES: tuple[Rule, ...] = (

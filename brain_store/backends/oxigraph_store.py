@@ -13,25 +13,33 @@ import json
 import os
 import sys
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 
-from pyoxigraph import Quad, QueryBoolean, RdfFormat, Store, parse
+from pyoxigraph import Quad, QueryBoolean, RdfFormat, Store, parse, serialize
 
+from brain_store.backends import folding
 from brain_store.backends.base import Row, Term, _prefix_arg, bind_values, first_per_key
 from brain_store.errors import BrainBusy, BrainCorrupt, BrainError, BrainNotFound, FormatError
 
 MARKER = "leolani-brain.json"
 STORE_DIR = "store"
 FORMAT_VERSION = 1
+# The marker's "layout" of a brain whose bookkeeping graphs are kept in the default graph
+# (`brain_store.backends.folding`); a brain made before it has none and keeps them named.
+FOLDED_LAYOUT = "folded"
 BUSY_WAIT = 3.0
 
 
 class OxigraphBackend:
     """A pyoxigraph `Store`, on disk or in memory."""
 
-    def __init__(self, store: Store, name: str, location: str, directory: Path | None = None):
+    def __init__(self, store: Store, name: str, location: str, directory: Path | None = None,
+                 folded: bool = True):
         self.store = store
+        # Whether the two bookkeeping graphs live in the default graph (`folding`): the brain's
+        # queries and writes are translated at this boundary, and nothing above it knows.
+        self.folded = folded
         self.name = name
         self.location = location
         self.sole_writer = True  # on disk, RocksDB's lock keeps every other process out
@@ -55,20 +63,24 @@ class OxigraphBackend:
         if first_values:
             # The sole writer (RocksDB's lock, or one process in memory): what it reads here no
             # other writer can change before the write below.
+            graph = folding.fold_graph if self.folded else (lambda g: g)
             quads = [*quads, *(q for q in first_per_key(first_values)
-                               if next(self.store.quads_for_pattern(q.subject, q.predicate, None, q.graph_name), None)
-                               is None)]
+                               if next(self.store.quads_for_pattern(q.subject, q.predicate, None, graph(q.graph_name)),
+                                       None) is None)]
         landed = self._watcher.before_write(quads) if self._watcher is not None else None
         # Store.extend is one transaction: all the quads land or none do.
         try:
-            self.store.extend(quads)
+            self.store.extend(folding.folded(quads) if self.folded else quads)
         except OSError as exc:
             raise BrainError(f"cannot write to brain {self.location}: {exc}") from exc
         if landed is not None:
             landed()
 
+    def _query(self, query: str, bindings: Mapping[str, Term] | None):
+        return self.store.query(bind_values(folding.fold_query(query) if self.folded else query, bindings))
+
     def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
-        solutions = self.store.query(bind_values(query, bindings))
+        solutions = self._query(query, bindings)
         names = [v.value for v in solutions.variables]
         rows = []
         for solution in solutions:
@@ -81,11 +93,13 @@ class OxigraphBackend:
         return rows
 
     def ask(self, query: str, bindings: Mapping[str, Term] | None = None) -> bool:
-        result = self.store.query(bind_values(query, bindings))
+        result = self._query(query, bindings)
         assert isinstance(result, QueryBoolean)
         return bool(result)
 
     def dump(self, fmt: RdfFormat, prefixes: dict[str, str] | None = None) -> bytes:
+        if self.folded:
+            return serialize(folding.unfold(self.store), format=fmt, **_prefix_arg(fmt, prefixes))
         return self.store.dump(format=fmt, **_prefix_arg(fmt, prefixes))
 
     def load(self, data: bytes, fmt: RdfFormat) -> int:
@@ -96,12 +110,18 @@ class OxigraphBackend:
         self.add(quads)
         return len(quads)
 
+    def stored(self, quads: Iterable[Quad]) -> Iterable[Quad]:
+        """The quads in the store's own layout: what `bulk_load` takes."""
+        return folding.folded(quads) if self.folded else quads
+
     def bulk_load(self, path: str, fmt: RdfFormat) -> None:
-        """Loads a large file fast, without one transaction (for building benchmark brains)."""
+        """Loads a large file of quads in the store's own layout (`stored`) fast, without one
+        transaction (for building benchmark brains)."""
         if self._watcher is not None:
             self._watcher.forget()
         # Lenient: the file is quads this brain serialized itself (bench/build_brain.py), valid
-        # already; checking each IRI again costs a third of the load.
+        # already; checking each IRI again costs a third of the load. (Folding them here instead,
+        # as they are read, took the load from 64k to 35k quads a second at 100k claims.)
         self.store.bulk_load(path=path, format=fmt, lenient=True)
 
     def optimize(self) -> None:
@@ -158,9 +178,12 @@ def open_embedded(location: str, create: bool = True) -> OxigraphBackend:
             raise BrainCorrupt(f"{shown} has an unreadable {MARKER}") from exc
         if not isinstance(meta, dict) or meta.get("format") != FORMAT_VERSION:
             raise BrainCorrupt(f"{shown} is a brain in a format this version cannot read")
+        if meta.get("layout", None) not in (None, FOLDED_LAYOUT):
+            raise BrainCorrupt(f"{shown} is a brain in a layout this version cannot read")
         if not (root / STORE_DIR).is_dir():
             raise BrainCorrupt(f"{shown} has no {STORE_DIR}/ directory")
     store = _open_store(root / STORE_DIR, shown)
+    folded = not marker.exists() or meta.get("layout") == FOLDED_LAYOUT
     if half_made and not marker.exists():
         # A creator was killed before it wrote the marker (one creating it now holds the store's
         # lock, so this open waited and said "busy" instead). Finishing it is safe: nothing but
@@ -169,9 +192,9 @@ def open_embedded(location: str, create: bool = True) -> OxigraphBackend:
     if not marker.exists():
         # Written last, so a directory without it was never a finished brain.
         tmp = root / (MARKER + ".tmp")
-        tmp.write_text(json.dumps({"format": FORMAT_VERSION, "backend": "oxigraph"}) + "\n")
+        tmp.write_text(json.dumps({"format": FORMAT_VERSION, "backend": "oxigraph", "layout": FOLDED_LAYOUT}) + "\n")
         os.replace(tmp, marker)
-    return OxigraphBackend(store, "oxigraph", shown, root)
+    return OxigraphBackend(store, "oxigraph", shown, root, folded=folded)
 
 
 def _half_made(root: Path) -> bool:

@@ -69,7 +69,7 @@ def test_why_gives_the_evidence_and_so_does_slash_why(controller):
 def test_a_belief_is_stored_as_the_persons_perspective_with_its_evidence(controller):
     tell(controller, *SALLY_ANNE, "Where would Sally search for the marble?")
     rows = controller.brain.backend.select(SPARQL_PREFIXES +
-        "SELECT ?source ?evidence WHERE { GRAPH ?g { ?m grasp:wasAttributedTo ?source ; n2mu:evidence ?evidence } }")
+        "SELECT ?source ?evidence WHERE { GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo ?source ; n2mu:evidence ?evidence } }")
     assert [(r["source"].value.rsplit("/", 1)[-1], r["evidence"].value) for r in rows] == [
         ("sally", "Sally thinks the marble is in the basket: she left the playroom before Anne shifted the marble to the box")]
     # Her own knowledge stays apart: the marble is in the box, as the narrator said.
