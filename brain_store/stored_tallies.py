@@ -225,10 +225,14 @@ def _ranked(partner: NamedNode) -> str:
 
 
 def _trimmed() -> str:
-    """Only the `RECENT_KEPT` partners ranked newest keep a rank."""
+    """Only the `RECENT_KEPT` partners ranked newest keep a rank: every rank below the
+    `RECENT_KEPT`-th greatest goes. (One sort of the ranks; comparing each rank with every other,
+    as a count of the greater ones, took 20-40 ms at 256 ranks.) Every rank below it goes, not
+    only the one a new partner pushed out, so ranks that two racing writers left above the limit
+    go with the next chat started."""
     return f"""DELETE {{ GRAPH {G} {{ ?x {RANK} ?r }} }} WHERE {{
-        {{ SELECT ?x ?r WHERE {{ GRAPH {G} {{ ?x {RANK} ?r . ?y {RANK} ?q }} FILTER(?q > ?r) }}
-           GROUP BY ?x ?r HAVING (COUNT(?y) >= {RECENT_KEPT}) }} }} ;"""
+        {{ SELECT ?least WHERE {{ GRAPH {G} {{ ?y {RANK} ?least }} }} ORDER BY DESC(?least) OFFSET {RECENT_KEPT - 1} LIMIT 1 }}
+        GRAPH {G} {{ ?x {RANK} ?r }} FILTER (?r < ?least) }} ;"""
 
 
 def _forget_trust() -> str:

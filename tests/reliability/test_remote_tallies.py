@@ -180,3 +180,25 @@ def test_a_kept_connection_the_server_closed_is_opened_again(tmp_path):
             again.stop()
     finally:
         brain.close()
+
+
+def test_the_last_partners_keep_only_the_newest_ranks(server, monkeypatch):
+    """Each chat started ranks its partner newest and drops every rank below the kept number's
+    newest: a returning partner moves up without pushing anyone out, and ranks left above the
+    limit (two racing writers) go with the next chat."""
+    from tests.brain.helpers import at
+
+    monkeypatch.setattr(stored_tallies, "RECENT_KEPT", 3)
+    with open_brain(server.location) as brain:
+        brain.reset()
+        for second, name in enumerate(["Ann", "Bob", "Cat", "Dan", "Bob", "Eve"]):
+            brain.start_chat(name, at(second))
+        assert brain._recent_partners(16) == ["Eve", "Bob", "Dan"]
+        # Two extra ranks, above the limit, as racing writers may leave them: the next chat trims them.
+        g, rank = stored_tallies.G, stored_tallies.RANK
+        brain.backend.update(f"INSERT DATA {{ GRAPH {g} {{ <http://cltl.nl/leolani/friends/x> {rank} 0 . "
+                             f"<http://cltl.nl/leolani/friends/y> {rank} 1 }} }}")
+        brain.start_chat("Ann", at(10))
+        assert brain._recent_partners(16) == ["Ann", "Eve", "Bob"]
+        ranked = brain.backend.select(f"SELECT ?x WHERE {{ GRAPH {g} {{ ?x {rank} ?r }} }}")
+        assert len(ranked) == 3
