@@ -25,6 +25,8 @@ sys.path.insert(0, str(ROOT))
 from bench.bench_dialogue import percentile  # noqa: E402
 
 RECORDS: list[dict] = []
+DIGESTS: dict[str, int] = defaultdict(int)  # claims whose digests a remote read checked, and what it found
+MADE = [0]  # input lines answered so far
 TURN = [None]  # the number of the input line being answered (None: between turns)
 
 
@@ -43,7 +45,7 @@ def instrument() -> None:
     post, query = sparql.SparqlBackend._post, sparql.SparqlBackend._query
     connection_post = sparql.Connections.post
 
-    def timed_connection_post(self, url, body, headers, deadline):
+    def timed_connection_post(self, url, body, headers, deadline, wait=True):
         import http.client
 
         original = http.client.HTTPConnection.getresponse
@@ -55,14 +57,14 @@ def instrument() -> None:
 
         http.client.HTTPConnection.getresponse = getresponse
         try:
-            return connection_post(self, url, body, headers, deadline)
+            return connection_post(self, url, body, headers, deadline, wait)
         finally:
             http.client.HTTPConnection.getresponse = original
 
-    def timed_post(self, url, field, text, accept=None):
-        record = {"field": field, "text": text, "caller": _caller(), "turn": TURN[0], "start": time.perf_counter()}
+    def timed_post(self, url, field, text, accept=None, wait=True):
+        record = {"field": field if wait else field + " (unwaited)", "text": text, "caller": _caller(), "turn": TURN[0], "start": time.perf_counter()}
         RECORDS.append(record)
-        data = post(self, url, field, text, accept)
+        data = post(self, url, field, text, accept, wait)
         record["end"] = time.perf_counter()
         record["bytes"] = len(data)
         return data
@@ -76,7 +78,7 @@ def instrument() -> None:
     from leolani_cli.dialogue.transcript_source import TranscriptSource
 
     feed = TranscriptSource.feed
-    made = [0]
+    made = MADE
 
     def numbered(self, line):
         if not self.is_input(line):
@@ -89,6 +91,20 @@ def instrument() -> None:
             TURN[0] = None
 
     TranscriptSource.feed = numbered
+    from brain_store import reading
+
+    checked = reading._digests_checked
+
+    def counted(claims, digests, denoting, found):
+        rest = checked(claims, digests, denoting, found)
+        held = {r["claim"].value for r in denoting}
+        DIGESTS["claims asked"] += len(claims)
+        DIGESTS["with mentions"] += len(held)
+        DIGESTS["read from digests"] += sum(1 for c in claims if c.value in found)
+        DIGESTS["read from the graphs"] += len(rest)
+        return rest
+
+    reading._digests_checked = counted
     sparql.SparqlBackend._post = timed_post
     sparql.SparqlBackend._query = timed_query
 
@@ -123,8 +139,9 @@ def main() -> None:
             brain = open_brain(url)
             replay(brain, NoFloor())
             RECORDS.clear()
+            DIGESTS.clear()
             for _ in range(args.rounds):
-                first = (max((r["turn"] or 0) for r in RECORDS) if RECORDS else 0)
+                first = MADE[0]
                 timings, _, _, _ = replay(brain, NoFloor())
                 turns += [(first + i + 1, t) for i, t in enumerate(timings)]
             brain.close()
@@ -157,6 +174,7 @@ def report(turns: list[tuple[int, float]], slowest: int) -> None:
     groups: dict[tuple[str, str], list[dict]] = defaultdict(list)
     for r in RECORDS:
         groups[("" if r["turn"] else "(between) ") + r["field"], r["caller"]].append(r)
+    print("digests checked:", ", ".join(f"{k} {v}" for k, v in DIGESTS.items()))
     print(f"\n{'count':>6} {'sum ms':>8} {'mean':>6} {'p95':>6} {'server':>7} {'body':>5} {'parse':>6} {'KB':>6}  caller")
     for (field, caller), rs in sorted(groups.items(), key=lambda kv: -sum(r["total"] + r["parse"] for r in kv[1])):
         tot = [r["total"] + r["parse"] for r in rs]

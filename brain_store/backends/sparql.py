@@ -114,6 +114,7 @@ class SparqlBackend:
         self._memo: dict[tuple[str, str], object] | None = None  # `one_turn`'s answers
         self._memo_thread = 0
         self._writes = 0  # updates sent, for `_remembered`
+        self._tidy: list[Quad] = []  # first values written in this turn whose tidy-up is not sent yet
 
     @contextlib.contextmanager
     def one_turn(self) -> Iterator[None]:
@@ -127,10 +128,17 @@ class SparqlBackend:
             yield
             return
         self._memo, self._memo_thread = {}, threading.get_ident()
+        failed = True
         try:
             yield
+            failed = False
         finally:
             self._memo = None
+            if self._tidy:
+                # The turn's last tidy-up is sent, its answer read before this connection's next
+                # request (or at close): nothing of the turn waits for it.
+                with contextlib.suppress(EndpointError) if failed else contextlib.nullcontext():
+                    self._send_tidy(wait=False)
 
     def remember(self, query: str, bindings: Mapping[str, Term] | None, rows: list[Row]) -> None:
         """Within a turn, answers a later ``select(query, bindings)`` with ``rows``: what another
@@ -161,7 +169,7 @@ class SparqlBackend:
         first in the request of every write."""
         self._watcher = watcher
 
-    def _post(self, url: str, field: str, text: str, accept: str | None = None) -> bytes:
+    def _post(self, url: str, field: str, text: str, accept: str | None = None, wait: bool = True) -> bytes:
         # The SPARQL 1.1 protocol's form-encoded POST (``query=`` or ``update=``): every server
         # takes it (Virtuoso 7 ignores a bare ``application/sparql-query`` body).
         headers = {"Content-Type": "application/x-www-form-urlencoded; charset=utf-8"}
@@ -170,7 +178,7 @@ class SparqlBackend:
         body = urlencode({field: text}).encode("ascii")
         deadline = time.monotonic() + TIMEOUT
         try:
-            return self._connections.post(url, body, headers, deadline)
+            return self._connections.post(url, body, headers, deadline, wait)
         except EndpointError:
             raise
         except (TimeoutError, OSError, ValueError) as exc:
@@ -185,11 +193,18 @@ class SparqlBackend:
         except (SyntaxError, ValueError) as exc:
             raise EndpointError(f"{self.query_url} answered with unreadable results: {exc}") from exc
 
-    def update(self, update: str) -> None:
+    def update(self, update: str, wait: bool = True) -> None:
         self._writes += 1
         if self._memo is not None:
             self._memo.clear()  # what this turn read before may have changed
-        self._post(self.update_url, "update", update)
+        self._post(self.update_url, "update", update, wait=wait)
+
+    def _in_turn(self) -> bool:
+        return self._memo is not None and self._memo_thread == threading.get_ident()
+
+    def _send_tidy(self, wait: bool = True) -> None:
+        tidy, self._tidy = self._tidy, []
+        self.update(keep_least_values(first_per_key(tidy)), wait=wait)
 
     def add(self, quads: Sequence[Quad], first_values: Sequence[Quad] = ()) -> None:
         first = first_per_key(first_values)
@@ -202,13 +217,24 @@ class SparqlBackend:
             operations.append(insert_first_values(first))
         if not operations:
             return
+        in_turn = self._in_turn()
+        if in_turn and self._tidy:
+            # An earlier write's tidy-up (below), its write landed: it goes with this one.
+            operations.append(keep_least_values(first_per_key(self._tidy)))
         self.update(" ;\n".join(operations))  # one request: all of it or nothing
+        self._tidy = [] if in_turn else self._tidy
         if first:
             # A server whose updates see a snapshot (Oxigraph server does) lets two writers that
             # give one new entity its first value at once both pass the FILTER. Once its own
             # write has landed, each writer removes every value but the least, so the last to
             # finish sees both and the entity is left with one, whichever order they came in.
-            self.update(keep_least_values(first))
+            # Within a turn it goes with the turn's next write, or unwaited at the turn's end
+            # (`one_turn`): meanwhile a racing writer's second value may be seen, and every
+            # reader shows the least (`labels.shown_labels`), which is what the tidy-up keeps.
+            if in_turn:
+                self._tidy += first
+            else:
+                self.update(keep_least_values(first))
 
     def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
         rows = self._remembered("select", bind_values(query, bindings), self._select)
@@ -386,7 +412,12 @@ class SparqlBackend:
         return int(rows[0]["n"].value) if rows else 0
 
     def close(self) -> None:
-        self._connections.close()
+        try:
+            if self._tidy:
+                self._send_tidy()
+            self._connections.settle()
+        finally:
+            self._connections.close()
 
 
 class Connections:
@@ -394,20 +425,56 @@ class Connections:
     every request: a new TCP connection and urllib's machinery cost more than a small query's
     evaluation on loopback. A connection the server closed while idle (keep-alive timeouts,
     restarts) is opened again once; a failure on a new connection is reported. A connection is
-    never shared between threads (the robot's senses may ask from their own)."""
+    never shared between threads (the robot's senses may ask from their own).
+
+    A request sent unwaited (``wait=False``: an update nothing waits for) leaves its answer on the
+    connection; it is read before that connection's next request (`settle`), and a failure is
+    reported there."""
 
     def __init__(self) -> None:
         self._open: dict[tuple[int, str, str, int | None], http.client.HTTPConnection] = {}
+        # Per connection, the unwaited request whose answer is not read yet: (url, body, headers).
+        self._unread: dict[tuple[int, str, str, int | None], tuple[str, bytes, dict[str, str]]] = {}
 
-    def post(self, url: str, body: bytes, headers: dict[str, str], deadline: float) -> bytes:
-        """The answer's body to a POST, read until `deadline`.
+    def post(self, url: str, body: bytes, headers: dict[str, str], deadline: float, wait: bool = True) -> bytes:
+        """The answer's body to a POST, read until `deadline` (nothing, not waited for, when not
+        ``wait``: read before the connection's next request).
 
         Raises:
-            EndpointError: the server answered an HTTP error, too much, or too slowly.
+            EndpointError: the server answered an HTTP error, too much, or too slowly (this
+                request's, or an unwaited one's before it).
             OSError, http.client.HTTPException: the connection failed (the caller says so).
         """
         parsed = urlparse(url)
         key = (threading.get_ident(), parsed.scheme, parsed.hostname or "", parsed.port)
+        self._settle(key, deadline)
+        return self._post(key, parsed, url, body, headers, deadline, wait)
+
+    def _settle(self, key: tuple[int, str, str, int | None], deadline: float) -> None:
+        """Reads the answer of the unwaited request on this connection, if any. A connection that
+        failed meanwhile (a restarted server) sends it again, waited: what the brain writes
+        lands once however often it is sent."""
+        unread = self._unread.pop(key, None)
+        if unread is None:
+            return
+        url, body, headers = unread
+        connection = self._open.get(key)
+        try:
+            if connection is None:
+                raise ConnectionError("no connection")
+            self._answer(key, connection.getresponse(), url, deadline)
+        except EndpointError:
+            raise
+        except (OSError, http.client.HTTPException):
+            self.drop(key)
+            self._post(key, urlparse(url), url, body, headers, deadline, True)
+
+    def settle(self) -> None:
+        """Reads every unwaited answer of this thread's connections."""
+        for key in [k for k in self._unread if k[0] == threading.get_ident()]:
+            self._settle(key, time.monotonic() + TIMEOUT)
+
+    def _post(self, key, parsed, url: str, body: bytes, headers: dict[str, str], deadline: float, wait: bool) -> bytes:
         target = (parsed.path or "/") + (f"?{parsed.query}" if parsed.query else "")
         for attempt in (0, 1):
             connection = self._open.get(key)
@@ -417,6 +484,9 @@ class Connections:
                 connection = self._open[key] = kind(parsed.hostname, parsed.port, timeout=TIMEOUT)
             try:
                 connection.request("POST", target, body, headers)
+                if not wait:
+                    self._unread[key] = (url, body, headers)
+                    return b""
                 response = connection.getresponse()
             except (ConnectionError, http.client.RemoteDisconnected, http.client.CannotSendRequest) as exc:
                 self.drop(key)
@@ -428,22 +498,26 @@ class Connections:
             except BaseException:
                 self.drop(key)
                 raise
-            try:
-                if response.status >= 300:
-                    detail = response.read(300).decode("utf-8", "replace").strip().splitlines()
-                    reason = detail[0] if detail else response.reason
-                    raise EndpointError(f"{url} answered HTTP {response.status}: {reason}")
-                data = _read_until(response, deadline, url)
-                response.read()  # the end of the answer read: the connection is ready for the next
-            except BaseException:
-                self.drop(key)  # a half-read answer leaves the connection unusable
-                raise
-            if response.will_close:
-                self.drop(key)
-            return data
+            return self._answer(key, response, url, deadline)
         raise AssertionError("unreachable")
 
+    def _answer(self, key, response: http.client.HTTPResponse, url: str, deadline: float) -> bytes:
+        try:
+            if response.status >= 300:
+                detail = response.read(300).decode("utf-8", "replace").strip().splitlines()
+                reason = detail[0] if detail else response.reason
+                raise EndpointError(f"{url} answered HTTP {response.status}: {reason}")
+            data = _read_until(response, deadline, url)
+            response.read()  # the end of the answer read: the connection is ready for the next
+        except BaseException:
+            self.drop(key)  # a half-read answer leaves the connection unusable
+            raise
+        if response.will_close:
+            self.drop(key)
+        return data
+
     def drop(self, key: tuple[int, str, str, int | None]) -> None:
+        self._unread.pop(key, None)
         connection = self._open.pop(key, None)
         if connection is not None:
             connection.close()
