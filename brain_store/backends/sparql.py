@@ -186,10 +186,14 @@ class SparqlBackend:
         except http.client.HTTPException as exc:
             raise EndpointError(f"{url} does not answer as an HTTP server: {type(exc).__name__}") from exc
 
-    def _query(self, query: str) -> object:
-        data = self._post(self.query_url, "query", query, "application/sparql-results+json")
+    def _query(self, query: str, rows: bool = False) -> object:
+        # Rows from an Oxigraph server come as TSV: half the bytes of JSON (no per-term wrapper),
+        # cheaper for the server to write and for the client to parse. Other servers, and every
+        # ASK (TSV has no boolean), get JSON, which every SPARQL 1.1 server writes.
+        fmt = QueryResultsFormat.TSV if rows and self._connections.is_oxigraph(self.query_url) else QueryResultsFormat.JSON
+        data = self._post(self.query_url, "query", query, fmt.media_type)
         try:
-            return parse_query_results(data, format=QueryResultsFormat.JSON)
+            return parse_query_results(data, format=fmt)
         except (SyntaxError, ValueError) as exc:
             raise EndpointError(f"{self.query_url} answered with unreadable results: {exc}") from exc
 
@@ -241,7 +245,7 @@ class SparqlBackend:
         return [dict(r) for r in rows]  # callers may change what they get
 
     def _select(self, text: str) -> list[Row]:
-        solutions = self._query(text)
+        solutions = self._query(text, rows=True)
         if not isinstance(solutions, QuerySolutions):
             raise EndpointError(f"{self.query_url} answered a SELECT with a {_kind(solutions)}, not rows")
         names = [v.value for v in solutions.variables]
@@ -435,6 +439,12 @@ class Connections:
         self._open: dict[tuple[int, str, str, int | None], http.client.HTTPConnection] = {}
         # Per connection, the unwaited request whose answer is not read yet: (url, body, headers).
         self._unread: dict[tuple[int, str, str, int | None], tuple[str, bytes, dict[str, str]]] = {}
+        self._oxigraph: set[tuple[str, str, int | None]] = set()  # servers that said they are Oxigraph
+
+    def is_oxigraph(self, url: str) -> bool:
+        """Whether the server at ``url`` said it is Oxigraph (its ``Server`` header) in an answer."""
+        parsed = urlparse(url)
+        return (parsed.scheme, parsed.hostname or "", parsed.port) in self._oxigraph
 
     def post(self, url: str, body: bytes, headers: dict[str, str], deadline: float, wait: bool = True) -> bytes:
         """The answer's body to a POST, read until `deadline` (nothing, not waited for, when not
@@ -514,6 +524,8 @@ class Connections:
             raise
         if response.will_close:
             self.drop(key)
+        if (response.getheader("Server") or "").startswith("Oxigraph/"):
+            self._oxigraph.add(key[1:])
         return data
 
     def drop(self, key: tuple[int, str, str, int | None]) -> None:
