@@ -69,8 +69,8 @@ def instrument() -> None:
         record["bytes"] = len(data)
         return data
 
-    def timed_query(self, text):
-        answer = query(self, text)
+    def timed_query(self, text, rows=False):
+        answer = query(self, text, rows)
         RECORDS[-1]["parsed"] = time.perf_counter()
         return answer
 
