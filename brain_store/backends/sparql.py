@@ -128,16 +128,16 @@ class SparqlBackend:
             yield
             return
         self._memo, self._memo_thread = {}, threading.get_ident()
-        failed = True
         try:
             yield
-            failed = False
         finally:
             self._memo = None
             if self._tidy:
                 # The turn's last tidy-up is sent, its answer read before this connection's next
-                # request (or at close): nothing of the turn waits for it.
-                with contextlib.suppress(EndpointError) if failed else contextlib.nullcontext():
+                # request (or at close): nothing of the turn waits for it. A server gone by now
+                # costs the turn nothing: the next request says it is gone, and without the
+                # tidy-up every reader still shows the least label (see `close`).
+                with contextlib.suppress(EndpointError):
                     self._send_tidy(wait=False)
 
     def remember(self, query: str, bindings: Mapping[str, Term] | None, rows: list[Row]) -> None:
@@ -416,10 +416,15 @@ class SparqlBackend:
         return int(rows[0]["n"].value) if rows else 0
 
     def close(self) -> None:
+        # A tidy-up still to send, or an unwaited answer still to read. A server gone by now
+        # loses only the tidy-up: a racing writer's second label may stay, and every reader
+        # shows the least (what the tidy-up would keep). So closing does not fail for it.
         try:
             if self._tidy:
                 self._send_tidy()
             self._connections.settle()
+        except EndpointError:
+            pass
         finally:
             self._connections.close()
 

@@ -117,3 +117,15 @@ def test_an_unwaited_tidy_up_is_sent_again_after_a_server_restart(tmp_path):
         brain.close()
         if again is not None:
             again.stop()
+
+
+def test_closing_a_brain_whose_server_is_gone_does_not_fail(tmp_path):
+    """A turn's tidy-up left unwaited when the server went away is lost, not an error at close."""
+    gone = servers.start_oxigraph(tmp_path / "gone")
+    brain = open_brain(gone.location)
+    brain.reset()
+    with brain.turn():
+        brain.backend.add([], first_values=[_label(NamedNode("http://cltl.nl/leolani/world/gone-probe"), "Gone")])
+        brain.backend.add([], first_values=[_label(NamedNode("http://cltl.nl/leolani/world/gone-probe2"), "Gone")])
+        gone.stop()
+    brain.close()
