@@ -41,6 +41,9 @@ STARTED = f"<{NS}chatsStarted>"  # how many chats were started since the ranks w
 TRUST_COMPLETE = f"<{NS}trustComplete>"
 FIELDS = [f"<{NS}{name}>" for name in TrustTally._fields]
 G = f"<{GRAPH.value}>"
+# A write that starts chats with at most this many people asks of each whether she had a chat
+# before, one bounded lookup each; an import with more asks of all of them in one join.
+FEW_PARTNERS = 8
 # A write of more mentions than this (an import) forgets the trust tallies instead of following
 # them: each is counted again when asked (reading every group of every claim would cost more).
 FOLLOWED_MENTIONS = 64
@@ -210,11 +213,26 @@ class StoredTallies(Tallies):
 
 def _increment(name: str, new: list) -> str:
     """Adds to tally ``name`` how many of ``new`` (claims or partners) the store does not hold."""
+    if name == PARTNERS and len(new) <= FEW_PARTNERS:
+        gained = _new_partners(new)
+    else:
+        gained = f"{{ SELECT (COUNT(DISTINCT ?x) AS ?k) WHERE {{ VALUES ?x {{ {values(new)} }} {HELD[name]} FILTER (!BOUND(?held)) }} }}"
     return f"""DELETE {{ GRAPH {G} {{ {node(name)} {VALUE} ?old }} }}
     INSERT {{ GRAPH {G} {{ {node(name)} {VALUE} ?new }} }} WHERE {{
         GRAPH {G} {{ {node(name)} {VALUE} ?old }}
-        {{ SELECT (COUNT(DISTINCT ?x) AS ?k) WHERE {{ VALUES ?x {{ {values(new)} }} {HELD[name]} FILTER (!BOUND(?held)) }} }}
+        {gained}
         BIND(?old + ?k AS ?new) }} ;"""
+
+
+def _new_partners(partners: list) -> str:
+    """?k: how many of these partners had no chat yet, each asked for its first chat only (LIMIT
+    1). Bound by VALUES, the OPTIONAL above reads every chat of a partner: 0.7-0.9 ms for one
+    with 70-90 chats, growing with them, against 0.3 ms whatever their number."""
+    counts = " ".join(
+        f"{{ SELECT (COUNT(?h{i}) AS ?c{i}) WHERE {{ OPTIONAL {{ SELECT ?h{i} WHERE {{ GRAPH leolaniTalk:Interactions {{ "
+        f"?h{i} sem:hasActor {x} . ?h{i} a grasp:Chat }} }} LIMIT 1 }} }} }}" for i, x in enumerate(partners))
+    had = " - ".join(f"?c{i}" for i in range(len(partners)))
+    return f"{counts} BIND({len(partners)} - {had} AS ?k)"
 
 
 def _ranked(partner: NamedNode) -> str:

@@ -202,3 +202,22 @@ def test_the_last_partners_keep_only_the_newest_ranks(server, monkeypatch):
         assert brain._recent_partners(16) == ["Ann", "Eve", "Bob"]
         ranked = brain.backend.select(f"SELECT ?x WHERE {{ GRAPH {g} {{ ?x {rank} ?r }} }}")
         assert len(ranked) == 3
+
+
+def test_the_partner_tally_counts_only_people_never_chatted_with(server):
+    """A chat start asks of its partner whether she had a chat before (one bounded lookup); a
+    write starting chats with more people than `FEW_PARTNERS` asks of all in one join: both
+    count each new partner once, and no returning one."""
+    from brain_store import grasp, ids
+    from tests.brain.helpers import at
+
+    with open_brain(server.location) as brain:
+        brain.reset()
+        for second, name in enumerate(["Ann", "Bob", "Ann", "Bob", "Cat"]):
+            brain.start_chat(name, at(second))
+        assert kept(brain, "partners") == ["3"]
+        many = [f"Person{i}" for i in range(stored_tallies.FEW_PARTNERS + 2)] + ["Ann", "Cat"]
+        quads = [q for i, name in enumerate(many)
+                 for q in grasp.person_source_quads(name) + grasp.chat_quads(ids.new_id(at(10 + i)), name, at(10 + i))]
+        brain.backend.add(quads)
+        assert kept(brain, "partners") == [counted(brain, people.PARTNER_COUNT)] == [str(3 + stored_tallies.FEW_PARTNERS + 2)]
