@@ -16,7 +16,7 @@ import time
 import urllib.error
 import urllib.request
 from collections.abc import Iterator, Mapping, Sequence
-from urllib.parse import urlencode, urlparse
+from urllib.parse import ParseResult, urlencode, urlparse
 
 from pyoxigraph import (
     DefaultGraph, Literal, Quad, QueryBoolean, QueryResultsFormat, QuerySolutions, RdfFormat, Store, parse,
@@ -429,6 +429,10 @@ class SparqlBackend:
             self._connections.close()
 
 
+# A connection's key: the thread using it, and the server's scheme, host and port.
+Key = tuple[int, str, str, int | None]
+
+
 class Connections:
     """One kept-alive HTTP connection per server (query and update URLs may name two), reused by
     every request: a new TCP connection and urllib's machinery cost more than a small query's
@@ -441,9 +445,9 @@ class Connections:
     reported there."""
 
     def __init__(self) -> None:
-        self._open: dict[tuple[int, str, str, int | None], http.client.HTTPConnection] = {}
+        self._open: dict[Key, http.client.HTTPConnection] = {}
         # Per connection, the unwaited request whose answer is not read yet: (url, body, headers).
-        self._unread: dict[tuple[int, str, str, int | None], tuple[str, bytes, dict[str, str]]] = {}
+        self._unread: dict[Key, tuple[str, bytes, dict[str, str]]] = {}
         self._oxigraph: set[tuple[str, str, int | None]] = set()  # servers that said they are Oxigraph
 
     def is_oxigraph(self, url: str) -> bool:
@@ -465,7 +469,7 @@ class Connections:
         self._settle(key, deadline)
         return self._post(key, parsed, url, body, headers, deadline, wait)
 
-    def _settle(self, key: tuple[int, str, str, int | None], deadline: float) -> None:
+    def _settle(self, key: Key, deadline: float) -> None:
         """Reads the answer of the unwaited request on this connection, if any. A connection that
         failed meanwhile (a restarted server) sends it again, waited: what the brain writes
         lands once however often it is sent."""
@@ -489,7 +493,8 @@ class Connections:
         for key in [k for k in self._unread if k[0] == threading.get_ident()]:
             self._settle(key, time.monotonic() + TIMEOUT)
 
-    def _post(self, key, parsed, url: str, body: bytes, headers: dict[str, str], deadline: float, wait: bool) -> bytes:
+    def _post(self, key: Key, parsed: ParseResult, url: str, body: bytes, headers: dict[str, str], deadline: float,
+              wait: bool) -> bytes:
         target = (parsed.path or "/") + (f"?{parsed.query}" if parsed.query else "")
         for attempt in (0, 1):
             connection = self._open.get(key)
@@ -516,7 +521,7 @@ class Connections:
             return self._answer(key, response, url, deadline)
         raise AssertionError("unreachable")
 
-    def _answer(self, key, response: http.client.HTTPResponse, url: str, deadline: float) -> bytes:
+    def _answer(self, key: Key, response: http.client.HTTPResponse, url: str, deadline: float) -> bytes:
         try:
             if response.status >= 300:
                 detail = response.read(300).decode("utf-8", "replace").strip().splitlines()
@@ -533,7 +538,7 @@ class Connections:
             self._oxigraph.add(key[1:])
         return data
 
-    def drop(self, key: tuple[int, str, str, int | None]) -> None:
+    def drop(self, key: Key) -> None:
         self._unread.pop(key, None)
         connection = self._open.pop(key, None)
         if connection is not None:
