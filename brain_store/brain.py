@@ -411,12 +411,23 @@ class Brain:
         """Every consistency rule the brain breaks, none for a sound one (`brain_store.consistency`)."""
         return consistency.check(self.backend)
 
-    def repair_tallies(self) -> list[str]:
-        """Recounts a remote brain's tallies from the GRaSP graphs, repairing those wrong or
-        missing (`brain_store.stored_tallies`); says what it repaired. An embedded brain's are
-        counted again whenever its tallies.json is missing: nothing to repair."""
-        repair = getattr(self.tallies, "repair", None)
-        return repair() if repair is not None else []
+    def repair_tallies(self, fix: bool = True) -> list[str]:
+        """Checks the kept tallies (counts and each person's trust) against a full recount from
+        the GRaSP graphs; with ``fix``, keeps the recount. Says what differed ("repaired …" or
+        "drifted …"). A remote brain's counts are repaired whenever checked
+        (`brain_store.stored_tallies`)."""
+        if self.tallies is None:
+            return []
+        return self.tallies.check(self._recount, people.source_names(self.backend),
+                                  lambda s: thoughts.trust_tally_of(self.backend, self.ontology, s), fix)
+
+    def _recount(self, name: str) -> int | None:
+        counts = {tallies.CLAIMS: self._count_claims, tallies.PARTNERS: lambda: people.partner_count(self.backend),
+                  tallies.FRIENDS: lambda: people.friend_count(self.backend)}
+        if name in counts:
+            return counts[name]()
+        pair = tallies.subjects_pair(name)
+        return len(self.subjects_with(*pair)) if pair is not None else None
 
     def repair_digests(self) -> int:
         """Writes the mention digests the brain lacks, read from the GRaSP graphs; returns how many

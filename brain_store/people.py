@@ -9,6 +9,7 @@ from pyoxigraph import NamedNode
 from brain_store import grasp, queries, reading
 from brain_store.backends import Backend
 from brain_store.labels import label_text, shown_labels
+from brain_store.namespaces import source_kind
 
 
 def chats_per_partner(backend: Backend) -> dict[str, int]:
@@ -87,3 +88,15 @@ def friends_page(backend: Backend, start: int, count: int) -> list[str]:
     """The names of ``count`` friends from the ``start``-th, in the store's order."""
     iris = [r["f"].value for r in backend.select(FRIENDS_PAGE % (max(1, int(count)), max(0, int(start))))]
     return partner_names(backend, iris)
+
+
+# The people who are sources of mentions (for `brain check`'s recount of their trust tallies).
+SOURCES = queries.P + """SELECT DISTINCT ?src ?l WHERE { GRAPH leolaniTalk:Perspectives { ?a grasp:wasAttributedTo ?src }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?src rdfs:label ?l } } }"""
+
+
+def source_names(backend: Backend) -> list[str]:
+    """The names of every person a mention is attributed to (not sensors, not herself)."""
+    rows = [r for r in backend.select(SOURCES) if source_kind(r["src"].value) == "person"]
+    shown = shown_labels((r["src"].value, r["l"]) for r in rows if r.get("l") is not None)
+    return sorted({label_text(r["src"], shown.get(r["src"].value)) for r in rows}, key=str.casefold)

@@ -30,7 +30,7 @@ from brain_store import people, queries, thinking
 from brain_store.backends import Backend
 from brain_store.ontology import Ontology
 from brain_store.queries import P
-from brain_store.tallies import CLAIMS, PARTNERS, RECENT_KEPT, Fresh, Tallies, scan
+from brain_store.tallies import CLAIMS, PARTNERS, RECENT_KEPT, Fresh, Tallies, scan, undigested_claims
 from brain_store.thinking import TrustTally
 
 NS = "http://cltl.nl/leolani/tallies/"
@@ -179,6 +179,16 @@ class StoredTallies(Tallies):
             repaired.append("trust tallies: broken, forgotten; each counted again from the claims when asked")
         return repaired
 
+    def _check_counts(self, recount: Callable[[str], int | None], fix: bool) -> list[str]:
+        """The server's counts are repaired whenever they are checked (`repair`)."""
+        return [f"repaired {line}" for line in self.repair()]
+
+    def _set_trust(self, source: str, tally: TrustTally) -> None:
+        t = source_node(thinking.source_key(source))
+        sets = " ; ".join(f"{f} {n}" for f, n in zip(FIELDS, tally))
+        self.backend.update(P + f"""DELETE WHERE {{ GRAPH {G} {{ {t} ?f ?v }} }} ;
+            INSERT DATA {{ GRAPH {G} {{ {t} {sets} }} }}""")
+
     def before_write(self, quads: Sequence[Quad]) -> None:
         raise TypeError("a remote brain's tallies go with the write: use `operations`")
 
@@ -197,7 +207,9 @@ class StoredTallies(Tallies):
             ops.append(_ranked(partner))
         if started:
             ops.append(_trimmed())
-        if len(mentions) > FOLLOWED_MENTIONS:
+        if len(mentions) > FOLLOWED_MENTIONS or undigested_claims(quads, mentions, digests):
+            # Mentions without digests (a story's events, beliefs) are read by the client only
+            # once written, too late for this request: the trust tallies are counted again.
             ops.append(_forget_trust())
         elif digests and mentions:
             # A claim the store does not hold has no mentions to read: reading them anyway finds

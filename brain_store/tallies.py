@@ -26,8 +26,9 @@ from pyoxigraph import NamedNode, Quad
 
 from brain_store import grasp, reading, thinking, thoughts
 from brain_store.backends import Backend
-from brain_store.digests import DIGESTS_GRAPH, read_digest
+from brain_store.digests import DIGESTS_GRAPH, mention_of, read_digest
 from brain_store.model import ClaimAnswer, Polarity
+from brain_store.namespaces import LW, N2MU, local_name, unslug
 from brain_store.ontology import Ontology
 from brain_store.queries import P
 from brain_store.thinking import TrustTally
@@ -91,6 +92,30 @@ def scan(quads: Sequence[Quad]) -> Write:
         elif isinstance(q.graph_name, NamedNode) and q.subject != q.graph_name:
             found.graphs.setdefault(q.graph_name.value, q)
     return found
+
+
+def digests_claims(digests: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """(claim IRI, mention IRI) of each readable digest of a write."""
+    return [(claim, m) for claim, text in digests if (m := mention_of(text)) is not None]
+
+
+def undigested_claims(quads: Sequence[Quad], mentions: set, digests: list[tuple[str, str]]) -> set[str]:
+    """The claims that mentions of a write denote when the write brings no digest of them (a
+    story's events and the beliefs of its people: `brain_store.situations`)."""
+    if not mentions:
+        return set()
+    digested = {m for _, m in digests_claims(digests)}
+    if all(m.value in digested for m in mentions):
+        return set()
+    return {q.object.value for q in quads if q.predicate == grasp.DENOTES and q.subject.value not in digested}
+
+
+def person_tallies(group: dict[str, list], functional: bool) -> dict[str, TrustTally]:
+    """`thinking.trust_tallies`, of people only: trust is in a person (`thoughts.trust_in` reads
+    a person's claims), so a sensor's mentions count for and against the people whose claims they
+    share, but keep no tally of their own."""
+    sensors = {thinking.source_key(m.source) for ms in group.values() for m in ms if m.source_kind == "sensor"}
+    return {k: v for k, v in thinking.trust_tallies(group, functional).items() if k not in sensors}
 
 
 class Tallies:
@@ -182,7 +207,7 @@ class Tallies:
         tracking_trust = bool(self._trust or self.all_trust)
         if not counts and not tracking_trust and self._recent is None:
             return None
-        claims, chats, actors, digests, _, graphs = scan(quads)
+        claims, chats, actors, digests, mentions, graphs = scan(quads)
         # The claims the store holds already (one lookup for all of them).
         existing = {r["claim"].value for r in self.backend.select(EXISTING_CLAIMS, {"claim": list(claims)})} if claims else set()
         gained: dict[str, int] = {}
@@ -195,13 +220,21 @@ class Tallies:
         gained.update(subjects_changes(self.backend, counts, digests))
         if FRIENDS in counts:
             gained[FRIENDS] = new_friends(self.backend, quads)
-        trust = self._trust_changes(digests, graphs, unheld) if tracking_trust and digests else {}
+        undigested = undigested_claims(quads, mentions, digests) if tracking_trust else set()
+        if undigested:  # mentions written without digests (a story's events, beliefs): read after
+            plan = self._trust_plan({c for c, _ in digests_claims(digests)} | undigested, graphs)
+            trust = {}
+        else:
+            plan = None
+            trust = self._trust_changes(digests, graphs, unheld) if tracking_trust and digests else {}
         started = [q.object.value for q in actors if q.subject in chats]  # the chats' partners, in order
-        if not any(gained.values()) and not trust and not (started and self._recent is not None):
+        if not any(gained.values()) and not trust and plan is None and not (started and self._recent is not None):
             return None
 
         def commit() -> None:
             self._touch()
+            if plan is not None:
+                trust.update(self._planned_changes(*plan))
             if self._recent is not None and started:
                 newest = list(dict.fromkeys(reversed(started)))
                 self._recent = (newest + [f for f in self._recent if f not in newest])[:RECENT_KEPT]
@@ -213,6 +246,43 @@ class Tallies:
                     self._trust[key] = self._trust.get(key, TrustTally()).plus(change)
 
         return commit
+
+    def _groups(self, claims: set[str], graphs: dict[str, Quad]) -> dict[tuple[str, ...], tuple[list, bool]]:
+        """The groups of claims (`thoughts.claim_group`) that trust tallies take these claims in."""
+        groups: dict[tuple[str, ...], tuple[list, bool]] = {}
+        for claim in claims:
+            triple = graphs.get(claim)
+            if triple is None:
+                rows = self.backend.select(CLAIM_TRIPLE, {"claim": NamedNode(claim)})
+                if not rows:
+                    continue
+                s, p, o = rows[0]["s"], rows[0]["p"], rows[0]["o"]
+            else:
+                s, p, o = triple.subject, triple.predicate, triple.object
+            rows, functional = thoughts.claim_group(self.backend, self.ontology, NamedNode(claim), s, p, o)
+            groups.setdefault((s.value, p.value) if functional else (claim,), ([r["claim"] for r in rows], functional))
+        return groups
+
+    def _trust_plan(self, claims: set[str], graphs: dict[str, Quad]) -> tuple[dict, dict]:
+        """For a write whose mentions bring no digests: the groups its claims are in and their
+        mentions before it; `_planned_changes` reads them again once it landed."""
+        groups = self._groups(claims, graphs)
+        wanted = list({c.value: c for cs, _ in groups.values() for c in cs}.values())
+        return groups, reading.mentions(self.backend, wanted) if wanted else {}
+
+    def _planned_changes(self, groups: dict, before: dict) -> dict[str, TrustTally]:
+        """The trust changes of a planned write (`_trust_plan`): its groups' tallies as the store
+        now reads them less those before, exactly what a recount of the sources finds."""
+        wanted = list({c.value: c for cs, _ in groups.values() for c in cs}.values())
+        after = reading.mentions(self.backend, wanted) if wanted else {}
+        changes: dict[str, TrustTally] = {}
+        for claims, functional in groups.values():
+            for sign, read in ((1, after), (-1, before)):
+                group = {c.value: read.get(c.value, []) for c in claims}
+                if any(group.values()):
+                    for key, tally in person_tallies(group, functional).items():
+                        changes[key] = changes.get(key, TrustTally()).plus(tally, sign)
+        return {k: v for k, v in changes.items() if any(v)}
 
     def _trust_changes(self, digests: list[tuple[str, str]], graphs: dict[str, Quad], unheld: set[str]) -> dict[str, TrustTally]:
         """How the write changes each source's trust tally: for each group of claims it mentions
@@ -250,9 +320,42 @@ class Tallies:
             self.fresh.mentions.update(added)
             for sign, group in ((1, added), (-1, old)):
                 if any(group.values()):
-                    for key, tally in thinking.trust_tallies(group, functional).items():
+                    for key, tally in person_tallies(group, functional).items():
                         changes[key] = changes.get(key, TrustTally()).plus(tally, sign)
         return {k: v for k, v in changes.items() if any(v)}
+
+    # --- checked against a recount (`leolani brain check`) ----------------------------------------
+
+    def check(self, recount: Callable[[str], int | None], sources: Sequence[str],
+              recount_trust: Callable[[str], TrustTally], fix: bool) -> list[str]:
+        """Each kept tally against a full recount from the GRaSP graphs: ``recount(name)`` for a
+        count (None: not recountable), ``recount_trust(source)`` for each of ``sources``. Says
+        what differs; with ``fix``, keeps the recount instead ("repaired …"), else "drifted …"."""
+        verb = "repaired" if fix else "drifted"
+        lines = self._check_counts(recount, fix)
+        for source in sources:
+            counted = recount_trust(source)
+            kept = self.trust_tally(source, lambda: counted)  # not known: counted now, so equal
+            if kept != counted:
+                lines.append(f"{verb} trust tally of {source}: {_shown(kept)} → {_shown(counted)}")
+                if fix:
+                    self._set_trust(source, counted)
+        return lines
+
+    def _check_counts(self, recount: Callable[[str], int | None], fix: bool) -> list[str]:
+        lines = []
+        for name, kept in sorted(self.counts.items()):
+            counted = recount(name)
+            if counted is not None and counted != kept:
+                lines.append(f"{'repaired' if fix else 'drifted'} tally of {name}: {kept} → {counted}")
+                if fix:
+                    self._touch()
+                    self.counts[name] = counted
+        return lines
+
+    def _set_trust(self, source: str, tally: TrustTally) -> None:
+        self._touch()
+        self._trust[thinking.source_key(source)] = tally
 
     def forget(self) -> None:
         """Every count unknown: the store changed in a way no write reported (a bulk load)."""
@@ -299,6 +402,16 @@ def subjects_key(predicate: NamedNode, obj: NamedNode) -> str:
     return f"{SUBJECTS} {predicate.value} {obj.value}"
 
 
+def subjects_pair(name: str) -> tuple[str, str] | None:
+    """The predicate and object labels a kept subject count (`subjects_key`) is of, as
+    `Brain.subjects_with` takes them; None for any other name."""
+    head, _, rest = name.partition(" ")
+    predicate, _, obj = rest.partition(" ")
+    if head != SUBJECTS or not predicate.startswith(N2MU) or not obj.startswith(LW):
+        return None
+    return unslug(local_name(predicate)), unslug(local_name(obj))
+
+
 def subjects_changes(backend: Backend, counts: dict[str, int], digests: list[tuple[str, str]]) -> dict[str, int]:
     """How a write changes the kept subject counts: for each claim it mentions on a counted
     predicate and object, whether it counts after the write less whether it did before (its
@@ -332,6 +445,10 @@ def _counts_as_subject(mentions: list) -> int:
     if not any(m.source_kind != "self" for m in mentions):
         return 0  # no mentions, or only her own facts
     return int(ClaimAnswer("", "", "", "", tuple(mentions)).polarity is Polarity.POSITIVE)
+
+
+def _shown(tally: TrustTally) -> str:
+    return ", ".join(f"{n} {field}" for field, n in zip(TrustTally._fields, tally))
 
 
 def attach(backend: Backend, ontology: Ontology, fresh: bool) -> Tallies | None:

@@ -38,7 +38,7 @@ def stats(brain: BrainOption = None) -> None:
 @brain_app.command("check")
 def check(
     brain: BrainOption = None,
-    repair: Annotated[bool, typer.Option("--repair", help="First write the mention digests the brain lacks, from the GRaSP graphs (the digests are a cache).")] = False,
+    repair: Annotated[bool, typer.Option("--repair", help="First write the mention digests the brain lacks, from the GRaSP graphs, and recount the kept tallies that differ from a recount (both are caches).")] = False,
 ) -> None:
     """Check the brain's consistency: every mention one claim and one source, every utterance
     one text, one speaker and one chat. Exit 1 and list what is wrong, if anything."""
@@ -49,8 +49,14 @@ def check(
             print(f"{b.location}: {b.repair_digests()} mention digests written")
         problems = b.check()
         location = b.location
-        for line in b.repair_tallies():
-            print(f"{location}: repaired {line}")
+        # Kept tallies (a cache) against a full recount: recounted with --repair, else reported.
+        drifted = False
+        for line in b.repair_tallies(fix=repair):
+            print(f"{location}: {line}")
+            drifted = drifted or line.startswith("drifted")
+    if drifted and not problems:
+        print(f"{location}: tallies drifted from a recount; `leolani brain check --repair` recounts them")
+        raise typer.Exit(1)
     if not problems:
         print(f"{location}: consistent")
         return
