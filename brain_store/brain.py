@@ -195,6 +195,10 @@ class Brain:
         """The names of the robot's friends, in alphabetical order whatever their case."""
         return people.friends(self.backend)
 
+    def friend_name(self, label: str) -> str | None:
+        """The name the friend ``label`` names is shown by ("selene": "Selene"), else None."""
+        return people.friend_name(self.backend, label)
+
     def friend_count(self) -> int:
         """How many friends the robot has (a tally kept as friends are made, when it can be)."""
         if self.tallies is None:

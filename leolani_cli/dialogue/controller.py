@@ -48,7 +48,7 @@ class Controller:
         self.speech = speech or language.Speech()
         self._understand = understand or language.understand
         self.beliefs = Beliefs()
-        self.people = People(brain.friends())
+        self.people = People(friend=brain.friend_name, friends=brain.friends)  # looked up when named
         self.voice = ClaimVoice(brain, self.speech, self.people)
         self.answerer = Answerer(brain, self.voice, self.beliefs, clock)
         self.reactions = Reactions(brain, self.voice, self.beliefs)

@@ -7,7 +7,7 @@ action sink: the dialogue's `LearnName` enrols the track, as a real face store e
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 
 from leolani_cli.dialogue.port import Action, LearnName
 
@@ -16,15 +16,19 @@ class NamedFaces:
     """Face tracks named by the transcript, recognised once enrolled.
 
     Args:
-        known: the people whose faces are known from the start (the brain's friends).
+        known: the people whose faces are known from the start.
+        friend: whose face a track is among the brain's friends, else None (looked up per face,
+            not read all at the start: `People.known_name`).
     """
 
-    def __init__(self, known: Iterable[str] = ()) -> None:
+    def __init__(self, known: Iterable[str] = (), friend: Callable[[str], str | None] | None = None) -> None:
         self._names = {name.casefold(): name for name in known}
+        self._friend = friend
 
     def identify(self, track: str) -> str | None:
         """Whose face the track is, or None for a face never enrolled."""
-        return self._names.get(track.casefold())
+        name = self._names.get(track.casefold())
+        return name if name is not None or self._friend is None else self._friend(track)
 
     def enrol(self, track: str, name: str) -> None:
         self._names[track.casefold()] = name

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from functools import lru_cache
 
 _GENDERS = {"female": "female", "mostly_female": "female", "male": "male", "mostly_male": "male"}
@@ -29,22 +29,38 @@ class People:
     """Names as the dialogue writes them ("Selene", "Anna Maria"), looked up case-insensitively.
 
     Args:
-        names: the people known from the start (the brain's friends).
+        names: the people known from the start.
+        friend: the name of the brain's friend a label names, else None (`Brain.friend_name`):
+            friends are looked up as they are named, not read all when a chat starts (20,000
+            friends took 0.5 s to read).
+        friends: every friend's name (`Brain.friends`), read only when all are wanted.
     """
 
-    def __init__(self, names: Iterable[str] = ()) -> None:
+    def __init__(self, names: Iterable[str] = (), friend: Callable[[str], str | None] | None = None,
+                 friends: Callable[[], list[str]] | None = None) -> None:
         self._names = {n.casefold(): n for n in names}
         self._genders: dict[str, str | None] = {}
+        self._friend = friend
+        self._friends = friends
 
     def add(self, name: str) -> None:
         self._names[name.casefold()] = name
 
     def known_name(self, label: str) -> str | None:
         """The name as written for a label that names a known person ("selene": "Selene")."""
-        return self._names.get(label.casefold())
+        key = label.casefold()
+        if key not in self._names and self._friend is not None and key.strip():
+            name = self._friend(label)
+            if name is None:
+                return None  # not kept: she may make them a friend later in the chat
+            self._names[key] = name
+        return self._names.get(key)
 
     def names(self) -> list[str]:
-        return sorted(self._names.values(), key=str.casefold)
+        """Everyone known: the brain's friends (read now) and those met since."""
+        every = {n.casefold(): n for n in (self._friends() if self._friends is not None else ())}
+        every.update(self._names)
+        return sorted(every.values(), key=str.casefold)
 
     def gender(self, name: str) -> str | None:
         key = name.casefold()

@@ -96,5 +96,5 @@ def transcript_source(controller: Controller, clock: SettableClock, source: Sour
                       sinks: Sequence[ActionSink] = ()) -> TranscriptSource:
     """A loop over the controller with the transcript's face recogniser (knowing the brain's friends)
     as its first sink, and the source that feeds it."""
-    faces = NamedFaces(controller.people.names())  # the brain's friends, as the controller read them
+    faces = NamedFaces(friend=controller.people.known_name)  # the brain's friends, looked up per face
     return TranscriptSource(Loop(controller, [faces, *sinks]), clock, faces, source)
