@@ -25,7 +25,7 @@ from brain_store import (
     thoughts, transfer,
 )
 from brain_store.backends import Backend, open_backend
-from brain_store.labels import add_keeping_first_labels
+from brain_store.labels import add_keeping_first_labels, label_text
 from brain_store.model import (
     BrainStats,
     ClaimAnswer,
@@ -271,6 +271,35 @@ class Brain:
 
     # --- situations: events of a story and others' beliefs (brain_store.situations) -----------
 
+    def object_labels(self) -> dict[str, str]:
+        """Every label said of an object she saw, by IRI, with its text: kept as objects are
+        seen (`brain_store.tallies`), else read."""
+        read = lambda: perception.object_labels(self.backend)  # noqa: E731
+        iris = read() if self.tallies is None or not hasattr(self.tallies, "object_labels") else self.tallies.object_labels(read)
+        shown = reading.labels_of(self.backend, [NamedNode(i) for i in iris])
+        return {i: label_text(NamedNode(i), shown.get(i)) for i in iris}
+
+    def seen_as(self, labels: Sequence[str]) -> list[ObservedObject]:
+        """The objects she saw whose winning label is one of these (IRIs), first seen first: only
+        the objects said to be one of them are read."""
+        return perception.seen_as(self.backend, list(labels))
+
+    def seen_count(self) -> int:
+        """How many objects she saw: kept as objects are seen, else counted."""
+        count = lambda: perception.object_count(self.backend)  # noqa: E731
+        return count() if self.tallies is None else self.tallies.get(tallies.SEEN, count)
+
+    def seen_page(self, start: int, count: int) -> list[ObservedObject]:
+        """``count`` objects from the ``start``-th, the one seen last first (kept as they are
+        seen, as far as `tallies.RECENT_KEPT`; past that, read from every sighting's time)."""
+        end = start + count
+        read = lambda n: perception.recent_object_iris(self.backend, n)  # noqa: E731
+        if self.tallies is None or end > tallies.RECENT_KEPT or not hasattr(self.tallies, "recent_objects"):
+            iris = read(end)[start:end]
+        else:
+            iris = self.tallies.recent_objects(read)[start:end]
+        return [o for o in perception.objects_of(self.backend, iris) if o.label]
+
     def capture_event(self, event: situations.SituationEvent, classes: dict[str, str] | None = None) -> str:
         """Stores a narrated or perceived event as a claim of its own (told twice: two events);
         returns its claim IRI. ``classes``: the n2mu class of an entity by label, when known."""
@@ -430,6 +459,12 @@ class Brain:
                   tallies.FRIENDS: lambda: people.friend_count(self.backend)}
         if name in counts:
             return counts[name]()
+        if name == tallies.SEEN:
+            return perception.object_count(self.backend)
+        if name == tallies.SEEN_LABELS:
+            return len(perception.object_labels(self.backend))
+        if name.startswith(tallies.SEEN_AS):
+            return perception.object_labels(self.backend).get(name[len(tallies.SEEN_AS):], 0)
         pair = tallies.subjects_pair(name)
         return len(self.subjects_with(*pair)) if pair is not None else None
 

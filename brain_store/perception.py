@@ -23,7 +23,7 @@ from brain_store.mentions import Capture, capture_quads, entity_instance
 from brain_store.model import (
     Certainty, Entity, Observation, ObservedObject, Perspective, Polarity, Relabelling, Statement, Triple,
 )
-from brain_store.namespaces import LI, local_name
+from brain_store.namespaces import LI, N2MU, local_name
 from brain_store.ontology import Ontology
 from brain_store.statements import turn_quads
 
@@ -176,3 +176,59 @@ def seen(backend: Backend, ontology: Ontology, cls: str | None = None) -> list[O
         if target in known | ontology.ancestors(grasp.slug(o.label)):
             keep.append(o)
     return keep
+
+
+# --- read by kind, and a page at a time (issue 16 point 3) ------------------------------------------
+# "Have you seen a cup?" reads the objects said to be something the question's noun covers, not
+# every object she saw: the labels said of objects (a vocabulary, kept by `brain_store.tallies`)
+# are matched first, then only the objects said to be one of them are read and resolved.
+
+PHYSICAL_OBJECT = NamedNode(N2MU + "physical-object")
+OBJECTS_SAID_TO_BE = queries.P + """SELECT DISTINCT ?x WHERE { GRAPH ?claim { ?x n2mu:be ?l }
+    GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object } }"""
+OBJECT_LABELS = queries.P + """SELECT ?l (COUNT(DISTINCT ?x) AS ?n) WHERE {
+    GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object } GRAPH ?claim { ?x n2mu:be ?l } } GROUP BY ?l"""
+OBJECT_COUNT = queries.P + "SELECT (COUNT(?x) AS ?n) WHERE { GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object } }"
+RECENT_OBJECTS = queries.P + """SELECT ?x (MAX(?time) AS ?t) WHERE {
+    GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object } GRAPH ?claim { ?x n2mu:be ?l }
+    GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim ; prov:wasDerivedFrom ?sig }
+    GRAPH leolaniTalk:Interactions { ?sig sem:hasTimeStamp ?time } } GROUP BY ?x ORDER BY DESC(?t) LIMIT %d"""
+
+
+def object_labels(backend: Backend) -> dict[str, int]:
+    """Every label said of an object (by a sensor or a person), with how many objects: read whole."""
+    return {r["l"].value: int(r["n"].value) for r in backend.select(OBJECT_LABELS)}
+
+
+def object_count(backend: Backend) -> int:
+    """How many objects she saw, counted."""
+    rows = backend.select(OBJECT_COUNT)
+    return int(rows[0]["n"].value) if rows else 0
+
+
+def recent_object_iris(backend: Backend, n: int) -> list[str]:
+    """The IRIs of the ``n`` objects seen last, newest first, read from every sighting's time."""
+    return [r["x"].value for r in backend.select(RECENT_OBJECTS % max(1, int(n)))]
+
+
+def objects_of(backend: Backend, iris: list[str]) -> list[ObservedObject]:
+    """These objects, each with its winning label, in the order given (one read for all)."""
+    if not iris:
+        return []
+    rows = backend.select(queries.OBSERVED_OBJECTS, {"x": [NamedNode(i) for i in iris]})
+    per_object: dict[str, list[Row]] = defaultdict(list)
+    for row in rows:
+        per_object[row["x"].value].append(row)
+    return [resolve_object(x, per_object[x]) for x in iris if x in per_object]
+
+
+def seen_as(backend: Backend, labels: list[str]) -> list[ObservedObject]:
+    """The objects whose winning label is one of ``labels`` (IRIs), first seen first: only the
+    objects said to be one of them are read."""
+    if not labels:
+        return []
+    wanted = set(labels)
+    iris = [r["x"].value for r in backend.select(OBJECTS_SAID_TO_BE, {"l": [NamedNode(l) for l in labels]})]
+    found = [o for o in objects_of(backend, iris) if o.label and grasp.entity_iri(o.label).value in wanted]
+    found.sort(key=lambda o: (o.first_seen or datetime.min, o.object_id))
+    return found

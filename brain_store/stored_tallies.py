@@ -108,6 +108,14 @@ class StoredTallies(Tallies):
             OPTIONAL {{ VALUES (?f ?r) {{ {ranked} }} }} }}""")
         return iris
 
+    def object_labels(self, read: Callable[[], dict[str, int]]) -> dict[str, int]:
+        """The labels said of objects: not kept on the server (yet), read each time."""
+        return read()
+
+    def recent_objects(self, read: Callable[[int], list[str]]) -> list[str]:
+        """The objects seen last: not kept on the server (yet), read each time."""
+        return read(RECENT_KEPT)
+
     def trust_tally(self, source: str, count: Callable[[], TrustTally]) -> TrustTally:
         key = thinking.source_key(source)
         t = source_node(key)

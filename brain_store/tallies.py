@@ -130,6 +130,7 @@ class Tallies:
         self._trust: dict[str, TrustTally] = {}
         self.all_trust = False
         self._recent: list[str] | None = None  # `RECENT` (None: not known)
+        self._recent_objects: list[str] | None = None  # `RECENT_OBJECTS` (None: not known)
         self.fresh = Fresh()  # what the last write's tallies read (`Fresh`)
         if fresh:
             self.reset()
@@ -138,7 +139,7 @@ class Tallies:
         """The counts of an empty brain."""
         self._touch()
         self._counts, self._trust, self.all_trust = {CLAIMS: 0, PARTNERS: 0}, {}, True
-        self._recent = []
+        self._recent, self._recent_objects = [], []
 
     @property
     def counts(self) -> dict[str, int]:
@@ -162,9 +163,12 @@ class Tallies:
             recent = data.get(RECENT)
             if isinstance(recent, list) and all(isinstance(f, str) for f in recent):
                 self._recent = recent[:RECENT_KEPT]
+            objects = data.get(RECENT_OBJECTS)
+            if isinstance(objects, list) and all(isinstance(x, str) for x in objects):
+                self._recent_objects = objects[:RECENT_KEPT]
         except (OSError, ValueError, TypeError, AttributeError):
             self._counts, self._trust, self.all_trust = {}, {}, False  # unreadable: counted again when asked
-            self._recent = None
+            self._recent = self._recent_objects = None
 
     def _touch(self) -> None:
         if not self._changed:
@@ -187,6 +191,29 @@ class Tallies:
             self._touch()
             self._recent = read(RECENT_KEPT)[:RECENT_KEPT]
         return list(self._recent)
+
+    def recent_objects(self, read: Callable[[int], list[str]]) -> list[str]:
+        """The IRIs of the objects she saw last, newest first; read by ``read(n)`` (and kept)
+        when not known."""
+        self.counts  # the file read, if not yet
+        if self._recent_objects is None:
+            self._touch()
+            self._recent_objects = read(RECENT_KEPT)[:RECENT_KEPT]
+        return list(self._recent_objects)
+
+    def object_labels(self, read: Callable[[], dict[str, int]]) -> dict[str, int]:
+        """Every label said of an object (IRI), with how many objects; read by ``read`` (and
+        kept) when not known (`SEEN_LABELS` absent)."""
+        counts = self.counts
+        if SEEN_LABELS not in counts:
+            self._touch()
+            for key in [k for k in counts if k.startswith(SEEN_AS)]:
+                del counts[key]
+            labels = read()
+            counts.update({SEEN_AS + label: n for label, n in labels.items()})
+            counts[SEEN_LABELS] = len(labels)
+            return labels
+        return {k[len(SEEN_AS):]: n for k, n in counts.items() if k.startswith(SEEN_AS)}
 
     def trust_tally(self, source: str, count: Callable[[], TrustTally]) -> TrustTally:
         """The source's trust tally, counted by ``count`` (and kept) when it is not known."""
@@ -220,6 +247,11 @@ class Tallies:
         gained.update(subjects_changes(self.backend, counts, digests))
         if FRIENDS in counts:
             gained[FRIENDS] = new_friends(self.backend, quads)
+        seen = [q.subject for q in quads if q.predicate == grasp.A and q.object == PHYSICAL_OBJECT]
+        if seen and SEEN in counts:
+            gained[SEEN] = sum(1 for x in set(seen) if not self.backend.ask(IS_OBJECT, {"x": x}))
+        if SEEN_LABELS in counts:
+            gained.update(new_object_labels(claims - {NamedNode(c) for c in existing}, graphs))
         undigested = undigested_claims(quads, mentions, digests) if tracking_trust else set()
         if undigested:  # mentions written without digests (a story's events, beliefs): read after
             plan = self._trust_plan({c for c, _ in digests_claims(digests)} | undigested, graphs)
@@ -228,7 +260,8 @@ class Tallies:
             plan = None
             trust = self._trust_changes(digests, graphs, unheld) if tracking_trust and digests else {}
         started = [q.object.value for q in actors if q.subject in chats]  # the chats' partners, in order
-        if not any(gained.values()) and not trust and plan is None and not (started and self._recent is not None):
+        if not any(gained.values()) and not trust and plan is None and not (started and self._recent is not None) \
+                and not (seen and self._recent_objects is not None):
             return None
 
         def commit() -> None:
@@ -238,9 +271,15 @@ class Tallies:
             if self._recent is not None and started:
                 newest = list(dict.fromkeys(reversed(started)))
                 self._recent = (newest + [f for f in self._recent if f not in newest])[:RECENT_KEPT]
+            if self._recent_objects is not None and seen:
+                newest = list(dict.fromkeys(x.value for x in reversed(seen)))
+                self._recent_objects = (newest + [x for x in self._recent_objects if x not in newest])[:RECENT_KEPT]
             for name, n in gained.items():
                 if name in self.counts:
                     self.counts[name] += n
+                elif name.startswith(SEEN_AS) and SEEN_LABELS in self.counts:  # a label not said of objects before
+                    self.counts[name] = n
+                    self.counts[SEEN_LABELS] += 1
             for key, change in trust.items():
                 if key in self._trust or self.all_trust:
                     self._trust[key] = self._trust.get(key, TrustTally()).plus(change)
@@ -361,7 +400,7 @@ class Tallies:
         """Every count unknown: the store changed in a way no write reported (a bulk load)."""
         self._touch()
         self._counts, self._trust, self.all_trust = {}, {}, False
-        self._recent = None
+        self._recent = self._recent_objects = None
         self.fresh = Fresh()
 
     def save(self) -> None:
@@ -373,6 +412,8 @@ class Tallies:
             data = {**self.counts, TRUST: {k: list(v) for k, v in self._trust.items()}, ALL_TRUST: self.all_trust}
             if self._recent is not None:
                 data[RECENT] = self._recent
+            if self._recent_objects is not None:
+                data[RECENT_OBJECTS] = self._recent_objects
             tmp.write_text(json.dumps(data, separators=(",", ":")) + "\n")
             os.replace(tmp, self.path)
         except OSError:
@@ -388,6 +429,29 @@ def new_friends(backend: Backend, quads: Sequence[Quad]) -> int:
     """How many people a write makes friends who were not (one bound lookup each)."""
     made = {q.subject for q in quads if q.predicate == grasp.A and q.object == grasp.FRIEND}
     return sum(1 for f in made if not backend.ask(IS_FRIEND, {"f": f}))
+
+
+# Issue 16: what she saw (`brain_store.perception`): how many objects, the labels said of them
+# with how many objects each (so "Have you seen a cup?" reads only the objects said to be a kind
+# of cup), and the objects seen last, newest first.
+SEEN = "seen"
+SEEN_LABELS = "seen-labels"  # how many labels: present when every `SEEN_AS` count is known
+SEEN_AS = "seen-as "  # + a label's IRI: how many objects are said (by anyone) to be it
+RECENT_OBJECTS = "recent-objects"
+PHYSICAL_OBJECT = NamedNode(N2MU + "physical-object")
+IS_OBJECT = P + "ASK { GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object } }"
+OBJECT_PREFIX = LW + "object-"  # `grasp.object_iri`
+
+
+def new_object_labels(new_claims: set, graphs: dict[str, Quad]) -> dict[str, int]:
+    """The labels a write's new claims say of objects (``object-ID be LABEL``), with how many."""
+    gained: dict[str, int] = {}
+    for claim in new_claims:
+        q = graphs.get(claim.value)
+        if q is not None and q.predicate == grasp.BE and q.subject.value.startswith(OBJECT_PREFIX):
+            key = SEEN_AS + q.object.value
+            gained[key] = gained.get(key, 0) + 1
+    return gained
 
 
 # Issue 16: how many subjects are said, positively, to have a predicate and object ("How many

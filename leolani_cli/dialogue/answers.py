@@ -592,13 +592,23 @@ class Answerer:
 
     def _seen_of_kind(self, noun: str | None) -> list:
         """The objects she saw that are ``noun``s: by label, or by WordNet's kinds (a heron is a
-        bird), newest first; every object she saw for None."""
-        objects = self.brain.seen()
+        bird), newest first; every object she saw for None. Only the objects said to be a label
+        that matches are read (the labels said of objects are kept as she sees them)."""
         if noun:
             want = matching.content_words(noun)
-            objects = [o for o in objects if matching.content_words(o.label) == want or matching.is_a(o.label, noun)]
+            matches = lambda label: matching.content_words(label) == want or matching.is_a(label, noun)  # noqa: E731
+            labels = [iri for iri, text in self.brain.object_labels().items() if matches(text)]
+            objects = [o for o in self.brain.seen_as(labels) if matches(o.label)]
+        else:
+            objects = self.brain.seen()
         objects.sort(key=lambda o: o.last_seen or datetime.min, reverse=True)
         return objects
+
+    def _every_kind(self, noun: str | None) -> bool:
+        """Whether every label said of an object is a ``noun`` ("thing", "object"): then what
+        she saw of that kind is everything she saw."""
+        labels = self.brain.object_labels().values()
+        return noun is None or bool(labels) and all(matching.is_a(label, noun) for label in labels)
 
     def _things(self, objects) -> str:
         """Objects as a list, each label once with how many there were: "two goats and a hen"."""
@@ -626,6 +636,13 @@ class Answerer:
                 return [self.say("have_seen_things", things=self._things(found))]  # "any fruit": a banana
             return [self.say("have_seen" if found else "never_seen", label=label)]
         noun = matching.asked_noun(analysis.utterance) or asked_kind(analysis.utterance, self.brain.ontology)
+        if self._every_kind(noun) and (count := self.brain.seen_count()) > pages.PAGE:
+            # Everything she saw, and it is long: how many, the few seen last, the rest on request.
+            kind = noun or "thing"
+            read = lambda start, n: [with_article(o.label) for o in self.brain.seen_page(start, n)]  # noqa: E731
+            self.beliefs.paged = pages.Paged(kind, count, read)
+            return [self.say("saw_many", things=self._counted(count, kind),
+                             names=join_names(self.beliefs.paged.next_page()))]
         objects = self._seen_of_kind(noun)
         if not objects:
             return [self.say("saw_nothing", kind=noun or "thing")]
@@ -648,6 +665,8 @@ class Answerer:
         subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
         noun = matching.asked_noun(analysis.utterance) or noun
         if _robot(subject) and t.predicate == "see":
+            if self._every_kind(noun) and (count := self.brain.seen_count()) > pages.PAGE:
+                return [self.say("saw_count", things=self._counted(count, noun))]  # kept: nothing read
             objects = self._seen_of_kind(noun)
             if not objects:
                 return [self.say("saw_nothing", kind=noun)]
