@@ -10,7 +10,8 @@ mention not stored). A request is one transaction, so concurrent writers keep th
 request sent twice (a retry) counts once.
 
 What is kept (absent: not known, counted from the GRaSP graphs when first asked, in one update that
-stores the count only if still absent): the number of claims, of chat partners, the last
+stores the count only if still absent): the number of claims, of chat partners, of friends, of
+objects seen, the last
 `tallies.RECENT_KEPT` partners (ranked by the chats started), and each source's `TrustTally`
 (every source's, once ``trust-complete`` is set: a fresh brain). The trust changes a capture makes
 are computed by the client, as for an embedded brain, from what it reads before the write.
@@ -26,11 +27,13 @@ from urllib.parse import quote
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import people, queries, thinking
+from brain_store import grasp, people, perception, queries, thinking
 from brain_store.backends import Backend
 from brain_store.ontology import Ontology
 from brain_store.queries import P
-from brain_store.tallies import CLAIMS, PARTNERS, RECENT_KEPT, Fresh, Tallies, scan, undigested_claims
+from brain_store.tallies import (
+    CLAIMS, FRIENDS, PARTNERS, PHYSICAL_OBJECT, RECENT_KEPT, SEEN, Fresh, Tallies, scan, undigested_claims,
+)
 from brain_store.thinking import TrustTally
 
 NS = "http://cltl.nl/leolani/tallies/"
@@ -46,11 +49,14 @@ G = f"<{GRAPH.value}>"
 FOLLOWED_MENTIONS = 64
 
 # How each count is counted from the GRaSP graphs (a SELECT of one ?n, without its prefixes).
-COUNTS = {CLAIMS: queries.CLAIM_COUNT[len(P):], PARTNERS: people.PARTNER_COUNT[len(P):]}
+COUNTS = {CLAIMS: queries.CLAIM_COUNT[len(P):], PARTNERS: people.PARTNER_COUNT[len(P):],
+          FRIENDS: people.FRIEND_COUNT[len(P):], SEEN: perception.OBJECT_COUNT[len(P):]}
 # What makes a claim, and a partner, already counted: ?held bound. (As an OPTIONAL, not a FILTER
 # NOT EXISTS: Oxigraph evaluates an EXISTS over chats by scanning them, 30 ms at 100k claims.)
 HELD = {CLAIMS: "OPTIONAL { GRAPH leolaniWorld:Claims { ?x a ?held } FILTER (?held = gaf:Assertion) }",
-        PARTNERS: "OPTIONAL { GRAPH leolaniTalk:Interactions { ?held sem:hasActor ?x . ?held a grasp:Chat } }"}
+        PARTNERS: "OPTIONAL { GRAPH leolaniTalk:Interactions { ?held sem:hasActor ?x . ?held a grasp:Chat } }",
+        FRIENDS: "OPTIONAL { GRAPH leolaniWorld:Instances { ?x a ?held } FILTER (?held = n2mu:friend) }",
+        SEEN: "OPTIONAL { GRAPH leolaniWorld:Instances { ?x a ?held } FILTER (?held = n2mu:physical-object) }"}
 
 
 def node(name: str) -> str:
@@ -82,8 +88,8 @@ class StoredTallies(Tallies):
 
     def get(self, name: str, count: Callable[[], int]) -> int:
         """The tally ``name`` from the server; counted there, and kept, when not known. A count
-        the server does not keep (friends, the people from a place: embedded only so far) is
-        counted each time."""
+        the server does not keep (the people from a place: embedded only so far) is counted each
+        time."""
         if name not in COUNTS:
             return count()
         value = self._value(name)
@@ -139,6 +145,7 @@ class StoredTallies(Tallies):
         """The tallies of an empty brain (the store was cleared: the graph with it)."""
         self.backend.update(f"""DROP SILENT GRAPH {G} ;
             INSERT DATA {{ GRAPH {G} {{ {node(CLAIMS)} {VALUE} 0 . {node(PARTNERS)} {VALUE} 0 .
+            {node(FRIENDS)} {VALUE} 0 . {node(SEEN)} {VALUE} 0 .
             {STARTED} {VALUE} 0 . {TRUST_COMPLETE} {VALUE} true }} }}""")
 
     def forget(self) -> None:
@@ -208,7 +215,10 @@ class StoredTallies(Tallies):
         claims, chats, actors, digests, mentions, graphs = scan(quads)
         ops = []
         started = [q.object for q in actors if q.subject in chats]
-        for name, new in ((CLAIMS, list(claims)), (PARTNERS, list(dict.fromkeys(started)))):
+        # Friends made and objects seen: typed so in the write (counted if not typed so already).
+        friends = list({q.subject for q in quads if q.predicate == grasp.A and q.object == grasp.FRIEND})
+        objects = list({q.subject for q in quads if q.predicate == grasp.A and q.object == PHYSICAL_OBJECT})
+        for name, new in ((CLAIMS, list(claims)), (PARTNERS, list(dict.fromkeys(started))), (FRIENDS, friends), (SEEN, objects)):
             if new:
                 ops.append(_increment(name, new))
         for partner in started:  # newest last

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from brain_store import open_brain, people, thoughts
+from brain_store import open_brain, people, perception, queries, stored_tallies, thoughts
 from tests.reliability import load, servers
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -78,6 +78,13 @@ def test_embedded_tallies_equal_a_recount_and_a_drifted_one_is_repaired(tmp_path
 def test_remote_tallies_equal_a_recount(server):
     replay_into(server.location, TALKS, fresh=True)
     assert_tallies_equal_a_recount(server.location)
+    # Friends and objects seen are kept on the server too, as they are made and seen.
+    with open_brain(server.location, create=False) as brain:
+        for name, query in (("friends", people.FRIEND_COUNT), ("seen", perception.OBJECT_COUNT)):
+            rows = brain.backend.select(queries.P + f"SELECT ?v WHERE {{ GRAPH {stored_tallies.G} {{ "
+                                        f"{stored_tallies.node(name)} {stored_tallies.VALUE} ?v }} }}")
+            assert [r["v"].value for r in rows] == [brain.backend.select(query)[0]["n"].value], name
+        assert brain.friend_count() > 0 and brain.seen_count() > 0
     replay_into(server.location, STORIES, fresh=False)
     assert_tallies_equal_a_recount(server.location, kept=False)
     done = check(server.location)
