@@ -73,18 +73,14 @@ def friends(backend: Backend) -> list[str]:
     return sorted({label_text(f, shown.get(iri)) for iri, f in friends.items()}, key=str.casefold)
 
 
-FRIEND_LABELS = queries.P + "SELECT ?l WHERE { GRAPH leolaniWorld:Instances { ?f a n2mu:friend OPTIONAL { ?f rdfs:label ?l } } }"
-
-
 def friend_name(backend: Backend, label: str) -> str | None:
     """The name a friend is shown by (as `friends` names them) when ``label`` names a friend,
-    else None: one bound lookup, however many friends there are."""
+    else None: two bound lookups, however many friends there are. (One query with the label
+    OPTIONAL is planned as a read of every friend: 0.7 s at 20,000.)"""
     iri = grasp.friend_iri(label)
-    rows = backend.select(FRIEND_LABELS, {"f": iri})
-    if not rows:
+    if not backend.ask(queries.IS_FRIEND, {"f": iri}):
         return None
-    shown = shown_labels((iri.value, r["l"]) for r in rows if r.get("l") is not None)
-    return label_text(iri, shown.get(iri.value))
+    return label_text(iri, reading.labels_of(backend, [iri]).get(iri.value))
 
 
 FRIEND_COUNT = queries.P + "SELECT (COUNT(?f) AS ?n) WHERE { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } }"

@@ -21,7 +21,7 @@ from brain_store.errors import BrainError
 from brain_store.labels import add_keeping_first_labels, label_text
 from brain_store.mentions import Capture, capture_quads, entity_instance
 from brain_store.model import (
-    Certainty, Entity, Observation, ObservedObject, Perspective, Polarity, Relabelling, Statement, Triple,
+    Certainty, Entity, MentionInfo, Observation, ObservedObject, Perspective, Polarity, Relabelling, Statement, Triple,
 )
 from brain_store.namespaces import LI, N2MU, local_name
 from brain_store.ontology import Ontology
@@ -184,7 +184,9 @@ def seen(backend: Backend, ontology: Ontology, cls: str | None = None) -> list[O
 # are matched first, then only the objects said to be one of them are read and resolved.
 
 PHYSICAL_OBJECT = NamedNode(N2MU + "physical-object")
-OBJECTS_SAID_TO_BE = queries.P + """SELECT DISTINCT ?x WHERE { GRAPH ?claim { ?x n2mu:be ?l }
+# The bound values first (`_values_first`): appended after the pattern, as `bind_values` does,
+# Oxigraph evaluates the OPTIONALs for every object before joining (30 ms for a page of ten).
+OBJECTS_SAID_TO_BE = queries.P + """SELECT DISTINCT ?x WHERE { VALUES ?l { %s } GRAPH ?claim { ?x n2mu:be ?l }
     GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object } }"""
 OBJECT_LABELS = queries.P + """SELECT ?l (COUNT(DISTINCT ?x) AS ?n) WHERE {
     GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object } GRAPH ?claim { ?x n2mu:be ?l } } GROUP BY ?l"""
@@ -211,15 +213,56 @@ def recent_object_iris(backend: Backend, n: int) -> list[str]:
     return [r["x"].value for r in backend.select(RECENT_OBJECTS % max(1, int(n)))]
 
 
+OBJECT_CLAIMS = queries.P + "SELECT ?x ?claim ?l WHERE { GRAPH ?claim { ?x n2mu:be ?l } }"
+
+
 def objects_of(backend: Backend, iris: list[str]) -> list[ObservedObject]:
-    """These objects, each with its winning label, in the order given (one read for all)."""
+    """These objects, each with its winning label, in the order given: their label claims, then
+    those claims' mentions as every answer reads them (`reading.mentions`: the digests), which
+    costs what they are (a read of the GRaSP attributions took 2 ms an object at 1M claims)."""
     if not iris:
         return []
-    rows = backend.select(queries.OBSERVED_OBJECTS, {"x": [NamedNode(i) for i in iris]})
-    per_object: dict[str, list[Row]] = defaultdict(list)
-    for row in rows:
-        per_object[row["x"].value].append(row)
-    return [resolve_object(x, per_object[x]) for x in iris if x in per_object]
+    rows = backend.select(_values_first(OBJECT_CLAIMS, "x", iris))
+    mentions = reading.mentions(backend, list({r["claim"].value: r["claim"] for r in rows}.values()))
+    labels = reading.labels_of(backend, {r["l"].value: r["l"] for r in rows}.values())
+    per_object: dict[str, list[tuple[str, str, MentionInfo]]] = defaultdict(list)
+    for r in rows:
+        label = label_text(r["l"], labels.get(r["l"].value))
+        per_object[r["x"].value] += [(r["l"].value, label, m) for m in mentions.get(r["claim"].value, [])]
+    return [resolve_mentions(x, per_object[x]) for x in iris if per_object.get(x)]
+
+
+def resolve_mentions(x: str, items: list[tuple[str, str, MentionInfo]]) -> ObservedObject:
+    """`resolve_object` over mentions read as answers read them: (label IRI, its text, mention)."""
+    people: list[tuple[datetime, str, str, Polarity]] = []
+    sensors: dict[str, tuple[float, str]] = {}
+    labels = {iri: text for iri, text, _ in items}
+    times = [m.time for _, _, m in items if m.time is not None]
+    for iri, _, m in items:
+        polarity = m.perspective.polarity
+        if m.source_kind == "sensor":
+            conf = m.confidence if m.confidence is not None else 1.0
+            if polarity is Polarity.POSITIVE and conf >= sensors.get(iri, (-1.0, ""))[0]:
+                sensors[iri] = (conf, m.source)
+        else:
+            people.append((m.time or datetime.min, iri, m.source, polarity))
+    people.sort()
+    denied = {label for _, label, _, pol in people if pol is Polarity.NEGATIVE}
+    winner = next(((label, who) for _, label, who, pol in reversed(people) if pol is Polarity.POSITIVE), None)
+    confidence = None
+    if winner is None:
+        candidates = [(conf, label, sensor) for label, (conf, sensor) in sensors.items() if label not in denied]
+        if candidates:
+            confidence, label, sensor = max(candidates)
+            winner = (label, sensor)
+    return ObservedObject(
+        object_id=local_name(x)[len("object-"):],
+        label=labels[winner[0]] if winner else "",
+        label_source=winner[1] if winner else "",
+        confidence=confidence,
+        first_seen=min(times) if times else None,
+        last_seen=max(times) if times else None,
+    )
 
 
 def seen_as(backend: Backend, labels: list[str]) -> list[ObservedObject]:
@@ -228,7 +271,14 @@ def seen_as(backend: Backend, labels: list[str]) -> list[ObservedObject]:
     if not labels:
         return []
     wanted = set(labels)
-    iris = [r["x"].value for r in backend.select(OBJECTS_SAID_TO_BE, {"l": [NamedNode(l) for l in labels]})]
+    iris = [r["x"].value for r in backend.select(OBJECTS_SAID_TO_BE % " ".join(str(NamedNode(l)) for l in labels))]
     found = [o for o in objects_of(backend, iris) if o.label and grasp.entity_iri(o.label).value in wanted]
     found.sort(key=lambda o: (o.first_seen or datetime.min, o.object_id))
     return found
+
+
+def _values_first(query: str, name: str, iris: list[str]) -> str:
+    """``query`` with ``?name`` bound to these IRIs by a VALUES first in its WHERE group."""
+    values = " ".join(str(NamedNode(i)) for i in iris)  # N-Triples serialisation: escaped
+    head, where, body = query.partition("WHERE {")
+    return f"{head}{where} VALUES ?{name} {{ {values} }}{body}"
