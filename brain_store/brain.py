@@ -451,6 +451,7 @@ class Brain:
         (`brain_store.stored_tallies`)."""
         if self.tallies is None:
             return []
+        self._labels_counted = None  # the labels said of objects, read once for every count of them
         return self.tallies.check(self._recount, people.source_names(self.backend),
                                   lambda s: thoughts.trust_tally_of(self.backend, self.ontology, s), fix)
 
@@ -461,10 +462,11 @@ class Brain:
             return counts[name]()
         if name == tallies.SEEN:
             return perception.object_count(self.backend)
-        if name == tallies.SEEN_LABELS:
-            return len(perception.object_labels(self.backend))
-        if name.startswith(tallies.SEEN_AS):
-            return perception.object_labels(self.backend).get(name[len(tallies.SEEN_AS):], 0)
+        if name == tallies.SEEN_LABELS or name.startswith(tallies.SEEN_AS):
+            if getattr(self, "_labels_counted", None) is None:
+                self._labels_counted = perception.object_labels(self.backend)
+            labels = self._labels_counted
+            return len(labels) if name == tallies.SEEN_LABELS else labels.get(name[len(tallies.SEEN_AS):], 0)
         pair = tallies.subjects_pair(name)
         return len(self.subjects_with(*pair)) if pair is not None else None
 
