@@ -25,7 +25,7 @@ from brain_store import (
     thoughts, transfer,
 )
 from brain_store.backends import Backend, open_backend
-from brain_store.labels import add_keeping_first_labels
+from brain_store.labels import add_keeping_first_labels, label_text
 from brain_store.model import (
     BrainStats,
     ClaimAnswer,
@@ -195,6 +195,10 @@ class Brain:
         """The names of the robot's friends, in alphabetical order whatever their case."""
         return people.friends(self.backend)
 
+    def friend_name(self, label: str) -> str | None:
+        """The name the friend ``label`` names is shown by ("selene": "Selene"), else None."""
+        return people.friend_name(self.backend, label)
+
     def friend_count(self) -> int:
         """How many friends the robot has (a tally kept as friends are made, when it can be)."""
         if self.tallies is None:
@@ -266,6 +270,35 @@ class Brain:
         return perception.seen(self.backend, self.ontology, cls)
 
     # --- situations: events of a story and others' beliefs (brain_store.situations) -----------
+
+    def object_labels(self) -> dict[str, str]:
+        """Every label said of an object she saw, by IRI, with its text: kept as objects are
+        seen (`brain_store.tallies`), else read."""
+        read = lambda: perception.object_labels(self.backend)  # noqa: E731
+        iris = read() if self.tallies is None or not hasattr(self.tallies, "object_labels") else self.tallies.object_labels(read)
+        shown = reading.labels_of(self.backend, [NamedNode(i) for i in iris])
+        return {i: label_text(NamedNode(i), shown.get(i)) for i in iris}
+
+    def seen_as(self, labels: Sequence[str]) -> list[ObservedObject]:
+        """The objects she saw whose winning label is one of these (IRIs), first seen first: only
+        the objects said to be one of them are read."""
+        return perception.seen_as(self.backend, list(labels))
+
+    def seen_count(self) -> int:
+        """How many objects she saw: kept as objects are seen, else counted."""
+        count = lambda: perception.object_count(self.backend)  # noqa: E731
+        return count() if self.tallies is None else self.tallies.get(tallies.SEEN, count)
+
+    def seen_page(self, start: int, count: int) -> list[ObservedObject]:
+        """``count`` objects from the ``start``-th, the one seen last first (kept as they are
+        seen, as far as `tallies.RECENT_KEPT`; past that, read from every sighting's time)."""
+        end = start + count
+        read = lambda n: perception.recent_object_iris(self.backend, n)  # noqa: E731
+        if self.tallies is None or end > tallies.RECENT_KEPT or not hasattr(self.tallies, "recent_objects"):
+            iris = read(end)[start:end]
+        else:
+            iris = self.tallies.recent_objects(read)[start:end]
+        return [o for o in perception.objects_of(self.backend, iris) if o.label]
 
     def capture_event(self, event: situations.SituationEvent, classes: dict[str, str] | None = None) -> str:
         """Stores a narrated or perceived event as a claim of its own (told twice: two events);
@@ -411,12 +444,31 @@ class Brain:
         """Every consistency rule the brain breaks, none for a sound one (`brain_store.consistency`)."""
         return consistency.check(self.backend)
 
-    def repair_tallies(self) -> list[str]:
-        """Recounts a remote brain's tallies from the GRaSP graphs, repairing those wrong or
-        missing (`brain_store.stored_tallies`); says what it repaired. An embedded brain's are
-        counted again whenever its tallies.json is missing: nothing to repair."""
-        repair = getattr(self.tallies, "repair", None)
-        return repair() if repair is not None else []
+    def repair_tallies(self, fix: bool = True) -> list[str]:
+        """Checks the kept tallies (counts and each person's trust) against a full recount from
+        the GRaSP graphs; with ``fix``, keeps the recount. Says what differed ("repaired …" or
+        "drifted …"). A remote brain's counts are repaired whenever checked
+        (`brain_store.stored_tallies`)."""
+        if self.tallies is None:
+            return []
+        self._labels_counted = None  # the labels said of objects, read once for every count of them
+        return self.tallies.check(self._recount, people.source_names(self.backend),
+                                  lambda s: thoughts.trust_tally_of(self.backend, self.ontology, s), fix)
+
+    def _recount(self, name: str) -> int | None:
+        counts = {tallies.CLAIMS: self._count_claims, tallies.PARTNERS: lambda: people.partner_count(self.backend),
+                  tallies.FRIENDS: lambda: people.friend_count(self.backend)}
+        if name in counts:
+            return counts[name]()
+        if name == tallies.SEEN:
+            return perception.object_count(self.backend)
+        if name == tallies.SEEN_LABELS or name.startswith(tallies.SEEN_AS):
+            if getattr(self, "_labels_counted", None) is None:
+                self._labels_counted = perception.object_labels(self.backend)
+            labels = self._labels_counted
+            return len(labels) if name == tallies.SEEN_LABELS else labels.get(name[len(tallies.SEEN_AS):], 0)
+        pair = tallies.subjects_pair(name)
+        return len(self.subjects_with(*pair)) if pair is not None else None
 
     def repair_digests(self) -> int:
         """Writes the mention digests the brain lacks, read from the GRaSP graphs; returns how many

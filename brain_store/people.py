@@ -9,6 +9,7 @@ from pyoxigraph import NamedNode
 from brain_store import grasp, queries, reading
 from brain_store.backends import Backend
 from brain_store.labels import label_text, shown_labels
+from brain_store.namespaces import source_kind
 
 
 def chats_per_partner(backend: Backend) -> dict[str, int]:
@@ -72,6 +73,16 @@ def friends(backend: Backend) -> list[str]:
     return sorted({label_text(f, shown.get(iri)) for iri, f in friends.items()}, key=str.casefold)
 
 
+def friend_name(backend: Backend, label: str) -> str | None:
+    """The name a friend is shown by (as `friends` names them) when ``label`` names a friend,
+    else None: two bound lookups, however many friends there are. (One query with the label
+    OPTIONAL is planned as a read of every friend: 0.7 s at 20,000.)"""
+    iri = grasp.friend_iri(label)
+    if not backend.ask(queries.IS_FRIEND, {"f": iri}):
+        return None
+    return label_text(iri, reading.labels_of(backend, [iri]).get(iri.value))
+
+
 FRIEND_COUNT = queries.P + "SELECT (COUNT(?f) AS ?n) WHERE { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } }"
 # A page of friends in the store's order (no sort: a page reads what it names, not every friend).
 FRIENDS_PAGE = queries.P + """SELECT ?f WHERE { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } } LIMIT %d OFFSET %d"""
@@ -87,3 +98,15 @@ def friends_page(backend: Backend, start: int, count: int) -> list[str]:
     """The names of ``count`` friends from the ``start``-th, in the store's order."""
     iris = [r["f"].value for r in backend.select(FRIENDS_PAGE % (max(1, int(count)), max(0, int(start))))]
     return partner_names(backend, iris)
+
+
+# The people who are sources of mentions (for `brain check`'s recount of their trust tallies).
+SOURCES = queries.P + """SELECT DISTINCT ?src ?l WHERE { GRAPH leolaniTalk:Perspectives { ?a grasp:wasAttributedTo ?src }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?src rdfs:label ?l } } }"""
+
+
+def source_names(backend: Backend) -> list[str]:
+    """The names of every person a mention is attributed to (not sensors, not herself)."""
+    rows = [r for r in backend.select(SOURCES) if source_kind(r["src"].value) == "person"]
+    shown = shown_labels((r["src"].value, r["l"]) for r in rows if r.get("l") is not None)
+    return sorted({label_text(r["src"], shown.get(r["src"].value)) for r in rows}, key=str.casefold)
