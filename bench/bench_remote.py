@@ -1,9 +1,10 @@
 """Turn latency of the dialogue on a remote brain (`oxigraph serve` on loopback) beside the same
 brain embedded, in one run, with each store's floor beside it.
 
-Two hard-linked copies of a kept benchmark brain are made (`bench/snapshot.py`): one is opened
-embedded, the other is served by ``oxigraph serve --location COPY`` (the PyPI server reads
-pyoxigraph's store as it is: the same RocksDB layout) on a free loopback port and opened by URL.
+Two copies of a kept benchmark brain are made (`bench/snapshot.py`): one, hard-linked, is opened
+embedded; the other, its quads in their GRaSP graphs as a remote brain keeps them (a brain of the
+embedded folded layout is unfolded into a fresh store: `snapshot.served_copy`), is served by
+``oxigraph serve --location COPY`` on a free loopback port and opened by URL.
 Every transcript in transcripts/ is replayed on each, alternating embedded and remote rounds; after
 every turn one floor turn is timed on the same store: `bench.floor.Floor` on the embedded store,
 and the same floor over one keep-alive HTTP connection to the server (`HttpStore`: the server's
@@ -137,7 +138,7 @@ def main() -> None:
     args = parser.parse_args()
     from bench.build_brain import people_for, things
     from bench.floor import Floor
-    from bench.snapshot import snapshot
+    from bench.snapshot import served_copy, snapshot
     from brain_store import open_brain
     from tests.reliability.servers import free_port, oxigraph_binary, _wait_ready
 
@@ -146,10 +147,10 @@ def main() -> None:
     print(f"load average at start: {load()}", flush=True)
     with tempfile.TemporaryDirectory(ignore_cleanup_errors=True) as tmp:
         embedded_copy = snapshot(args.brain[1], f"{tmp}/embedded")
-        remote_copy = snapshot(args.brain[1], f"{tmp}/remote")
+        remote_store = served_copy(args.brain[1], f"{tmp}/remote")
         port = free_port()
         log = open(f"{tmp}/oxigraph.log", "wb")
-        server = subprocess.Popen([oxigraph_binary(), "serve", "--location", f"{remote_copy}/store",
+        server = subprocess.Popen([oxigraph_binary(), "serve", "--location", remote_store,
                                    "--bind", f"127.0.0.1:{port}"], stdout=subprocess.DEVNULL, stderr=log)
         try:
             url = f"http://127.0.0.1:{port}/query"
@@ -157,7 +158,7 @@ def main() -> None:
             embedded = open_brain(embedded_copy, create=False)
             remote = open_brain(url)
             people, n_things = people_for(size), len(things(size))
-            floors = {"embedded": Floor(embedded.backend.store, people, n_things),
+            floors = {"embedded": Floor(embedded.backend.store, people, n_things, folded=embedded.backend.folded),
                       "remote": Floor(HttpStore("127.0.0.1", port), people, n_things, seed=5)}
             brains = {"embedded": embedded, "remote": remote}
             print(f"{size} claims, {embedded.backend.count()} quads in each; warming both", flush=True)

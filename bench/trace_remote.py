@@ -117,7 +117,7 @@ def main() -> None:
     parser.add_argument("--dump", help="a file to write the slowest requests' whole texts to")
     args = parser.parse_args()
     from bench.bench_remote import replay
-    from bench.snapshot import snapshot
+    from bench.snapshot import served_copy
     from brain_store import open_brain
     from tests.reliability.servers import _wait_ready, free_port, oxigraph_binary
 
@@ -129,9 +129,9 @@ def main() -> None:
 
     turns: list[tuple[int, float]] = []
     with tempfile.TemporaryDirectory(ignore_cleanup_errors=True) as tmp:
-        copy = snapshot(args.brain[1], f"{tmp}/remote")
+        served = served_copy(args.brain[1], f"{tmp}/remote")
         port = free_port()
-        server = subprocess.Popen([oxigraph_binary(), "serve", "--location", f"{copy}/store",
+        server = subprocess.Popen([oxigraph_binary(), "serve", "--location", served,
                                    "--bind", f"127.0.0.1:{port}"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
             url = f"http://127.0.0.1:{port}/query"
