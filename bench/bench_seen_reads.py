@@ -1,5 +1,5 @@
 """Queries and rows read by each seen-objects question (load-independent), and its time, on a brain."""
-import statistics, sys, time
+import sys, time
 from datetime import datetime
 from brain_store import open_brain
 from leolani_cli.dialogue.clock import WallClock
