@@ -182,15 +182,16 @@ def test_a_chat_says_articles_by_sound(tmp_path):
     from pathlib import Path
 
     leolani = str(Path(sys.executable).with_name("leolani"))
-    lines = "@friend Lenka\n[Lenka arrives]\n[sees owl]\n[sees uniform]\nLenka: What did you see?\n"
+    # A clock of its own (one second a line): on the wall clock, the two sightings fell in one
+    # second or in two depending on the machine's load, and the list's order with them.
+    lines = "@date 2018-05-12T10:30\n@friend Lenka\n[Lenka arrives]\n[sees owl]\n[sees uniform]\nLenka: What did you see?\n"
     done = subprocess.run([leolani, "chat", "--brain", str(tmp_path / "brain")], input=lines,
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     said = done.stdout.splitlines()
     assert "L: Guess what? I just saw an owl!" in said
-    # Two sightings at one clock time are two objects (each minted its own id), so both are listed.
     assert "L: Guess what? I just saw a uniform!" in said
-    assert said[-1] == "L: I saw an owl and a uniform."
+    assert said[-1] == "L: I saw a uniform and an owl."  # the newest first
 
 
 def test_why_reasons_are_templates_with_articles_by_sound(speech):
