@@ -8,14 +8,16 @@ others share the predicate and object (and a few of them), and the gaps worth as
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import NamedTuple
 
-from pyoxigraph import NamedNode
+from pyoxigraph import Literal, NamedNode
 
 from brain_store import grasp, queries, reading, thinking
 from brain_store.backends import Backend
-from brain_store.backends.base import select_all
+from brain_store.backends.base import bind_values, select_all
+from brain_store.digests import read_digest
 from brain_store.labels import shown_labels
-from brain_store.model import EntityNovelty, Gap, Overlap, Perspective, Thoughts, Triple, Trust, ValueSources
+from brain_store.model import EntityNovelty, Gap, MentionInfo, Overlap, Perspective, Thoughts, Triple, Trust, ValueSources
 from brain_store.namespaces import local_name
 from brain_store.ontology import Ontology
 
@@ -37,23 +39,57 @@ def think(
         novelty: whether subject and object were new before the capture.
         types: the IRIs of the subject's and object's types, the capture's included.
     """
-    fresh = getattr(getattr(backend, "watcher", None), "fresh", None)  # read by the tallies at the write
-    known = fresh.mentions_of([claim]) if fresh is not None else None
-    claim_mentions = known if known is not None else reading.mentions(backend, [claim])
-    earlier = thinking.earlier_mentions(claim_mentions.get(claim.value, []), mention.value)
     s = grasp.entity_iri(triple.subject.label)
     o = grasp.entity_iri(triple.object.label)
     p = grasp.predicate_iri(triple.predicate)
     functional = ontology.is_functional(local_name(p.value))
-    # The reads that do not depend on each other, asked together (one request to a remote
-    # store, `select_all`): the others sharing predicate and object, the known predicates of
-    # subject and object, and the subject's values of a one-valued predicate (or, when the
-    # tallies read those at the write, their labels).
-    bound = {"s": s, "p": p, "o": o}
-    reads = [(queries.OVERLAP_COUNT, bound), (queries.OVERLAPPING_CLAIMS, bound)]
     sides = [(triple.subject.label, s, gap_candidates(ontology, reading.classes(ontology, types[s]))),
              (triple.object.label, o, gap_candidates(ontology, reading.classes(ontology, types[o])))]
-    reads += [gap_read(iri, candidates) for _, iri, candidates in sides if candidates]
+    fresh = getattr(getattr(backend, "watcher", None), "fresh", None)  # read by the tallies at the write
+    read = _read_at_once if backend.sole_writer else _read_apart
+    found = read(backend, claim, s, p, o, functional, [(iri, c) for _, iri, c in sides], fresh)
+    earlier = thinking.earlier_mentions(found.claim_mentions, mention.value)
+    gaps = [thinking.gaps(label, candidates, known) if candidates else []
+            for (label, _, candidates), known in zip(sides, found.known_predicates)]
+    return Thoughts(
+        claim=claim.value,
+        statement_novelty=earlier,
+        entity_novelty=novelty,
+        negation_conflicts=thinking.negation_conflicts(earlier, perspective.polarity),
+        cardinality_conflicts=thinking.cardinality_conflicts(found.values, functional),
+        subject_gaps=tuple(gaps[0]),
+        object_gaps=tuple(gaps[1]),
+        overlaps=tuple(found.overlaps),
+        overlap_count=found.overlap_count,
+        trust_of=lambda: trust_in(backend, ontology, source),
+    )
+
+
+class _Read(NamedTuple):
+    """What a capture's thoughts read: the claim's mentions, the predicates subject and object
+    are known to have (of those worth asking about), the values of a one-valued predicate, and a
+    few others sharing predicate and object, with how many in all."""
+
+    claim_mentions: list[MentionInfo]
+    known_predicates: list[set[str]]
+    values: list[ValueSources]
+    overlaps: list[Overlap]
+    overlap_count: int
+
+
+def _read_apart(backend: Backend, claim: NamedNode, s: NamedNode, p: NamedNode, o: NamedNode, functional: bool,
+                sides: list[tuple[NamedNode, list]], fresh) -> _Read:
+    """`think`'s reads on a store shared with other writers (whose digests may fall short): the
+    mentions from the GRaSP graphs, the reads that do not depend on each other asked together
+    (`select_all`: one request to a remote store)."""
+    known = fresh.mentions_of([claim]) if fresh is not None else None
+    claim_mentions = known if known is not None else reading.mentions(backend, [claim])
+    # The others sharing predicate and object, the known predicates of subject and object, and
+    # the subject's values of a one-valued predicate (or, when the tallies read those at the
+    # write, their labels).
+    bound = {"s": s, "p": p, "o": o}
+    reads = [(queries.OVERLAP_COUNT, bound), (queries.OVERLAPPING_CLAIMS, bound)]
+    reads += [gap_read(iri, candidates) for iri, candidates in sides if candidates]
     value_claims = fresh.claims.get((s.value, p.value)) if functional and fresh is not None else None
     if functional and value_claims is None:
         reads.append((queries.MATCHING_CLAIMS, {"s": s, "p": p}))
@@ -61,8 +97,7 @@ def think(
         reads.append((queries.LABELS, {"e": list({r["o"].value: r["o"] for r in value_claims if isinstance(r["o"], NamedNode)}.values())}))
     answers = select_all(backend, reads)
     overlap_rows, rest = answers[:2], iter(answers[2:])
-    gaps = [thinking.gaps(label, candidates, {local_name(r["p"].value) for r in next(rest)}) if candidates else []
-            for label, _, candidates in sides]
+    known_predicates = [{local_name(r["p"].value) for r in next(rest)} if candidates else set() for _, candidates in sides]
     values: list[ValueSources] = []
     if functional and value_claims is None:
         values = values_of(backend, s, p, fresh, claims=next(rest))
@@ -70,18 +105,103 @@ def think(
         labels = shown_labels((r["e"].value, r["l"]) for r in next(rest, [])) if value_claims else {}
         values = values_of(backend, s, p, fresh, claims=value_claims, labels=labels)
     named, overlap_count = overlaps_of(backend, s, p, o, overlap_rows)
-    return Thoughts(
-        claim=claim.value,
-        statement_novelty=earlier,
-        entity_novelty=novelty,
-        negation_conflicts=thinking.negation_conflicts(earlier, perspective.polarity),
-        cardinality_conflicts=thinking.cardinality_conflicts(values, functional),
-        subject_gaps=tuple(gaps[0]),
-        object_gaps=tuple(gaps[1]),
-        overlaps=tuple(named),
-        overlap_count=overlap_count,
-        trust_of=lambda: trust_in(backend, ontology, source),
-    )
+    return _Read(claim_mentions.get(claim.value, []), known_predicates, values, named, overlap_count)
+
+
+# `_read_at_once`'s parts: the store's answer to each, tagged by ``?part``, in one query.
+# The claim's mentions, from its digests (subject and claim bound: one range of one index).
+_CLAIM_DIGESTS = "SELECT ?claim ?d (\"m\" AS ?part) WHERE { GRAPH leolaniTalk:MentionDigests { ?s ?claim ?d } }"
+# The subject's claims of a one-valued predicate with their digests (the objects' labels in them).
+_VALUE_DIGESTS = ("SELECT ?claim ?o ?d (\"v\" AS ?part) WHERE { GRAPH ?claim { ?s ?p ?o } " + queries.NOT_A_CLAIM_GRAPH
+                  + " OPTIONAL { GRAPH leolaniTalk:MentionDigests { ?s ?claim ?d } } }")
+# The labels of values the tallies read at the write (their mentions too).
+_VALUE_LABELS = "SELECT ?e ?l (\"l\" AS ?part) WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } }"
+# How many others share predicate and object (OVERLAP_COUNT), and a few of them with their digests
+# (the others' labels and their sources' names in them): OVERLAPPING_CLAIMS, bound, inside.
+_OVERLAP_COUNT = "SELECT ?n (\"n\" AS ?part) WHERE { { %s } }"
+_OVERLAP_DIGESTS = ("SELECT ?claim ?x ?d (\"o\" AS ?part) WHERE { { %s } "
+                    "OPTIONAL { GRAPH leolaniTalk:MentionDigests { ?x ?claim ?d } } }")
+_COUNTED, _OVERLAPPING = (q.removeprefix(queries.P) for q in (queries.OVERLAP_COUNT, queries.OVERLAPPING_CLAIMS))
+# Which of the predicates worth asking about subject and object have (SUBJECT_PREDICATES).
+_KNOWN_PREDICATES = "SELECT DISTINCT ?p (\"g%d\" AS ?part) WHERE { GRAPH ?claim { ?e ?p ?o } }"
+
+
+def _read_at_once(backend: Backend, claim: NamedNode, s: NamedNode, p: NamedNode, o: NamedNode, functional: bool,
+                  sides: list[tuple[NamedNode, list]], fresh) -> _Read:
+    """`think`'s reads on a store whose digests are complete (its sole writer): one query, the
+    union of the parts needed, each bound inside its own group (so each starts from its values,
+    as the queries asked apart do); the mentions, labels and sources come from the digests.
+
+    Every query costs its parse and plan, and each part reads little: asked apart, the parsing and
+    planning were a quarter of a capture's time. A part the tallies read at the write (``fresh``)
+    is not asked again."""
+    known = fresh.mentions_of([claim]) if fresh is not None else None
+    value_claims = fresh.claims.get((s.value, p.value)) if functional and fresh is not None else None
+    bound = {"s": s, "p": p, "o": o}
+    parts = [_OVERLAP_COUNT % bind_values(_COUNTED, bound), _OVERLAP_DIGESTS % bind_values(_OVERLAPPING, bound)]
+    for i, (iri, candidates) in enumerate(sides):
+        if candidates:
+            parts.append(bind_values(_KNOWN_PREDICATES % i, {"e": iri, "p": [grasp.predicate_iri(c.name) for c in candidates]}))
+    if functional and value_claims is None:
+        parts.append(bind_values(_VALUE_DIGESTS, {"s": s, "p": p}))  # the claim among them
+    elif known is None:
+        parts.append(bind_values(_CLAIM_DIGESTS, {"s": s, "claim": claim}))
+    if value_claims:
+        objects = list({r["o"].value: r["o"] for r in value_claims if isinstance(r["o"], NamedNode)}.values())
+        if objects:
+            parts.append(bind_values(_VALUE_LABELS, {"e": objects}))
+    rows = backend.select(queries.P + "SELECT * WHERE { " + " UNION ".join("{ " + q + " }" for q in parts) + " }")
+    by_part: dict[str, list] = {}
+    for row in rows:
+        by_part.setdefault(row.pop("part").value, []).append(row)
+    known_predicates = [{local_name(r["p"].value) for r in by_part.get(f"g{i}", [])} for i in range(len(sides))]
+    values: list[ValueSources] = []
+    if functional and value_claims is None:
+        heads, mentions, labels = _digested(backend, by_part.get("v", []), "o", object_labels=True)
+        values = thinking.claimed_values(heads.values(), mentions, labels)
+        known = mentions
+    elif functional:
+        labels = shown_labels((r["e"].value, r["l"]) for r in by_part.get("l", []))
+        values = values_of(backend, s, p, fresh, claims=value_claims, labels=labels)
+    if known is None:
+        known = _digested(backend, by_part.get("m", []) or [{"claim": claim}], None)[1]
+    counted = by_part.get("n", [])
+    total = int(counted[0]["n"].value) if counted else 0
+    named: list[Overlap] = []
+    if total:
+        heads, mentions, labels = _digested(backend, by_part.get("o", []), "x", object_labels=False)
+        named = thinking.overlaps(heads.values(), mentions, labels)
+    return _Read(known.get(claim.value, []), known_predicates, values, named, total)
+
+
+def _digested(backend: Backend, rows: list[dict], term: str | None, object_labels: bool = False,
+              ) -> tuple[dict[str, dict], dict[str, list[MentionInfo]], dict[str, Literal]]:
+    """Rows ``?claim ?d`` (a claim's digests, ``?d`` absent for a claim without any), with the
+    claim's ``term`` (its object or subject), folded: the claims' rows in the store's order, every
+    mention of each oldest first (as `reading.mentions`), and the terms' labels the digests hold
+    (the object's or the subject's, as ``object_labels`` says). A claim whose digests cannot be
+    read, or that has none, is read as `reading.mentions` reads it (the GRaSP graphs)."""
+    heads: dict[str, dict] = {}
+    found: dict[str, dict[str, MentionInfo]] = {}
+    labels: dict[str, Literal] = {}
+    for row in rows:
+        c = row["claim"].value
+        heads.setdefault(c, row)
+        if "d" not in row:
+            continue
+        digest = read_digest(row["d"].value, grasp.perspective_of, c)
+        if digest is None:
+            continue
+        found.setdefault(c, {}).setdefault(digest.mention.mention, digest.mention)
+        label = digest.object_label if object_labels else digest.subject_label
+        if term is not None and label is not None and isinstance(row[term], NamedNode):
+            labels.setdefault(row[term].value, Literal(label))
+    mentions = {c: reading.oldest_first(infos.values()) for c, infos in found.items()}
+    rest = [NamedNode(c) for c in heads if c not in found]
+    if rest:
+        wanted = [heads[c.value][term] for c in rest] if term is not None else []
+        mentions.update(reading.mentions(backend, rest, labels, wanted))
+    return heads, mentions, labels
 
 
 def values_of(backend: Backend, s: NamedNode, p: NamedNode, fresh=None, claims: list | None = None,
