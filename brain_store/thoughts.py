@@ -1,8 +1,11 @@
 """The thoughts after a capture: reads what the rules of `brain_store.thinking` need, and applies them.
 
-Each thought costs a few small, bound queries, so a capture's thoughts cost the same on a brain of
-ten claims as of a million: the claim's mentions, the values of a one-valued predicate, how many
-others share the predicate and object (and a few of them), and the gaps worth asking about.
+Each thought reads a little, bound to the claim's terms, so a capture's thoughts cost the same on a
+brain of ten claims as of a million: the claim's mentions, the values of a one-valued predicate,
+how many others share the predicate and object (and a few of them), and the gaps worth asking
+about. A brain that is its store's sole writer reads them all in one query, their mentions and
+labels from the digests (`_read_at_once`); on a shared store they are read apart, the mentions
+from the GRaSP graphs, in one request to a remote store (`_read_apart`).
 """
 
 from __future__ import annotations
