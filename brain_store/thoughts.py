@@ -177,7 +177,7 @@ def _read_at_once(backend: Backend, claim: NamedNode, s: NamedNode, p: NamedNode
     return _Read(known.get(claim.value, []), known_predicates, values, named, total)
 
 
-def _digested(backend: Backend, rows: list[dict], term: str | None, object_labels: bool = False,
+def _digested(backend: Backend, rows: list[dict], term: str | None, object_labels: bool = False
               ) -> tuple[dict[str, dict], dict[str, list[MentionInfo]], dict[str, Literal]]:
     """Rows ``?claim ?d`` (a claim's digests, ``?d`` absent for a claim without any), with the
     claim's ``term`` (its object or subject), folded: the claims' rows in the store's order, every
