@@ -594,6 +594,8 @@ class Answerer:
         """The objects she saw that are ``noun``s: by label, or by WordNet's kinds (a heron is a
         bird), newest first; every object she saw for None. Only the objects said to be a label
         that matches are read (the labels said of objects are kept as she sees them)."""
+        if noun and self._no_kind(noun):
+            noun = None  # "things", "anything"
         if noun:
             want = matching.content_words(noun)
             matches = lambda label: matching.content_words(label) == want or matching.is_a(label, noun)  # noqa: E731
@@ -603,6 +605,11 @@ class Answerer:
             objects = self.brain.seen()
         objects.sort(key=lambda o: o.last_seen or datetime.min, reverse=True)
         return objects
+
+    def _no_kind(self, noun: str) -> bool:
+        """Whether the noun names no kind of thing ("things", "anything": the grammar's general nouns)."""
+        words = matching.content_words(noun)
+        return bool(words) and set(words) <= set(self.speech.grammar.words["general_nouns"])
 
     def _every_kind(self, noun: str | None) -> bool:
         """Whether every label said of an object is a ``noun`` ("thing", "object"): then what
@@ -634,6 +641,8 @@ class Answerer:
                                  when=when.when_said(self.speech, found[0].last_seen, self.clock.now()))]
             if found and any(matching.content_words(o.label) != matching.content_words(label) for o in found):
                 return [self.say("have_seen_things", things=self._things(found))]  # "any fruit": a banana
+            if not found and self._no_kind(label):
+                return [self.say("never_seen_anything")]  # "have you seen anything?"
             return [self.say("have_seen" if found else "never_seen", label=label)]
         noun = matching.asked_noun(analysis.utterance) or asked_kind(analysis.utterance, self.brain.ontology)
         if self._every_kind(noun) and (count := self.brain.seen_count()) > pages.PAGE:

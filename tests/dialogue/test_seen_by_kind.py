@@ -74,3 +74,25 @@ def test_kept_object_counts_equal_a_recount_after_a_correction(tmp_path):
         assert kept == perception.object_labels(brain.backend)
         assert brain.tallies.counts[tallies.SEEN] == perception.object_count(brain.backend) == 12
         assert brain.repair_tallies(fix=False) == []
+
+
+def test_nouns_that_name_no_kind_ask_for_everything_she_saw(tmp_path):
+    # "things", "anything", "stuff": the grammar's general nouns (lexicon.toml), not WordNet kinds
+    # (the first sense of "thing" is a situation, under which nothing she sees is filed).
+    _replay(tmp_path, [
+        "Bram: How many things have you seen?",
+        "L: I saw three things.",
+        "Bram: What stuff did you see?",
+        "L: I saw a chair, a heron and a cup.",  # the newest first
+        "Bram: Have you seen anything?",
+        "L: Yes, I saw a chair, a heron and a cup.",
+    ], objects=3)
+
+
+def test_having_seen_nothing_at_all_is_said_as_such(tmp_path):
+    _replay(tmp_path, [
+        "Bram: Have you seen anything?",
+        "L: No, I have not seen anything yet.",
+        "Bram: Have you seen a heron?",
+        "L: No I have never seen a heron.",
+    ], objects=0)
