@@ -73,14 +73,22 @@ def friends(backend: Backend) -> list[str]:
     return sorted({label_text(f, shown.get(iri)) for iri, f in friends.items()}, key=str.casefold)
 
 
+# Whether ?f is a friend (a row with ?k) and its labels, in one request: each branch of the union
+# starts from the bound friend. (The label OPTIONAL instead was planned as a read of every friend:
+# 0.7 s at 20,000.)
+FRIEND_AND_LABELS = queries.P + """SELECT ?k ?l WHERE { GRAPH leolaniWorld:Instances {
+    { ?f a n2mu:friend BIND(1 AS ?k) } UNION { ?f rdfs:label ?l } } }"""
+
+
 def friend_name(backend: Backend, label: str) -> str | None:
     """The name a friend is shown by (as `friends` names them) when ``label`` names a friend,
-    else None: two bound lookups, however many friends there are. (One query with the label
-    OPTIONAL is planned as a read of every friend: 0.7 s at 20,000.)"""
+    else None: one bound lookup, however many friends there are."""
     iri = grasp.friend_iri(label)
-    if not backend.ask(queries.IS_FRIEND, {"f": iri}):
+    rows = backend.select(FRIEND_AND_LABELS, {"f": iri})
+    if not any("k" in row for row in rows):
         return None
-    return label_text(iri, reading.labels_of(backend, [iri]).get(iri.value))
+    labels = shown_labels((iri.value, row["l"]) for row in rows if "l" in row)
+    return label_text(iri, labels.get(iri.value))
 
 
 FRIEND_COUNT = queries.P + "SELECT (COUNT(?f) AS ?n) WHERE { GRAPH leolaniWorld:Instances { ?f a n2mu:friend } }"
