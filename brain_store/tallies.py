@@ -286,18 +286,24 @@ class Tallies:
 
         return commit
 
+    def _triple_of(self, claim: str, graphs: dict[str, Quad]) -> tuple | None:
+        """The claim's subject, predicate and object: from the write when it states the claim,
+        else from the store (a new mention of a claim the write does not restate); None when the
+        store does not hold it."""
+        triple = graphs.get(claim)
+        if triple is not None:
+            return triple.subject, triple.predicate, triple.object
+        rows = self.backend.select(CLAIM_TRIPLE, {"claim": NamedNode(claim)})
+        return (rows[0]["s"], rows[0]["p"], rows[0]["o"]) if rows else None
+
     def _groups(self, claims: set[str], graphs: dict[str, Quad]) -> dict[tuple[str, ...], tuple[list, bool]]:
         """The groups of claims (`thoughts.claim_group`) that trust tallies take these claims in."""
         groups: dict[tuple[str, ...], tuple[list, bool]] = {}
         for claim in claims:
-            triple = graphs.get(claim)
-            if triple is None:
-                rows = self.backend.select(CLAIM_TRIPLE, {"claim": NamedNode(claim)})
-                if not rows:
-                    continue
-                s, p, o = rows[0]["s"], rows[0]["p"], rows[0]["o"]
-            else:
-                s, p, o = triple.subject, triple.predicate, triple.object
+            spo = self._triple_of(claim, graphs)
+            if spo is None:
+                continue
+            s, p, o = spo
             rows, functional = thoughts.claim_group(self.backend, self.ontology, NamedNode(claim), s, p, o)
             groups.setdefault((s.value, p.value) if functional else (claim,), ([r["claim"] for r in rows], functional))
         return groups
@@ -337,14 +343,10 @@ class Tallies:
                 new.setdefault(digest.claim, []).append(digest.mention)
         groups: dict[tuple[str, ...], tuple[list, bool]] = {}
         for claim in new:
-            triple = graphs.get(claim)
-            if triple is None:  # a new mention of a claim the write does not restate
-                rows = self.backend.select(CLAIM_TRIPLE, {"claim": NamedNode(claim)})
-                if not rows:
-                    continue
-                s, p, o = rows[0]["s"], rows[0]["p"], rows[0]["o"]
-            else:
-                s, p, o = triple.subject, triple.predicate, triple.object
+            spo = self._triple_of(claim, graphs)
+            if spo is None:
+                continue
+            s, p, o = spo
             rows, functional = thoughts.claim_group(self.backend, self.ontology, NamedNode(claim), s, p, o)
             if functional:
                 self.fresh.claims[(s.value, p.value)] = rows
