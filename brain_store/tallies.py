@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from typing import NamedTuple
 from pathlib import Path
 
@@ -116,6 +116,13 @@ def person_tallies(group: dict[str, list], functional: bool) -> dict[str, TrustT
     share, but keep no tally of their own."""
     sensors = {thinking.source_key(m.source) for ms in group.values() for m in ms if m.source_kind == "sensor"}
     return {k: v for k, v in thinking.trust_tallies(group, functional).items() if k not in sensors}
+
+
+def _add_signed(changes: dict[str, TrustTally], group: dict[str, list], functional: bool, sign: int) -> None:
+    """Adds (``sign`` 1) or takes away (-1) the people's tallies of one group's mentions."""
+    if any(group.values()):
+        for key, tally in person_tallies(group, functional).items():
+            changes[key] = changes.get(key, TrustTally()).plus(tally, sign)
 
 
 class Tallies:
@@ -296,8 +303,10 @@ class Tallies:
         rows = self.backend.select(CLAIM_TRIPLE, {"claim": NamedNode(claim)})
         return (rows[0]["s"], rows[0]["p"], rows[0]["o"]) if rows else None
 
-    def _groups(self, claims: set[str], graphs: dict[str, Quad]) -> dict[tuple[str, ...], tuple[list, bool]]:
-        """The groups of claims (`thoughts.claim_group`) that trust tallies take these claims in."""
+    def _groups(self, claims: Iterable[str], graphs: dict[str, Quad],
+                keep_fresh: bool = False) -> dict[tuple[str, ...], tuple[list, bool]]:
+        """The groups of claims (`thoughts.claim_group`) that trust tallies take these claims in;
+        with ``keep_fresh``, a one-valued predicate's group is kept in `fresh` for the thoughts."""
         groups: dict[tuple[str, ...], tuple[list, bool]] = {}
         for claim in claims:
             spo = self._triple_of(claim, graphs)
@@ -305,6 +314,8 @@ class Tallies:
                 continue
             s, p, o = spo
             rows, functional = thoughts.claim_group(self.backend, self.ontology, NamedNode(claim), s, p, o)
+            if functional and keep_fresh:
+                self.fresh.claims[(s.value, p.value)] = rows
             groups.setdefault((s.value, p.value) if functional else (claim,), ([r["claim"] for r in rows], functional))
         return groups
 
@@ -323,10 +334,7 @@ class Tallies:
         changes: dict[str, TrustTally] = {}
         for claims, functional in groups.values():
             for sign, read in ((1, after), (-1, before)):
-                group = {c.value: read.get(c.value, []) for c in claims}
-                if any(group.values()):
-                    for key, tally in person_tallies(group, functional).items():
-                        changes[key] = changes.get(key, TrustTally()).plus(tally, sign)
+                _add_signed(changes, {c.value: read.get(c.value, []) for c in claims}, functional, sign)
         return {k: v for k, v in changes.items() if any(v)}
 
     def _trust_changes(self, digests: list[tuple[str, str]], graphs: dict[str, Quad], unheld: set[str]) -> dict[str, TrustTally]:
@@ -341,16 +349,7 @@ class Tallies:
             digest = read_digest(text, grasp.perspective_of, claim)
             if digest is not None:
                 new.setdefault(digest.claim, []).append(digest.mention)
-        groups: dict[tuple[str, ...], tuple[list, bool]] = {}
-        for claim in new:
-            spo = self._triple_of(claim, graphs)
-            if spo is None:
-                continue
-            s, p, o = spo
-            rows, functional = thoughts.claim_group(self.backend, self.ontology, NamedNode(claim), s, p, o)
-            if functional:
-                self.fresh.claims[(s.value, p.value)] = rows
-            groups.setdefault((s.value, p.value) if functional else (claim,), ([r["claim"] for r in rows], functional))
+        groups = self._groups(new, graphs, keep_fresh=True)
         wanted = list({c.value: c for claims, _ in groups.values() for c in claims if c.value not in unheld}.values())
         before = reading.mentions(self.backend, wanted) if wanted else {}
         changes: dict[str, TrustTally] = {}
@@ -360,9 +359,7 @@ class Tallies:
             added = {c: reading.oldest_first(ms + [m for m in new.get(c, []) if m.mention not in known]) for c, ms in old.items()}
             self.fresh.mentions.update(added)
             for sign, group in ((1, added), (-1, old)):
-                if any(group.values()):
-                    for key, tally in person_tallies(group, functional).items():
-                        changes[key] = changes.get(key, TrustTally()).plus(tally, sign)
+                _add_signed(changes, group, functional, sign)
         return {k: v for k, v in changes.items() if any(v)}
 
     # --- checked against a recount (`leolani brain check`) ----------------------------------------
