@@ -44,23 +44,20 @@ _FOLDED_GROUP = re.compile(
     + re.escape(LTALK) + r"(?:Perspectives|Interactions)>)\s*(?=\{)")
 
 
-def fold_quad(q: Quad) -> Quad:
-    """The quad as the folded store keeps it."""
-    graph = q.graph_name
-    if graph in FOLDED:
-        return Quad(q.subject, q.predicate, q.object, _DEFAULT)
-    if graph == _DEFAULT:
-        return Quad(q.subject, q.predicate, q.object, AWAY)
-    return q
-
-
 def fold_graph(graph: NamedNode | DefaultGraph) -> NamedNode | DefaultGraph:
-    """The graph a pattern of ``graph`` reads in the folded store."""
+    """Where the folded store keeps (and a pattern reads) the quads of ``graph``."""
     if graph in FOLDED:
         return _DEFAULT
     if graph == _DEFAULT:
         return AWAY
     return graph
+
+
+def fold_quad(q: Quad) -> Quad:
+    """The quad as the folded store keeps it."""
+    kept = q.graph_name
+    graph = fold_graph(kept)
+    return q if graph is kept else Quad(q.subject, q.predicate, q.object, graph)
 
 
 @functools.lru_cache(maxsize=512)
