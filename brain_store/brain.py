@@ -325,6 +325,12 @@ class Brain:
         those ``keep(subject label, predicate, object label)`` wants when given."""
         return reading.answer_any(self.backend, subject, predicates, obj, keep) if predicates else []
 
+    def answer_naming(self, predicates: list[str], specs: Sequence[Sequence[Sequence[str]]],
+                      keep: Callable[[str, str, str], bool] | None = None) -> list[ClaimAnswer]:
+        """The claims with one of these predicates whose object's label has the words a question
+        says: for one of the ``specs``, a word of each of its groups (`reading.answer_naming`)."""
+        return reading.answer_naming(self.backend, predicates, specs, keep) if predicates else []
+
     def told_by(self, source: str) -> list[ClaimAnswer]:
         """Everything one person told the robot (each claim with all its mentions, by anyone)."""
         return reading.answers(self.backend, self.backend.select(queries.CLAIMS_TOLD_BY, {"src": grasp.friend_iri(source)}))
@@ -474,6 +480,10 @@ class Brain:
         """Writes the mention digests the brain lacks, read from the GRaSP graphs; returns how many
         (`brain_store.repair`)."""
         return repair.repair_digests(self.backend)
+
+    def repair_label_words(self) -> int:
+        """Writes the label words the brain's entities lack; returns how many (`brain_store.repair`)."""
+        return repair.repair_label_words(self.backend)
 
     def export(self, fmt: str = "trig") -> bytes:
         """The whole brain in an RDF format: trig, nquads, jsonld, or turtle (graphs merged)."""

@@ -30,6 +30,7 @@ from datetime import datetime
 from pyoxigraph import Literal, NamedNode, Quad
 
 from brain_store import ids
+from brain_store.label_words import WORDS_GRAPH, word_quads
 from brain_store.model import Certainty, Emotion, Entity, Perspective, Polarity, Sentiment
 from brain_store.namespaces import (
     CLAIMS_GRAPH,
@@ -202,7 +203,7 @@ def _perspective_of(values: frozenset[str]) -> Perspective:
 
 PERSPECTIVE_PREFIX = LTALK + "perspective-"
 _FIXED_GRAPHS = {CLAIMS_GRAPH, INSTANCES_GRAPH, INTERACTIONS_GRAPH, PERSPECTIVES_GRAPH,
-                 NamedNode(LW + "Ontology"), NamedNode(LTALK + "MentionDigests")}  # the graphs that are no claim's
+                 NamedNode(LW + "Ontology"), NamedNode(LTALK + "MentionDigests"), WORDS_GRAPH}  # the graphs that are no claim's
 
 
 def attribution_iri(perspective: Perspective) -> NamedNode:
@@ -221,6 +222,7 @@ def instance_quads(iri: NamedNode, label: str, classes: Iterable[str]) -> list[Q
     g = INSTANCES_GRAPH
     quads = [Quad(iri, A, INSTANCE, g), Quad(iri, LABEL, Literal(label), g)]
     quads.extend(Quad(iri, A, NamedNode(N2MU + c), g) for c in classes)
+    quads.extend(word_quads(iri))  # the label's words, for questions that say fewer
     return quads
 
 

@@ -58,9 +58,12 @@ LABELS = P + "SELECT ?e ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label 
 # Every graph but the brain's fixed ones is a claim's; excluding those by name costs no lookup,
 # where checking each graph is a gaf:Assertion costs one per claim.
 NOT_A_CLAIM_GRAPH = """FILTER(?claim NOT IN (leolaniWorld:Ontology, leolaniWorld:Instances, leolaniWorld:Claims,
-        leolaniTalk:Perspectives, leolaniTalk:Interactions, leolaniTalk:MentionDigests))"""
+        leolaniTalk:Perspectives, leolaniTalk:Interactions, leolaniTalk:MentionDigests, leolaniTalk:LabelWords))"""
 
 MATCHING_CLAIMS = P + "SELECT ?claim ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } " + NOT_A_CLAIM_GRAPH + " }"
+# The claims of objects bound as a list, whatever their predicate (`reading.answer_naming`): a
+# list for ?p too would bind every pair of the two.
+CLAIMS_WITH_OBJECT = MATCHING_CLAIMS
 
 # What a remote brain reads of the claims matching a pattern in the same request as the claims
 # (`reading.answer`): their digests, their mentions' IRIs, and their entities' types and labels.
@@ -87,6 +90,8 @@ CLAIMS_TOLD_BY = (
 )
 
 IS_INSTANCE = P + "ASK { GRAPH leolaniWorld:Instances { ?e a gaf:Instance } }"
+# (?e's label, not its type: with the type bound, Oxigraph scans every instance before the values.)
+HELD_ENTITIES = P + "SELECT DISTINCT ?e WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } }"
 
 HAS_ONTOLOGY = P + "ASK { GRAPH leolaniWorld:Ontology { ?s ?p ?o } }"
 

@@ -9,12 +9,12 @@ Labels are looked up once for all the rows of an answer and shown by the one rul
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from datetime import datetime
 
 from pyoxigraph import Literal, NamedNode
 
-from brain_store import grasp, queries
+from brain_store import grasp, label_words, queries
 from brain_store.backends import Backend
 from brain_store.backends.base import Row, select_all
 from brain_store.digests import Digest, read_digest
@@ -25,6 +25,9 @@ from brain_store.ontology import Ontology
 
 # Bound values per query: a VALUES clause of thousands of terms plans worse than a few of 500.
 BATCH = 500
+# The objects a question names by words: a kind names thousands, each a lookup whatever the batch
+# (2,024 forms of "bird" in one read: 26 ms at 1M claims).
+OBJECTS_BATCH = 5000
 
 
 def time_of(term: Literal | None) -> datetime | None:
@@ -290,6 +293,37 @@ def answer_any(backend: Backend, subject: str | None, predicates: list[str], obj
     if obj is not None:
         bindings["o"] = grasp.entity_iri(obj)
     return answers(backend, backend.select(queries.MATCHING_CLAIMS, bindings), keep)
+
+
+def answer_naming(backend: Backend, predicates: list[str], specs: Sequence[Sequence[Sequence[str]]],
+                  keep: Callable[[str, str, str], bool] | None = None) -> list[ClaimAnswer]:
+    """The claims with one of these predicates whose object a question names by words: for one of
+    the ``specs``, the object's label has, for each of its groups, one of the group's words (the
+    forms the language accepts: "stamp", "stamps"). What is read is the objects so named and
+    their claims, not every claim of the predicates (`label_words`).
+
+    Args:
+        keep: as for `answer_any`.
+    """
+    objects: dict[str, NamedNode] = {}
+    for groups in specs:
+        if not groups or not all(groups):
+            continue
+        if len(groups) == 1:
+            # One word: the entities of that word, among those the brain holds (most forms of
+            # a kind's thousands of nouns name nothing here; a held one costs a lookup).
+            named = label_words.named_by_iri(groups[0])
+            for start in range(0, len(named), OBJECTS_BATCH):
+                held = backend.select(queries.HELD_ENTITIES, {"e": named[start:start + OBJECTS_BATCH]})
+                objects.update((r["e"].value, r["e"]) for r in held)
+        objects.update((r["o"].value, r["o"]) for r in backend.select(label_words.entities_query(groups))
+                       if isinstance(r["o"], NamedNode))
+    wanted = {grasp.predicate_iri(p).value for p in predicates}
+    found = list(objects.values())
+    rows = [r for start in range(0, len(found), OBJECTS_BATCH)
+            for r in backend.select(queries.CLAIMS_WITH_OBJECT, {"o": found[start:start + OBJECTS_BATCH]})
+            if r["p"].value in wanted]
+    return answers(backend, rows, keep)
 
 
 def answers_about(backend: Backend, s: NamedNode, o: NamedNode | None = None) -> list[ClaimAnswer] | None:

@@ -1,5 +1,5 @@
-"""Rebuilding the mention digests from the GRaSP graphs: the digests are a cache, and this is how
-`leolani brain check --repair` refills it.
+"""Rebuilding the mention digests and the label words from the GRaSP graphs: both are caches, and
+this is how `leolani brain check --repair` refills them.
 
 A mention without a digest is read from the graphs only when none of its claim's mentions has one
 (`reading.mentions`), so a claim whose digests lack a mention would be answered without it: the
@@ -10,13 +10,16 @@ left: readers key digests by mention, and it answers nothing but its own mention
 
 from __future__ import annotations
 
-from pyoxigraph import NamedNode
+from pyoxigraph import Literal, NamedNode
 
 from brain_store import queries, transfer
 from brain_store.backends import Backend
 from brain_store.digests import mention_of
+from brain_store.label_words import word_quads
 
 _ALL_DIGESTS = queries.P + "SELECT ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?s ?claim ?d } }"
+_ALL_LABELS = queries.P + "SELECT ?e ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } }"
+_ALL_WORDS = queries.P + "SELECT ?w ?e WHERE { GRAPH leolaniTalk:LabelWords { ?w leolaniTalk:names ?e } }"
 _ALL_MENTIONS = queries.P + "SELECT ?m ?claim WHERE { GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim } }"
 
 
@@ -36,4 +39,15 @@ def repair_digests(backend: Backend) -> int:
         return 0
     quads = transfer.digests_of(backend, lacking)
     backend.add(quads)
+    return len(quads)
+
+
+def repair_label_words(backend: Backend) -> int:
+    """Writes the label words (`brain_store.label_words`) that the brain's entities lack (data
+    of an earlier version, or a store written by other means), in one write; returns how many."""
+    held = {(r["w"].value, r["e"].value) for r in backend.select(_ALL_WORDS)}
+    quads = [q for r in backend.select(_ALL_LABELS) if isinstance(r["e"], NamedNode) and isinstance(r["l"], Literal)
+             for q in word_quads(r["e"]) if (q.subject.value, q.object.value) not in held]
+    if quads:
+        backend.add(quads)
     return len(quads)

@@ -11,7 +11,8 @@ from brain_store import grasp, ids, queries, reading
 from brain_store.backends import Backend, open_backend
 from brain_store.digests import DIGESTS_GRAPH, digest_quads, is_digest, read_digest
 from brain_store.errors import FormatError
-from brain_store.labels import label_text
+from brain_store.label_words import WORDS_GRAPH, word_quads
+from brain_store.labels import LABEL, label_text
 from brain_store.literals import check_literals
 from brain_store.namespaces import LC, LI, LTALK, PERSPECTIVES_GRAPH, PREFIXES
 
@@ -49,10 +50,10 @@ def export(backend: Backend, fmt: str = "trig") -> bytes:
         FormatError: the format is unknown.
     """
     chosen = rdf_format(fmt)
-    # Pure GRaSP: without the digests (a cache, rebuilt on import), with what the stored layout
-    # leaves implied written out (`grasp.full_grasp`).
+    # Pure GRaSP: without the digests and the label words (caches, rebuilt on import), with what
+    # the stored layout leaves implied written out (`grasp.full_grasp`).
     quads = grasp.full_grasp(q for q in parse(backend.dump(RdfFormat.N_QUADS), format=RdfFormat.N_QUADS)
-                             if q.graph_name != DIGESTS_GRAPH)
+                             if q.graph_name not in (DIGESTS_GRAPH, WORDS_GRAPH))
     if chosen.supports_datasets:
         full = open_backend("memory:")
         try:
@@ -88,8 +89,16 @@ def import_data(backend: Backend, data: bytes, fmt: str = "trig") -> int:
     # digests of an earlier version's layout are written again in this one.
     quads = grasp.compact_grasp(q for q in quads if q.graph_name != DIGESTS_GRAPH or is_digest(q))
     digests = missing_digests(quads, backend)
-    backend.load(serialize(quads + digests, format=RdfFormat.N_QUADS), RdfFormat.N_QUADS)
+    backend.load(serialize(quads + digests + words_of(quads), format=RdfFormat.N_QUADS), RdfFormat.N_QUADS)
     return read
+
+
+def words_of(quads: list[Quad]) -> list[Quad]:
+    """The label words of the entities these quads label (`label_words`); a quad the brain holds
+    already is held once."""
+    return [w for q in quads if q.predicate == LABEL and q.graph_name == grasp.INSTANCES_GRAPH
+            and isinstance(q.subject, NamedNode) and isinstance(q.object, Literal)
+            for w in word_quads(q.subject)]
 
 
 def missing_digests(quads: list[Quad], backend: Backend | None = None) -> list[Quad]:

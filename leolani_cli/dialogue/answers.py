@@ -130,9 +130,15 @@ class Answerer:
                 pool = []
             else:
                 wanted = obj
-                pool = self.brain.answer_any(
-                    candidates, keep=lambda _s, p, o: (wanted is None or matching.object_matches(wanted, o))
-                    and matching.predicate_matches(predicate, wh, p, o, object_asked))
+
+                def keep(_s: str, p: str, o: str) -> bool:
+                    return (wanted is None or matching.object_matches(wanted, o)) \
+                        and matching.predicate_matches(predicate, wh, p, o, object_asked)
+
+                # The objects the question names, by the words of their labels, when it names
+                # one: reading every claim of a popular predicate is reading the brain.
+                pool = self.brain.answer_any(candidates, keep=keep) if wanted is None \
+                    else self.brain.answer_naming(candidates, matching.object_word_specs(wanted), keep=keep)
             if predicate in matching.asked_relations():
                 obj = None  # "what do I do for a living": the object is part of the relation's words
             pool = [a for a in pool if obj is None or matching.object_matches(obj, a.object)]

@@ -65,6 +65,32 @@ def object_matches(asked: str | None, stored: str) -> bool:
     return len(want) <= 2 and knows_kind_of(stored) and is_a(stored, " ".join(want))
 
 
+def object_word_specs(asked: str) -> list[list[list[str]]]:
+    """What the store's label-word index is asked for the objects `object_matches` accepts (each
+    spec a list of groups; a label with a word of every group of one spec is found): every word
+    of the question, in each form whose singular it is ("stamp", "stamps"); and, when the
+    question names a kind, the head of every noun of that kind ("bird": parrot, heron…). A
+    superset: `object_matches` still decides."""
+    want = content_words(asked)
+    if not want:
+        return []
+    specs = [[_noun_forms(w) for w in want]]
+    kind = " ".join(want)
+    if len(want) <= 2:
+        from leolani_cli.lexicon.kinds import known_noun, member_lemmas
+
+        if known_noun(kind):
+            heads = {content_words(lemma)[-1] for lemma in member_lemmas(kind) if content_words(lemma)}
+            specs.append([sorted({f for h in heads for f in _noun_forms(h)})])
+    return specs
+
+
+@lru_cache(maxsize=65536)
+def _noun_forms(word: str) -> list[str]:
+    """A singular noun and its plurals, as labels may have it."""
+    return list(dict.fromkeys([word, morph.plural(word), *morph.inflections(word, "NNS")]))
+
+
 def is_a(label: str, kind: str) -> bool:
     """Whether WordNet files some noun sense of the label's head word under ``kind``."""
     from leolani_cli.lexicon.kinds import noun_is_a

@@ -52,3 +52,13 @@ def noun_is_a(word: str, kind: str, first_sense: bool = False) -> bool:
         if any(s.offset in kinds for _, s in wordnet.hypernym_closure(sense.offset)):
             return True
     return False
+
+
+@lru_cache(maxsize=64)
+def member_lemmas(kind: str) -> frozenset[str]:
+    """Every lemma of a noun sense under the kind's (the words `noun_is_a` says are of the kind,
+    each as WordNet writes it, case-folded): "cat" gives "tabby", "lion", "house cat"."""
+    wordnet = load_wordnet()
+    kinds = kind_senses().get(kind) or {s.offset for s in wordnet.senses(kind)[:1]}
+    offsets = set().union(*(wordnet.hyponym_closure(k) for k in kinds)) if kinds else set()
+    return frozenset(lemma.casefold().replace("_", " ") for o in offsets for lemma in wordnet.synset(o).lemmas)

@@ -8,10 +8,13 @@ also what ImageNet's class ids carry after their ``n``.
 from __future__ import annotations
 
 import gzip
+import marshal
 from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+
+from leolani_cli.language.cache import cache_dir, write_atomically
 
 DATA = Path(__file__).with_name("data")
 
@@ -42,6 +45,7 @@ class WordNet:
         self._lines = synsets
         self._index = index
         self._synsets: dict[str, Synset] = {}
+        self._children: dict[str, list[str]] | None = None
 
     def _get(self, offset: str) -> Synset:
         found = self._synsets.get(offset)
@@ -81,12 +85,46 @@ class WordNet:
             frontier = next_frontier
             depth += 1
 
+    def hyponym_closure(self, ref: str) -> set[str]:
+        """The offsets of the synset and of everything below it (instances included)."""
+        children = self._hyponyms()
+        found = {self.synset(ref).offset}
+        frontier = list(found)
+        while frontier:
+            frontier = [c for o in frontier for c in children.get(o, ()) if c not in found]
+            found.update(frontier)
+        return found
+
+    def _hyponyms(self) -> dict[str, list[str]]:
+        if self._children is None:
+            self._children = _inverted(self._lines)
+        return self._children
+
     def hypernym_chain(self, ref: str) -> list[Synset]:
         """One path up to the root (the first hypernym at each step): Egyptian cat, domestic cat, ..."""
         chain = [self.synset(ref)]
         while chain[-1].hypernyms:
             chain.append(self._get(chain[-1].hypernyms[0]))
         return chain
+
+
+def _inverted(lines: dict[str, str]) -> dict[str, list[str]]:
+    """Each synset's hyponyms, from the table's hypernyms: a quarter of a second to derive, so
+    kept (marshal) in the cache (`cache.cache_dir`), named by the table file's size and time."""
+    kept = None
+    try:
+        stat = (DATA / "noun_synsets.tsv.gz").stat()
+        kept = cache_dir() / f"wordnet-hyponyms-{stat.st_size}-{stat.st_mtime_ns}"
+        return marshal.loads(kept.read_bytes())
+    except (OSError, ValueError, EOFError, TypeError):
+        pass
+    children: dict[str, list[str]] = {}
+    for offset, line in lines.items():
+        for hypernym in line.partition("\t")[2].split():
+            children.setdefault(hypernym, []).append(offset)
+    if kept is not None:
+        write_atomically(kept, marshal.dumps(children))
+    return children
 
 
 def _table(name: str) -> dict[str, str]:

@@ -108,7 +108,7 @@ def test_a_capture_thinks_in_one_query(brain):
     try:
         claim = say(brain, "Bo", "Bram", "be-from", "Belgium", turn=40).claim
         asked.clear()
-        s, p, o = grasp.entity_iri("Bram"), grasp.predicate_iri("be-from"), grasp.entity_iri("Belgium")
+        s, o = grasp.entity_iri("Bram"), grasp.entity_iri("Belgium")
         types = {iri: reading.types_of(backend, iri) for iri in (s, o)}
         asked.clear()
         again = thoughts.think(backend, brain.ontology, Triple(Entity("Bram"), "be-from", Entity("Belgium")), NamedNode(claim),

@@ -38,3 +38,30 @@ def test_who_have_you_talked_to_counts_and_names_the_last_five():
     for i, who in enumerate(["Bram", "Lenka", "Bram"]):
         few.start_chat(who, start + timedelta(minutes=i))
     assert ask(few, "Who have you talked to?", "Lenka", WallClock()).lines == ["I have talked to Bram and you."]
+
+
+def test_a_question_naming_an_object_in_fewer_words_reads_the_objects_it_names_not_every_claim():
+    from brain_store import open_brain
+    from leolani_cli.dialogue.ask import ask
+    from leolani_cli.dialogue.clock import WallClock
+    from tests.brain.helpers import say
+
+    brain = open_brain("memory:")
+    for i in range(400):
+        say(brain, f"Person{i}", f"Person{i}", "like", f"thing number {i}", second=i)
+    say(brain, "Bram", "Bram", "like", "old stamps", second=500)
+    say(brain, "Ann", "Ann", "like", "parrots", second=501)
+    read = []
+    select = brain.backend.select
+
+    def counted(query, bindings=None):
+        rows = select(query, bindings)
+        read.append(len(rows))
+        return rows
+
+    brain.backend.select = counted
+    assert ask(brain, "Who likes stamps?", "Lenka", WallClock()).lines == ["Bram likes old stamps, Bram said."]
+    assert sum(read) < 40, read  # 400 other claims of "like"
+    read.clear()
+    assert ask(brain, "Who likes birds?", "Lenka", WallClock()).lines == ["Ann likes parrots, Ann said."]
+    assert sum(read) < 40, read
