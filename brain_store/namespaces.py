@@ -66,6 +66,8 @@ def slug(label: str) -> str:
     text = "-".join(label.strip().casefold().split())
     if not text:
         return "%20"  # the empty label still gets an IRI of its own, distinct from every other
+    if text.isascii() and text.replace("-", "").isalnum():
+        return text  # what quote leaves as it is, without its per-character work
     return quote(text, safe="-.~")
 
 

@@ -77,12 +77,20 @@ def object_word_specs(asked: str) -> list[list[list[str]]]:
     specs = [[_noun_forms(w) for w in want]]
     kind = " ".join(want)
     if len(want) <= 2:
-        from leolani_cli.lexicon.kinds import known_noun, member_lemmas
+        from leolani_cli.lexicon.kinds import known_noun
 
         if known_noun(kind):
-            heads = {content_words(lemma)[-1] for lemma in member_lemmas(kind) if content_words(lemma)}
-            specs.append([sorted({f for h in heads for f in _noun_forms(h)})])
+            specs.append([list(_kind_forms(kind))])
     return specs
+
+
+@lru_cache(maxsize=64)
+def _kind_forms(kind: str) -> tuple[str, ...]:
+    """The head word of every noun of a kind, in each of its forms (WordNet's: the same each time)."""
+    from leolani_cli.lexicon.kinds import member_lemmas
+
+    heads = {words[-1] for lemma in member_lemmas(kind) if (words := content_words(lemma))}
+    return tuple(sorted({f for h in heads for f in _noun_forms(h)}))
 
 
 @lru_cache(maxsize=65536)
