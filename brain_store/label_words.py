@@ -47,8 +47,18 @@ def word_quads(iri: NamedNode) -> list[Quad]:
     return [Quad(word_iri(w), NAMES, iri, WORDS_GRAPH) for w in words]
 
 
-def is_word_quad(quad: Quad) -> bool:
-    return quad.graph_name == WORDS_GRAPH
+def label_word_quads(iri: NamedNode, label: str) -> list[Quad]:
+    """The index quads of an entity and one of its labels, for data from elsewhere, whose IRIs
+    need not be made from their labels (``leolaniWorld:obj7`` labelled "red car"): the IRI's words
+    and the label's, when it has several. (The brain's own entities are named by their labels, so
+    a label adds nothing; a perceived object's ``#3`` is one word.)"""
+    if not iri.value.startswith(LW):
+        return []  # a source (leolaniFriends:) is no object of a claim
+    quads = word_quads(iri)
+    words = label_words(label)
+    if len(words) > 1 and set(words) != set(label_words(unslug(iri.value[len(LW):]))):
+        quads += [Quad(word_iri(w), NAMES, iri, WORDS_GRAPH) for w in words]
+    return quads
 
 
 def named_by_iri(forms: Iterable[str]) -> list[NamedNode]:

@@ -15,7 +15,7 @@ from pyoxigraph import Literal, NamedNode
 from brain_store import queries, transfer
 from brain_store.backends import Backend
 from brain_store.digests import mention_of
-from brain_store.label_words import word_quads
+from brain_store.label_words import label_word_quads
 
 _ALL_DIGESTS = queries.P + "SELECT ?d WHERE { GRAPH leolaniTalk:MentionDigests { ?s ?claim ?d } }"
 _ALL_LABELS = queries.P + "SELECT ?e ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label ?l } }"
@@ -47,7 +47,7 @@ def repair_label_words(backend: Backend) -> int:
     of an earlier version, or a store written by other means), in one write; returns how many."""
     held = {(r["w"].value, r["e"].value) for r in backend.select(_ALL_WORDS)}
     quads = [q for r in backend.select(_ALL_LABELS) if isinstance(r["e"], NamedNode) and isinstance(r["l"], Literal)
-             for q in word_quads(r["e"]) if (q.subject.value, q.object.value) not in held]
+             for q in label_word_quads(r["e"], r["l"].value) if (q.subject.value, q.object.value) not in held]
     if quads:
         backend.add(quads)
     return len(quads)

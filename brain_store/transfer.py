@@ -11,7 +11,7 @@ from brain_store import grasp, ids, queries, reading
 from brain_store.backends import Backend, open_backend
 from brain_store.digests import DIGESTS_GRAPH, digest_quads, is_digest, read_digest
 from brain_store.errors import FormatError
-from brain_store.label_words import WORDS_GRAPH, word_quads
+from brain_store.label_words import WORDS_GRAPH, label_word_quads
 from brain_store.labels import LABEL, label_text
 from brain_store.literals import check_literals
 from brain_store.namespaces import LC, LI, LTALK, PERSPECTIVES_GRAPH, PREFIXES
@@ -98,7 +98,7 @@ def words_of(quads: list[Quad]) -> list[Quad]:
     already is held once."""
     return [w for q in quads if q.predicate == LABEL and q.graph_name == grasp.INSTANCES_GRAPH
             and isinstance(q.subject, NamedNode) and isinstance(q.object, Literal)
-            for w in word_quads(q.subject)]
+            for w in label_word_quads(q.subject, q.object.value)]
 
 
 def missing_digests(quads: list[Quad], backend: Backend | None = None) -> list[Quad]:

@@ -7,7 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from pyoxigraph import RdfFormat, parse
+from pyoxigraph import NamedNode, RdfFormat, parse
 
 from brain_store import open_brain
 from brain_store.label_words import NAMES, WORDS_GRAPH, word_iri
@@ -70,3 +70,15 @@ def test_brain_check_repair_writes_the_label_words_a_brain_lacks(tmp_path):
     assert "2 label words written" in done.stdout, done.stdout + done.stderr
     with open_brain(str(path), create=False) as brain:
         assert _words(brain) == kept
+
+
+def test_data_from_elsewhere_whose_iris_are_not_their_labels_is_found_by_its_labels_words():
+    source = open_brain("memory:")
+    say(source, "Lenka", "Ann", "like", "red sports car")
+    # Another brain's names: the same data with the object's IRI not made from its label.
+    data = source.export("nquads").replace(b"red-sports-car", b"obj7")
+    assert b'"red sports car"' in data
+    brain = open_brain("memory:")
+    brain.import_data(data, "nquads")
+    assert (word_iri("car").value, LW + "obj7") in _words(brain)
+    assert [a.object for a in brain.answer_naming(["like"], [[["car", "cars"]]])] == ["red sports car"]
