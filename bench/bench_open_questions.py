@@ -1,5 +1,6 @@
-"""Questions that name an object in fewer words than she was told, or by its kind, on a kept brain
-(issue 16, point 3: "Who likes cats?" when she knows of tabby cats, not of cats).
+"""Questions that name an object in fewer words than she was told, or by its kind, or name no
+object at all, on a kept brain (issue 16, point 3: "Who likes cats?" when she knows of tabby cats,
+not of cats; "Who works?").
 
 On a snapshot of a brain `bench_brain.py --keep` built, people first tell her what they like,
 in the words of WordNet's nouns ("tabby cat", "old grand piano", "parrots": 2,000 claims, the
@@ -33,7 +34,9 @@ from bench.snapshot import snapshot
 
 QUESTIONS = ["Who likes cats?", "Who likes birds?", "Who likes dogs?", "Who likes animals?", "Who likes pianos?",
              "Who likes old pianos?", "Who likes fruit?", "Who likes zebras?", "Who likes musical instruments?",
-             "Who likes vehicles?"]
+             "Who likes vehicles?",
+             # naming neither subject nor object: a bounded read of the predicate's claims
+             "Who works?", "Who knows someone?", "Who likes something?", "Does anyone know person7?"]
 KINDS = ["animal", "fruit", "musical instrument", "vehicle", "food"]
 ADJECTIVES = ["old", "small", "red", "new", "big"]
 

@@ -325,6 +325,12 @@ class Brain:
         those ``keep(subject label, predicate, object label)`` wants when given."""
         return reading.answer_any(self.backend, subject, predicates, obj, keep) if predicates else []
 
+    def answer_some(self, predicates: list[str], limit: int,
+                    keep: Callable[[str, str, str], bool] | None = None) -> tuple[list[ClaimAnswer], bool]:
+        """At most ``limit`` claims with one of these predicates, and whether there may be more
+        (`reading.answer_some`)."""
+        return reading.answer_some(self.backend, predicates, limit, keep) if predicates else ([], False)
+
     def answer_naming(self, predicates: list[str], specs: Sequence[Sequence[Sequence[str]]],
                       keep: Callable[[str, str, str], bool] | None = None) -> list[ClaimAnswer]:
         """The claims with one of these predicates whose object's label has the words a question

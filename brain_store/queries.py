@@ -61,6 +61,9 @@ NOT_A_CLAIM_GRAPH = """FILTER(?claim NOT IN (leolaniWorld:Ontology, leolaniWorld
         leolaniTalk:Perspectives, leolaniTalk:Interactions, leolaniTalk:MentionDigests, leolaniTalk:LabelWords))"""
 
 MATCHING_CLAIMS = P + "SELECT ?claim ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } " + NOT_A_CLAIM_GRAPH + " }"
+# The first claims matching, in the store's order (`reading.answer_some`; %d: how many).
+FIRST_MATCHING_CLAIMS = MATCHING_CLAIMS + " LIMIT %d"
+
 # The claims of objects bound as a list, whatever their predicate (`reading.answer_naming`): a
 # list for ?p too would bind every pair of the two.
 CLAIMS_WITH_OBJECT = MATCHING_CLAIMS

@@ -295,6 +295,16 @@ def answer_any(backend: Backend, subject: str | None, predicates: list[str], obj
     return answers(backend, backend.select(queries.MATCHING_CLAIMS, bindings), keep)
 
 
+def answer_some(backend: Backend, predicates: list[str], limit: int,
+                keep: Callable[[str, str, str], bool] | None = None) -> tuple[list[ClaimAnswer], bool]:
+    """At most ``limit`` claims with one of these predicates, in the store's order (those ``keep``
+    wants among them), and whether there may be more: a question that names neither subject nor
+    object ("Who works?") is answered from a bounded read, as a popular predicate has hundreds of
+    thousands of claims."""
+    rows = backend.select(queries.FIRST_MATCHING_CLAIMS % int(limit), {"p": [grasp.predicate_iri(p) for p in predicates]})
+    return answers(backend, rows, keep), len(rows) >= limit
+
+
 def answer_naming(backend: Backend, predicates: list[str], specs: Sequence[Sequence[Sequence[str]]],
                   keep: Callable[[str, str, str], bool] | None = None) -> list[ClaimAnswer]:
     """The claims with one of these predicates whose object a question names by words: for one of

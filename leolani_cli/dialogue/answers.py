@@ -38,6 +38,11 @@ def _newest(answer) -> datetime:
     return max((m.time or datetime.min) for m in answer.mentions) if answer.mentions else datetime.min
 
 
+# Claims read for a question that names neither subject nor object: five pages of them (at 1M
+# claims, 100 cost 20–26 ms; a person rarely asks for five pages more).
+OPEN_READ = 5 * pages.PAGE
+
+
 class Answerer:
     """Turns questions into brain queries and the results into lines.
 
@@ -61,6 +66,7 @@ class Answerer:
         self.clock = clock or WallClock()
         self.previous_answer: list = []
         self._about_cache: dict[str, list] = {}
+        self._read_cut = False
         # The knowledge questions the grammar can ask (its topics), each with its answer.
         self.topics = {
             "person": self._topic_person, "trust": self._topic_trust, "count-people": self._topic_count_people,
@@ -81,6 +87,7 @@ class Answerer:
         """The lines answering a question; empty when it cannot be answered at all."""
         self.previous_answer = self.beliefs.last_answer  # what "that" refers to in "who told you that"
         self._about_cache: dict[str, list] = {}  # a subject's claims, read once a reply
+        self._read_cut = False  # the claims of an open question were read in part
         self.beliefs.last_answer = []
         act = analysis.act.value
         if not (act == "knowledge-question" and analysis.topic == "more"):
@@ -119,10 +126,13 @@ class Answerer:
         grammar's rules (`matching`): a predicate without its particle, an object said in fewer
         words, a relation such as job.
         """
-        found = [a for a in self.brain.answer(subject, predicate, obj)
-                 if not (a.object == NO_OBJECT and obj is not None)] \
-            if predicate not in matching.asked_relations() else []
-        if not found and (subject is not None or obj is not None or predicate is not None):
+        if subject is None and obj is None:
+            found = self._open_claims(predicate, wh, object_asked)
+        else:
+            found = [a for a in self.brain.answer(subject, predicate, obj)
+                     if not (a.object == NO_OBJECT and obj is not None)] \
+                if predicate not in matching.asked_relations() else []
+        if not found and (subject is not None or obj is not None):
             candidates = matching.candidate_predicates(predicate)
             if subject is not None:
                 pool = self._about(subject)
@@ -159,6 +169,17 @@ class Answerer:
         self.beliefs.last_answer = found
         if found:
             self.beliefs.last_claim = (found[0].subject, found[0].predicate, found[0].object)
+        return found
+
+    def _open_claims(self, predicate: str | None, wh: str | None, object_asked: bool) -> list:
+        """The claims answering a question that names neither subject nor object ("Who works?",
+        "Who likes anything?"): any claim the predicate reaches, from a bounded read (a popular
+        predicate has hundreds of thousands); whether there may be more is kept for the reply."""
+        candidates = matching.candidate_predicates(predicate)
+        if candidates is None:
+            return []
+        found, self._read_cut = self.brain.answer_some(
+            candidates, OPEN_READ, keep=lambda _s, p, o: matching.predicate_matches(predicate, wh, p, o, object_asked))
         return found
 
     def _functional(self, predicate: str) -> bool:
@@ -268,12 +289,16 @@ class Answerer:
         # Many claims: a page of them, one a line, and the rest on request ("What else?").
         kept = list(answers)
         self.beliefs.paged = pages.Paged(
-            "thing", len(kept), lambda start, count: self._all_claim_lines(kept[start:start + count], speaker), lines=True)
+            "thing", len(kept), lambda start, count: self._all_claim_lines(kept[start:start + count], speaker), lines=True,
+            at_least=self._read_cut)
         return self.beliefs.paged.next_page() + [self._lines_more(self.beliefs.paged)]
 
     def _lines_more(self, paged: pages.Paged) -> str:
         n = paged.remaining
-        return self.say("page_lines_more", rest=f"{when.number_word(n)} more {morph.plural(paged.noun, n)}") if n else ""
+        if not n:
+            return ""
+        rest = f"{when.number_word(n)} more {morph.plural(paged.noun, n)}"
+        return self.say("page_lines_at_least" if paged.at_least else "page_lines_more", rest=rest)
 
     def _who(self, source: str, speaker: str, subject: str | None = None) -> str:
         """The source as the listener hears it: "you" only when they spoke about themselves."""
@@ -284,8 +309,11 @@ class Answerer:
         t = analysis.triple
         predicate = None if t.predicate == "" or (t.predicate == "do" and "do" not in matching.asked_relations()) \
             else t.predicate
-        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
-        found = self._person_claims(subject, predicate, obj, wh=analysis.wh, object_asked=t.object.asked,
+        subject, obj = self._named(self.voice.label(t.subject)), self._named(self.voice.label(t.object))
+        # "Who works?": the question word asks for the subject; the object the parse leaves open
+        # is not asked for.
+        object_asked = t.object.asked and not t.subject.asked
+        found = self._person_claims(subject, predicate, obj, wh=analysis.wh, object_asked=object_asked,
                                     kind=matching.asked_noun(analysis.utterance))
         if not found and predicate == "be" and subject and obj is None:
             relations = self._relations_of(subject, speaker)  # "Who is Takumi?": Kenji's brother
@@ -297,6 +325,12 @@ class Answerer:
             return [self._whose_line(a, speaker) for a in found if a.polarity is Polarity.POSITIVE] \
                 or self._all_claim_lines(found, speaker)
         return self._all_claim_lines(found, speaker)
+
+    @staticmethod
+    def _named(label: str | None) -> str | None:
+        """The label a question names, None for an indefinite pronoun ("someone", "anything"):
+        any entity answers there."""
+        return None if matching.indefinite(label) else label
 
     def _relations_of(self, person: str, speaker: str) -> list[str]:
         """Who someone is to the people the brain knows: the family and work relations (ontology
@@ -398,7 +432,7 @@ class Answerer:
 
     def _yes_no(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
-        subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
+        subject, obj = self._named(self.voice.label(t.subject)), self._named(self.voice.label(t.object))
         found = self._person_claims(subject, t.predicate, obj)
         if not found and t.predicate == "be" and subject and POSSESSIVE in subject and obj:
             # "is your best friend Selene", "is Priya Ravi's sister": the owner's attribute, as

@@ -331,6 +331,13 @@ def counted(label: str) -> bool:
     return bool(words) and (words[0].isdigit() or words[0] in numbers)
 
 
+def indefinite(label: str | None) -> bool:
+    """Whether a label is an indefinite pronoun (``[words] indefinite_pronouns``: "someone",
+    "anything"), which names no entity: a question it fills leaves that element open."""
+    words = content_words(label)
+    return len(words) == 1 and words[0] in load_grammar().words.get("indefinite_pronouns", [])
+
+
 def anyone_words() -> list[str]:
     """``[identity] anyone``: "do you know anyone from Togo"."""
     return _words("anyone")

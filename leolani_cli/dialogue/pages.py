@@ -25,6 +25,8 @@ class Paged:
         read: the items from ``start``, at most ``count`` of them, in the list's order.
         shown: how many were said so far.
         lines: the items are whole lines (claims said one a line), not names to join.
+        at_least: the list was read in part (`Answerer._open_claims`): there may be more than
+            ``total``.
     """
 
     noun: str
@@ -32,6 +34,7 @@ class Paged:
     read: Callable[[int, int], list[str]]
     shown: int = 0
     lines: bool = False
+    at_least: bool = False
 
     @property
     def remaining(self) -> int:

@@ -7,7 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from pyoxigraph import NamedNode, RdfFormat, parse
+from pyoxigraph import RdfFormat, parse
 
 from brain_store import open_brain
 from brain_store.label_words import NAMES, WORDS_GRAPH, word_iri

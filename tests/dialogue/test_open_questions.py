@@ -1,0 +1,55 @@
+"""Questions that name neither subject nor object ("Who works?", "Who knows someone?", "Does
+anyone like jazz?"): any claim the predicate reaches answers, read in a bounded part (issue 16,
+point 3: a popular predicate has hundreds of thousands of claims)."""
+
+from __future__ import annotations
+
+from brain_store import open_brain
+from leolani_cli.dialogue.answers import OPEN_READ
+from leolani_cli.dialogue.ask import ask
+from leolani_cli.dialogue.clock import WallClock
+from tests.brain.helpers import say
+
+
+def _brain():
+    brain = open_brain("memory:")
+    say(brain, "Ines", "Ines", "work-as", "pilot", second=1)
+    say(brain, "Rui", "Rui", "work-in", "Porto", second=2)
+    say(brain, "Tiago", "Tiago", "know", "Rui", second=3)
+    say(brain, "Marta", "Marta", "like", "fado", second=4)
+    return brain
+
+
+def _lines(brain, question: str, speaker: str = "Lenka") -> list[str]:
+    return ask(brain, question, speaker, WallClock()).lines
+
+
+def test_a_who_question_with_no_object_reaches_every_predicate_of_its_verb():
+    assert _lines(_brain(), "Who works?") == ["Rui works in Porto, Rui said.", "Ines works as pilot, Ines said."]
+
+
+def test_an_indefinite_pronoun_leaves_the_element_it_fills_open():
+    brain = _brain()
+    assert _lines(brain, "Who knows someone?") == ["Tiago knows Rui, Tiago said."]
+    assert _lines(brain, "Who likes anything?") == ["Marta likes fado, Marta said."]
+    assert _lines(brain, "Does anyone know Rui?") == ["Yes, Tiago knows Rui, Tiago said."]
+    assert _lines(brain, "Does Tiago know anybody?") == ["Yes, Tiago knows Rui, Tiago said."]
+
+
+def test_an_open_question_on_a_popular_predicate_reads_a_bounded_part_and_says_there_is_more():
+    brain = _brain()
+    for i in range(5 * OPEN_READ):
+        say(brain, f"Teller{i}", f"Teller{i}", "like", f"dish number {i}", second=10 + i)
+    read = []
+    select = brain.backend.select
+
+    def counted(query, bindings=None):
+        rows = select(query, bindings)
+        read.append(len(rows))
+        return rows
+
+    brain.backend.select = counted
+    lines = _lines(brain, "Who likes something?")
+    assert len(lines) == 11 and lines[-1].startswith("I know at least ") and lines[-1].endswith(" more things.")
+    assert all(" likes " in line for line in lines[:10])
+    assert max(read) <= 2 * OPEN_READ  # rows of one read: a part, not the 500 claims of "like"
