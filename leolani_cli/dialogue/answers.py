@@ -403,8 +403,10 @@ class Answerer:
         labels = [self.voice.label(e) for e in (t.subject, t.object) if not e.asked]
         labels = [l for l in labels if l and l != NO_OBJECT]
         named = {w.strip("?!.,'").casefold() for w in analysis.utterance.split()[1:] if w[:1].isupper()}
-        about_known = all(_robot(l) or self.people.known_name(l) or self.brain.is_friend(l) or self.brain.knows(l)
-                          or l.casefold() == speaker.casefold() or l.split()[0].casefold() in named for l in labels[:1])
+        # ("anyone" names no one she must know of: "I don't know whether anyone likes tea.")
+        about_known = all(_robot(l) or matching.indefinite(l) or self.people.known_name(l) or self.brain.is_friend(l)
+                          or self.brain.knows(l) or l.casefold() == speaker.casefold() or l.split()[0].casefold() in named
+                          for l in labels[:1])
         if modal or analysis.wh in g["manner_wh"] or analysis.wh in matching.unanswerable_wh() or not about_known:
             return [self.say("cannot_answer", question=analysis.utterance.strip().rstrip("?!.").strip())]
         return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
@@ -414,10 +416,12 @@ class Answerer:
         t = analysis.triple
         obj = self.voice.label(t.object)
         subject = self.voice.label(t.subject)
-        if subject and not t.subject.asked:
+        if subject and not t.subject.asked and not matching.indefinite(subject):
             # a name keeps the capitals the question wrote it with
             subject = matching.object_as_said(subject, [analysis.utterance]) or subject
             subject = subject if subject[:1].isupper() else self.voice.label(t.subject)
+        elif subject and matching.indefinite(subject):
+            subject = subject.casefold()  # "whether anyone likes tea": a pronoun, no name
         return self.voice.embedded_question(
             analysis.wh, subject, t.predicate, obj, listener=speaker,
             past=matching.past_as_said(t.predicate, [analysis.utterance]),

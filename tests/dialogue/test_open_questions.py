@@ -53,3 +53,9 @@ def test_an_open_question_on_a_popular_predicate_reads_a_bounded_part_and_says_t
     assert len(lines) == 11 and lines[-1].startswith("I know at least ") and lines[-1].endswith(" more things.")
     assert all(" likes " in line for line in lines[:10])
     assert max(read) <= 2 * OPEN_READ  # rows of one read: a part, not the 500 claims of "like"
+
+
+def test_what_she_does_not_know_of_anyone_she_says_so_of_anyone():
+    brain = _brain()
+    assert _lines(brain, "Does anyone like tea?") == ["I don't know whether anyone likes tea."]
+    assert _lines(brain, "Is anybody from Quito?") == ["I don't know whether anybody is from Quito."]
