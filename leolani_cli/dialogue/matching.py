@@ -288,11 +288,16 @@ def object_as_said(label: str, utterances: list[str]) -> str | None:
         written = {w.strip(".,!?;:\"'").casefold(): w.strip(".,!?;:\"'") for w in text.split()[1:]
                    if w[:1].isupper()}
         tokens = [written.get(t, t) for t in tokens]
+        # The label's words, as `content_words` has them, without articles: an article inside
+        # the phrase is said as it was ("hiking in the mountains").
+        kept = [(j, t) for j, t in enumerate(tokens) if t.casefold() not in _ARTICLES]
         n = len(want)
-        for i in range(len(tokens) - n + 1):
-            span = tokens[i:i + n]
-            if [morph.singular(t.casefold()) for t in span] != want:
+        for k in range(len(kept) - n + 1):
+            found = kept[k:k + n]
+            if [morph.singular(t.casefold()) for _, t in found] != want:
                 continue
+            i, last = found[0][0], found[-1][0]
+            span = tokens[i:last + 1]
             before = tokens[i - 1] if i > 0 else ""
             if before in grammar.words["determiners"] and before not in grammar.pronouns.get("demonstrative", ()):
                 return " ".join([before, *span])

@@ -60,6 +60,8 @@ def test_an_object_said_in_fewer_words_or_as_a_kind_reaches_the_stored_one(asked
     ("taxi", "I drive a taxi.", "a taxi"), ("cello", "Kofi plays the cello.", "the cello"),
     ("old stamp", "I collect old stamps.", "old stamps"), ("glass", "Aiko wears glasses.", "glasses"),
     ("meat", "I do not eat meat.", "meat"), ("bus", "I have a car.", None),
+    ("swimming in the lake", "Ines loves swimming in the lakes.", "swimming in the lakes"),
+    ("walk on the beach", "I like a walk on the beaches.", "a walk on the beaches"),
 ])
 def test_the_object_is_said_with_the_article_and_number_its_source_used(label, utterance, said):
     assert matching.object_as_said(label, [utterance]) == said
