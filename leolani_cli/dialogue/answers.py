@@ -114,6 +114,8 @@ class Answerer:
             return self._yes_no(analysis, speaker)  # "does priya sing": anything she sings
         if s.asked or o.asked:
             return self._wh(analysis, speaker)
+        if analysis.wh in matching.unanswerable_wh():
+            return self._unknown(analysis, speaker)  # "Why does Bo like jazz?": no claim says why
         return self._yes_no(analysis, speaker)
 
     # --- claims ------------------------------------------------------------------------------
@@ -445,7 +447,10 @@ class Answerer:
             found = self._person_claims(owner.strip(), attribute.strip().replace(" ", "-"), obj)
         if found:
             answer = found[0]
-            return self.claim_lines(answer, speaker, yes=answer.polarity is Polarity.POSITIVE)
+            # A wh-word asking for no element ("Where do I like hiking?") is answered with what
+            # she knows, not with "yes".
+            yes = answer.polarity is Polarity.POSITIVE if analysis.wh is None else None
+            return self.claim_lines(answer, speaker, yes=yes)
         stronger, opposite = matching.feeling_predicates(t.predicate)
         for predicates, yes in ((stronger, True), (opposite, False)):
             felt = [a for a in (self._about(subject) if subject and predicates else [])

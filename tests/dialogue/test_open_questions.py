@@ -59,3 +59,11 @@ def test_what_she_does_not_know_of_anyone_she_says_so_of_anyone():
     brain = _brain()
     assert _lines(brain, "Does anyone like tea?") == ["I don't know whether anyone likes tea."]
     assert _lines(brain, "Is anybody from Quito?") == ["I don't know whether anybody is from Quito."]
+
+
+def test_a_wh_word_that_asks_for_no_element_is_not_answered_yes():
+    brain = _brain()
+    say(brain, "Marta", "Marta", "love", "swimming in the sea", second=9, text="I love swimming in the sea.")
+    assert _lines(brain, "Where does Marta love swimming?", "Marta") == ["You love swimming in the sea, you said."]
+    assert _lines(brain, "Why does Marta like fado?") == ["Sorry, I don't know the answer to 'Why does Marta like fado' yet."]
+    assert _lines(brain, "Does Marta like fado?") == ["Yes, Marta likes fado, Marta said."]
