@@ -352,10 +352,13 @@ class Speech:
                mass: Test = _never, perfect: bool = False) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
-        if obj and obj != NO_OBJECT and predicate and POSSESSIVE not in subject and self._is_attribute(predicate):
+        if obj and obj != NO_OBJECT and predicate and self._is_attribute(predicate):
             # An attribute noun of its subject: "your favourite colour is green" (not "you
-            # favourite colour green"), its value as said ("pizza", not "pizzas").
-            attribute = f"{self._owner(subject, listener, robot, proper)} {predicate.replace('-', ' ')}"
+            # favourite colour green"), "your wife's name is Sara", its value as said ("pizza",
+            # not "pizzas").
+            owner = f"{self._noun(subject, listener, robot, proper)}{POSSESSIVE}" if POSSESSIVE in subject \
+                else self._owner(subject, listener, robot, proper)
+            attribute = f"{owner} {predicate.replace('-', ' ')}"
             value = said if said and POSSESSIVE not in obj else self._noun(obj, listener, robot, proper)
             return attribute, self._verb(w["be"], 3, False, negative), [], value
         person, is_plural = 3, False

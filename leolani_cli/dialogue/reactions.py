@@ -7,6 +7,8 @@ she already knew, then what the claim tells her about the people she knows.
 
 from __future__ import annotations
 
+import functools
+
 from datetime import datetime
 
 from brain_store.model import Certainty, Polarity, Statement, Thoughts
@@ -81,7 +83,8 @@ class Reactions:
     def to_statement(self, statement: Statement, thoughts: Thoughts, speaker: str) -> list[str]:
         """The lines Leolani says about one captured claim (often none: she listens)."""
         say = self.speech.say
-        clause = self.voice.clause
+        # What was just said writes its names as written ("your wife's name is Sara").
+        clause = functools.partial(self.voice.clause, written=[statement.utterance] if statement.utterance else [])
         triple = statement.triple
         s, p, o = triple.subject.label, triple.predicate, triple.object.label
         negative = statement.perspective.polarity is Polarity.NEGATIVE

@@ -3,9 +3,13 @@ chess") is said as one: "Your favourite colour is green", its value as its sourc
 
 from __future__ import annotations
 
+from datetime import datetime
+
 from brain_store import open_brain
 from leolani_cli.dialogue.ask import ask
 from leolani_cli.dialogue.clock import WallClock
+from leolani_cli.dialogue.controller import Controller
+from leolani_cli.dialogue.port import FaceAppears, Say, Utterance
 from tests.brain.helpers import say
 
 
@@ -22,3 +26,12 @@ def test_an_attribute_of_the_listener_or_of_another_is_said_with_its_owner_and_i
     assert lines("What is Ilan's favourite dish?") == ["Ilan's favourite dish is shakshuka, Noa said."]
     assert lines("Is my favourite season autumn?") == ["Yes, your favourite season is autumn, you said."]
     assert lines("What is my hobby?") == ["Your hobby is pottery, you said."]
+
+
+def test_the_attribute_of_an_owned_thing_or_person_is_said_through_its_owner():
+    controller = Controller(open_brain("memory:"), WallClock())
+    controller.handle(FaceAppears("Noa", "Noa", time=datetime(2018, 6, 4, 9)))
+    said = [a.text for a in controller.handle(Utterance("My husband is called Ilan.", "Noa")) if isinstance(a, Say)]
+    assert "your husband's name is Ilan" in " ".join(said)
+    said = [a.text for a in controller.handle(Utterance("What is the name of my husband?", "Noa")) if isinstance(a, Say)]
+    assert said and said[0].startswith("Your husband's name is Ilan")
