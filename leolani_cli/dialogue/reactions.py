@@ -7,12 +7,11 @@ she already knew, then what the claim tells her about the people she knows.
 
 from __future__ import annotations
 
-import functools
-
 from datetime import datetime
 
 from brain_store.model import Certainty, Polarity, Statement, Thoughts
 
+from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.language import NO_OBJECT, join_names
@@ -83,10 +82,18 @@ class Reactions:
     def to_statement(self, statement: Statement, thoughts: Thoughts, speaker: str) -> list[str]:
         """The lines Leolani says about one captured claim (often none: she listens)."""
         say = self.speech.say
-        # What was just said writes its names as written ("your wife's name is Sara").
-        clause = functools.partial(self.voice.clause, written=[statement.utterance] if statement.utterance else [])
         triple = statement.triple
         s, p, o = triple.subject.label, triple.predicate, triple.object.label
+        just_said = [statement.utterance] if statement.utterance else []
+        as_said = matching.object_as_said(o, just_said) if o else None
+
+        def clause(subject: str, predicate: str, obj: str, **kw) -> str:
+            # What was just said is said back as it was: its names as written ("your wife's name
+            # is Sara"), its object with its article ("works at a bank").
+            if obj == o and as_said:
+                kw.setdefault("said", as_said)
+            return self.voice.clause(subject, predicate, obj, written=just_said, **kw)
+
         negative = statement.perspective.polarity is Polarity.NEGATIVE
         reporter, speaker = speaker, statement.holder  # hearsay: the claim is its source's
         if not negative and statement.attributed_to is None:

@@ -35,3 +35,10 @@ def test_the_attribute_of_an_owned_thing_or_person_is_said_through_its_owner():
     assert "your husband's name is Ilan" in " ".join(said)
     said = [a.text for a in controller.handle(Utterance("What is the name of my husband?", "Noa")) if isinstance(a, Say)]
     assert said and said[0].startswith("Your husband's name is Ilan")
+
+
+def test_a_reaction_says_the_object_with_the_article_it_was_said_with():
+    controller = Controller(open_brain("memory:"), WallClock())
+    controller.handle(FaceAppears("Noa", "Noa", time=datetime(2018, 6, 4, 9)))
+    said = [a.text for a in controller.handle(Utterance("I think Ilan works at a bakery.", "Noa")) if isinstance(a, Say)]
+    assert said == ["You think that Ilan works at a bakery, but you are not sure."]

@@ -74,7 +74,7 @@ def test_a_misspelt_verb_is_confirmed_before_it_is_stored(tmp_path):
 Imani: Kofi swms in the lake.
 L: Do you mean 'swims'?
 Imani: Yes.
-L: You told me that Kofi swims in lake.
+L: You told me that Kofi swims in the lake.
 Imani: Kofi pants.
 L: You told me that Kofi pants.
 Imani: Kofi pnts.
