@@ -305,7 +305,10 @@ class Answerer:
     def _who(self, source: str, speaker: str, subject: str | None = None) -> str:
         """The source as the listener hears it: "you" only when they spoke about themselves."""
         own = source.casefold() == speaker.casefold()
-        return self.speech.listener if own and (subject is None or subject.casefold() == speaker.casefold()) else source
+        # ... and about themselves or what is theirs ("Your sister is a nurse, you said.")
+        about_them = subject is None or subject.casefold() == speaker.casefold() \
+            or subject.casefold().startswith(speaker.casefold() + POSSESSIVE)
+        return self.speech.listener if own and about_them else source
 
     def _wh(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple

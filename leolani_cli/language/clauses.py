@@ -443,14 +443,24 @@ class ClauseParser:
             predicate, complement = f"be-{complement[0]}", complement[1:]
         for word in complement:
             self._feel(word)
+        # "My sister is a nurse": an indefinite article says what the relative is, not who.
+        described = bool(complement) and complement[0] in self.w.get("indefinite_articles", ())
         objects = self._objects(complement) if complement else [NounPhrase([ASKED] if mode is not Mode.STATEMENT else [])]
         triples = []
         for subject in subjects:
             for obj in objects:
-                triples.append(self._copular_triple(subject, predicate, obj, mode))
+                triples.append(self._copular_triple(subject, predicate, obj, mode, described))
         return triples
 
-    def _copular_triple(self, subject: NounPhrase, predicate: str, obj: NounPhrase, mode: Mode) -> RawTriple:
+    def _a_person(self, phrase: NounPhrase) -> bool:
+        """Whether a relational noun names a person ("sister", "boss"; not "hobby", "name"):
+        WordNet files its head under person."""
+        from leolani_cli.lexicon.kinds import noun_is_a
+
+        return bool(phrase.words) and noun_is_a(morph.singular(phrase.words[-1]), "person")
+
+    def _copular_triple(self, subject: NounPhrase, predicate: str, obj: NounPhrase, mode: Mode,
+                        described: bool = False) -> RawTriple:
         if predicate != "be":
             return RawTriple(subject, predicate, obj)
         if mode is Mode.YES_NO:
@@ -459,7 +469,9 @@ class ClauseParser:
             return RawTriple(subject, "be", obj)
         if mode is Mode.WH_PLACE:
             return RawTriple(subject, "be", obj)
-        # "my best friend is john": lenka best-friend john
+        # "my best friend is john": lenka best-friend john; "my sister is a nurse": the sister is
+        if subject.owner and self._is_attribute(subject) and described and self._a_person(subject):
+            return RawTriple(subject, "be", obj)
         if subject.owner and self._is_attribute(subject):
             for word in subject.words:
                 self._feel(word)

@@ -136,3 +136,15 @@ def test_a_plural_day_is_a_time_noun() -> None:
 ])
 def test_a_participle_with_a_feeling_is_a_feeling_not_a_passive(text: str, triple: tuple[str, str, str]) -> None:
     assert _triples(text) == [triple]
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("My aunt is a pharmacist.", ("nadia-aunt", "be", "pharmacist")),
+    ("My neighbour is an architect.", ("nadia-neighbour", "be", "architect")),
+    ("Tomas's wife is a pilot.", ("tomas-wife", "be", "pilot")),
+    # a name says who the relative is, and an attribute that is no person stays the owner's
+    ("My aunt is Zofia.", ("nadia", "aunt", "zofia")),
+    ("My hobby is a secret.", ("nadia", "hobby", "secret")),
+])
+def test_an_indefinite_article_after_a_relative_says_what_the_relative_is(text: str, triple: tuple) -> None:
+    assert _triples(text) == [triple]
