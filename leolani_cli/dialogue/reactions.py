@@ -77,7 +77,7 @@ class Reactions:
         if self.brain.answer(s, o.casefold(), None) or self.brain.answer(f"{s}'s {o}", "name", None):
             return None
         own = s.casefold() == listener.casefold()
-        return self.speech.say("gap_relative_name" if own else "gap_relative_name_of", relative=o, owner=s)
+        return self.speech.say("gap_relative_name" if own else "gap_relative_name_of", relative=o.casefold(), owner=s)  # a common noun
 
     def to_statement(self, statement: Statement, thoughts: Thoughts, speaker: str) -> list[str]:
         """The lines Leolani says about one captured claim (often none: she listens)."""

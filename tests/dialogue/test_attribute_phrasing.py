@@ -42,3 +42,10 @@ def test_a_reaction_says_the_object_with_the_article_it_was_said_with():
     controller.handle(FaceAppears("Noa", "Noa", time=datetime(2018, 6, 4, 9)))
     said = [a.text for a in controller.handle(Utterance("I think Ilan works at a bakery.", "Noa")) if isinstance(a, Say)]
     assert said == ["You think that Ilan works at a bakery, but you are not sure."]
+
+
+def test_the_relative_she_asks_the_name_of_is_a_common_noun_in_a_list_too():
+    controller = Controller(open_brain("memory:"), WallClock())
+    controller.handle(FaceAppears("Noa", "Noa", time=datetime(2018, 6, 4, 9)))
+    said = [a.text for a in controller.handle(Utterance("I have three cousins and an uncle.", "Noa")) if isinstance(a, Say)]
+    assert said == ["What is your uncle's name?"]
