@@ -47,5 +47,6 @@ def test_a_reaction_says_the_object_with_the_article_it_was_said_with():
 def test_the_relative_she_asks_the_name_of_is_a_common_noun_in_a_list_too():
     controller = Controller(open_brain("memory:"), WallClock())
     controller.handle(FaceAppears("Noa", "Noa", time=datetime(2018, 6, 4, 9)))
-    said = [a.text for a in controller.handle(Utterance("I have three cousins and an uncle.", "Noa")) if isinstance(a, Say)]
-    assert said == ["What is your uncle's name?"]
+    for told, relative in (("I have three cousins and an uncle.", "uncle"), ("I have two brothers and a sister.", "sister")):
+        said = [a.text for a in controller.handle(Utterance(told, "Noa")) if isinstance(a, Say)]
+        assert said == [f"What is your {relative}'s name?"]
