@@ -315,6 +315,7 @@ class Answerer:
         predicate = None if t.predicate == "" or (t.predicate == "do" and "do" not in matching.asked_relations()) \
             else t.predicate
         subject, obj = self._named(self.voice.label(t.subject)), self._named(self.voice.label(t.object))
+        subject, obj = self._relative(subject), self._relative(obj)
         # "Who works?": the question word asks for the subject; the object the parse leaves open
         # is not asked for.
         object_asked = t.object.asked and not t.subject.asked
@@ -330,6 +331,16 @@ class Answerer:
             return [self._whose_line(a, speaker) for a in found if a.polarity is Polarity.POSITIVE] \
                 or self._all_claim_lines(found, speaker)
         return self._all_claim_lines(found, speaker)
+
+    def _relative(self, label: str | None) -> str | None:
+        """ "my girlfriend" as the person named so ("My girlfriend Eva …": Eva), when nothing is
+        known of the description itself; else the label as it is."""
+        if not label or POSSESSIVE not in label or self._about(label):
+            return label
+        owner, _, relation = label.rpartition(POSSESSIVE)
+        named = [a for a in self.brain.answer(owner.strip(), "-".join(relation.split()), None)
+                 if a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)]
+        return max(named, key=_newest).object if named else label
 
     @staticmethod
     def _named(label: str | None) -> str | None:
@@ -442,6 +453,8 @@ class Answerer:
     def _yes_no(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
         subject, obj = self._named(self.voice.label(t.subject)), self._named(self.voice.label(t.object))
+        if t.predicate != "be":  # ("Is my sister Ana?" asks the relation itself)
+            subject, obj = self._relative(subject), self._relative(obj)
         found = self._person_claims(subject, t.predicate, obj)
         if not found and t.predicate == "be" and subject and POSSESSIVE in subject and obj:
             # "is your best friend Selene", "is Priya Ravi's sister": the owner's attribute, as

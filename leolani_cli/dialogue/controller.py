@@ -25,7 +25,9 @@ from leolani_cli.dialogue.port import (
 )
 from leolani_cli.dialogue.reactions import Reactions
 from leolani_cli.dialogue.theory_of_mind import TheoryOfMind, hear
+from leolani_cli.language.analysis import Act
 from leolani_cli.language.grammar import check_words
+from leolani_cli.language.understanding import bare_name
 
 # Below this speech-recogniser confidence a heard name is confirmed before it is stored.
 NAME_CONFIDENCE = 0.6
@@ -274,6 +276,12 @@ class Controller:
                 return actions + self._introduced(face, analysis.name, name_confidence(event, analysis.name))
             if actions and act == "greeting":
                 return actions  # she has just said hello and asked the name
+            name = bare_name(event.text, self.context(None)) if analysis.act is Act.OTHER else None
+            if name:
+                # She asked for the name, and the reply is one ("Jonas."): written lower-case, it
+                # may be a slip ("helo"), so she makes sure first.
+                written = all(w[:1].isupper() for w in event.text.split() if w[:1].isalpha())
+                return actions + self._introduced(face, name, name_confidence(event, name) if written else 0.0)
             return actions + [self._say("meet_name_first")]
         return actions + self._known_speaker(face, analysis, event)
 

@@ -88,6 +88,51 @@ def _match_act(tokens: list[str], capitalised: set[str], grammar: Grammar, conte
     return None, {}
 
 
+def bare_name(text: str, context: Context) -> str | None:
+    """A reply that is only a name ("Jonas.", "Um, Mei Ling."), as people answer "What is your
+    name?": each word name-like (unknown to the lexicon, or written with a capital inside the
+    reply) and none a function word; None otherwise. A name that is also an English word
+    ("Grace") is not told from one here: "My name is Grace" is."""
+    grammar = load_grammar()
+    tokens, capitalised = tokenize(text, grammar)
+    while tokens and tokens[0] in grammar.words["interjections"]:
+        tokens = tokens[1:]
+    if not 1 <= len(tokens) <= 3 or any(_closed_class(w, grammar) or not _looks_like_name(w, capitalised, context)
+                                        for w in tokens):
+        return None
+    return _display_name(" ".join(tokens))
+
+
+def _appositions(raw: list[RawTriple], capitalised: set[str], grammar: Grammar, context: Context) -> list[RawTriple]:
+    """ "My girlfriend Eva lives in Berlin": a relative named after the relational noun is that
+    person, and is the owner's relative, two claims (Eva lives in Berlin; Eva is my girlfriend)."""
+    out: list[RawTriple] = []
+    for r in raw:
+        subject, subject_relation = _apposed(r.subject, capitalised, grammar, context)
+        obj, object_relation = _apposed(r.object, capitalised, grammar, context)
+        out.append(RawTriple(subject, r.predicate, obj))
+        out.extend(t for t in (subject_relation, object_relation) if t is not None)
+    return out
+
+
+def _apposed(phrase: NounPhrase, capitalised: set[str], grammar: Grammar,
+             context: Context) -> tuple[NounPhrase, RawTriple | None]:
+    """The person a phrase "OWNER'S RELATIVE NAME" names, with the relation; else the phrase."""
+    from leolani_cli.lexicon.kinds import noun_is_a
+
+    words = phrase.words
+    if not phrase.owner or len(words) < 2:
+        return phrase, None
+    for i in range(1, len(words)):
+        relation, name = words[:i], words[i:]
+        if "-".join(relation) not in grammar.words["relational_nouns"] or not noun_is_a(relation[-1], "person"):
+            continue
+        if all(_looks_like_name(w, capitalised, context) and not _closed_class(w, grammar) for w in name):
+            person = NounPhrase(list(name), person=True)
+            return person, RawTriple(NounPhrase([phrase.owner]), "-".join(relation), person)
+    return phrase, None
+
+
 def _strip_openers(tokens: list[str], grammar: Grammar, context: Context, stance: Stance, text: str) -> list[str]:
     words = grammar.words
     while len(tokens) > 1 and (tokens[0] in words["interjections"] or tokens[0] in grammar.emotions
@@ -394,6 +439,8 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
         if act is not None:
             return Analysis(text, act, rule=pattern.rule, **extra)
         return Analysis(text, Act.OTHER, cues=tuple(stance.cues), perspective=stance.result(), rule="no-clause")
+    if parsed_act is Act.STATEMENT:
+        raw = _appositions(raw, capitalised, grammar, context)
     triples = tuple(_elements(r, grammar, context) for r in raw if r.subject.text() or r.subject.asked)
     if not triples:
         return Analysis(text, act or Act.OTHER, rule=pattern.rule if pattern else "no-subject", **extra)
