@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from brain_store.model import Entity
 
 from leolani_cli.dialogue import language
+from leolani_cli.language import morphology
 from leolani_cli.dialogue.people import People
 from leolani_cli.language.tokens import POSSESSIVE
 
@@ -90,9 +91,19 @@ class ClaimVoice:
         return bool(words) and noun_is_a(words[-1], "matter", first_sense=True)
 
     def is_proper(self, label: str) -> bool:
-        """True for names of people and places."""
-        classes = self.brain.entity_classes(label)
-        return bool(classes & PROPER_TYPES) or self.brain.is_friend(label)
+        """True for names of people and places: of a class of them, and not a phrase of common
+        English words ("physics at the university", "the hospital" are places, not names; a
+        name written as one is still one: `written_as_name`)."""
+        if self.brain.is_friend(label):
+            return True
+        return bool(self.brain.entity_classes(label) & PROPER_TYPES) and not self._common_phrase(label)
+
+    def _common_phrase(self, label: str) -> bool:
+        words = self.speech.grammar.words
+        function = words["prepositions"] | words["determiners"] | words["drop_articles"] | words["kept_articles"]
+        tokens = label.casefold().replace("-", " ").split()
+        return bool(tokens) and morphology.can_be_noun(tokens[-1]) and morphology.is_known(tokens[-1]) \
+            and all(t in function or morphology.is_known(t) for t in tokens)
 
     def is_person(self, entity: Entity) -> bool:
         return "person" in entity.types or self.brain.is_friend(entity.label)

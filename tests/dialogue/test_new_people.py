@@ -57,3 +57,14 @@ def test_a_question_about_a_named_relative_is_about_the_person() -> None:
     controller.handle(FaceAppears("Nadia", "Nadia", time=datetime(2018, 6, 4, 9)))
     _said(controller, "My aunt Zofia lives in Gdansk.", track="Nadia")
     assert _said(controller, "Where does my aunt live?", track="Nadia") == ["Zofia lives in Gdansk, Nadia said."]
+
+
+def test_a_place_said_in_common_words_is_no_name_and_a_place_name_stays_one() -> None:
+    controller = Controller(open_brain("memory:"), WallClock())
+    controller.handle(FaceAppears("Nadia", "Nadia", time=datetime(2018, 6, 4, 9)))
+    _said(controller, "I study chemistry at the college.", track="Nadia")
+    _said(controller, "My uncle works at the library.", track="Nadia")
+    _said(controller, "I am from Chile.", track="Nadia")
+    assert _said(controller, "What do I study?", track="Nadia") == ["You study chemistry at the college, you said."]
+    assert _said(controller, "Where does my uncle work?", track="Nadia") == ["Your uncle works at the library, you said."]
+    assert _said(controller, "Where am I from?", track="Nadia") == ["You are from Chile, you said."]
