@@ -461,22 +461,30 @@ class Answerer:
             # "Priya is Ravi's sister" stored it (ravi sister priya)
             owner, _, attribute = subject.rpartition(POSSESSIVE)
             found = self._person_claims(owner.strip(), attribute.strip().replace(" ", "-"), obj)
+        stronger, opposite = matching.feeling_predicates(t.predicate)
         if found:
             answer = found[0]
             # A wh-word asking for no element ("Where do I like hiking?") is answered with what
             # she knows, not with "yes".
             yes = answer.polarity is Polarity.POSITIVE if analysis.wh is None else None
+            against = self._felt(subject, opposite, obj) if answer.polarity is Polarity.POSITIVE else []
+            if against:
+                # "Do I like skiing?", told so by one and "I hate skiing" by another: both, surprised
+                return [self.say("surprised"), *self.claim_lines(answer, speaker), *self.claim_lines(against[0], speaker)]
             return self.claim_lines(answer, speaker, yes=yes)
-        stronger, opposite = matching.feeling_predicates(t.predicate)
         for predicates, yes in ((stronger, True), (opposite, False)):
-            felt = [a for a in (self._about(subject) if subject and predicates else [])
-                    if a.predicate in predicates and matching.object_matches(obj, a.object)
-                    and any(m.source_kind == "person" for m in a.mentions)]
+            felt = self._felt(subject, predicates, obj)
             if felt:
                 answer = felt[0]
                 return self.claim_lines(answer, speaker, yes=(answer.polarity is Polarity.POSITIVE) == yes)
         return self._own_lines(analysis, speaker, yes_no=True) or self._kind_answer(analysis, speaker) or \
             self._other_value(analysis, speaker) or self._unknown(analysis, speaker)
+
+    def _felt(self, subject: str | None, predicates: list[str], obj: str | None) -> list:
+        """What people said the subject feels, with one of these predicates, towards the object."""
+        return [a for a in (self._about(subject) if subject and predicates else [])
+                if a.predicate in predicates and matching.object_matches(obj, a.object)
+                and latest_by_source(a.mentions) and any(m.source_kind == "person" for m in a.mentions)]
 
     def _holder_yes_no(self, analysis, speaker: str) -> list[str]:
         """ "Is Sven sure that Kofi plays the cello?", "Does Sven think that ...?": answered from
@@ -543,7 +551,9 @@ class Answerer:
                 names = self.brain.subjects_with(f"be-{words[1]}", " ".join(words[2:]))
                 if names:
                     return [self.say("know_people", names=join_names(names))]
-                return [self.say("count_known_none", kind=words[0])]
+                place = " ".join(words[2:])
+                return [self.say("know_nobody_from", preposition=words[1],
+                                 place=matching.object_as_said(place, [analysis.utterance]) or self._label_text(place))]
             return None
         noun = (matching.asked_noun(analysis.utterance) if t.object.asked else " ".join(words)) or ""
         if not noun or self.people.known_name(noun) or self.brain.is_friend(noun) \
@@ -869,6 +879,8 @@ class Answerer:
         friends.sort(key=lambda f: (f == you, f.casefold()))
         if not friends:
             return [self.say("friends_none")]
+        if len(friends) == 1:
+            return [self.say("friends_only_you" if friends == [you] else "friends_one", name=friends[0])]
         return [self.say("friends_list", names=join_names(friends))]
 
     def _topic_about(self, analysis, speaker: str) -> list[str]:

@@ -174,6 +174,8 @@ def feeling_predicates(asked: str) -> tuple[list[str], list[str]]:
     """The stored predicates that answer a yes/no question on a feeling yes, and those that answer
     it no (``[stronger_predicates]``, ``[opposite_predicates]``)."""
     stronger, opposite = _table("stronger_predicates").get(asked, []), _table("opposite_predicates").get(asked, [])
+    # Opposition goes both ways: "detest" is the opposite of "like" as "like" is of "detest".
+    opposite = list(dict.fromkeys(opposite + [k for k, v in _table("opposite_predicates").items() if asked in v]))
     return stronger, opposite + _opposite_feelings(asked)
 
 

@@ -79,6 +79,22 @@ class Reactions:
         own = s.casefold() == listener.casefold()
         return self.speech.say("gap_relative_name" if own else "gap_relative_name_of", relative=o.casefold(), owner=s)  # a common noun
 
+    def _opposite_feelings(self, s: str, p: str, o: str, speaker: str) -> list[tuple[str, str]]:
+        """Who else holds that the subject feels the opposite towards the object (the grammar's
+        opposite feelings: hate against like), as (predicate, source) pairs, oldest first."""
+        _, opposite = matching.feeling_predicates(p)
+        if not opposite or not o:
+            return []
+        held = []
+        for answer in self.brain.answer(s, None, o):
+            if answer.predicate not in opposite:
+                continue
+            for m in sorted(latest_by_source(answer.mentions).values(), key=lambda m: m.time or datetime.min):
+                if m.source_kind == "person" and m.source.casefold() != speaker.casefold() \
+                        and m.perspective.polarity is Polarity.POSITIVE:
+                    held.append((answer.predicate, m.source))
+        return held
+
     def to_statement(self, statement: Statement, thoughts: Thoughts, speaker: str) -> list[str]:
         """The lines Leolani says about one captured claim (often none: she listens)."""
         say = self.speech.say
@@ -110,6 +126,12 @@ class Reactions:
                 lines = [say("answer_fact", claim=clause(s, p, value)) if source.casefold() == ROBOT
                          else say("value_says", claim=clause(s, p, value), source=source) for value, source in said]
                 return [say("surprised"), *_at_most_a_few(lines, say)]
+        felt = self._opposite_feelings(s, p, o, speaker) if not negative else []
+        if felt:
+            # "I hate skiing" after Lena said that Paul likes it: an opposite feeling, a conflict
+            lines = [say("value_says", claim=clause(s, predicate, o), source=source) for predicate, source in felt]
+            return [say("surprised"), *_at_most_a_few(lines, say),
+                    say("value_says", claim=clause(s, p, o), source=speaker)]
         denials = [m for m in thoughts.negation_conflicts if m.source_kind == "person"
                    and m.source.casefold() != speaker.casefold()]
         if denials:

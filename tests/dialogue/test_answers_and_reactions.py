@@ -78,7 +78,7 @@ def test_a_question_about_nothing_she_knows_says_so(brain):
 def test_a_knowledge_question_goes_to_its_topic(brain):
     tell(brain, "Lenka", "Lenka", "be-from", "Serbia", o_types=("country",))
     _, _, answerer, _ = parts(brain, "Lenka")
-    assert ask(answerer, "Who are your friends?", "Bram") == ["My friends are Lenka."]
+    assert ask(answerer, "Who are your friends?", "Bram") == ["My only friend is Lenka."]
     assert ask(answerer, "How many people do you know?", "Bram") == ["I know 1 person."]
 
 

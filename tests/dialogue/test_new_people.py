@@ -68,3 +68,10 @@ def test_a_place_said_in_common_words_is_no_name_and_a_place_name_stays_one() ->
     assert _said(controller, "What do I study?", track="Nadia") == ["You study chemistry at the college, you said."]
     assert _said(controller, "Where does my uncle work?", track="Nadia") == ["Your uncle works at the library, you said."]
     assert _said(controller, "Where am I from?", track="Nadia") == ["You are from Chile, you said."]
+
+
+def test_who_she_knows_is_her_friends_and_no_one_from_a_place_is_said_so() -> None:
+    controller = Controller(open_brain("memory:"), WallClock())
+    controller.handle(FaceAppears("Nadia", "Nadia", time=datetime(2018, 6, 4, 9)))
+    assert _said(controller, "Who do you know?", track="Nadia") == ["You are my only friend."]
+    assert _said(controller, "Do you know anyone from Tromso?", track="Nadia") == ["I do not know anyone from Tromso."]
