@@ -71,7 +71,7 @@ def test_a_place_said_in_common_words_is_no_name_and_a_place_name_stays_one() ->
 
 
 def test_who_she_knows_is_her_friends_and_no_one_from_a_place_is_said_so() -> None:
-    controller = Controller(open_brain("memory:"), WallClock())
-    controller.handle(FaceAppears("Nadia", "Nadia", time=datetime(2018, 6, 4, 9)))
-    assert _said(controller, "Who do you know?", track="Nadia") == ["You are my only friend."]
-    assert _said(controller, "Do you know anyone from Tromso?", track="Nadia") == ["I do not know anyone from Tromso."]
+    controller = _met()
+    _said(controller, "Oskar.")
+    assert _said(controller, "Who do you know?") == ["You are my only friend."]
+    assert _said(controller, "Do you know anyone from Tromso?") == ["I do not know anyone from Tromso."]
