@@ -73,7 +73,7 @@ class Answerer:
             "count-from": self._topic_count_from, "friends": self._topic_friends, "about": self._topic_about,
             "told-me": self._topic_told_me, "count-things": self._topic_count_things,
             "talked-to": self._topic_talked_to, "likes": self._topic_likes,
-            "thanks": self._topic_thanks, "time": self._topic_time, "date": self._topic_date,
+            "thanks": self._topic_thanks, "wellbeing": self._topic_wellbeing, "time": self._topic_time, "date": self._topic_date,
             "who-told": self._topic_who_told, "when-told": self._topic_when_told,
             "why-believe": self._topic_why_believe, "when-met": self._topic_when_met,
             "last-claim": self._topic_last_claim, "more": self._topic_more,
@@ -953,6 +953,9 @@ class Answerer:
 
     def _topic_thanks(self, analysis, speaker: str) -> list[str]:
         return [self.say("thanks_reply")]
+
+    def _topic_wellbeing(self, analysis, speaker: str) -> list[str]:
+        return [self.say("wellbeing_reply")]  # "How are you?"
 
     def _topic_time(self, analysis, speaker: str) -> list[str]:
         return [self.say("time_now", time=when.clock_time(self.clock.now()))]
