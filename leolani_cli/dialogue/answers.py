@@ -10,7 +10,7 @@ from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue import when
 from leolani_cli.dialogue import pages
-from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
+from leolani_cli.dialogue.claims import ROBOT, ClaimVoice, written_as_name
 from leolani_cli.dialogue.clock import Clock, WallClock
 from leolani_cli.dialogue.identity import load_self, self_facts
 from leolani_cli.language.tokens import POSSESSIVE
@@ -287,13 +287,42 @@ class Answerer:
 
     def _all_claim_lines(self, answers, speaker: str) -> list[str]:
         if len(answers) <= pages.PAGE:
-            return [line for answer in answers for line in self.claim_lines(answer, speaker)]
+            return [line for group in self._attribute_groups(answers) for line in
+                    (self.claim_lines(group[0], speaker) if len(group) == 1 else [self._values_line(group, speaker)])]
         # Many claims: a page of them, one a line, and the rest on request ("What else?").
         kept = list(answers)
         self.beliefs.paged = pages.Paged(
             "thing", len(kept), lambda start, count: self._all_claim_lines(kept[start:start + count], speaker), lines=True,
             at_least=self._read_cut)
         return self.beliefs.paged.next_page() + [self._lines_more(self.beliefs.paged)]
+
+    def _attribute_groups(self, answers) -> list[list]:
+        """The answers in order, those that give one attribute of one subject several values, all
+        from the same sources and held as certain, together ("my children are called Lotte and
+        Finn": one line for both names)."""
+        groups: list[list] = []
+        keys: dict[tuple, list] = {}
+        for answer in answers:
+            latest = latest_by_source(answer.mentions)
+            plain = answer.polarity is Polarity.POSITIVE and all(
+                m.perspective.certainty is Certainty.CERTAIN and m.source_kind == "person" for m in latest.values())
+            key = (answer.subject.casefold(), answer.predicate, frozenset(s.casefold() for s in latest))
+            if plain and self.speech.is_attribute(answer.predicate) and key in keys:
+                keys[key].append(answer)
+                continue
+            groups.append([answer])
+            if plain and self.speech.is_attribute(answer.predicate):
+                keys[key] = groups[-1]
+        return groups
+
+    def _values_line(self, group: list, speaker: str) -> str:
+        first = group[0]
+        sources = [self._who(m.source, speaker, first.subject) for m in latest_by_source(first.mentions).values()]
+        utterances = [m.utterance for a in group for m in a.mentions if m.utterance]
+        proper = lambda label: self.voice.is_proper(label) or written_as_name(label, utterances)  # noqa: E731
+        text = self.speech.attribute_values(first.subject, first.predicate, [a.object for a in reversed(group)],
+                                            listener=speaker, robot=ROBOT, proper=proper)
+        return self.say("answer_said", claim=text, source=join_names(sources))
 
     def _lines_more(self, paged: pages.Paged) -> str:
         n = paged.remaining

@@ -60,6 +60,14 @@ def display_label(label: str, proper: bool) -> str:
                     for i, w in enumerate(words))
 
 
+def _possessive(phrase: str) -> str:
+    """ "your sister's", "your daughters'": a plural in -s takes the apostrophe alone."""
+    head = phrase.split()[-1] if phrase.split() else ""
+    if head.endswith("s") and morphology.is_plural_noun(head.casefold()):
+        return f"{phrase}'"
+    return f"{phrase}{POSSESSIVE}"
+
+
 def join_names(names: Sequence[str]) -> str:
     """``a``, ``a and b``, ``a, b and c``."""
     names = list(names)
@@ -275,6 +283,20 @@ class Speech:
             said=said, past=past, mass=mass, perfect=perfect)
         return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
 
+    def attribute_values(self, subject: str, predicate: str, values: Sequence[str], *, listener: str | None = None,
+                         robot: str = "leolani", proper: Test = _never) -> str:
+        """An attribute with several values, as one clause: "your children's names are Lotte and
+        Finn" (the attribute noun in the plural)."""
+        owner = _possessive(self._noun(subject, listener, robot, proper)) if POSSESSIVE in subject \
+            else self._owner(subject, listener, robot, proper)
+        words = predicate.split("-")
+        attribute = " ".join(words[:-1] + [morphology.plural(words[-1])])
+        return f"{owner} {attribute} {self._words['be_plural']} {join_names([self._noun(v, listener, robot, proper) for v in values])}"
+
+    def is_attribute(self, predicate: str) -> bool:
+        """A predicate that is a noun of its subject ("name", "favourite-colour")."""
+        return self._is_attribute(predicate)
+
     def modal_clause(self, subject: str, modal: str, predicate: str, obj: str, *, listener: str | None = None,
                      robot: str = "leolani", kind: Test = _never, proper: Test = _never,
                      said: str | None = None) -> str:
@@ -356,7 +378,7 @@ class Speech:
             # An attribute noun of its subject: "your favourite colour is green" (not "you
             # favourite colour green"), "your wife's name is Sara", its value as said ("pizza",
             # not "pizzas").
-            owner = f"{self._noun(subject, listener, robot, proper)}{POSSESSIVE}" if POSSESSIVE in subject \
+            owner = _possessive(self._noun(subject, listener, robot, proper)) if POSSESSIVE in subject \
                 else self._owner(subject, listener, robot, proper)
             attribute = f"{owner} {predicate.replace('-', ' ')}"
             value = said if said and POSSESSIVE not in obj else self._noun(obj, listener, robot, proper)

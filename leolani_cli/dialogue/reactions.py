@@ -55,8 +55,10 @@ class Reactions:
         values.sort(key=lambda v: v[2])
         return values
 
-    def own_earlier_values(self, subject: str, predicate: str, obj: str, holder: str) -> list[str]:
-        """Other values of a one-valued predicate that ``holder`` still holds (a change of mind)."""
+    def own_earlier_values(self, subject: str, predicate: str, obj: str, holder: str,
+                           said: str | None = None) -> list[str]:
+        """Other values of a one-valued predicate that ``holder`` still holds (a change of mind);
+        not those said in the same words (``said``: "my children are called Lotte and Finn")."""
         if not self.brain.ontology.is_functional(predicate):
             return []
         values = []
@@ -64,7 +66,7 @@ class Reactions:
             if answer.object.casefold() == obj.casefold() or answer.object == NO_OBJECT:
                 continue
             m = latest_by_source(answer.mentions).get(holder.casefold())
-            if m is not None and m.perspective.polarity is Polarity.POSITIVE:
+            if m is not None and m.perspective.polarity is Polarity.POSITIVE and not (said and m.utterance == said):
                 values.append(answer.object)
         return values
 
@@ -113,7 +115,7 @@ class Reactions:
         negative = statement.perspective.polarity is Polarity.NEGATIVE
         reporter, speaker = speaker, statement.holder  # hearsay: the claim is its source's
         if not negative and statement.attributed_to is None:
-            earlier = self.own_earlier_values(s, p, o, speaker)
+            earlier = self.own_earlier_values(s, p, o, speaker, statement.utterance)
             if earlier:  # the same person, a second value: a change of mind, asked about
                 self.beliefs.pending_change = (speaker, earlier[-1], statement)
                 return [say("change_of_mind", old=clause(s, p, earlier[-1], listener=speaker),

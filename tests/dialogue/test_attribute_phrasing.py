@@ -50,3 +50,12 @@ def test_the_relative_she_asks_the_name_of_is_a_common_noun_in_a_list_too():
     for told, relative in (("I have three cousins and an uncle.", "uncle"), ("I have two brothers and a sister.", "sister")):
         said = [a.text for a in controller.handle(Utterance(told, "Noa")) if isinstance(a, Say)]
         assert said == [f"What is your {relative}'s name?"]
+
+
+def test_several_values_of_one_attribute_from_one_source_are_one_line_and_no_change_of_mind():
+    controller = Controller(open_brain("memory:"), WallClock())
+    controller.handle(FaceAppears("Noa", "Noa", time=datetime(2018, 6, 4, 9)))
+    told = [a.text for a in controller.handle(Utterance("My daughters are called Yael and Maya.", "Noa")) if isinstance(a, Say)]
+    assert not any("now?" in line for line in told)  # one sentence, not a change of mind
+    said = [a.text for a in controller.handle(Utterance("What are my daughters' names?", "Noa")) if isinstance(a, Say)]
+    assert said == ["Your daughters' names are Yael and Maya, you said."]
