@@ -338,6 +338,9 @@ class Controller:
         face.turns += 1
         if heard.reply is None:
             self._intend(Intention.LISTEN, Desire.LEARN_ABOUT_PEOPLE, "why_told", name=face.identity)
+            # The people the event names together are whom a later "they" is ("Dmitri and Katya
+            # moved to Riga." … "They work at the port.").
+            self.analyse(event.text, face.identity)
             return []
         if heard.because:
             self._intend(Intention.REPLY, Desire.ANSWER, "why_belief", because=heard.because)
