@@ -430,6 +430,9 @@ class ClauseParser:
                 self.stance.doubt(self.g.certainty_adjectives[word], word)
             complementisers = self.w["complementisers"] | self.w["embedding_complementisers"]
             inner = complement[2:] if complement[1] in complementisers else complement[1:]
+            while len(inner) > 1 and inner[0] in self.g.certainty_adverbs:  # "not sure, maybe Yuki …"
+                self.stance.doubt(self.g.certainty_adverbs[inner[0]], inner[0])
+                inner = inner[1:]
             embedded = self.parse(inner, mode)
             if embedded:
                 self._asked_holder(subjects, mode)

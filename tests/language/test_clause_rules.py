@@ -148,3 +148,10 @@ def test_a_participle_with_a_feeling_is_a_feeling_not_a_passive(text: str, tripl
 ])
 def test_an_indefinite_article_after_a_relative_says_what_the_relative_is(text: str, triple: tuple) -> None:
     assert _triples(text) == [triple]
+
+
+@pytest.mark.parametrize("text", ["I am not sure, maybe Tomas plays chess.", "I am not sure if perhaps Tomas plays chess."])
+def test_a_hedge_inside_a_hedge_is_no_part_of_the_subject(text: str) -> None:
+    analysis = analyse(text, Context(speaker="nadia"))
+    assert _triples(text) == [("tomas", "play", "chess")]
+    assert analysis.perspective.certainty < 1.0
