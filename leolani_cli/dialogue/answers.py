@@ -758,7 +758,9 @@ class Answerer:
                              names=join_names(self.beliefs.paged.next_page()))]
         objects = self._seen_of_kind(noun)
         if not objects:
-            return [self.say("saw_nothing", kind=noun or "thing")]
+            if not noun or self._no_kind(noun):
+                return [self.say("saw_nothing_at_all")]  # "What can you see?": not "any things"
+            return [self.say("saw_nothing", kind=noun)]
         return [self.say("saw_list", things=self._things(objects))]
 
     # --- counting ------------------------------------------------------------------------------

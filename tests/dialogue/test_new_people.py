@@ -75,3 +75,9 @@ def test_who_she_knows_is_her_friends_and_no_one_from_a_place_is_said_so() -> No
     _said(controller, "Oskar.")
     assert _said(controller, "Who do you know?") == ["You are my only friend."]
     assert _said(controller, "Do you know anyone from Tromso?") == ["I do not know anyone from Tromso."]
+
+
+def test_having_seen_nothing_she_says_so_without_a_kind() -> None:
+    controller = _met()
+    _said(controller, "Oskar.")
+    assert _said(controller, "What can you see?") == ["I have not seen anything yet."]
