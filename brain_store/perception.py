@@ -14,7 +14,7 @@ from datetime import datetime
 
 from pyoxigraph import NamedNode
 
-from brain_store import grasp, ids, queries, reading
+from brain_store import grasp, ids, queries, reading, tallies
 from brain_store.backends import Backend
 from brain_store.backends.base import Row
 from brain_store.errors import BrainError
@@ -50,7 +50,8 @@ def capture_observation(backend: Backend, ontology: Ontology, observation: Obser
         thing, thing_quads = entity_instance(ontology, Entity(obs.label), None)
         predicate = grasp.BE
         entities = [subject, thing]
-    _, labels = reading.entity_facts(backend, entities)
+    claim = (grasp.claim_iri(subject, predicate, thing), subject, predicate, thing)
+    _, labels = reading.entity_facts(backend, entities, tallies.reads_ahead(ontology, [claim]))
     capture = Capture(
         subject=subject, predicate=predicate, obj=thing, entity_quads=subject_quads + thing_quads, signal=signal,
         signal_quads=grasp.sensor_quads(obs.sensor) + grasp.signal_quads(signal, obs.sensor, obs.time),

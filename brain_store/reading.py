@@ -185,7 +185,7 @@ def _checked_digests(backend: Backend, claims: list[NamedNode], found: dict[str,
     digests are read only when they are of every mention the store holds of it (the mentions'
     IRIs read beside them, and the terms' labels, in one request); returns the claims to read
     from the GRaSP graphs instead (a claim with no mention at all has nothing to read)."""
-    reads = [(queries.DIGESTS_OF_CLAIM, {"claim": claims}), (queries.MENTIONS_DENOTING, {"claim": claims})]
+    reads = digest_reads(claims)
     wanted = list({t.value: t for t in terms if isinstance(t, NamedNode) and t.value not in (labels or {})}.values())
     if wanted and labels is not None:
         reads.append(_facts_read(wanted))
@@ -193,6 +193,12 @@ def _checked_digests(backend: Backend, claims: list[NamedNode], found: dict[str,
     if facts and labels is not None:
         labels.update({k: v for k, v in _take_facts(backend, wanted, facts[0]).items() if k not in labels})
     return _digests_checked(claims, digests, denoting, found)
+
+
+def digest_reads(claims: list[NamedNode]) -> list[tuple[str, dict]]:
+    """What a remote brain reads of these claims' mentions (`_checked_digests`): their digests,
+    and their mentions' IRIs to check the digests against."""
+    return [(queries.DIGESTS_OF_CLAIM, {"claim": claims}), (queries.MENTIONS_DENOTING, {"claim": claims})]
 
 
 def _digests_checked(claims: list[NamedNode], digests: list[Row], denoting: list[Row],
@@ -390,15 +396,29 @@ def _answers(heads: dict[str, Row], labels: dict[str, Literal], found: dict[str,
     ])
 
 
-def entity_facts(backend: Backend, iris: Iterable[NamedNode]) -> tuple[dict[NamedNode, set[str]], dict[str, str]]:
+def entity_facts(backend: Backend, iris: Iterable[NamedNode],
+                 ahead: Sequence[tuple[str, dict]] = ()) -> tuple[dict[NamedNode, set[str]], dict[str, str]]:
     """The types of each of these entities (IRIs of them), and the label of each labelled one.
 
     One query for both, which a capture needs before it writes: the types tell whether an entity
     is new, the labels which label it keeps.
+
+    Args:
+        ahead: reads (query, bindings) the caller makes next, before it writes (what its write's
+            tallies read: `tallies.reads_ahead`). A remote brain in a turn asks them in this
+            request and keeps their answers for the turn until it writes (`SparqlBackend.one_turn`):
+            each would be a round trip of its own, and nothing is written in between, so they
+            read the same state either way. Elsewhere they are left to be asked when made.
     """
     types: dict[NamedNode, set[str]] = {iri: set() for iri in iris}
+    read = (queries.ENTITY_FACTS, {"e": list(types)})
+    keeps = getattr(backend, "keeps_reads", None)
+    if ahead and keeps is not None and keeps():
+        rows = select_all(backend, [read, *ahead])[0]
+    else:
+        rows = backend.select(*read)
     label_rows = []
-    for row in backend.select(queries.ENTITY_FACTS, {"e": list(types)}):
+    for row in rows:
         if "t" in row:
             types[row["e"]].add(row["t"].value)
         if "l" in row:

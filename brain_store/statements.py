@@ -6,7 +6,7 @@ from collections.abc import Sequence
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import grasp, reading, thinking, thoughts
+from brain_store import grasp, reading, tallies, thinking, thoughts
 from brain_store.backends import Backend
 from brain_store.labels import add_keeping_first_labels
 from brain_store.mentions import Capture, capture_quads, entity_instance
@@ -66,6 +66,13 @@ def turn_quads(
     return made
 
 
+def _claim(st: Statement) -> tuple[NamedNode, NamedNode, NamedNode, NamedNode]:
+    """The claim a statement mentions, with its subject, predicate and object (as `statement_quads`
+    names them), known before its quads are made."""
+    s, p, o = grasp.entity_iri(st.triple.subject.label), grasp.predicate_iri(st.triple.predicate), grasp.entity_iri(st.triple.object.label)
+    return grasp.claim_iri(s, p, o), s, p, o
+
+
 def capture_statements(backend: Backend, ontology: Ontology, statements: Sequence[Statement]) -> list[Thoughts]:
     """Stores several claims from one utterance (or turn) in one atomic write, and thinks about each."""
     if not statements:
@@ -78,7 +85,7 @@ def capture_statements(backend: Backend, ontology: Ontology, statements: Sequenc
         iris += [grasp.friend_iri(st.source), grasp.entity_iri(st.source)]
         if st.attributed_to:
             iris += [grasp.friend_iri(st.attributed_to), grasp.entity_iri(st.attributed_to)]
-    types, labels = reading.entity_facts(backend, iris)
+    types, labels = reading.entity_facts(backend, iris, tallies.reads_ahead(ontology, [_claim(st) for st in statements]))
     novelty = [
         thinking.entity_novelty(types, grasp.entity_iri(st.triple.subject.label), grasp.entity_iri(st.triple.object.label))
         for st in statements

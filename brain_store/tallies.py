@@ -24,7 +24,7 @@ from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import grasp, reading, thinking, thoughts
+from brain_store import grasp, queries, reading, thinking, thoughts
 from brain_store.backends import Backend
 from brain_store.digests import DIGESTS_GRAPH, mention_of, read_digest
 from brain_store.model import ClaimAnswer, Polarity
@@ -108,6 +108,19 @@ def undigested_claims(quads: Sequence[Quad], mentions: set, digests: list[tuple[
     if all(m.value in digested for m in mentions):
         return set()
     return {q.object.value for q in quads if q.predicate == grasp.DENOTES and q.subject.value not in digested}
+
+
+def reads_ahead(ontology: Ontology, claims: Sequence[tuple[NamedNode, NamedNode, NamedNode, object]]) -> list[tuple[str, dict]]:
+    """What the trust tallies read before a write that mentions these claims (each ``(claim, s, p,
+    o)``, in the write's order: `Tallies._trust_changes`), as far as it is known before the write:
+    the group of each claim of a one-valued predicate (`thoughts.claim_group`); when none has one,
+    the claims are their own groups, and their mentions are what is read. For a capture to ask
+    with its own read (`reading.entity_facts`)."""
+    groups = [(queries.MATCHING_CLAIMS, {"s": s, "p": p}) for _, s, p, _ in claims
+              if ontology.is_functional(local_name(p.value))]
+    if groups:
+        return groups  # the claims of the groups, and so the mentions to read, are known only then
+    return reading.digest_reads(list({c.value: c for c, *_ in claims}.values()))
 
 
 def person_tallies(group: dict[str, list], functional: bool) -> dict[str, TrustTally]:

@@ -206,6 +206,12 @@ class SparqlBackend:
     def _in_turn(self) -> bool:
         return self._memo is not None and self._memo_thread == threading.get_ident()
 
+    def keeps_reads(self) -> bool:
+        """Whether this thread is in a turn (`one_turn`), which keeps what it reads until it
+        writes: then reads asked ahead, in one request with a read needed now, answer the reads
+        made later in the turn without another round trip (`reading.entity_facts`)."""
+        return self._in_turn()
+
     def _send_tidy(self, wait: bool = True) -> None:
         tidy, self._tidy = self._tidy, []
         self.update(keep_least_values(first_per_key(tidy)), wait=wait)

@@ -1,0 +1,125 @@
+"""A remote brain's capture asks what its write's tallies read with its own first read
+(`reading.entity_facts`, `tallies.reads_ahead`; issue 16 point 5): a greeting, and a statement of
+a one-valued predicate, make no request between that read and the write, against a real
+`oxigraph serve`; and with a second writer between the turns, the replies are the embedded
+brain's and the trust tallies what a recount finds."""
+
+from __future__ import annotations
+
+from datetime import datetime
+
+import pytest
+
+from brain_store import open_brain, queries, thoughts
+from brain_store.backends import sparql
+from leolani_cli.dialogue.clock import TranscriptClock
+from leolani_cli.dialogue.controller import Controller
+from leolani_cli.dialogue.port import FaceAppears, FaceLeaves, Utterance, said
+from tests.reliability import servers
+
+# What tells each query apart in a request's text (bound values go inside their groups).
+ENTITY_FACTS = "{ ?e a ?t } UNION { ?e rdfs:label ?l }"
+DIGESTS = "GRAPH leolaniTalk:MentionDigests { ?s ?claim ?d }"
+CLAIM_GROUP = "SELECT ?claim ?s ?p ?o WHERE {"
+assert all(" ".join(q.split()).find(m) >= 0 for q, m in (
+    (queries.ENTITY_FACTS, ENTITY_FACTS), (queries.DIGESTS_OF_CLAIM, DIGESTS), (queries.MATCHING_CLAIMS, CLAIM_GROUP)))
+
+
+@pytest.fixture()
+def server(tmp_path):
+    started = servers.start_oxigraph(tmp_path / "oxigraph")
+    yield started
+    started.stop()
+
+
+def _requests(monkeypatch) -> list[tuple[str, bool, str]]:
+    """Every request the real backend makes, as (field, waited, text)."""
+    made: list[tuple[str, bool, str]] = []
+    original = sparql.SparqlBackend._post
+
+    def counted(self, url, field, text, accept=None, wait=True):
+        made.append((field, wait, " ".join(text.split())))
+        return original(self, url, field, text, accept, wait)
+
+    monkeypatch.setattr(sparql.SparqlBackend, "_post", counted)
+    return made
+
+
+def _controller(brain) -> Controller:
+    return Controller(brain, TranscriptClock(datetime(2018, 5, 12, 10)))
+
+
+def _before_writes(made: list[tuple[str, bool, str]]) -> list[list[str]]:
+    """The texts of the queries before each update, one list per update."""
+    runs, run = [], []
+    for field, _, text in made:
+        if field == "update":
+            runs.append(run)
+            run = []
+        else:
+            run.append(text)
+    return runs
+
+
+def _met(brain, name: str) -> None:
+    """``name`` is a friend, who said where they are from and was seen, in an earlier session."""
+    earlier = _controller(brain)
+    earlier.told_before(name, "I am from the Netherlands.")
+    earlier.handle(FaceAppears("first", identity=name))
+    earlier.handle(FaceLeaves("first"))
+
+
+def test_a_greeting_asks_its_observations_tallies_reads_with_its_first_read(server, monkeypatch):
+    with open_brain(server.location) as remote, open_brain("memory:") as embedded:
+        remote.reset()
+        for brain in (remote, embedded):
+            _met(brain, "Bram")
+        controllers = {"remote": _controller(remote), "embedded": _controller(embedded)}
+        made = _requests(monkeypatch)
+        replies = {name: said(c.handle(FaceAppears("again", identity="Bram"))) for name, c in controllers.items()}
+        assert replies["remote"] == replies["embedded"]
+        # The chats counted, the chat started; the observation's facts read with the mentions
+        # its tallies need, its write; what she knows of Bram; the turn's tidy-up, unwaited.
+        assert [(f, w) for f, w, _ in made] == [("query", True), ("update", True), ("query", True), ("update", True),
+                                               ("query", True), ("update", False)]
+        observation_read = _before_writes(made)[1]
+        assert len(observation_read) == 1
+        assert ENTITY_FACTS in observation_read[0] and DIGESTS in observation_read[0]
+
+
+def test_a_one_valued_statement_reads_its_claim_group_ahead_and_tallies_stay_right_with_a_second_writer(
+        server, monkeypatch):
+    with open_brain(server.location) as remote, open_brain(server.location) as other, open_brain("memory:") as embedded:
+        remote.reset()
+        for brain in (remote, embedded):
+            _met(brain, "Bram")
+            _met(brain, "Lenka")
+        pairs = {"remote": (_controller(remote), _controller(other)), "embedded": (_controller(embedded), _controller(embedded))}
+        replies = {}
+        made = []
+        for name, (bram, lenka) in pairs.items():
+            turns = [bram.handle(FaceAppears("b", identity="Bram")), bram.handle(Utterance("I live in Paris.", track="b"))]
+            # The second writer, between Bram's turns: another value of the same one-valued predicate.
+            turns.append(lenka.handle(FaceAppears("l", identity="Lenka")))
+            turns.append(lenka.handle(Utterance("Bram lives in Rome.", track="l")))
+            if name == "remote":
+                made = _requests(monkeypatch)
+            turns.append(bram.handle(Utterance("I live in Amsterdam.", track="b")))
+            if name == "remote":
+                monkeypatch.undo()
+            replies[name] = [said(t) for t in turns]
+        assert replies["remote"] == replies["embedded"]
+        assert "Amsterdam" in " ".join(replies["remote"][-1])  # she answers what she was told
+        # The statement's facts and its claim group (Bram's homes: Paris, and Lenka's Rome) in
+        # one request; after it, before the write, only the group's mentions (known once the
+        # group is read).
+        statement_read = _before_writes(made)[0]
+        facts = [i for i, t in enumerate(statement_read) if ENTITY_FACTS in t]
+        assert len(facts) == 1 and CLAIM_GROUP in statement_read[facts[0]]
+        after = statement_read[facts[0] + 1:]
+        assert len(after) == 1 and DIGESTS in after[0] and "bram_live-in_rome" in after[0]
+        for source in ("Bram", "Lenka"):
+            recount = thoughts.trust_tally_of(remote.backend, remote.ontology, source)
+            assert remote.tallies.trust_tally(source, lambda: None) == recount, source
+            assert recount == thoughts.trust_tally_of(embedded.backend, embedded.ontology, source), source
+        assert any(recount)  # the homes conflict: the tallies count something to get right
