@@ -319,6 +319,11 @@ class Brain:
         """Every claim matching the pattern (None is unknown), each with every mention of it."""
         return reading.answer(self.backend, subject, predicate, obj)
 
+    def told_by_a_person(self, subject: str) -> bool:
+        """Whether a person (neither a sensor nor she herself) told her anything of this subject:
+        as a mention from a person of one of `answer`'s claims, asked for the first one only."""
+        return reading.told_by_a_person(self.backend, subject)
+
     def answer_any(self, predicates: list[str], subject: str | None = None, obj: str | None = None,
                    keep: Callable[[str, str, str], bool] | None = None) -> list[ClaimAnswer]:
         """Every claim with one of these predicates (and this subject and object when given), only

@@ -4,7 +4,7 @@ Nothing from a person is ever formatted into these strings: values reach them on
 (``?claim``, ``?s``, …) that the backend attaches with a VALUES clause of escaped terms.
 """
 
-from brain_store.namespaces import SPARQL_PREFIXES
+from brain_store.namespaces import LI, SELF_SOURCE, SPARQL_PREFIXES
 
 P = SPARQL_PREFIXES
 
@@ -61,6 +61,13 @@ NOT_A_CLAIM_GRAPH = """FILTER(?claim NOT IN (leolaniWorld:Ontology, leolaniWorld
         leolaniTalk:Perspectives, leolaniTalk:Interactions, leolaniTalk:MentionDigests, leolaniTalk:LabelWords))"""
 
 MATCHING_CLAIMS = P + "SELECT ?claim ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } " + NOT_A_CLAIM_GRAPH + " }"
+# Whether a person (neither a sensor nor she herself: `namespaces.source_kind`) said anything of
+# ?s, a mention as MENTION_FIELDS reads one: the first such mention answers it.
+TOLD_BY_A_PERSON = P + "ASK { GRAPH ?claim { ?s ?p ?o } " + NOT_A_CLAIM_GRAPH + """
+    GRAPH leolaniTalk:Perspectives {
+        ?m gaf:denotes ?claim ; grasp:wasAttributedTo ?src ; grasp:hasAttribution ?a ; prov:wasDerivedFrom ?sig .
+        ?a rdf:value ?val }
+    FILTER (?src != <%s> && !STRSTARTS(STR(?src), "%s")) }""" % (SELF_SOURCE, LI)
 # The claims of objects bound as a list, whatever their predicate (`reading.answer_naming`): a
 # list for ?p too would bind every pair of the two.
 CLAIMS_WITH_OBJECT = MATCHING_CLAIMS

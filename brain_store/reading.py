@@ -259,6 +259,18 @@ def answer(backend: Backend, subject: str | None, predicate: str | None, obj: st
     return answers(backend, backend.select(queries.MATCHING_CLAIMS, bindings))
 
 
+def told_by_a_person(backend: Backend, subject: str) -> bool:
+    """Whether a person (neither a sensor nor she herself) said anything of this subject: a
+    mention of one of the claims `answer` finds of it, from a person.
+
+    A brain that is its store's sole writer reads the subject's digests (one lookup, `answer`).
+    A remote one asks for the first such mention: its digests are not trusted alone, and checking
+    them reads every claim of the subject with its mentions, where a yes needs only one."""
+    if backend.sole_writer:
+        return any(m.source_kind == "person" for a in answer(backend, subject, None, None) for m in a.mentions)
+    return backend.ask(queries.TOLD_BY_A_PERSON, {"s": grasp.entity_iri(subject)})
+
+
 def _remote_answer(backend: Backend, bindings: dict) -> list[ClaimAnswer]:
     """`answer` from a remote store in one request: the claims matching, their digests, their
     mentions' IRIs (the digests are checked against them, as in `_checked_digests`) and their

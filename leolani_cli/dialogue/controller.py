@@ -151,7 +151,7 @@ class Controller:
         return actions
 
     def _known_about(self, name: str) -> bool:
-        return any(m.source_kind == "person" for a in self.brain.answer(name, None, None) for m in a.mentions)
+        return self.brain.told_by_a_person(name)
 
     def _gap_question(self, name: str) -> str | None:
         gaps = self.brain.gaps(name)

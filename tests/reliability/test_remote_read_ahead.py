@@ -11,6 +11,8 @@ from datetime import datetime
 import pytest
 
 from brain_store import open_brain, queries, thoughts
+from brain_store.model import Entity, Perspective, Triple
+from brain_store.selfknowledge import SelfFact
 from brain_store.backends import sparql
 from leolani_cli.dialogue.clock import TranscriptClock
 from leolani_cli.dialogue.controller import Controller
@@ -123,3 +125,23 @@ def test_a_one_valued_statement_reads_its_claim_group_ahead_and_tallies_stay_rig
             assert remote.tallies.trust_tally(source, lambda: None) == recount, source
             assert recount == thoughts.trust_tally_of(embedded.backend, embedded.ontology, source), source
         assert any(recount)  # the homes conflict: the tallies count something to get right
+
+
+def _said_of(brain, subject: str) -> bool:
+    """Whether a person said anything of ``subject``, as every answer shows it (the definition)."""
+    return any(m.source_kind == "person" for a in brain.answer(subject, None, None) for m in a.mentions)
+
+
+def test_whether_a_person_said_anything_of_someone_is_as_the_answers_show_and_as_embedded(server):
+    mine = SelfFact(Triple(Entity("Leolani"), "like", Entity("robots")), Perspective(), "I like robots.")
+    with open_brain(server.location) as remote, open_brain(server.location) as other, open_brain("memory:") as embedded:
+        remote.reset()
+        for brain, second in ((remote, other), (embedded, embedded)):
+            _met(brain, "Bram")  # from the Netherlands, he said; and his face seen
+            _controller(second).told_before("Lenka", "Selene likes tea.")  # the second writer's
+            assert brain.know_self([mine])  # her own fact: of herself, not told
+        # Bram and Selene: a person said something of them. Lenka said, but nothing of her; of
+        # Leolani, only her own fact and the face recogniser's sighting ("Leolani see Bram").
+        for subject, told in (("Bram", True), ("Selene", True), ("Lenka", False), ("Leolani", False), ("Nobody", False)):
+            assert remote.told_by_a_person(subject) is told, subject
+            assert _said_of(remote, subject) is told and embedded.told_by_a_person(subject) is told, subject
