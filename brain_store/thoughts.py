@@ -288,13 +288,31 @@ def claim_group(
     return rows, True
 
 
+# The one-valued predicates' groups `trust_tally_of` reads in one request: a source who said
+# thousands of things is read in requests of a bounded size.
+GROUPS_A_REQUEST = 64
+
+
 def trust_tally_of(backend: Backend, ontology: Ontology, source: str) -> thinking.TrustTally:
     """A source's trust tally, read from the store: every group of the claims it mentioned."""
     groups: dict[tuple[str, ...], tuple[list[NamedNode], bool]] = {}
+    # A one-valued predicate's group is every claim of its subject with it: read once for each
+    # (subject, predicate), and all of them in few requests (each a round trip to a remote store).
+    first_of: dict[tuple[str, str], dict] = {}
     for row in backend.select(queries.CLAIMS_TOLD_BY, {"src": grasp.friend_iri(source)}):
-        rows, functional = claim_group(backend, ontology, row["claim"], row["s"], row["p"], row["o"])
-        key = (row["s"].value, row["p"].value) if functional else (row["claim"].value,)
-        groups.setdefault(key, ([r["claim"] for r in rows], functional))
+        if ontology.is_functional(local_name(row["p"].value)):
+            key = (row["s"].value, row["p"].value)
+            first_of.setdefault(key, row)
+            groups.setdefault(key, ([], True))  # filled below, in the order told
+        else:
+            groups.setdefault((row["claim"].value,), ([row["claim"]], False))
+    heads = list(first_of.items())
+    for start in range(0, len(heads), GROUPS_A_REQUEST):
+        batch = heads[start:start + GROUPS_A_REQUEST]
+        reads = [(queries.MATCHING_CLAIMS, {"s": row["s"], "p": row["p"]}) for _, row in batch]
+        for (key, row), rows in zip(batch, select_all(backend, reads)):
+            claims = [r["claim"] for r in rows]
+            groups[key] = (claims if row["claim"] in claims else [*claims, row["claim"]], True)
     wanted = list({c.value: c for claims, _ in groups.values() for c in claims}.values())
     mentions = reading.mentions(backend, wanted) if wanted else {}
     total = thinking.TrustTally()
