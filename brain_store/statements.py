@@ -69,7 +69,8 @@ def turn_quads(
 def _claim(st: Statement) -> tuple[NamedNode, NamedNode, NamedNode, NamedNode]:
     """The claim a statement mentions, with its subject, predicate and object (as `statement_quads`
     names them), known before its quads are made."""
-    s, p, o = grasp.entity_iri(st.triple.subject.label), grasp.predicate_iri(st.triple.predicate), grasp.entity_iri(st.triple.object.label)
+    s, o = grasp.entity_iri(st.triple.subject.label), grasp.entity_iri(st.triple.object.label)
+    p = grasp.predicate_iri(st.triple.predicate)
     return grasp.claim_iri(s, p, o), s, p, o
 
 
