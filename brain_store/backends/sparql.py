@@ -209,8 +209,13 @@ class SparqlBackend:
     def keeps_reads(self) -> bool:
         """Whether this thread is in a turn (`one_turn`), which keeps what it reads until it
         writes: then reads asked ahead, in one request with a read needed now, answer the reads
-        made later in the turn without another round trip (`reading.entity_facts`)."""
-        return self._in_turn()
+        made later in the turn without another round trip (`reading.entity_facts`).
+
+        Only on an Oxigraph server, the one they were tested and measured on: on Virtuoso, one
+        of eight concurrent writers once failed on a digests row without its digest (KeyError
+        'd') with them, not seen again in four runs; until that is understood, other servers
+        are asked each read when it is made, as before."""
+        return self._in_turn() and self._connections.is_oxigraph(self.query_url)
 
     def _send_tidy(self, wait: bool = True) -> None:
         tidy, self._tidy = self._tidy, []
