@@ -206,6 +206,17 @@ class SparqlBackend:
     def _in_turn(self) -> bool:
         return self._memo is not None and self._memo_thread == threading.get_ident()
 
+    def keeps_reads(self) -> bool:
+        """Whether this thread is in a turn (`one_turn`), which keeps what it reads until it
+        writes: then reads asked ahead, in one request with a read needed now, answer the reads
+        made later in the turn without another round trip (`reading.entity_facts`).
+
+        Only on an Oxigraph server, the one they were tested and measured on: on Virtuoso, one
+        of eight concurrent writers once failed on a digests row without its digest (KeyError
+        'd') with them, not seen again in four runs; until that is understood, other servers
+        are asked each read when it is made, as before."""
+        return self._in_turn() and self._connections.is_oxigraph(self.query_url)
+
     def _send_tidy(self, wait: bool = True) -> None:
         tidy, self._tidy = self._tidy, []
         self.update(keep_least_values(first_per_key(tidy)), wait=wait)
