@@ -94,9 +94,9 @@ class ClaimVoice:
         """True for names of people and places: of a class of them, and not a phrase of common
         English words ("physics at the university", "the hospital" are places, not names; a
         name written as one is still one: `written_as_name`)."""
-        if self.brain.is_friend(label):
+        if self.brain.entity_classes(label) & PROPER_TYPES and not self._common_phrase(label):
             return True
-        return bool(self.brain.entity_classes(label) & PROPER_TYPES) and not self._common_phrase(label)
+        return self.brain.is_friend(label)  # (asked last: on a remote brain it is a request)
 
     def _common_phrase(self, label: str) -> bool:
         words = self.speech.grammar.words
