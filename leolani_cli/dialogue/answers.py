@@ -10,7 +10,7 @@ from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue import when
 from leolani_cli.dialogue import pages
-from leolani_cli.dialogue.claims import ROBOT, ClaimVoice, written_as_name
+from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.clock import Clock, WallClock
 from leolani_cli.dialogue.identity import load_self, self_facts
 from leolani_cli.language.tokens import POSSESSIVE
@@ -319,9 +319,8 @@ class Answerer:
         first = group[0]
         sources = [self._who(m.source, speaker, first.subject) for m in latest_by_source(first.mentions).values()]
         utterances = [m.utterance for a in group for m in a.mentions if m.utterance]
-        proper = lambda label: self.voice.is_proper(label) or written_as_name(label, utterances)  # noqa: E731
-        text = self.speech.attribute_values(first.subject, first.predicate, [a.object for a in reversed(group)],
-                                            listener=speaker, robot=ROBOT, proper=proper)
+        text = self.voice.attribute_values(first.subject, first.predicate, [a.object for a in reversed(group)],
+                                           listener=speaker, written=utterances)
         return self.say("answer_said", claim=text, source=join_names(sources))
 
     def _lines_more(self, paged: pages.Paged) -> str:

@@ -120,12 +120,22 @@ class ClaimVoice:
             # Pavel's colleague", "Pua is your sister" (not "Pavel colleagues Radek").
             subject, predicate, obj = obj, "", f"{subject}{POSSESSIVE} {predicate}"
             said, past, perfect = None, False, False
-        proper = self.is_proper
-        if written:
-            proper = lambda label: self.is_proper(label) or written_as_name(label, written)  # noqa: E731
+        proper = self._proper(written)
         return self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
                                   kind=self.is_kind, proper=proper, said=said, past=past,
                                   mass=self.is_mass, perfect=perfect)
+
+    def attribute_values(self, subject: str, predicate: str, values: Sequence[str], listener: str | None = None,
+                         written: Sequence[str] = ()) -> str:
+        """An attribute with several values as one clause ("your children's names are Lotte and Finn")."""
+        return self.speech.attribute_values(subject, predicate, values, listener=listener, robot=ROBOT,
+                                            proper=self._proper(written))
+
+    def _proper(self, written: Sequence[str]):
+        """`is_proper`, and a name its sources wrote as one (``written``)."""
+        if not written:
+            return self.is_proper
+        return lambda label: self.is_proper(label) or written_as_name(label, written)
 
     def is_relation(self, predicate: str) -> bool:
         """True for a predicate the ontology files under a broader relation of people (sister

@@ -287,15 +287,10 @@ class Speech:
                          robot: str = "leolani", proper: Test = _never) -> str:
         """An attribute with several values, as one clause: "your children's names are Lotte and
         Finn" (the attribute noun in the plural)."""
-        owner = _possessive(self._noun(subject, listener, robot, proper)) if POSSESSIVE in subject \
-            else self._owner(subject, listener, robot, proper)
+        owner = self._attribute_owner(subject, listener, robot, proper)
         words = predicate.split("-")
         attribute = " ".join(words[:-1] + [morphology.plural(words[-1])])
         return f"{owner} {attribute} {self._words['be_plural']} {join_names([self._noun(v, listener, robot, proper) for v in values])}"
-
-    def is_attribute(self, predicate: str) -> bool:
-        """A predicate that is a noun of its subject ("name", "favourite-colour")."""
-        return self._is_attribute(predicate)
 
     def modal_clause(self, subject: str, modal: str, predicate: str, obj: str, *, listener: str | None = None,
                      robot: str = "leolani", kind: Test = _never, proper: Test = _never,
@@ -337,7 +332,7 @@ class Speech:
         words = self.grammar.dialogue_words
         relative = dict(listener=listener, robot=robot, kind=kind, proper=proper)
         tense = dict(past=past, said=said)
-        if subject is not None and obj is None and self._is_attribute(predicate):
+        if subject is not None and obj is None and self.is_attribute(predicate):
             # "what my favourite colour is", "who your sister is": an attribute is said as a noun
             wh = wh or words["embedded"]["asked_object"]
             return f"{wh} {self._owner(subject, listener, robot, proper)} {predicate.replace('-', ' ')} {self._words['be_third']}"
@@ -353,12 +348,18 @@ class Speech:
             return " ".join(w for w in (wh, subject_text, verb, *particles) if w)
         return f"{wh or words['embedded']['whether']} {self.clause(subject, predicate, obj, **relative, **tense)}"
 
-    def _is_attribute(self, predicate: str) -> bool:
+    def is_attribute(self, predicate: str) -> bool:
         """A predicate that is a noun of its subject ("name", "favourite-colour", "sister")."""
         w = self.grammar.words
         first = predicate.split("-")[0]
         return predicate in w["relational_nouns"] or first in w["attribute_adjectives"] \
             or (first in w["relational_nouns"] and not morphology.can_be_verb(first))
+
+    def _attribute_owner(self, subject: str, listener: str | None, robot: str, proper: Test) -> str:
+        """The owner of an attribute: "your", "Leo's", and an owned one's ("your wife's")."""
+        if POSSESSIVE in subject:
+            return _possessive(self._noun(subject, listener, robot, proper))
+        return self._owner(subject, listener, robot, proper)
 
     def _owner(self, subject: str, listener: str | None, robot: str, proper: Test) -> str:
         """The subject as an owner: "my", "your", "Bram's"."""
@@ -374,13 +375,11 @@ class Speech:
                mass: Test = _never, perfect: bool = False) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
-        if obj and obj != NO_OBJECT and predicate and self._is_attribute(predicate):
+        if obj and obj != NO_OBJECT and predicate and self.is_attribute(predicate):
             # An attribute noun of its subject: "your favourite colour is green" (not "you
             # favourite colour green"), "your wife's name is Sara", its value as said ("pizza",
             # not "pizzas").
-            owner = _possessive(self._noun(subject, listener, robot, proper)) if POSSESSIVE in subject \
-                else self._owner(subject, listener, robot, proper)
-            attribute = f"{owner} {predicate.replace('-', ' ')}"
+            attribute = f"{self._attribute_owner(subject, listener, robot, proper)} {predicate.replace('-', ' ')}"
             value = said if said and POSSESSIVE not in obj else self._noun(obj, listener, robot, proper)
             return attribute, self._verb(w["be"], 3, False, negative), [], value
         person, is_plural = 3, False
