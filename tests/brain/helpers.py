@@ -26,3 +26,18 @@ def say(brain, source: str, s: str, p: str, o: str, *, chat: int = 1, turn: int 
         perspective=perspective or Perspective(),
     )
     return brain.capture_statement(statement)
+
+
+def rows_read(brain) -> list[int]:
+    """From now on, the number of rows each of the brain's SELECTs returns, in order (the real
+    backend still answers: this only counts)."""
+    read: list[int] = []
+    select = brain.backend.select
+
+    def counted(query, bindings=None):
+        rows = select(query, bindings)
+        read.append(len(rows))
+        return rows
+
+    brain.backend.select = counted
+    return read

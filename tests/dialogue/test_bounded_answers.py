@@ -44,22 +44,14 @@ def test_a_question_naming_an_object_in_fewer_words_reads_the_objects_it_names_n
     from brain_store import open_brain
     from leolani_cli.dialogue.ask import ask
     from leolani_cli.dialogue.clock import WallClock
-    from tests.brain.helpers import say
+    from tests.brain.helpers import rows_read, say
 
     brain = open_brain("memory:")
     for i in range(400):
         say(brain, f"Person{i}", f"Person{i}", "like", f"thing number {i}", second=i)
     say(brain, "Bram", "Bram", "like", "old stamps", second=500)
     say(brain, "Ann", "Ann", "like", "parrots", second=501)
-    read = []
-    select = brain.backend.select
-
-    def counted(query, bindings=None):
-        rows = select(query, bindings)
-        read.append(len(rows))
-        return rows
-
-    brain.backend.select = counted
+    read = rows_read(brain)
     assert ask(brain, "Who likes stamps?", "Lenka", WallClock()).lines == ["Bram likes old stamps, Bram said."]
     assert sum(read) < 40, read  # 400 other claims of "like"
     read.clear()

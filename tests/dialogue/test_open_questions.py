@@ -8,7 +8,7 @@ from brain_store import open_brain
 from leolani_cli.dialogue.answers import OPEN_READ
 from leolani_cli.dialogue.ask import ask
 from leolani_cli.dialogue.clock import WallClock
-from tests.brain.helpers import say
+from tests.brain.helpers import rows_read, say
 
 
 def _brain():
@@ -40,15 +40,7 @@ def test_an_open_question_on_a_popular_predicate_reads_a_bounded_part_and_says_t
     brain = _brain()
     for i in range(5 * OPEN_READ):
         say(brain, f"Teller{i}", f"Teller{i}", "like", f"dish number {i}", second=10 + i)
-    read = []
-    select = brain.backend.select
-
-    def counted(query, bindings=None):
-        rows = select(query, bindings)
-        read.append(len(rows))
-        return rows
-
-    brain.backend.select = counted
+    read = rows_read(brain)
     lines = _lines(brain, "Who likes something?")
     assert len(lines) == 11 and lines[-1].startswith("I know at least ") and lines[-1].endswith(" more things.")
     assert all(" likes " in line for line in lines[:10])
