@@ -64,6 +64,11 @@ def main() -> None:
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="leolani-open-", dir=Path(args.brain).parent) as tmp:
         brain = open_brain(snapshot(args.brain, Path(tmp) / "brain"), create=False)
+        if not brain.kinds_indexed():
+            # a brain kept before the kind index: what `leolani brain check --repair` does
+            start = time.perf_counter()
+            written = brain.repair_kinds()
+            print(f"kind index written for the kept brain: {written} entries, {time.perf_counter() - start:.1f} s")
         brain.capture_statements(told(args.told))
         stats = {"q": 0, "rows": 0}
         select = brain.backend.select

@@ -13,14 +13,15 @@ from __future__ import annotations
 import contextlib
 import os
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from datetime import datetime
 from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
 
 from brain_store import (
-    consistency, digests, grasp, ids, people, perception, queries, reading, repair, selfknowledge, situations, stored_tallies,
+    consistency, digests, grasp, ids, kind_index, people, perception, queries, reading, repair, selfknowledge, situations,
+    stored_tallies,
     tallies,
     thoughts, transfer,
 )
@@ -93,6 +94,7 @@ class Brain:
             self.tallies = stored_tallies.attach(backend, ontology, fresh)
         else:
             self.tallies = tallies.attach(backend, ontology, fresh)
+        self._kinds_indexed: bool | None = None  # whether the kind index is read (`kinds_indexed`)
         if fresh:
             self._install_ontology()
 
@@ -100,7 +102,11 @@ class Brain:
 
     def _install_ontology(self) -> None:
         quads = self.ontology.graph_quads + grasp.robot_quads()
+        made = kind_index.provider()
+        if made is not None:
+            quads = quads + [kind_index.marker_quad(made.name)]  # an empty brain's index is whole
         add_keeping_first_labels(self.backend, quads)
+        self._kinds_indexed = None
 
     @property
     def location(self) -> str:
@@ -336,6 +342,25 @@ class Brain:
         (`reading.answer_some`)."""
         return reading.answer_some(self.backend, predicates, limit, keep) if predicates else ([], False)
 
+    def kinds_indexed(self) -> bool:
+        """Whether the brain's kind index was made by the installed provider, so that it is read
+        (`brain_store.kind_index`): looked up once; a brain of an earlier version has none until
+        ``brain check --repair`` writes it."""
+        if self._kinds_indexed is None:
+            made = kind_index.provider()
+            rows = self.backend.select(kind_index.made_by_query()) if made is not None else []
+            self._kinds_indexed = any(r["n"].value == made.name for r in rows)
+        return self._kinds_indexed
+
+    def answer_of_kinds(self, predicates: list[str], kinds: Iterable[str], limit: int,
+                        keep: Callable[[str, str, str], bool] | None = None) -> tuple[list[ClaimAnswer], bool] | None:
+        """At most ``limit`` claims with one of these predicates whose object is of one of these
+        kinds (keys of the kind index's provider), and whether there may be more; None when the
+        brain has no kind index to read (`kinds_indexed`)."""
+        if not self.kinds_indexed():
+            return None
+        return reading.answer_of_kinds(self.backend, predicates, kinds, limit, keep) if predicates else ([], False)
+
     def answer_naming(self, predicates: list[str], specs: Sequence[Sequence[Sequence[str]]],
                       keep: Callable[[str, str, str], bool] | None = None) -> list[ClaimAnswer]:
         """The claims with one of these predicates whose object's label has the words a question
@@ -405,6 +430,12 @@ class Brain:
     def entity_classes(self, label: str) -> frozenset[str]:
         """The entity's n2mu classes with all their ancestors."""
         return reading.classes(self.ontology, reading.types_of(self.backend, grasp.entity_iri(label)))
+
+    def entity_classes_of(self, labels: Iterable[str]) -> dict[str, frozenset[str]]:
+        """`entity_classes` of each of these labels, in one read."""
+        iris = {label: grasp.entity_iri(label) for label in labels}
+        types = reading.types_of_all(self.backend, list(dict.fromkeys(iris.values())))
+        return {label: reading.classes(self.ontology, types.get(iri.value, ())) for label, iri in iris.items()}
 
     # --- thinking ----------------------------------------------------------------------------
 
@@ -495,6 +526,13 @@ class Brain:
     def repair_label_words(self) -> int:
         """Writes the label words the brain's entities lack; returns how many (`brain_store.repair`)."""
         return repair.repair_label_words(self.backend)
+
+    def repair_kinds(self) -> int | None:
+        """Writes the kind index quads the brain's entities lack and marks the index whole; returns
+        how many, None without a provider (`brain_store.repair`)."""
+        written = repair.repair_kinds(self.backend)
+        self._kinds_indexed = None
+        return written
 
     def export(self, fmt: str = "trig") -> bytes:
         """The whole brain in an RDF format: trig, nquads, jsonld, or turtle (graphs merged)."""

@@ -30,6 +30,7 @@ from datetime import datetime
 from pyoxigraph import Literal, NamedNode, Quad
 
 from brain_store import ids
+from brain_store.kind_index import KINDS_GRAPH
 from brain_store.label_words import WORDS_GRAPH, word_quads
 from brain_store.model import Certainty, Emotion, Entity, Perspective, Polarity, Sentiment
 from brain_store.namespaces import (
@@ -203,7 +204,8 @@ def _perspective_of(values: frozenset[str]) -> Perspective:
 
 PERSPECTIVE_PREFIX = LTALK + "perspective-"
 _FIXED_GRAPHS = {CLAIMS_GRAPH, INSTANCES_GRAPH, INTERACTIONS_GRAPH, PERSPECTIVES_GRAPH,
-                 NamedNode(LW + "Ontology"), NamedNode(LTALK + "MentionDigests"), WORDS_GRAPH}  # the graphs that are no claim's
+                 NamedNode(LW + "Ontology"), NamedNode(LTALK + "MentionDigests"), WORDS_GRAPH,
+                 KINDS_GRAPH}  # the graphs that are no claim's
 
 
 def attribution_iri(perspective: Perspective) -> NamedNode:

@@ -16,6 +16,7 @@ from collections.abc import Iterable, Sequence
 from pyoxigraph import Literal, NamedNode, Quad
 
 from brain_store.backends.base import Backend
+from brain_store.kind_index import kind_quads
 from brain_store.namespaces import INSTANCES_GRAPH, RDFS, local_name, unslug
 
 LABEL = NamedNode(RDFS + "label")
@@ -32,7 +33,9 @@ def add_keeping_first_labels(backend: Backend, quads: Sequence[Quad]) -> None:
     Raises:
         BrainError: the brain could not be written.
     """
-    backend.add([q for q in quads if not is_entity_label(q)], first_values=[q for q in quads if is_entity_label(q)])
+    labels = [q for q in quads if is_entity_label(q)]
+    # the entities' kinds (`kind_index`), with the labels they are read from
+    backend.add([q for q in quads if not is_entity_label(q)] + kind_quads(quads), first_values=labels)
 
 
 def shown_labels(pairs: Iterable[tuple[str, Literal]]) -> dict[str, Literal]:

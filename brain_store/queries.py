@@ -58,7 +58,8 @@ LABELS = P + "SELECT ?e ?l WHERE { GRAPH leolaniWorld:Instances { ?e rdfs:label 
 # Every graph but the brain's fixed ones is a claim's; excluding those by name costs no lookup,
 # where checking each graph is a gaf:Assertion costs one per claim.
 NOT_A_CLAIM_GRAPH = """FILTER(?claim NOT IN (leolaniWorld:Ontology, leolaniWorld:Instances, leolaniWorld:Claims,
-        leolaniTalk:Perspectives, leolaniTalk:Interactions, leolaniTalk:MentionDigests, leolaniTalk:LabelWords))"""
+        leolaniTalk:Perspectives, leolaniTalk:Interactions, leolaniTalk:MentionDigests, leolaniTalk:LabelWords,
+        leolaniTalk:Kinds))"""
 
 MATCHING_CLAIMS = P + "SELECT ?claim ?s ?p ?o WHERE { GRAPH ?claim { ?s ?p ?o } " + NOT_A_CLAIM_GRAPH + " }"
 # The first claims matching, in the store's order (`reading.answer_some`; %d: how many).
@@ -107,6 +108,7 @@ HELD_ENTITIES = P + "SELECT DISTINCT ?e WHERE { GRAPH leolaniWorld:Instances { ?
 HAS_ONTOLOGY = P + "ASK { GRAPH leolaniWorld:Ontology { ?s ?p ?o } }"
 
 ENTITY_CLASSES = P + "SELECT ?t WHERE { GRAPH leolaniWorld:Instances { ?e a ?t } }"
+ENTITY_TYPES = P + "SELECT ?e ?t WHERE { GRAPH leolaniWorld:Instances { ?e a ?t } }"
 
 # Types and labels of the entities a capture touches, in one query. A UNION, not an OPTIONAL:
 # Oxigraph evaluates that OPTIONAL as a hash join over every label in the brain (30 ms at 10k).

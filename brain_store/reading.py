@@ -14,7 +14,7 @@ from datetime import datetime
 
 from pyoxigraph import Literal, NamedNode
 
-from brain_store import grasp, label_words, queries
+from brain_store import grasp, kind_index, label_words, queries
 from brain_store.backends import Backend
 from brain_store.backends.base import Row, select_all
 from brain_store.digests import Digest, read_digest
@@ -323,6 +323,17 @@ def answer_some(backend: Backend, predicates: list[str], limit: int,
     return answers(backend, rows, keep), len(rows) >= limit
 
 
+def answer_of_kinds(backend: Backend, predicates: list[str], kinds: Iterable[str], limit: int,
+                    keep: Callable[[str, str, str], bool] | None = None) -> tuple[list[ClaimAnswer], bool]:
+    """At most ``limit`` claims with one of these predicates whose object the kind index files
+    under one of these kinds, in the store's order (those ``keep`` wants among them), and whether
+    there may be more: a broad kind ("animal") has thousands of members, a bounded read of their
+    claims costs what it says (`kind_index`)."""
+    query = kind_index.claims_query(kinds, [grasp.predicate_iri(p) for p in predicates]) + f" LIMIT {int(limit)}"
+    rows = backend.select(query)
+    return answers(backend, rows, keep), len(rows) >= limit
+
+
 def answer_naming(backend: Backend, predicates: list[str], specs: Sequence[Sequence[Sequence[str]]],
                   keep: Callable[[str, str, str], bool] | None = None) -> list[ClaimAnswer]:
     """The claims with one of these predicates whose object a question names by words: for one of
@@ -451,6 +462,15 @@ def entity_facts(backend: Backend, iris: Iterable[NamedNode],
 def types_of(backend: Backend, iri: NamedNode) -> set[str]:
     """The IRIs of the entity's types (``gaf:Instance`` among them once it is known)."""
     return {r["t"].value for r in backend.select(queries.ENTITY_CLASSES, {"e": iri})}
+
+
+def types_of_all(backend: Backend, iris: Sequence[NamedNode]) -> dict[str, set[str]]:
+    """`types_of` each of these entities, in one read (an entity with none is left out)."""
+    found: dict[str, set[str]] = {}
+    if iris:
+        for r in backend.select(queries.ENTITY_TYPES, {"e": list(iris)}):
+            found.setdefault(r["e"].value, set()).add(r["t"].value)
+    return found
 
 
 def classes(ontology: Ontology, types: Iterable[str]) -> frozenset[str]:

@@ -11,6 +11,7 @@ from brain_store import grasp, ids, queries, reading
 from brain_store.backends import Backend, open_backend
 from brain_store.digests import DIGESTS_GRAPH, digest_quads, is_digest, read_digest
 from brain_store.errors import FormatError
+from brain_store.kind_index import KINDS_GRAPH, kind_quads
 from brain_store.label_words import WORDS_GRAPH, label_word_quads
 from brain_store.labels import LABEL, label_text
 from brain_store.literals import check_literals
@@ -50,10 +51,10 @@ def export(backend: Backend, fmt: str = "trig") -> bytes:
         FormatError: the format is unknown.
     """
     chosen = rdf_format(fmt)
-    # Pure GRaSP: without the digests and the label words (caches, rebuilt on import), with what
+    # Pure GRaSP: without the digests, the label words and the kinds (caches, rebuilt on import), with what
     # the stored layout leaves implied written out (`grasp.full_grasp`).
     quads = grasp.full_grasp(q for q in parse(backend.dump(RdfFormat.N_QUADS), format=RdfFormat.N_QUADS)
-                             if q.graph_name not in (DIGESTS_GRAPH, WORDS_GRAPH))
+                             if q.graph_name not in (DIGESTS_GRAPH, WORDS_GRAPH, KINDS_GRAPH))
     if chosen.supports_datasets:
         full = open_backend("memory:")
         try:
@@ -84,12 +85,14 @@ def import_data(backend: Backend, data: bytes, fmt: str = "trig") -> int:
         raise FormatError(f"cannot parse {chosen.name} data: {exc}; nothing was imported") from exc
     check_literals(quads)
     read = len(quads)
+    quads = [q for q in quads if q.graph_name != KINDS_GRAPH]  # the brain's own provider says the kinds
     quads, renamed = fresh_legacy_ids(quads, _held(backend, quads))
     # Stored in the brain's layout (an export writes out what it leaves implied: `grasp.full_grasp`);
     # digests of an earlier version's layout are written again in this one.
     quads = grasp.compact_grasp(q for q in quads if q.graph_name != DIGESTS_GRAPH or is_digest(q))
     digests = missing_digests(quads, backend)
-    backend.load(serialize(quads + digests + words_of(quads), format=RdfFormat.N_QUADS), RdfFormat.N_QUADS)
+    backend.load(serialize(quads + digests + words_of(quads) + kind_quads(quads), format=RdfFormat.N_QUADS),
+                 RdfFormat.N_QUADS)
     return read
 
 

@@ -38,7 +38,7 @@ def stats(brain: BrainOption = None) -> None:
 @brain_app.command("check")
 def check(
     brain: BrainOption = None,
-    repair: Annotated[bool, typer.Option("--repair", help="First write the mention digests and label words the brain lacks, from the GRaSP graphs, and recount the kept tallies that differ from a recount (both are caches).")] = False,
+    repair: Annotated[bool, typer.Option("--repair", help="First write the mention digests, label words and kind index entries the brain lacks, from the GRaSP graphs, and recount the kept tallies that differ from a recount (both are caches).")] = False,
 ) -> None:
     """Check the brain's consistency: every mention one claim and one source, every utterance
     one text, one speaker and one chat. Exit 1 and list what is wrong, if anything."""
@@ -48,6 +48,9 @@ def check(
         if repair:
             print(f"{b.location}: {b.repair_digests()} mention digests written")
             print(f"{b.location}: {b.repair_label_words()} label words written")
+            kinds = b.repair_kinds()
+            if kinds is not None:
+                print(f"{b.location}: {kinds} kind index entries written")
         problems = b.check()
         location = b.location
         # Kept tallies (a cache) against a full recount: recounted with --repair, else reported.

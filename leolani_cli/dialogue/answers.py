@@ -150,7 +150,7 @@ class Answerer:
                 # The objects the question names, by the words of their labels, when it names
                 # one: reading every claim of a popular predicate is reading the brain.
                 pool = self.brain.answer_any(candidates, keep=keep) if wanted is None \
-                    else self.brain.answer_naming(candidates, matching.object_word_specs(wanted), keep=keep)
+                    else self._naming(candidates, wanted, keep)
             if predicate in matching.asked_relations():
                 obj = None  # "what do I do for a living": the object is part of the relation's words
             pool = [a for a in pool if obj is None or matching.object_matches(obj, a.object)]
@@ -172,6 +172,19 @@ class Answerer:
         if found:
             self.beliefs.last_claim = (found[0].subject, found[0].predicate, found[0].object)
         return found
+
+    def _naming(self, candidates: list[str], wanted: str, keep) -> list:
+        """The claims whose object the question names: by the words of its label ("stamps":
+        old stamps) and, when it names a kind ("birds"), of the members of that kind the brain's
+        kind index files, from a bounded read (an animal has thousands; whether there may be
+        more is kept for the reply); without an index, by the words of every member of the kind."""
+        keys = matching.kind_keys(wanted)
+        of_kind = self.brain.answer_of_kinds(candidates, keys, OPEN_READ, keep) if keys else None
+        if of_kind is None:
+            return self.brain.answer_naming(candidates, matching.object_word_specs(wanted), keep=keep)
+        members, self._read_cut = of_kind
+        named = self.brain.answer_naming(candidates, matching.object_word_specs(wanted, kinds=False), keep=keep)
+        return list({a.claim: a for a in named + members}.values())
 
     def _open_claims(self, predicate: str | None, wh: str | None, object_asked: bool) -> list:
         """The claims answering a question that names neither subject nor object ("Who works?",
@@ -287,6 +300,7 @@ class Answerer:
 
     def _all_claim_lines(self, answers, speaker: str) -> list[str]:
         if len(answers) <= pages.PAGE:
+            self.voice.read_classes(label for a in answers for label in (a.subject, a.object))
             return [line for group in self._attribute_groups(answers) for line in
                     (self.claim_lines(group[0], speaker) if len(group) == 1 else [self._values_line(group, speaker)])]
         # Many claims: a page of them, one a line, and the rest on request ("What else?").

@@ -55,6 +55,22 @@ class ClaimVoice:
         self.brain = brain
         self.speech = speech
         self.people = people
+        self._classes: dict[str, frozenset[str]] = {}  # read ahead for the claims about to be said
+
+    def read_classes(self, labels) -> None:
+        """Reads the classes of the entities about to be said, in one read, for `is_kind` and
+        `is_proper` (each would ask for its label's own); kept until `forget`."""
+        wanted = [label for label in dict.fromkeys(labels) if label and label not in self._classes]
+        if wanted:
+            self._classes.update(self.brain.entity_classes_of(wanted))
+
+    def forget(self) -> None:
+        """Drops what `read_classes` read (a new event may change what the brain holds)."""
+        self._classes.clear()
+
+    def _entity_classes(self, label: str) -> frozenset[str]:
+        known = self._classes.get(label)
+        return known if known is not None else self.brain.entity_classes(label)
 
     def entity(self, element) -> Entity:
         """The brain entity for a triple element: names and places keep their words and capitals."""
@@ -77,7 +93,7 @@ class ClaimVoice:
         words = label.split()
         head = words[-1].casefold() if words else ""
         ontology = self.brain.ontology
-        classes = (self.brain.entity_classes(label) | ontology.ancestors(label.replace(" ", "-").casefold())
+        classes = (self._entity_classes(label) | ontology.ancestors(label.replace(" ", "-").casefold())
                    | ontology.ancestors(head))
         return bool(classes & KIND_CLASSES) and "person" not in classes
 
@@ -94,7 +110,7 @@ class ClaimVoice:
         """True for names of people and places: of a class of them, and not a phrase of common
         English words ("physics at the university", "the hospital" are places, not names; a
         name written as one is still one: `written_as_name`)."""
-        if self.brain.entity_classes(label) & PROPER_TYPES and not self._common_phrase(label):
+        if self._entity_classes(label) & PROPER_TYPES and not self._common_phrase(label):
             return True
         return self.brain.is_friend(label)  # (asked last: on a remote brain it is a request)
 

@@ -77,6 +77,7 @@ class Controller:
         handler = self._handlers.get(type(event))
         if handler is None:
             raise TypeError(f"not an event: {event!r}")
+        self.voice.forget()
         with self.brain.turn():  # a remote brain asks its server once for what a turn asks twice
             return handler(event)
 

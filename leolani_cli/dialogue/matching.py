@@ -65,18 +65,42 @@ def object_matches(asked: str | None, stored: str) -> bool:
     return len(want) <= 2 and knows_kind_of(stored) and is_a(stored, " ".join(want))
 
 
-def object_word_specs(asked: str) -> list[list[list[str]]]:
+def label_kinds(label: str) -> frozenset[str]:
+    """The kinds an entity so labelled is of, as the brain's kind index keeps them
+    (`brain_store.kind_index`): WordNet noun synsets ("n" and the offset) by `is_a`'s rule, the
+    whole phrase when WordNet has it, else its head. An entity is indexed under a kind exactly
+    when `object_matches` reaches it by that kind; a label WordNet does not know has none."""
+    from leolani_cli.lexicon.kinds import hypernym_offsets, known_noun
+
+    words = content_words(label)
+    if not words:
+        return frozenset()
+    phrase = " ".join(words)
+    return frozenset("n" + o for o in hypernym_offsets(phrase if known_noun(phrase) else words[-1]))
+
+
+def kind_keys(asked: str) -> frozenset[str]:
+    """The kind-index keys of the kind a question's object names ("Who likes birds?": bird's
+    synset), as `object_matches` takes it (one or two words); empty when it names no kind."""
+    from leolani_cli.lexicon.kinds import kind_offsets
+
+    want = content_words(asked)
+    return frozenset("n" + o for o in kind_offsets(" ".join(want))) if 0 < len(want) <= 2 else frozenset()
+
+
+def object_word_specs(asked: str, kinds: bool = True) -> list[list[list[str]]]:
     """What the store's label-word index is asked for the objects `object_matches` accepts (each
     spec a list of groups; a label with a word of every group of one spec is found): every word
     of the question, in each form whose singular it is ("stamp", "stamps"); and, when the
     question names a kind, the head of every noun of that kind ("bird": parrot, heron…). A
-    superset: `object_matches` still decides."""
+    superset: `object_matches` still decides. Without ``kinds``, the question's words only (the
+    brain's kind index finds the members: `label_kinds`)."""
     want = content_words(asked)
     if not want:
         return []
     specs = [[_noun_forms(w) for w in want]]
     kind = " ".join(want)
-    if len(want) <= 2:
+    if kinds and len(want) <= 2:
         from leolani_cli.lexicon.kinds import known_noun
 
         if known_noun(kind):

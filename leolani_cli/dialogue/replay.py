@@ -109,8 +109,8 @@ class ReplayResult:
             for expect in block.expected:
                 mark = "L~" if expect.pattern else "L:"
                 out.append(f"  - {expect.line}: {mark} {expect.text}")
-            for said in block.said:
-                out.append(f"  + L: {said}")
+            for line in block.said:
+                out.append(f"  + L: {line}")
         return out
 
 

@@ -54,6 +54,21 @@ def noun_is_a(word: str, kind: str, first_sense: bool = False) -> bool:
     return False
 
 
+def kind_offsets(kind: str) -> frozenset[str]:
+    """The synsets a kind means (`noun_is_a`'s: its first noun sense, or those
+    ``kind_senses.tsv`` names), as WordNet offsets; empty for a word that is no noun."""
+    wordnet = load_wordnet()
+    return frozenset(kind_senses().get(kind) or {s.offset for s in wordnet.senses(kind)[:1]})
+
+
+@lru_cache(maxsize=8192)
+def hypernym_offsets(word: str) -> frozenset[str]:
+    """Every synset some noun sense of ``word`` falls under, itself included: ``word`` is of a
+    kind exactly when one of the kind's offsets is among them (`noun_is_a`)."""
+    wordnet = load_wordnet()
+    return frozenset(s.offset for sense in wordnet.senses(word) for _, s in wordnet.hypernym_closure(sense.offset))
+
+
 @lru_cache(maxsize=64)
 def member_lemmas(kind: str) -> frozenset[str]:
     """Every lemma of a noun sense under the kind's (the words `noun_is_a` says are of the kind,

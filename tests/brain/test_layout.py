@@ -7,6 +7,7 @@ from pyoxigraph import RdfFormat, parse
 
 from brain_store import Entity, Statement, Triple, open_brain
 from brain_store.digests import DIGESTS_GRAPH
+from brain_store.kind_index import KINDS_GRAPH
 from brain_store.namespaces import GAF, GRASP
 from tests.brain.helpers import at, say
 from tests.brain.test_digests import _varied
@@ -48,7 +49,7 @@ def test_the_store_leaves_out_what_the_export_writes_out():
     only_exported = {q.predicate.value.rsplit("#", 1)[-1] for q in exported - stored}
     assert {"denotedBy", "containsDenotation", "isAttributionFor", "beginIndex", "endIndex", "label", "type"} <= only_exported
     assert not {q for q in exported if q.graph_name == DIGESTS_GRAPH}
-    assert {q for q in stored - exported if q.graph_name != DIGESTS_GRAPH} == {
+    assert {q for q in stored - exported if q.graph_name not in (DIGESTS_GRAPH, KINDS_GRAPH)} == {
         q for q in stored if "perspective-" in q.subject.value or "perspective-" in q.object.value}
 
 
