@@ -1,6 +1,6 @@
 """A snapshot of the kept 1M brain with 20,000 friends and 4,000 sightings (2,000 objects, 20 kinds).
 
-    PYTHONPATH=. python bench/snapshot_with_sightings.py TARGET
+    PYTHONPATH=. python bench/snapshot_with_sightings.py TARGET [KEPT_1M_BRAIN]
 """
 import sys, time
 from datetime import datetime, timedelta
@@ -8,7 +8,7 @@ from bench.snapshot import snapshot
 from brain_store import open_brain, grasp
 from brain_store.model import Observation
 target = sys.argv[1]
-snapshot('/work/bench-brains/s5/brain-1000000', target)
+snapshot(sys.argv[2] if len(sys.argv) > 2 else '/work/bench-brains/s7/brain-1000000', target)
 b = open_brain(target, create=False)
 t0 = time.time()
 b.backend.add([q for i in range(20000) for q in grasp.person_source_quads(f'person{i}', friend=True)])

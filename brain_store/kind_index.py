@@ -21,7 +21,6 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
 from functools import lru_cache
-from importlib.metadata import entry_points
 from typing import NamedTuple
 
 from pyoxigraph import Literal, NamedNode, Quad
@@ -50,6 +49,8 @@ class Provider(NamedTuple):
 def provider() -> Provider | None:
     """The installed provider (the first entry point of ``leolani.kinds`` by name), loaded once;
     None when none is installed or it cannot be loaded (then no index is written or read)."""
+    from importlib.metadata import entry_points  # (20 ms to import: only a brain that writes or asks needs it)
+
     for ep in sorted(entry_points(group=ENTRY_POINT_GROUP), key=lambda e: e.name):
         try:
             return Provider(ep.name, ep.load())

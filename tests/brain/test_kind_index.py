@@ -91,3 +91,12 @@ def test_a_brain_without_an_index_is_not_read_by_it_until_brain_check_repair_wri
     with open_brain(str(path), create=False) as brain:
         assert brain.kinds_indexed() and _entries(brain) == kept
         assert [a.object for a in brain.answer_of_kinds(["like"], matching.kind_keys("birds"), 10)[0]] == ["herons"]
+
+
+def test_every_backend_keeps_and_reads_the_kind_index(brain):
+    _told(brain)
+    assert brain.kinds_indexed()
+    found, more = brain.answer_of_kinds(["like"], matching.kind_keys("birds"), 10)
+    assert [a.object for a in found] == ["herons"] and not more
+    found, _ = brain.answer_of_kinds(["like"], matching.kind_keys("artifacts"), 10)
+    assert sorted(a.object for a in found) == ["old grand piano", "teddy bear"]
