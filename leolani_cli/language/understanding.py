@@ -330,7 +330,7 @@ def analyse(text: str, context: Context) -> Analysis:
     one by one: their claims are one statement, a question among them is the act."""
     if not isinstance(text, str):
         return Analysis("", Act.OTHER, rule="not-text")
-    sentences = [s for s in _SENTENCE_END.split(text.strip()) if s.strip()]
+    sentences = [p for s in _SENTENCE_END.split(text.strip()) if s.strip() for p in _clause_pieces(s, context)]
     if len(sentences) < 2:
         return _analyse_sentence(text, context)
     parts = []
@@ -358,6 +358,57 @@ def analyse(text: str, context: Context) -> Analysis:
                     for a in statements for t in a.triples)
     return replace(statements[0], utterance=text, triples=triples, retraction=retraction,
                    groups=tuple(g for a in parts for g in a.groups))
+
+
+def _clause_pieces(sentence: str, context: Context) -> list[str]:
+    """The clauses of a sentence that joins them by commas alone ("I work as a nurse, my husband
+    is a teacher"; "I don't live in Tokyo anymore, I live in Osaka"), each to be read as a sentence
+    of its own; else the sentence.
+
+    A comma may end a clause when the words before it (since the last such comma) have a verb and
+    open no dependent clause ("When I was young, ..."), and the words after it, up to the next
+    comma, have a subject and then a verb within three words (not a list item, nor a relative
+    "who lives in Rome"). The clause grammar decides: the pieces are taken only when, read whole,
+    the sentence is a statement one of whose elements holds the verb of a clause after such a
+    comma ("a nurse my husband is a teacher"), and each piece is a statement with a claim of its
+    own. A comma after
+    a hedge ("I am not sure, maybe ..."), inside an act ("Sorry, I was wrong") or before "you
+    know" is read as the grammar reads it whole.
+    """
+    if "," not in sentence or sentence.rstrip().endswith("?"):
+        return [sentence]
+    grammar = load_grammar()
+    parser = ClauseParser(grammar, context, Stance())
+    words = grammar.words
+    openers = words["subordinators"] | words["wh_words"] | words["conjunctions"] | words["clause_conjunctions"]
+
+    def clause(tokens: list[str], subject_first: bool) -> bool:
+        if not tokens or tokens[0] in openers:
+            return False
+        k = parser.find_verb(tokens)
+        return k is not None and (not subject_first or 0 < k <= 3)
+
+    parts = [tokenize(p, grammar)[0] for p in sentence.split(",")]
+    texts = sentence.split(",")
+    pieces, seams = [texts[0]], []
+    left = parts[0]
+    for tokens, text in zip(parts[1:], texts[1:]):
+        if clause(left, False) and clause(tokens, True):
+            pieces.append(text)
+            seams.append(tokens[parser.find_verb(tokens)])  # the verb of the clause after it
+            left = tokens
+        else:
+            pieces[-1] += "," + text
+            left = left + tokens
+    if len(pieces) < 2:
+        return [sentence]
+    whole = _analyse_sentence(sentence, context)
+    read = {w for t in whole.triples for e in (t.subject, t.object) for w in e.text.replace("-", " ").lower().split()}
+    if whole.act is not Act.STATEMENT or not any(verb in read for verb in seams):
+        return [sentence]
+    if all(a.act is Act.STATEMENT and a.triples for a in (_analyse_sentence(p, context) for p in pieces)):
+        return [p.strip() for p in pieces]
+    return [sentence]
 
 
 def _analyse_sentence(text: str, context: Context) -> Analysis:

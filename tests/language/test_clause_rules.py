@@ -155,3 +155,32 @@ def test_a_hedge_inside_a_hedge_is_no_part_of_the_subject(text: str) -> None:
     analysis = analyse(text, Context(speaker="nadia"))
     assert _triples(text) == [("tomas", "play", "chess")]
     assert analysis.perspective.certainty < 1.0
+
+
+@pytest.mark.parametrize("text, triples", [
+    ("I work as a baker, my wife is a pilot.", [("nadia", "work-as", "baker"), ("nadia-wife", "be", "pilot")]),
+    ("Tomas does not live in Brno anymore, he lives in Zlin.",
+     [("tomas", "live-in", "brno"), ("tomas", "live-in", "zlin")]),
+    ("I play the cello, my sister plays the harp, Tomas sings.",
+     [("nadia", "play", "the-cello"), ("nadia-sister", "play", "the-harp"), ("tomas", "sing", "")]),
+    ("Tomas sings, I play the cello.", [("tomas", "sing", ""), ("nadia", "play", "the-cello")]),
+])
+def test_clauses_joined_by_a_comma_alone_are_each_a_claim(text: str, triples: list) -> None:
+    assert _triples(text) == triples
+
+
+def test_a_comma_spliced_clause_keeps_its_own_polarity() -> None:
+    analysis = analyse("Tomas does not live in Brno anymore, he lives in Zlin.", Context(speaker="nadia"))
+    assert [t.perspective.polarity for t in analysis.triples] == [-1, 1]
+
+
+@pytest.mark.parametrize("text, triples", [
+    ("Tomas speaks Czech, Slovak and German.", [("tomas", "speak", "czech"), ("tomas", "speak", "slovak"),
+                                                ("tomas", "speak", "german")]),
+    ("My cousin, Tomas, lives in Zlin.", [("tomas", "live-in", "zlin"), ("nadia", "cousin", "tomas")]),
+    ("Tomas lives in Zlin, you know.", [("tomas", "live-in", "zlin")]),
+    ("I am not sure, maybe Tomas plays chess.", [("tomas", "play", "chess")]),
+    ("Well, Tomas lives in Zlin.", [("tomas", "live-in", "zlin")]),
+])
+def test_a_comma_that_ends_no_clause_is_read_as_before(text: str, triples: list) -> None:
+    assert _triples(text) == triples
