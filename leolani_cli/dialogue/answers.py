@@ -357,7 +357,7 @@ class Answerer:
         predicate = None if t.predicate == "" or (t.predicate == "do" and "do" not in matching.asked_relations()) \
             else t.predicate
         subject, obj = self._named(self.voice.label(t.subject)), self._named(self.voice.label(t.object))
-        subject, obj = self._relative(subject), self._relative(obj)
+        subject, obj = self._relative(subject, predicate), self._relative(obj, predicate)
         # "Who works?": the question word asks for the subject; the object the parse leaves open
         # is not asked for.
         object_asked = t.object.asked and not t.subject.asked
@@ -374,14 +374,21 @@ class Answerer:
                 or self._all_claim_lines(found, speaker)
         return self._all_claim_lines(found, speaker)
 
-    def _relative(self, label: str | None) -> str | None:
-        """ "my girlfriend" as the person named so ("My girlfriend Eva …": Eva), when nothing is
-        known of the description itself; else the label as it is."""
-        if not label or POSSESSIVE not in label or self._about(label):
+    def _relative(self, label: str | None, predicate: str | None = None) -> str | None:
+        """ "my girlfriend" as the person named so ("My girlfriend Eva …": Eva), "my dog" as the
+        one called so ("My dog is called Max", "my dog Max"), when nothing but a name is known of
+        the description itself (and the question does not ask for the name); else the label."""
+        if not label or POSSESSIVE not in label:
+            return label
+        name = next(iter(self.speech.grammar.words["name_predicate"]))
+        about = self._about(label)
+        if any(a.predicate != name for a in about) or (about and predicate == name):
             return label
         owner, _, relation = label.rpartition(POSSESSIVE)
         named = [a for a in self.brain.answer(owner.strip(), "-".join(relation.split()), None)
                  if a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)]
+        if not named and predicate != name:
+            named = [a for a in about if a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)]
         return max(named, key=_newest).object if named else label
 
     @staticmethod
@@ -496,7 +503,7 @@ class Answerer:
         t = analysis.triple
         subject, obj = self._named(self.voice.label(t.subject)), self._named(self.voice.label(t.object))
         if t.predicate != "be":  # ("Is my sister Ana?" asks the relation itself)
-            subject, obj = self._relative(subject), self._relative(obj)
+            subject, obj = self._relative(subject, t.predicate), self._relative(obj, t.predicate)
         found = self._person_claims(subject, t.predicate, obj)
         if not found and t.predicate == "be" and subject and POSSESSIVE in subject and obj:
             # "is your best friend Selene", "is Priya Ravi's sister": the owner's attribute, as

@@ -306,17 +306,29 @@ class ClauseParser:
                 triples.append(RawTriple(named, name, obj))
         return triples
 
-    def _relative_named(self, subjects: list[NounPhrase], complement: list[str]) -> list[RawTriple] | None:
-        """ "I have a brother called Ren": Ren is my brother, and is called Ren."""
+    def _relative_named(self, subjects: list[NounPhrase], complement: list[str],
+                        verb: str) -> list[RawTriple] | None:
+        """ "I have a brother called Ren": Ren is my brother, and is called Ren. "I have a cat named
+        Luna": I have a cat, and my cat is called Luna (as "My cat is called Luna" says)."""
         for i, word in enumerate(complement):
             if i and morph.verb_lemma(word) in self.w["naming_verbs"] and morph.is_participle(word) and i + 1 < len(complement):
                 noun = [t for t in complement[:i] if t not in self.w["determiners"]]
-                if len(noun) != 1 or noun[0] not in self.w["relational_nouns"] or len(subjects) != 1:
+                if not noun or len(subjects) != 1:
                     return None
                 owner = subjects[0].text()
-                relative = _owner(f"{owner}-{noun[0]}")
-                return [RawTriple(NounPhrase([owner]), noun[0], obj) for obj in self._objects(complement[i + 1:])] + \
-                    [RawTriple(relative, next(iter(self.w["name_predicate"])), obj) for obj in self._objects(complement[i + 1:])]
+                names = self._objects(complement[i + 1:])
+                name = next(iter(self.w["name_predicate"]))
+                if len(noun) == 1 and noun[0] in self.w["relational_nouns"]:
+                    relative = _owner(f"{owner}-{noun[0]}")
+                    return [RawTriple(NounPhrase([owner]), noun[0], obj) for obj in names] + \
+                        [RawTriple(relative, name, obj) for obj in names]
+                # One thing of a kind, named (a number, a relative or a plural is none of this rule's).
+                head = noun[-1]
+                if len(noun) > 3 or any(self._is_attribute(NounPhrase([t])) or t.isdigit() for t in noun) \
+                        or morph.singular(head) != head or len(names) != 1:
+                    return None
+                return [RawTriple(subjects[0], verb, NounPhrase(list(noun))),
+                        RawTriple(NounPhrase(list(noun), owner=owner), name, names[0])]
         return None
 
     def _without_time(self, tokens: list[str], mode: Mode, object_asked: bool = False) -> list[str]:
@@ -540,7 +552,7 @@ class ClauseParser:
         if group.passive and lemma in self.w["naming_verbs"] and complement and mode is Mode.STATEMENT:
             return self._named(subjects, complement)  # "My sister is called Pua"
         if lemma in self.w["possession_verbs"] and mode is Mode.STATEMENT:
-            named = self._relative_named(subjects, complement)  # "I have a brother called Ren"
+            named = self._relative_named(subjects, complement, lemma)  # "I have a brother called Ren"
             if named:
                 return named
         if place_wh:

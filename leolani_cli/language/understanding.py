@@ -117,19 +117,27 @@ def _appositions(raw: list[RawTriple], capitalised: set[str], grammar: Grammar, 
 
 def _apposed(phrase: NounPhrase, capitalised: set[str], grammar: Grammar,
              context: Context) -> tuple[NounPhrase, RawTriple | None]:
-    """The person a phrase "OWNER'S RELATIVE NAME" names, with the relation; else the phrase."""
-    from leolani_cli.lexicon.kinds import noun_is_a
+    """The person a phrase "OWNER'S RELATIVE NAME" names, with the relation; the thing a phrase
+    "OWNER'S NOUN NAME" names ("my dog Max"), with its name (as "My dog is called Max" has it);
+    else the phrase."""
+    from leolani_cli.lexicon.kinds import known_noun, noun_is_a
 
     words = phrase.words
     if not phrase.owner or len(words) < 2:
         return phrase, None
     for i in range(1, len(words)):
         relation, name = words[:i], words[i:]
-        if "-".join(relation) not in grammar.words["relational_nouns"] or not noun_is_a(relation[-1], "person"):
+        if not all(_looks_like_name(w, capitalised, context) and not _closed_class(w, grammar) for w in name):
             continue
-        if all(_looks_like_name(w, capitalised, context) and not _closed_class(w, grammar) for w in name):
+        if "-".join(relation) in grammar.words["relational_nouns"] and noun_is_a(relation[-1], "person"):
             person = NounPhrase(list(name), person=True)
             return person, RawTriple(NounPhrase([phrase.owner]), "-".join(relation), person)
+        if i <= 2 and known_noun(relation[-1]) and not any(w in grammar.words["relational_nouns"] for w in relation) \
+                and grammar.possessive_kind(phrase.owner) is None \
+                and morph.singular(relation[-1]) == relation[-1]:
+            named = NounPhrase(list(name))
+            return named, RawTriple(NounPhrase(list(relation), owner=phrase.owner),
+                                    next(iter(grammar.words["name_predicate"])), named)
     return phrase, None
 
 

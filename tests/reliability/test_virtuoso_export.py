@@ -85,5 +85,10 @@ def test_a_reset_through_virtuoso_forgets_the_brain_and_keeps_the_servers_own_gr
         brain.reset()
         assert not brain.is_friend("Lenka") and brain.stats().claims == 0
         assert int(brain.backend.select(own)[0]["n"].value) == before
-        # What `brain stats` counts is what an export holds: the ontology, her own instance.
-        assert brain.backend.count() == len(list(parse(brain.export("nquads"), format=RdfFormat.N_QUADS))) > 0
+        # What `brain stats` counts is what an export holds, the ontology and her own instance,
+        # and the kind index's mark (a cache, which exports leave out).
+        from brain_store.kind_index import KINDS_GRAPH
+
+        kinds = int(brain.backend.select(f"SELECT (COUNT(*) AS ?n) WHERE {{ GRAPH <{KINDS_GRAPH.value}> {{ ?s ?p ?o }} }}")[0]["n"].value)
+        assert kinds == 1
+        assert brain.backend.count() == len(list(parse(brain.export("nquads"), format=RdfFormat.N_QUADS))) + kinds > 1

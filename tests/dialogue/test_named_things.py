@@ -1,0 +1,72 @@
+"""Things people name where they mention them ("My parrot Kiwi talks", "I have a goat called
+Bella"), and clauses joined by a comma alone: what new users say, and what a question about it
+later asks ("What does my parrot like?")."""
+
+from __future__ import annotations
+
+from datetime import datetime
+
+import pytest
+
+from brain_store import open_brain
+from leolani_cli.dialogue.clock import WallClock
+from leolani_cli.dialogue.controller import Controller
+from leolani_cli.dialogue.port import FaceAppears, Say, Utterance
+from leolani_cli.language.understanding import Context, analyse
+
+
+def _talking(name: str = "Ilse") -> Controller:
+    controller = Controller(open_brain("memory:"), WallClock())
+    controller.handle(FaceAppears("t1", None, time=datetime(2018, 6, 4, 9)))
+    controller.handle(Utterance(f"My name is {name}.", track="t1"))
+    return controller
+
+
+def _said(controller: Controller, text: str) -> list[str]:
+    return [a.text for a in controller.handle(Utterance(text, track="t1")) if isinstance(a, Say)]
+
+
+def _triples(text: str) -> list[tuple[str, str, str]]:
+    return [(t.subject.label, t.predicate, t.object.label) for t in analyse(text, Context(speaker="ilse")).triples]
+
+
+@pytest.mark.parametrize("text, triples", [
+    ("I have a goat called Bella.", [("ilse", "have", "goat"), ("ilse's goat", "name", "bella")]),
+    ("Kofi owns a red boat named Wave.", [("kofi", "own", "red boat"), ("kofi's red boat", "name", "wave")]),
+    ("My parrot Kiwi talks a lot.", [("kiwi", "talk", ""), ("ilse's parrot", "name", "kiwi")]),
+    ("I feed my horse Storm every morning.", [("ilse", "feed", "storm"), ("ilse's horse", "name", "storm")]),
+])
+def test_a_thing_named_where_it_is_mentioned_is_the_thing_so_called(text: str, triples: list) -> None:
+    assert _triples(text) == triples
+
+
+@pytest.mark.parametrize("text", ["I have two goats called Bella and Nora.", "My goat food is cheap.",
+                                  "I have a sister called Nora."])
+def test_no_thing_is_named_by_a_plural_a_common_word_or_a_relative(text: str) -> None:
+    assert not any(p == "name" and s.endswith("goat") for s, p, _ in _triples(text))
+
+
+def test_a_question_about_the_thing_by_its_description_is_answered_about_the_one_so_called() -> None:
+    controller = _talking()
+    _said(controller, "My parrot Kiwi likes grapes.")
+    assert _said(controller, "What does my parrot like?") == ["Kiwi likes grapes, Ilse said."]
+    assert _said(controller, "Does my parrot like grapes?") == ["Yes, Kiwi likes grapes, Ilse said."]
+    assert _said(controller, "What is my parrot's name?") == ["Your parrot's name is Kiwi, you said."]
+    _said(controller, "I have a goat called Bella.")
+    _said(controller, "Bella eats hay.")
+    assert _said(controller, "What does my goat eat?") == ["Bella eats hay, Ilse said."]
+    assert _said(controller, "Do I have a goat?") == ["Yes, you have a goat, you said."]
+
+
+def test_a_relative_known_by_name_only_is_the_one_so_called() -> None:
+    controller = _talking()
+    _said(controller, "My brother is called Jonas.")
+    _said(controller, "Jonas lives in Ghent.")
+    assert _said(controller, "Where does my brother live?") == ["Jonas lives in Ghent, Ilse said."]
+
+
+def test_clauses_joined_by_a_comma_are_each_remembered() -> None:
+    controller = _talking()
+    _said(controller, "I work as a pilot, my brother is a dentist.")
+    assert _said(controller, "What is my job?") == ["You work as a pilot, you said."]
+    assert _said(controller, "What does my brother do?") == ["Your brother is a dentist, you said."]
