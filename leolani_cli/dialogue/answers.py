@@ -469,9 +469,13 @@ class Answerer:
         labels = [l for l in labels if l and l != NO_OBJECT]
         named = {w.strip("?!.,'").casefold() for w in analysis.utterance.split()[1:] if w[:1].isupper()}
         # ("anyone" names no one she must know of: "I don't know whether anyone likes tea.")
-        about_known = all(_robot(l) or matching.indefinite(l) or self.people.known_name(l) or self.brain.is_friend(l)
-                          or self.brain.knows(l) or l.casefold() == speaker.casefold() or l.split()[0].casefold() in named
-                          for l in labels[:1])
+        def known(l: str) -> bool:
+            # ("your dog", "Lenka's dog": what someone she knows of has is known of too)
+            return bool(_robot(l) or matching.indefinite(l) or self.people.known_name(l) or self.brain.is_friend(l)
+                        or self.brain.knows(l) or l.casefold() == speaker.casefold() or l.split()[0].casefold() in named
+                        or POSSESSIVE in l and known(l.rpartition(POSSESSIVE)[0].strip()))
+
+        about_known = all(known(l) for l in labels[:1])
         if modal or analysis.wh in g["manner_wh"] or analysis.wh in matching.unanswerable_wh() or not about_known:
             return [self.say("cannot_answer", question=analysis.utterance.strip().rstrip("?!.").strip())]
         return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]

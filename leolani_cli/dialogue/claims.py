@@ -89,7 +89,10 @@ class ClaimVoice:
         return None if element.asked else self.entity(element).label
 
     def is_kind(self, label: str) -> bool:
-        """True for labels that name a kind of thing ("rabbit"), which English says in the plural."""
+        """True for labels that name a kind of thing ("rabbit"), which English says in the plural;
+        not for one someone has ("Lenka's dog", "your dog" is one dog)."""
+        if POSSESSIVE in label:
+            return False
         words = label.split()
         head = words[-1].casefold() if words else ""
         ontology = self.brain.ontology

@@ -70,3 +70,10 @@ def test_clauses_joined_by_a_comma_are_each_remembered() -> None:
     _said(controller, "I work as a pilot, my brother is a dentist.")
     assert _said(controller, "What is my job?") == ["You work as a pilot, you said."]
     assert _said(controller, "What does my brother do?") == ["Your brother is a dentist, you said."]
+
+
+def test_what_she_does_not_know_of_what_someone_has_is_said_of_that_one_thing() -> None:
+    controller = _talking()
+    assert _said(controller, "What does my hamster eat?") == ["I don't know what your hamster eats."]
+    assert _said(controller, "Where does my sister live?") == ["I don't know where your sister lives."]
+    assert _said(controller, "What does Pieter's dog like?") == ["I don't know what Pieter's dog likes."]
