@@ -94,8 +94,9 @@ class ClauseParser:
                     or word == POSSESSIVE or self.is_pronoun(word) or word in self.w["wh_words"]):
                 continue
             if (previous in self.w["conjunctions"] or self.is_determiner(previous) or previous == POSSESSIVE
-                    or previous in self.w["attribute_adjectives"] or previous in self.w["prepositions"]):
-                continue
+                    or previous in self.w["attribute_adjectives"] or previous in self.w["prepositions"]
+                    or previous in self.w["cardinals"] or previous.isdigit()):
+                continue  # ("two kids": a noun after a number)
             if not morph.can_be_verb(word) or not morph.is_known(word):
                 continue
             subject = [t for t in tokens[:k] if t not in self.w["fillers"] and t not in self.w["negations"]
@@ -257,13 +258,16 @@ class ClauseParser:
 
     def _group(self, word: str) -> list[NounPhrase] | None:
         """ "they", "them": the last group of people mentioned together; "we", "us": the last group
-        the speaker was part of."""
+        the speaker was part of, else the speaker (what one says of "us" holds of oneself: "We
+        have two cats")."""
         if self.g.pronoun_kind(word) != "plural":
             return None
         first_person = word in self.w["first_person_plural"]
         for group in reversed(self.context.recent_groups):
             if (self.context.speaker in group) == first_person:
                 return [NounPhrase([m], person=True, resolved=m) for m in group]
+        if first_person and self.context.speaker:
+            return [NounPhrase([self.context.speaker], person=True, resolved=self.context.speaker)]
         return None
 
     def _coordinated(self, tokens: list[str]) -> list[NounPhrase]:
@@ -572,6 +576,11 @@ class ClauseParser:
             pass  # "like to talk": the infinitive is the object
         elif complement and complement[0] in self.w["prepositions"] and not (len(complement) > 1 and morph.is_gerund(complement[0])):
             predicate, complement = f"{lemma}-{complement[0]}", complement[1:]
+        company: list[NounPhrase] = []
+        if mode is Mode.STATEMENT:
+            complement, company = self._company(complement)
+        elif len(complement) > 2 and complement[-1] == ASKED and complement[-2] in self.w["company_prepositions"]:
+            predicate, complement = f"{lemma}-{complement[-2]}", [ASKED]  # "Who do I play tennis with?"
         if not complement:
             if mode is not Mode.STATEMENT:
                 filler = [ASKED]
@@ -588,7 +597,24 @@ class ClauseParser:
             for word in obj.words:
                 if word in self.w["attribute_adjectives"]:  # "my favorite food": the speaker likes it
                     self._feel(word)
-        return [RawTriple(s, predicate, o) for s in subjects for o in objects]
+        together = f"{lemma}-{next(iter(self.w['company_prepositions']))}"
+        return [RawTriple(s, predicate, o) for s in subjects for o in objects] + \
+            [RawTriple(s, together, o) for s in subjects for o in company]
+
+    def _company(self, complement: list[str]) -> tuple[list[str], list[NounPhrase]]:
+        """ "I live in Utrecht with my wife and two kids": the people someone does it with are a
+        claim of their own (live-with), not part of the place; what a thing comes with stays ("a
+        house with a garden"). The complement without them, and the people."""
+        from leolani_cli.lexicon.kinds import noun_is_a
+
+        for j in range(1, len(complement) - 1):
+            if complement[j] not in self.w["company_prepositions"]:
+                continue
+            people = self._objects(complement[j + 1:])
+            if people and all(p.words and (p.owner or p.words[0] in self.w["cardinals"] or len(p.words) == 1)
+                              and noun_is_a(morph.singular(p.words[-1]), "person", first_sense=True) for p in people):
+                return complement[:j], people
+        return complement, []
 
     def _reported(self, subjects: list[NounPhrase], complement: list[str], mode: Mode) -> list[RawTriple] | None:
         """Hearsay: the embedded clause with the person who said it as its source; "she" in it is

@@ -46,6 +46,8 @@ def resolve_pronoun(kind: str, word: str, context: Context, grammar: Grammar) ->
         return context.speaker
     if kind == "robot":
         return context.robot
+    if kind == "plural" and word in grammar.words["first_person_plural"]:
+        return context.speaker or None  # "our cat": the speaker's (a group she is part of)
     if kind in ("male", "female"):
         people = [p for p in context.recent_people if p not in (context.speaker, context.robot)]
         matching = [p for p in people if context.genders.get(p) in (None, kind)]

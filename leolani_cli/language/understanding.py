@@ -351,6 +351,8 @@ def analyse(text: str, context: Context) -> Analysis:
         if people:
             context = replace(context, recent_people=tuple(p for p in context.recent_people if p not in people)
                               + tuple(people))
+        if parts[-1].groups:  # "Bisi and I are friends. We study law.": the group is "we"
+            context = replace(context, recent_groups=context.recent_groups + tuple(parts[-1].groups))
     questions = [a for a in parts if a.act.is_question]
     if questions:
         return replace(questions[-1], utterance=text)

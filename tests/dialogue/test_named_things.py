@@ -77,3 +77,15 @@ def test_what_she_does_not_know_of_what_someone_has_is_said_of_that_one_thing() 
     assert _said(controller, "What does my hamster eat?") == ["I don't know what your hamster eats."]
     assert _said(controller, "Where does my sister live?") == ["I don't know where your sister lives."]
     assert _said(controller, "What does Pieter's dog like?") == ["I don't know what Pieter's dog likes."]
+
+
+def test_who_one_lives_or_plays_with_is_remembered_and_asked_for() -> None:
+    controller = _talking()
+    _said(controller, "I live in Lyon with my husband and two kids.")
+    assert _said(controller, "Where do I live?") == ["You live in Lyon, you said."]
+    assert _said(controller, "Who do I live with?") == ["You live with your husband, you said.",
+                                                         "You live with two kids, you said."]
+    _said(controller, "We have a boat.")
+    assert _said(controller, "Do I have a boat?") == ["Yes, you have a boat, you said."]
+    _said(controller, "I play chess with my father.")
+    assert _said(controller, "Who do I play chess with?") == ["You play with your father, you said."]

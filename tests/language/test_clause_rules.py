@@ -184,3 +184,39 @@ def test_a_comma_spliced_clause_keeps_its_own_polarity() -> None:
 ])
 def test_a_comma_that_ends_no_clause_is_read_as_before(text: str, triples: list) -> None:
     assert _triples(text) == triples
+
+
+@pytest.mark.parametrize("text, triples", [
+    ("I live in Lyon with my husband and three kids.",
+     [("nadia", "live-in", "lyon"), ("nadia", "live-with", "nadia-husband"), ("nadia", "live-with", "three-kids")]),
+    ("I play chess with my father.", [("nadia", "play", "chess"), ("nadia", "play-with", "nadia-father")]),
+    ("I go climbing with my colleagues.", [("nadia", "go", "climbing"), ("nadia", "go-with", "nadia-colleagues")]),
+    ("I have a flat with a balcony.", [("nadia", "have", "flat-with-a-balcony")]),  # what a thing comes with
+    ("I drink tea with honey.", [("nadia", "drink", "tea-with-honey")]),
+])
+def test_the_people_one_does_something_with_are_a_claim_of_their_own(text: str, triples: list) -> None:
+    assert _triples(text) == triples
+
+
+def test_a_question_about_who_one_does_something_with_asks_for_them() -> None:
+    analysis = analyse("Who do I play chess with?", Context(speaker="nadia"))
+    assert [(t.subject.text, t.predicate, t.object.text) for t in analysis.triples] == [("nadia", "play-with", "?")]
+
+
+@pytest.mark.parametrize("text, triples", [
+    ("Two dogs bark.", [("two-dogs", "bark", "")]),
+    ("I have two kids and a cat.", [("nadia", "have", "two-kids"), ("nadia", "have", "cat")]),
+])
+def test_what_follows_a_number_is_a_noun(text: str, triples: list) -> None:
+    assert _triples(text) == triples
+
+
+@pytest.mark.parametrize("text, triples", [
+    ("We have a boat.", [("nadia", "have", "boat")]),
+    ("We live in Lyon.", [("nadia", "live-in", "lyon")]),
+    ("Our dog Rex barks.", [("rex", "bark", ""), ("nadia-dog", "name", "rex")]),
+    ("Emil and I are neighbours. We play chess.", [("emil", "be", "neighbours"), ("nadia", "be", "neighbours"),
+                                                   ("emil", "play", "chess"), ("nadia", "play", "chess")]),
+])
+def test_we_is_the_group_the_speaker_was_named_in_else_the_speaker(text: str, triples: list) -> None:
+    assert _triples(text) == triples
