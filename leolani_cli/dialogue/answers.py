@@ -942,7 +942,8 @@ class Answerer:
         name = self._person(analysis)
         found = self._person_claims(name, None, None)
         if not found:
-            return [self.say("about_nothing", name=name)]
+            # who they are to someone she knows ("Anna is your wife") is still something of them
+            return self._relations_of(name, speaker) or [self.say("about_nothing", name=name)]
         return self._all_claim_lines(found, speaker)
 
     def _topic_told_me(self, analysis, speaker: str) -> list[str]:

@@ -437,6 +437,11 @@ class Speech:
     def _noun(self, label: str, listener: str | None, robot: str, proper: Test) -> str:
         """A label as a noun phrase: "Bram", "the Netherlands", and owners relative to the listener."""
         owner, mark, owned = label.rpartition(POSSESSIVE + " ")
+        words = label.split()
+        if not mark and len(words) > 1 and (words[0] in self._number_words or words[0].isdigit()) \
+                and words[0] not in ("1", self._number_words_first):
+            # a number of them ("two kid" as the brain keeps it): the head in the plural
+            return " ".join(words[:-1] + [morphology.plural(words[-1])])
         if not mark:
             return display_label(label, proper(label))
         if listener and owner.casefold() == listener.casefold():
@@ -456,6 +461,12 @@ class Speech:
     @property
     def _number_words(self) -> frozenset[str]:
         return frozenset(self.grammar.dialogue_words.get("calendar", {}).get("numbers", "").split())
+
+    @property
+    def _number_words_first(self) -> str:
+        """The number word for one ("one kid" stays singular)."""
+        numbers = self.grammar.dialogue_words.get("calendar", {}).get("numbers", "").split()
+        return numbers[0] if numbers else ""
 
     def _perfect(self, verb: str, person: int, is_plural: bool, negative: bool) -> str:
         """The present perfect: "have been", "has not visited"."""

@@ -469,7 +469,18 @@ class ClauseParser:
         for subject in subjects:
             for obj in objects:
                 triples.append(self._copular_triple(subject, predicate, obj, mode, described))
+                if mode is Mode.STATEMENT:
+                    triples.extend(self._named_relative(triples[-1]))
         return triples
+
+    def _named_relative(self, triple: RawTriple) -> list[RawTriple]:
+        """ "My wife's name is Anna": Anna is my wife, too, as "My wife is called Anna" has it."""
+        owner = triple.subject.owner or ""
+        holder, _, relative = owner.rpartition("-")
+        if (triple.predicate not in self.w["name_predicate"] or triple.subject.words or not holder
+                or relative not in self.w["relational_nouns"] or not self._a_person(NounPhrase([relative]))):
+            return []
+        return [RawTriple(_owner(holder), relative, triple.object)]
 
     def _a_person(self, phrase: NounPhrase) -> bool:
         """Whether a relational noun names a person ("sister", "boss"; not "hobby", "name"):

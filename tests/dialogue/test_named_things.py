@@ -89,3 +89,17 @@ def test_who_one_lives_or_plays_with_is_remembered_and_asked_for() -> None:
     assert _said(controller, "Do I have a boat?") == ["Yes, you have a boat, you said."]
     _said(controller, "I play chess with my father.")
     assert _said(controller, "Who do I play chess with?") == ["You play with your father, you said."]
+
+
+def test_a_relative_named_by_their_name_is_that_relative() -> None:
+    controller = _talking()
+    _said(controller, "My husband's name is Bram.")
+    assert _said(controller, "Who is Bram?") == ["Bram is your husband, you said."]
+    assert _said(controller, "Tell me about Bram.") == ["Bram is your husband, you said."]
+    assert _said(controller, "What is my husband's name?") == ["Your husband's name is Bram, you said."]
+
+
+def test_a_number_of_things_is_said_in_the_plural() -> None:
+    controller = _talking()
+    _said(controller, "I have three goats.")
+    assert "You told me that you have three goats." in _said(controller, "What do you know about me?")
