@@ -132,9 +132,22 @@ def entity_label(phrase: NounPhrase, grammar: Grammar) -> str:
         words = words[:-1] + [morph.singular(words[-1])]
     label = " ".join(w.replace("-", " ") for w in words)
     if phrase.owner:
-        owner = phrase.owner.replace("-", "'s ")
+        owner = _owner_label(phrase.owner, grammar)
         return f"{owner}'s {label}".strip() if label else owner
     return label
+
+
+def _owner_label(chain: str, grammar: Grammar) -> str:
+    """An owner chain ("lucas-best-friend") as a label ("lucas's best friend"): each link an
+    owner's, a relational noun of two words ("best-friend") one link."""
+    parts = chain.split("-")
+    compounds = sorted((tuple(n.split("-")) for n in grammar.words["relational_nouns"] if "-" in n), key=len, reverse=True)
+    links, i = [], 0
+    while i < len(parts):
+        found = next((c for c in compounds if tuple(parts[i:i + len(c)]) == c), None)
+        links.append(" ".join(found) if found else parts[i])
+        i += len(found) if found else 1
+    return "'s ".join(links)
 
 
 def element(phrase: NounPhrase, grammar: Grammar, context: Context, role_class: str | None = None) -> Element:

@@ -103,3 +103,9 @@ def test_a_number_of_things_is_said_in_the_plural() -> None:
     controller = _talking()
     _said(controller, "I have three goats.")
     assert "You told me that you have three goats." in _said(controller, "What do you know about me?")
+
+
+def test_a_relative_of_two_words_is_said_as_one() -> None:
+    controller = _talking()
+    assert _said(controller, "My best friend is called Omar.") == ["You told me that your best friend's name is Omar."]
+    assert _said(controller, "Who is my best friend?") == ["Your best friend is Omar, you said."]
