@@ -44,6 +44,15 @@ _BRANCH = "leolaniBranch"  # the variable `select_many` numbers its subqueries' 
 # The tallies' graph is a cache on the server, not the brain: never exported, nor counted.
 _NOT_TALLIES = "FILTER (?g != <http://cltl.nl/leolani/tallies/Tallies>)"
 MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
+# A server that chose this request as the victim of a deadlock between concurrent writers
+# (Virtuoso: "40001 Error SR172: Transaction deadlocked") says to send it again; what the brain
+# writes lands once however often it is sent. Sent again this many times, after a short pause.
+DEADLOCK_MARKS = ("40001",)
+DEADLOCK_RETRIES = 5
+
+
+class Deadlocked(EndpointError):
+    """The server rolled the request back as a deadlock's victim: it may be sent again."""
 # Quads sent in one update; a larger import goes to a transactional Graph Store, else in chunks.
 ATOMIC_LOAD_LIMIT = 200_000
 
@@ -493,6 +502,8 @@ class Connections:
             if connection is None:
                 raise ConnectionError("no connection")
             self._answer(key, connection.getresponse(), url, deadline)
+        except Deadlocked:
+            self._post(key, urlparse(url), url, body, headers, deadline, True)
         except EndpointError:
             raise
         except (OSError, http.client.HTTPException):
@@ -506,6 +517,17 @@ class Connections:
 
     def _post(self, key: Key, parsed: ParseResult, url: str, body: bytes, headers: dict[str, str], deadline: float,
               wait: bool) -> bytes:
+        for victim in range(DEADLOCK_RETRIES + 1):
+            try:
+                return self._post_once(key, parsed, url, body, headers, deadline, wait)
+            except Deadlocked:
+                if victim == DEADLOCK_RETRIES or time.monotonic() > deadline:
+                    raise
+                time.sleep(0.02 * 2 ** victim)  # the other transaction finishes meanwhile
+        raise AssertionError("unreachable")
+
+    def _post_once(self, key: Key, parsed: ParseResult, url: str, body: bytes, headers: dict[str, str],
+                   deadline: float, wait: bool) -> bytes:
         target = (parsed.path or "/") + (f"?{parsed.query}" if parsed.query else "")
         for attempt in (0, 1):
             connection = self._open.get(key)
@@ -537,7 +559,8 @@ class Connections:
             if response.status >= 300:
                 detail = response.read(300).decode("utf-8", "replace").strip().splitlines()
                 reason = detail[0] if detail else response.reason
-                raise EndpointError(f"{url} answered HTTP {response.status}: {reason}")
+                error = Deadlocked if response.status == 500 and any(m in reason for m in DEADLOCK_MARKS) else EndpointError
+                raise error(f"{url} answered HTTP {response.status}: {reason}")
             data = _read_until(response, deadline, url)
             response.read()  # the end of the answer read: the connection is ready for the next
         except BaseException:
