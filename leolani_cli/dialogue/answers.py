@@ -401,9 +401,15 @@ class Answerer:
         """Who someone is to the people the brain knows: the family and work relations (ontology
         sub-properties) that have them as their object."""
         ontology = self.brain.ontology
+        name = next(iter(self.speech.grammar.words["name_predicate"]))
         lines = []
         for answer in self.brain.answer(None, None, person):
-            info = ontology.predicate(answer.predicate)
+            holder, relation = answer.subject, answer.predicate
+            if relation == name and POSSESSIVE in holder:
+                # "My wife's name is Anna": Anna is my wife
+                holder, _, relation = (part.strip() for part in holder.rpartition(POSSESSIVE))
+                relation = "-".join(relation.casefold().split())
+            info = ontology.predicate(relation)
             if info is None or info.parent is None:
                 continue
             latest = latest_by_source(answer.mentions)
@@ -411,9 +417,11 @@ class Answerer:
                 continue
             source = next(iter(latest.values())).source
             owner = (self.speech.grammar.dialogue_words["speech"]["listener_possessive"]
-                     if answer.subject.casefold() == speaker.casefold() else f"{answer.subject}'s")
-            lines.append(self.say("relation_of", person=person, owner=owner, relation=answer.predicate,
-                                  source=self._who(source, speaker)))
+                     if holder.casefold() == speaker.casefold() else f"{holder}'s")
+            line = self.say("relation_of", person=person, owner=owner, relation=relation.replace("-", " "),
+                            source=self._who(source, speaker))
+            if line not in lines:
+                lines.append(line)
         return lines
 
     def _topic_last_claim(self, analysis, speaker: str) -> list[str]:

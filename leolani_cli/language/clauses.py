@@ -294,7 +294,12 @@ class ClauseParser:
         if any(t in self.w["either"] for t in tokens) and any(t in self.w["disjunctions"] for t in tokens):
             self.stance.doubt(0.5, "either")
         if tokens and (morph.is_gerund(tokens[0]) or tokens[0] in self.w["infinitive_markers"]):
-            return [noun_phrase(tokens, self.context, self.g)]
+            # "gardening and baking cakes": activities joined, each one thing; within one, all of
+            # its words ("swimming in the sea")
+            cuts = [i for i in range(1, len(tokens) - 1)
+                    if tokens[i] in self.w["conjunctions"] and morph.is_gerund(tokens[i + 1])]
+            parts = [tokens[a + (a > 0):b] for a, b in zip([0] + cuts, cuts + [len(tokens)])]
+            return [noun_phrase(p, self.context, self.g) for p in parts if p]
         return self._coordinated(tokens)
 
     def _named(self, subjects: list[NounPhrase], complement: list[str]) -> list[RawTriple]:
@@ -469,18 +474,7 @@ class ClauseParser:
         for subject in subjects:
             for obj in objects:
                 triples.append(self._copular_triple(subject, predicate, obj, mode, described))
-                if mode is Mode.STATEMENT:
-                    triples.extend(self._named_relative(triples[-1]))
         return triples
-
-    def _named_relative(self, triple: RawTriple) -> list[RawTriple]:
-        """ "My wife's name is Anna": Anna is my wife, too, as "My wife is called Anna" has it."""
-        owner = triple.subject.owner or ""
-        holder, _, relative = owner.rpartition("-")
-        if (triple.predicate not in self.w["name_predicate"] or triple.subject.words or not holder
-                or relative not in self.w["relational_nouns"] or not self._a_person(NounPhrase([relative]))):
-            return []
-        return [RawTriple(_owner(holder), relative, triple.object)]
 
     def _a_person(self, phrase: NounPhrase) -> bool:
         """Whether a relational noun names a person ("sister", "boss"; not "hobby", "name"):

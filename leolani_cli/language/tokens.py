@@ -17,7 +17,7 @@ _WORD = re.compile(r"[\w'-]+")
 MAX_ITEM_WORDS = 3  # an item of a list is a short noun phrase ("Hindi", "the old piano")
 
 
-def _list_commas(text: str, grammar: Grammar) -> str:
+def list_commas(text: str, grammar: Grammar) -> str:
     """ "Hindi, Tamil and English": the commas of an enumeration join its items as its final
     conjunction does, so that the grammar sees every item ("hindi and tamil and english").
 
@@ -76,7 +76,7 @@ def tokenize(text: str, grammar: Grammar) -> tuple[list[str], set[str]]:
         at the start (evidence for names).
     """
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
-    text = _list_commas(text, grammar)
+    text = list_commas(text, grammar)
     raw = _TOKEN.findall(text[:2000])
     capitalised = {w.lower() for i, w in enumerate(raw) if i > 0 and w[:1].isupper()}
     tokens: list[str] = []

@@ -14,7 +14,7 @@ from leolani_cli.language.phrases import NounPhrase, element, noun_phrase, resol
 from leolani_cli.language.spelling import correct
 from leolani_cli.language.questions import wh_question, yes_no_question
 from leolani_cli.language.syntax import Mode, RawTriple
-from leolani_cli.language.tokens import POSSESSIVE, tokenize
+from leolani_cli.language.tokens import POSSESSIVE, list_commas, tokenize
 
 _TRAILING_VOCATIVE = re.compile(r",\s*(\w+)\W*$")
 
@@ -135,7 +135,8 @@ def _apposed(phrase: NounPhrase, capitalised: set[str], grammar: Grammar,
         if i <= 2 and known_noun(relation[-1]) and not any(w in grammar.words["relational_nouns"] for w in relation) \
                 and grammar.possessive_kind(phrase.owner) is None \
                 and morph.singular(relation[-1]) == relation[-1]:
-            named = NounPhrase(list(name))
+            # ("my granddaughter Mia": a person, whom "she" then stands for)
+            named = NounPhrase(list(name), person=noun_is_a(relation[-1], "person", first_sense=True))
             return named, RawTriple(NounPhrase(list(relation), owner=phrase.owner),
                                     next(iter(grammar.words["name_predicate"])), named)
     return phrase, None
@@ -293,8 +294,11 @@ def _split_clauses(tokens: list[str], parser: ClauseParser, grammar: Grammar) ->
         k = parser.find_verb(right)
         if k is None or k > 3 or any(t in grammar.words["conjunctions"] for t in right[:k]):
             continue
-        if parser.find_verb(left) is None:
+        verb = parser.find_verb(left)
+        if verb is None:
             continue
+        if morph.is_gerund(right[0]) and any(morph.is_gerund(t) for t in left[verb + 1:]):
+            continue  # "I love gardening and baking cakes": two things loved, not a clause "baking cakes"
         return [left] + _split_clauses(right, parser, grammar)
     return [tokens]
 
@@ -398,8 +402,9 @@ def _clause_pieces(sentence: str, context: Context) -> list[str]:
         k = parser.find_verb(tokens)
         return k is not None and (not subject_first or 0 < k <= 3)
 
-    parts = [tokenize(p, grammar)[0] for p in sentence.split(",")]
-    texts = sentence.split(",")
+    # (the commas of a list join its items, as the tokens have them: "hiking, cycling and reading")
+    texts = list_commas(sentence, grammar).split(",")
+    parts = [tokenize(p, grammar)[0] for p in texts]
     pieces, seams = [texts[0]], []
     left = parts[0]
     for tokens, text in zip(parts[1:], texts[1:]):

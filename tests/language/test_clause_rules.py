@@ -220,3 +220,13 @@ def test_what_follows_a_number_is_a_noun(text: str, triples: list) -> None:
 ])
 def test_we_is_the_group_the_speaker_was_named_in_else_the_speaker(text: str, triples: list) -> None:
     assert _triples(text) == triples
+
+
+@pytest.mark.parametrize("text, triples", [
+    ("I love gardening and baking cakes.", [("nadia", "love", "gardening"), ("nadia", "love", "baking-cakes")]),
+    ("Tomas enjoys hiking, cycling and reading books.",
+     [("tomas", "enjoy", "hiking"), ("tomas", "enjoy", "cycling"), ("tomas", "enjoy", "reading-books")]),
+    ("I like swimming in the sea.", [("nadia", "like", "swimming-in-the-sea")]),
+])
+def test_activities_joined_are_each_one_thing(text: str, triples: list) -> None:
+    assert _triples(text) == triples
