@@ -124,7 +124,7 @@ def plural(noun: str, count: int = 2) -> str:
     lemminflect's first form ("people", not "persons"), else lemminflect's.
     """
     if count == 1:
-        return noun
+        return _one(noun)
     words = noun.split(" ")
     head = words[-1]
     if not head:
@@ -136,6 +136,21 @@ def plural(noun: str, count: int = 2) -> str:
     else:
         forms = inflections(head, "NNS")
         words[-1] = forms[0] if forms else head
+    return " ".join(words)
+
+
+def _one(noun: str) -> str:
+    """A noun phrase for one of it: a plural head in the singular ("one person", not "one people")."""
+    words = noun.split(" ")
+    head = words[-1].lower()
+    singulars = {form: lemma for lemma, form in load_grammar().plurals.items() if form != lemma}
+    if head in singulars:
+        one = singulars[head]
+    elif head and is_plural_noun(head):
+        one = singular(head)
+    else:
+        return noun
+    words[-1] = one.capitalize() if words[-1][:1].isupper() else one
     return " ".join(words)
 
 

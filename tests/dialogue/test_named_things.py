@@ -109,3 +109,9 @@ def test_a_relative_of_two_words_is_said_as_one() -> None:
     controller = _talking()
     assert _said(controller, "My best friend is called Omar.") == ["You told me that your best friend's name is Omar."]
     assert _said(controller, "Who is my best friend?") == ["Your best friend is Omar, you said."]
+
+
+def test_one_of_a_count_is_said_in_the_singular() -> None:
+    controller = _talking("Kim")
+    _said(controller, "I am from Seoul.")
+    assert _said(controller, "How many people from Seoul do you know?") == ["I know of one person: Kim."]
