@@ -98,6 +98,8 @@ class Answerer:
             return self._who_said(analysis, speaker)
         if analysis.holder and act == "verb-question" and analysis.triple is not None:
             return self._holder_yes_no(analysis, speaker)
+        if analysis.holder and act == "wh-question" and analysis.triple is not None:
+            return self._holder_wh(analysis, speaker)
         triple = analysis.triple
         if triple is None:
             return []
@@ -574,6 +576,31 @@ class Answerer:
         claim = self.voice.clause(subject or "", t.predicate, obj or "", listener=speaker,
                                   said=matching.object_as_said(obj or "", [analysis.utterance]))
         return [self.say("holder_not_said", holder=self._who(analysis.holder, speaker), claim=claim)]
+
+    def _holder_wh(self, analysis, speaker: str) -> list[str]:
+        """ "Where does Anna think Bram lives?": what Anna said of it, as she holds it now, with her
+        perspective ("Anna thinks that Bram lives in Paris, but she is not sure"), whatever others
+        said; when she said nothing of it, that she did not tell her."""
+        t = analysis.triple
+        holder = analysis.holder.casefold()
+        subject, obj = self._named(self.voice.label(t.subject)), self._named(self.voice.label(t.object))
+        object_asked = t.object.asked and not t.subject.asked
+        lines = []
+        for answer in self._person_claims(subject, t.predicate or None, obj, wh=analysis.wh, object_asked=object_asked):
+            mine = [m for m in latest_by_source(answer.mentions).values() if m.source.casefold() == holder]
+            if not mine:
+                continue
+            m = mine[0]
+            said = matching.object_as_said(answer.object, [m.utterance] if m.utterance else [])
+            text = self.voice.clause(answer.subject, answer.predicate, answer.object, listener=speaker, said=said,
+                                     negative=m.perspective.polarity is Polarity.NEGATIVE)
+            source = self._who(m.source, speaker)
+            lines.append(self._hedged(text, [source], speaker) if m.perspective.certainty is not Certainty.CERTAIN
+                         else self.say("answer_said", claim=text, source=source))
+        if lines:
+            return lines
+        return [self.say("holder_not_told", holder=self._who(analysis.holder, speaker),
+                         question=self._embedded(analysis, speaker))]
 
     def _other_value(self, analysis, speaker: str) -> list[str]:
         """ "Does Omar live in Haarlem?" when he lives in Leiden: a one-valued predicate (the

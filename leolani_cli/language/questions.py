@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.analysis import ASKED
-from leolani_cli.language.phrases import NounPhrase
+from leolani_cli.language.phrases import NounPhrase, noun_phrase
 from leolani_cli.language.syntax import ClauseGrammar, Mode, RawTriple
 from leolani_cli.language.tokens import POSSESSIVE
 
@@ -17,6 +17,43 @@ def _without_adverbs(parser: ClauseGrammar, tokens: list[str]) -> list[str]:
                     and not parser.time_phrase(tokens, i))]
 
 
+def _held_question(parser: ClauseGrammar, wh: str, rest: list[str]) -> list[RawTriple] | None:
+    """ "Where does Anna think Bram lives?", "Who does Anna believe likes cats?", "Where did Anna
+    say Bram works?": the question in the clause after a verb of thinking or saying, asked of the
+    thinker (``stance.holder``, as "Does Anna
+    think that Bram lives in Paris?" has it): the clause made a question of its own ("where does
+    Bram live"). None when the question is not of that shape."""
+    w = parser.w
+    if len(rest) < 4 or not parser.is_aux(rest[0]) or rest[0] in w["copulas"]:
+        return None
+    k = next((i for i in range(2, min(len(rest) - 1, 4))
+              if (morph.verb_lemma(rest[i]) in parser.g.cognition or morph.verb_lemma(rest[i]) in parser.g.saying)
+              and morph.verb_lemma(rest[i]) not in parser.g.verb_classes["negative_cognition"]), None)
+    if k is None:
+        return None
+    holder = noun_phrase(rest[1:k], parser.context, parser.g)
+    clause = rest[k + 1:]
+    if clause and clause[0] in w["complementisers"]:
+        clause = clause[1:]
+    if not clause or not holder.text() or holder.text() == parser.context.robot:
+        return None
+    v = parser.find_verb([ASKED] + clause) if morph.can_be_verb(clause[0]) else parser.find_verb(clause)
+    if v is None:
+        return None
+    if morph.can_be_verb(clause[0]) and v == 1:
+        inner = [wh] + clause  # "who does Anna think likes cats": who likes cats
+    elif clause[v] in w["copulas"]:
+        inner = [wh, clause[v]] + clause[:v] + clause[v + 1:]  # "where does Anna think Bram is"
+    else:
+        form = morph.verb_form(clause[v])
+        aux = w["do_past"] if form == "past" else w["do_third"] if form == "third" else w["do_plain"]
+        inner = [wh, next(iter(aux))] + clause[:v] + [morph.verb_lemma(clause[v])] + clause[v + 1:]
+    found = wh_question(parser, inner)
+    if found:
+        parser.stance.holder = holder.text()
+    return found
+
+
 def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | None:
     """Parses "what do I like", "who likes me", "where is selene from"... (``?`` for the asked slot)."""
     w = parser.w
@@ -27,6 +64,9 @@ def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | N
         rest = rest + [ASKED]
     if wh == "whose":
         return _whose(parser, rest)
+    held = _held_question(parser, wh, rest)
+    if held is not None:
+        return held
     # "how many birds did you see": "many" determines the noun phrase, as "which" does
     if wh in w["manner_wh"] and rest and rest[0] in w["quantity_words"]:
         wh, rest = rest[0], rest[1:]
