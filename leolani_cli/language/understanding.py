@@ -107,11 +107,49 @@ def _appositions(raw: list[RawTriple], capitalised: set[str], grammar: Grammar, 
     """ "My girlfriend Eva lives in Berlin": a relative named after the relational noun is that
     person, and is the owner's relative, two claims (Eva lives in Berlin; Eva is my girlfriend)."""
     out: list[RawTriple] = []
-    for r in raw:
+    for r in _had_relatives(raw, capitalised, grammar, context):
         subject, subject_relation = _apposed(r.subject, capitalised, grammar, context)
         obj, object_relation = _apposed(r.object, capitalised, grammar, context)
         out.append(RawTriple(subject, r.predicate, obj))
         out.extend(t for t in (subject_relation, object_relation) if t is not None)
+    return out
+
+
+def _had_relatives(raw: list[RawTriple], capitalised: set[str], grammar: Grammar, context: Context) -> list[RawTriple]:
+    """ "I have two brothers, Tom and Max", "I have a sister, Ana": the names after relatives
+    someone has are those relatives (Tom is my brother, as "My brothers are Tom and Max" has it);
+    what is had stays ("How many brothers do I have?")."""
+    from leolani_cli.lexicon.kinds import noun_is_a
+
+    words = grammar.words
+
+    def relation(phrase: NounPhrase) -> str | None:
+        head = [w for w in phrase.words if w not in words["cardinals"] and not w.isdigit()]
+        if phrase.owner or len(head) != 1:
+            return None
+        noun = morph.singular(head[0])
+        return noun if noun in words["relational_nouns"] and noun_is_a(noun, "person") else None
+
+    def named(phrase: NounPhrase) -> bool:
+        return bool(phrase.words) and not phrase.owner and all(
+            _looks_like_name(w, capitalised, context) and not _closed_class(w, grammar) for w in phrase.words)
+
+    out: list[RawTriple] = []
+    kept: str | None = None  # the relation of the relatives just had, while names follow
+    for r in raw:
+        had = morph.verb_lemma(r.predicate) in words["possession_verbs"]
+        if had and kept and named(r.object) and out and out[-1].subject.text() == r.subject.text():
+            out.append(RawTriple(r.subject, kept, NounPhrase(list(r.object.words), person=True)))
+            continue
+        kept = relation(r.object) if had else None
+        if had and len(r.object.words) >= 2 and kept is None:
+            # "a sister Ana": the relative's noun, then the name, in one phrase
+            noun = NounPhrase(r.object.words[:1])
+            name = NounPhrase(r.object.words[1:])
+            if relation(noun) and named(name):
+                out += [RawTriple(r.subject, r.predicate, noun), RawTriple(r.subject, relation(noun), NounPhrase(name.words, person=True))]
+                continue
+        out.append(r)
     return out
 
 
