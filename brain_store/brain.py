@@ -20,7 +20,7 @@ from pathlib import Path
 from pyoxigraph import NamedNode, Quad
 
 from brain_store import (
-    consistency, digests, grasp, ids, kind_index, people, perception, queries, reading, repair, selfknowledge, situations,
+    consistency, digests, grasp, ids, kind_index, people, perception, queries, reading, repair, seen_labels, selfknowledge, situations,
     stored_tallies,
     tallies,
     thoughts, transfer,
@@ -289,6 +289,30 @@ class Brain:
         """The objects she saw whose winning label is one of these (IRIs), first seen first: only
         the objects said to be one of them are read."""
         return perception.seen_as(self.backend, list(labels))
+
+    def seen_by_label(self, labels: Sequence[str]) -> list[seen_labels.LabelSummary]:
+        """The objects she saw whose winning label is one of these (IRIs), by label: how many,
+        and when she saw the last of them, the label seen last first. Kept as she sees
+        (`brain_store.seen_labels`: what it costs is the labels, not their objects); read from
+        the objects of these labels where not kept."""
+        won = self.tallies.won_labels() if self.tallies is not None and hasattr(self.tallies, "won_labels") else None
+        if won is None:
+            return seen_labels.by_label(self.seen_as(labels), lambda o: grasp.entity_iri(o.label).value)
+        wanted = [iri for iri in dict.fromkeys(labels) if iri in won]
+        unled = [iri for iri in wanted if won[iri].lead is None]
+        if unled:  # a label whose last object left it: its objects read once, then kept again
+            read: dict[str, list[ObservedObject]] = {}
+            for o in self.seen_as(unled):
+                read.setdefault(grasp.entity_iri(o.label).value, []).append(o)
+            for iri, objects in read.items():
+                self.tallies.lead_read(iri, seen_labels.led(objects))
+            won = self.tallies.won_labels()
+        texts = reading.labels_of(self.backend, [NamedNode(iri) for iri in wanted])
+        blank = seen_labels.Sighting(None, None, "")
+        return seen_labels.newest_first(
+            (seen_labels.LabelSummary(iri, label_text(NamedNode(iri), texts.get(iri)), won[iri].count,
+                                      (won[iri].lead or blank).last_seen), won[iri].lead or blank)
+            for iri in wanted)
 
     def seen_count(self) -> int:
         """How many objects she saw: kept as objects are seen, else counted."""

@@ -14,14 +14,14 @@ from datetime import datetime
 
 from pyoxigraph import NamedNode
 
-from brain_store import grasp, ids, queries, reading, tallies
+from brain_store import grasp, ids, queries, reading, seen_labels, tallies
 from brain_store.backends import Backend
 from brain_store.backends.base import Row
 from brain_store.errors import BrainError
 from brain_store.labels import add_keeping_first_labels, label_text
 from brain_store.mentions import Capture, capture_quads, entity_instance
 from brain_store.model import (
-    Certainty, Entity, MentionInfo, Observation, ObservedObject, Perspective, Polarity, Relabelling, Statement, Triple,
+    Certainty, Entity, Observation, ObservedObject, Perspective, Polarity, Relabelling, Statement, Triple,
 )
 from brain_store.namespaces import LI, N2MU, local_name
 from brain_store.ontology import Ontology
@@ -215,52 +215,26 @@ def recent_object_iris(backend: Backend, n: int) -> list[str]:
 
 
 OBJECT_CLAIMS = queries.P + "SELECT ?x ?claim ?l WHERE { GRAPH ?claim { ?x n2mu:be ?l } }"
-
-
 def objects_of(backend: Backend, iris: list[str]) -> list[ObservedObject]:
     """These objects, each with its winning label, in the order given: their label claims, then
     those claims' mentions as every answer reads them (`reading.mentions`: the digests), which
     costs what they are (a read of the GRaSP attributions took 2 ms an object at 1M claims)."""
     if not iris:
         return []
-    rows = backend.select(_values_first(OBJECT_CLAIMS, "x", iris))
-    mentions = reading.mentions(backend, list({r["claim"].value: r["claim"] for r in rows}.values()))
-    labels = reading.labels_of(backend, {r["l"].value: r["l"] for r in rows}.values())
-    per_object: dict[str, list[tuple[str, str, MentionInfo]]] = defaultdict(list)
-    for r in rows:
-        label = label_text(r["l"], labels.get(r["l"].value))
-        per_object[r["x"].value] += [(r["l"].value, label, m) for m in mentions.get(r["claim"].value, [])]
+    per_object = seen_labels.label_mentions(backend, backend.select(_values_first(OBJECT_CLAIMS, "x", iris)), texts=True)
     return [resolve_mentions(x, per_object[x]) for x in iris if per_object.get(x)]
 
 
-def resolve_mentions(x: str, items: list[tuple[str, str, MentionInfo]]) -> ObservedObject:
+def resolve_mentions(x: str, items: list[seen_labels.Item]) -> ObservedObject:
     """`resolve_object` over mentions read as answers read them: (label IRI, its text, mention)."""
-    people: list[tuple[datetime, str, str, Polarity]] = []
-    sensors: dict[str, tuple[float, str]] = {}
     labels = {iri: text for iri, text, _ in items}
     times = [m.time for _, _, m in items if m.time is not None]
-    for iri, _, m in items:
-        polarity = m.perspective.polarity
-        if m.source_kind == "sensor":
-            conf = m.confidence if m.confidence is not None else 1.0
-            if polarity is Polarity.POSITIVE and conf >= sensors.get(iri, (-1.0, ""))[0]:
-                sensors[iri] = (conf, m.source)
-        else:
-            people.append((m.time or datetime.min, iri, m.source, polarity))
-    people.sort()
-    denied = {label for _, label, _, pol in people if pol is Polarity.NEGATIVE}
-    winner = next(((label, who) for _, label, who, pol in reversed(people) if pol is Polarity.POSITIVE), None)
-    confidence = None
-    if winner is None:
-        candidates = [(conf, label, sensor) for label, (conf, sensor) in sensors.items() if label not in denied]
-        if candidates:
-            confidence, label, sensor = max(candidates)
-            winner = (label, sensor)
+    winner = seen_labels.winning_label(items)
     return ObservedObject(
         object_id=local_name(x)[len("object-"):],
         label=labels[winner[0]] if winner else "",
         label_source=winner[1] if winner else "",
-        confidence=confidence,
+        confidence=winner[2] if winner else None,
         first_seen=min(times) if times else None,
         last_seen=max(times) if times else None,
     )
@@ -278,8 +252,4 @@ def seen_as(backend: Backend, labels: list[str]) -> list[ObservedObject]:
     return found
 
 
-def _values_first(query: str, name: str, iris: list[str]) -> str:
-    """``query`` with ``?name`` bound to these IRIs by a VALUES first in its WHERE group."""
-    values = " ".join(str(NamedNode(i)) for i in iris)  # N-Triples serialisation: escaped
-    head, where, body = query.partition("WHERE {")
-    return f"{head}{where} VALUES ?{name} {{ {values} }}{body}"
+_values_first = seen_labels.values_first

@@ -121,6 +121,11 @@ class StoredTallies(Tallies):
         """The labels said of objects: not kept on the server (yet), read each time."""
         return read()
 
+    def won_labels(self) -> None:
+        """The objects by winning label (`seen_labels`): not kept on the server (yet), so the
+        objects of the labels asked about are read each time."""
+        return None
+
     def recent_objects(self, read: Callable[[int], list[str]]) -> list[str]:
         """The objects seen last: not kept on the server (yet), read each time."""
         return read(RECENT_KEPT)

@@ -24,9 +24,10 @@ from pathlib import Path
 
 from pyoxigraph import NamedNode, Quad
 
-from brain_store import grasp, queries, reading, thinking, thoughts
+from brain_store import grasp, queries, reading, seen_labels, thinking, thoughts
 from brain_store.backends import Backend
 from brain_store.digests import DIGESTS_GRAPH, mention_of, read_digest
+from brain_store.seen_labels import WON, SeenLabel
 from brain_store.model import ClaimAnswer, Polarity
 from brain_store.namespaces import LW, N2MU, local_name, unslug
 from brain_store.ontology import Ontology
@@ -151,6 +152,7 @@ class Tallies:
         self.all_trust = False
         self._recent: list[str] | None = None  # `RECENT` (None: not known)
         self._recent_objects: list[str] | None = None  # `RECENT_OBJECTS` (None: not known)
+        self._won: dict[str, SeenLabel] | None = None  # `seen_labels`, by label IRI (None: not known)
         self.fresh = Fresh()  # what the last write's tallies read (`Fresh`)
         if fresh:
             self.reset()
@@ -160,6 +162,7 @@ class Tallies:
         self._touch()
         self._counts, self._trust, self.all_trust = {CLAIMS: 0, PARTNERS: 0}, {}, True
         self._recent, self._recent_objects = [], []
+        self._won = {}
 
     @property
     def counts(self) -> dict[str, int]:
@@ -186,9 +189,11 @@ class Tallies:
             objects = data.get(RECENT_OBJECTS)
             if isinstance(objects, list) and all(isinstance(x, str) for x in objects):
                 self._recent_objects = objects[:RECENT_KEPT]
+            self._won = seen_labels.from_json(data.get(WON))
         except (OSError, ValueError, TypeError, AttributeError):
             self._counts, self._trust, self.all_trust = {}, {}, False  # unreadable: counted again when asked
             self._recent = self._recent_objects = None
+            self._won = None
 
     def _touch(self) -> None:
         if not self._changed:
@@ -235,6 +240,22 @@ class Tallies:
             return labels
         return {k[len(SEEN_AS):]: n for k, n in counts.items() if k.startswith(SEEN_AS)}
 
+    def won_labels(self) -> dict[str, SeenLabel] | None:
+        """How many objects each label wins, and the one of them seen last (`seen_labels`), by
+        label IRI; counted from every object (and kept) when not known. None: not kept here."""
+        self.counts  # the file read, if not yet
+        if self._won is None:
+            self._touch()
+            self._won = seen_labels.recount(self.backend)
+        return self._won
+
+    def lead_read(self, iri: str, lead: seen_labels.Sighting | None) -> None:
+        """The object of label ``iri`` listed first, read again (`seen_labels`: not known since
+        its last lead left the label)."""
+        if self._won is not None and iri in self._won and self._won[iri].lead is None and lead is not None:
+            self._touch()
+            self._won[iri] = self._won[iri]._replace(lead=lead)
+
     def trust_tally(self, source: str, count: Callable[[], TrustTally]) -> TrustTally:
         """The source's trust tally, counted by ``count`` (and kept) when it is not known."""
         self.counts  # the file read, if not yet
@@ -252,7 +273,7 @@ class Tallies:
         self.fresh = Fresh()
         counts = self.counts
         tracking_trust = bool(self._trust or self.all_trust)
-        if not counts and not tracking_trust and self._recent is None:
+        if not counts and not tracking_trust and self._recent is None and self._won is None:
             return None
         claims, chats, actors, digests, mentions, graphs = scan(quads)
         # The claims the store holds already (one lookup for all of them).
@@ -280,8 +301,9 @@ class Tallies:
             plan = None
             trust = self._trust_changes(digests, graphs, unheld) if tracking_trust and digests else {}
         started = [q.object.value for q in actors if q.subject in chats]  # the chats' partners, in order
+        won = self._won_changes(quads, digests, mentions, graphs) if self._won is not None else None
         if not any(gained.values()) and not trust and plan is None and not (started and self._recent is not None) \
-                and not (seen and self._recent_objects is not None):
+                and not (seen and self._recent_objects is not None) and won is None:
             return None
 
         def commit() -> None:
@@ -303,8 +325,60 @@ class Tallies:
             for key, change in trust.items():
                 if key in self._trust or self.all_trust:
                     self._trust[key] = self._trust.get(key, TrustTally()).plus(change)
+            if won is not None:
+                won()
 
         return commit
+
+    def _won_changes(self, quads: Sequence[Quad], digests: list[tuple[str, str]], mentions: set,
+                     graphs: dict[str, Quad]) -> Callable[[], None] | None:
+        """What moves the objects a write touches between winning labels (`seen_labels`), to run
+        once it landed: each object's label mentions are read before it (one lookup for all), and
+        its state after is that with the write's own mentions, or read again when the write's
+        mentions come without digests. None when it touches no object's label claims."""
+        about: dict[str, tuple[str, str]] = {}  # claim -> (object, label) of the write's claims on objects
+        for claim, q in graphs.items():
+            if q.predicate == grasp.BE and q.subject.value.startswith(OBJECT_PREFIX):
+                about[claim] = (q.subject.value, q.object.value)
+        undigested = undigested_claims(quads, mentions, digests)
+        for claim in {c for c, _ in digests_claims(digests)} | undigested:
+            if claim.startswith(OBJECT_PREFIX) and claim not in about:  # a new mention of a claim held
+                spo = self._triple_of(claim, graphs)
+                if spo is not None and spo[1] == grasp.BE and spo[0].value.startswith(OBJECT_PREFIX):
+                    about[claim] = (spo[0].value, spo[2].value)
+        touched = sorted({x for x, _ in about.values()})
+        if not touched:
+            return None
+        if len(touched) > seen_labels.FOLLOWED_OBJECTS:  # an import: counted again when asked
+            return self._forget_won
+        items, typed = seen_labels.label_mentions_typed(self.backend, touched)
+        typed_after = typed | {q.subject.value for q in quads if q.predicate == grasp.A and q.object == PHYSICAL_OBJECT}
+        before = {x: seen_labels.state_of(x, items[x]) for x in typed if items.get(x)}
+        if any(c in about for c in undigested):
+            def after() -> dict:
+                read, now_typed = seen_labels.label_mentions_typed(self.backend, touched)
+                return {x: seen_labels.state_of(x, read[x]) for x in now_typed if read.get(x)}
+        else:
+            added = {x: list(items.get(x, [])) for x in touched}
+            for claim, text in digests:
+                digest = read_digest(text, grasp.perspective_of, claim) if claim in about else None
+                if digest is not None:
+                    x, label = about[claim]
+                    if all(m.mention != digest.mention.mention for _, _, m in added[x]):
+                        added[x].append((label, label, digest.mention))
+            states = {x: seen_labels.state_of(x, added[x]) for x in touched if x in typed_after and added[x]}
+            after = lambda: states  # noqa: E731
+
+        def move() -> None:
+            if self._won is None:
+                return
+            now = after()
+            for x in touched:
+                seen_labels.moved(self._won, before.get(x), now.get(x))
+        return move
+
+    def _forget_won(self) -> None:
+        self._won = None
 
     def _triple_of(self, claim: str, graphs: dict[str, Quad]) -> tuple | None:
         """The claim's subject, predicate and object: from the write when it states the claim,
@@ -383,7 +457,7 @@ class Tallies:
         count (None: not recountable), ``recount_trust(source)`` for each of ``sources``. Says
         what differs; with ``fix``, keeps the recount instead ("repaired …"), else "drifted …"."""
         verb = "repaired" if fix else "drifted"
-        lines = self._check_counts(recount, fix)
+        lines = self._check_counts(recount, fix) + self._check_won(fix)
         for source in sources:
             counted = recount_trust(source)
             kept = self.trust_tally(source, lambda: counted)  # not known: counted now, so equal
@@ -391,6 +465,18 @@ class Tallies:
                 lines.append(f"{verb} trust tally of {source}: {_shown(kept)} → {_shown(counted)}")
                 if fix:
                     self._set_trust(source, counted)
+        return lines
+
+    def _check_won(self, fix: bool) -> list[str]:
+        """The kept winning labels (`seen_labels`) against every object's, read and resolved."""
+        if self._won is None:
+            return []
+        counted = seen_labels.recount(self.backend)
+        lines = [f"{'repaired' if fix else 'drifted'} tally of objects seen as {iri}: {kept} → {now}"
+                 for iri, kept, now in seen_labels.differences(self._won, counted)]
+        if lines and fix:
+            self._touch()
+            self._won = counted
         return lines
 
     def _check_counts(self, recount: Callable[[str], int | None], fix: bool) -> list[str]:
@@ -413,6 +499,7 @@ class Tallies:
         self._touch()
         self._counts, self._trust, self.all_trust = {}, {}, False
         self._recent = self._recent_objects = None
+        self._won = None
         self.fresh = Fresh()
 
     def save(self) -> None:
@@ -426,6 +513,8 @@ class Tallies:
                 data[RECENT] = self._recent
             if self._recent_objects is not None:
                 data[RECENT_OBJECTS] = self._recent_objects
+            if self._won is not None:
+                data[WON] = seen_labels.to_json(self._won)
             tmp.write_text(json.dumps(data, separators=(",", ":")) + "\n")
             os.replace(tmp, self.path)
         except OSError:
