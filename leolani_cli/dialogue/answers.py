@@ -5,6 +5,8 @@ from __future__ import annotations
 from datetime import datetime
 
 from brain_store.model import Certainty, Polarity
+from brain_store import seen_labels
+from brain_store.seen_labels import LabelSummary
 
 from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
@@ -707,21 +709,21 @@ class Answerer:
 
     # --- perception --------------------------------------------------------------------------
 
-    def _seen_of_kind(self, noun: str | None) -> list:
-        """The objects she saw that are ``noun``s: by label, or by WordNet's kinds (a heron is a
-        bird), newest first; every object she saw for None. Only the objects said to be a label
-        that matches are read (the labels said of objects are kept as she sees them)."""
+    def _seen_of_kind(self, noun: str | None) -> list[LabelSummary]:
+        """The objects she saw that are ``noun``s, by winning label: by label, or by WordNet's
+        kinds (a heron is a bird), the label seen last first; every object she saw for None. The
+        labels said of objects and how many objects each wins are kept as she sees them, so
+        this costs the labels, not their objects (`Brain.seen_by_label`)."""
         if noun and self._no_kind(noun):
             noun = None  # "things", "anything"
         if noun:
             want = matching.content_words(noun)
             matches = lambda label: matching.content_words(label) == want or matching.is_a(label, noun)  # noqa: E731
             labels = [iri for iri, text in self.brain.object_labels().items() if matches(text)]
-            objects = [o for o in self.brain.seen_as(labels) if matches(o.label)]
-        else:
-            objects = self.brain.seen()
+            return [s for s in self.brain.seen_by_label(labels) if matches(s.label)]
+        objects = self.brain.seen()
         objects.sort(key=lambda o: o.last_seen or datetime.min, reverse=True)
-        return objects
+        return seen_labels.by_label(objects, lambda o: o.label)
 
     def _no_kind(self, noun: str) -> bool:
         """Whether the noun names no kind of thing ("things", "anything": the grammar's general nouns)."""
@@ -734,17 +736,17 @@ class Answerer:
         labels = self.brain.object_labels().values()
         return noun is None or bool(labels) and all(matching.is_a(label, noun) for label in labels)
 
-    def _things(self, objects) -> str:
-        """Objects as a list, each label once with how many there were: "two goats and a hen"."""
+    def _things(self, seen: list[LabelSummary]) -> str:
+        """Objects by label as a list, each label once with how many there were: "two goats and a hen"."""
         counts: dict[str, int] = {}
-        for o in objects:
-            key = o.label.casefold()
-            counts[key] = counts.get(key, 0) + 1
+        for s in seen:
+            key = s.label.casefold()
+            counts[key] = counts.get(key, 0) + s.count
         labels: list[str] = []
-        for o in objects:
-            if o.label.casefold() in {l.casefold() for l in labels}:
+        for s in seen:
+            if s.label.casefold() in {l.casefold() for l in labels}:
                 continue
-            labels.append(o.label)
+            labels.append(s.label)
         return join_names([with_article(l) if counts[l.casefold()] == 1
                            else f"{when.number_word(counts[l.casefold()])} {morph.plural(display_label(l, False))}"
                            for l in labels])
@@ -756,7 +758,7 @@ class Answerer:
             if analysis.wh in self.speech.grammar.words["wh_place"] and found and found[0].last_seen:
                 return [self.say("last_saw", label=label,
                                  when=when.when_said(self.speech, found[0].last_seen, self.clock.now()))]
-            if found and any(matching.content_words(o.label) != matching.content_words(label) for o in found):
+            if found and any(matching.content_words(s.label) != matching.content_words(label) for s in found):
                 return [self.say("have_seen_things", things=self._things(found))]  # "any fruit": a banana
             if not found and self._no_kind(label):
                 return [self.say("never_seen_anything")]  # "have you seen anything?"
@@ -798,7 +800,7 @@ class Answerer:
             objects = self._seen_of_kind(noun)
             if not objects:
                 return [self.say("saw_nothing", kind=noun)]
-            return [self.say("saw_count", things=self._counted(len(objects), noun))]
+            return [self.say("saw_count", things=self._counted(sum(s.count for s in objects), noun))]
         noun = matching.asked_noun(analysis.utterance) or noun
         people = matching.is_a(noun, "person") or matching.is_a(noun, "people")
         if extra and extra[0] in g["prepositions"] and people:
