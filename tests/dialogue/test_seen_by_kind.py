@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from datetime import datetime, timedelta
 
-from brain_store import open_brain, perception, tallies
+from brain_store import grasp, open_brain, perception, tallies
 from brain_store.model import Observation, Relabelling
 from leolani_cli.dialogue.replay import replay_file
 
@@ -96,3 +96,53 @@ def test_having_seen_nothing_at_all_is_said_as_such(tmp_path):
         "Bram: Have you seen a heron?",
         "L: No I have never seen a heron.",
     ], objects=0)
+
+
+def _asked(brain, questions: list[str]) -> list[tuple[str, int]]:
+    """Each question's reply and the rows the brain read for it (its third asking: first asks
+    count what is not kept yet)."""
+    from leolani_cli.dialogue.clock import TranscriptClock
+    from leolani_cli.dialogue.controller import Controller
+    from leolani_cli.dialogue.port import FaceAppears, Say, Utterance
+    from tests.brain.helpers import rows_read
+
+    brain.backend.add(grasp.person_source_quads("Bram", friend=True))
+    controller = Controller(brain, TranscriptClock(datetime(2018, 6, 17, 9)))
+    controller.handle(FaceAppears("bram", "Bram", time=datetime(2018, 6, 17, 9)))
+    read = rows_read(brain)
+    found = []
+    for _ in range(3):
+        found = []
+        for question in questions:
+            read.clear()
+            said = " ".join(a.text for a in controller.handle(Utterance(question, "bram")) if isinstance(a, Say))
+            found.append((said, sum(read)))
+    return found
+
+
+def test_what_animals_she_saw_costs_its_labels_not_their_objects_and_stays_right_after_corrections(tmp_path):
+    questions = ["What animals did you see?", "How many cats have you seen?", "Have you seen a cup?",
+                 "Where did you see a dog?"]
+    replies, rows = {}, {}
+    for n in (4, 40):  # objects of each of four kinds
+        with open_brain(str(tmp_path / f"brain{n}")) as brain:
+            brain.reset()
+            start = datetime(2018, 6, 16, 9)
+            for i in range(4 * n):
+                brain.capture_observation(Observation("front-camera", ["cat", "dog", "horse", "cup"][i % 4], 0.7,
+                                                      start + timedelta(seconds=i), object_id=f"o{i}"))
+            # "That is not a cat, it is a dog"; the camera takes a dog for a cat, surer; a cup denied.
+            brain.relabel(Relabelling("o0", "dog", "Bram", "c1", 1, start + timedelta(hours=1), "That is a dog",
+                                      old_label="cat"))
+            brain.capture_observation(Observation("front-camera", "cat", 0.9, start + timedelta(hours=2), object_id="o1"))
+            brain.relabel(Relabelling("o3", "bowl", "Bram", "c1", 2, start + timedelta(hours=3), "That is a bowl",
+                                      old_label="cup"))
+            answered = _asked(brain, questions)
+            replies[n] = [said for said, _ in answered]
+            rows[n] = [r for _, r in answered]
+    # o1 is a cat now, seen last; o0 a dog since Bram said so at 10:00; o3 no cup.
+    assert replies[4] == ["I saw four cats, four dogs and four horses.", "I saw four cats.", "Yes I have seen a cup.",
+                          "I last saw a dog yesterday at 10:00."]
+    assert replies[40] == ["I saw 40 cats, 40 dogs and 40 horses.", "I saw 40 cats.", "Yes I have seen a cup.",
+                           "I last saw a dog yesterday at 10:00."]
+    assert rows[40] == rows[4], rows  # the same rows whatever the number of objects behind the answer
