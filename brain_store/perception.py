@@ -25,6 +25,7 @@ from brain_store.model import (
 )
 from brain_store.namespaces import LI, N2MU, local_name
 from brain_store.ontology import Ontology
+from brain_store.seen_labels import values_first as _values_first
 from brain_store.statements import turn_quads
 
 
@@ -215,6 +216,8 @@ def recent_object_iris(backend: Backend, n: int) -> list[str]:
 
 
 OBJECT_CLAIMS = queries.P + "SELECT ?x ?claim ?l WHERE { GRAPH ?claim { ?x n2mu:be ?l } }"
+
+
 def objects_of(backend: Backend, iris: list[str]) -> list[ObservedObject]:
     """These objects, each with its winning label, in the order given: their label claims, then
     those claims' mentions as every answer reads them (`reading.mentions`: the digests), which
@@ -250,6 +253,3 @@ def seen_as(backend: Backend, labels: list[str]) -> list[ObservedObject]:
     found = [o for o in objects_of(backend, iris) if o.label and grasp.entity_iri(o.label).value in wanted]
     found.sort(key=lambda o: (o.first_seen or datetime.min, o.object_id))
     return found
-
-
-_values_first = seen_labels.values_first

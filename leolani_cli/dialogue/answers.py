@@ -721,9 +721,7 @@ class Answerer:
             matches = lambda label: matching.content_words(label) == want or matching.is_a(label, noun)  # noqa: E731
             labels = [iri for iri, text in self.brain.object_labels().items() if matches(text)]
             return [s for s in self.brain.seen_by_label(labels) if matches(s.label)]
-        objects = self.brain.seen()
-        objects.sort(key=lambda o: o.last_seen or datetime.min, reverse=True)
-        return seen_labels.by_label(objects, lambda o: o.label)
+        return seen_labels.by_label(self.brain.seen(), lambda o: o.label)
 
     def _no_kind(self, noun: str) -> bool:
         """Whether the noun names no kind of thing ("things", "anything": the grammar's general nouns)."""
