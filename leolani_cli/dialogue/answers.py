@@ -337,7 +337,12 @@ class Answerer:
         first = group[0]
         sources = [self._who(m.source, speaker, first.subject) for m in latest_by_source(first.mentions).values()]
         utterances = [m.utterance for a in group for m in a.mentions if m.utterance]
-        text = self.voice.attribute_values(first.subject, first.predicate, [a.object for a in reversed(group)],
+        values = [a.object for a in reversed(group)]
+        if len(set(utterances)) == 1:
+            # told together: in the order they were said ("Ana and Eva"), not the store's
+            said = utterances[0].casefold()
+            values.sort(key=lambda v: said.find(v.casefold()) % (len(said) + 1))
+        text = self.voice.attribute_values(first.subject, first.predicate, values,
                                            listener=speaker, written=utterances)
         return self.say("answer_said", claim=text, source=join_names(sources))
 
@@ -361,12 +366,15 @@ class Answerer:
         predicate = None if t.predicate == "" or (t.predicate == "do" and "do" not in matching.asked_relations()) \
             else t.predicate
         subject, obj = self._named(self.voice.label(t.subject)), self._named(self.voice.label(t.object))
+        relatives = self._relatives(subject, predicate) if t.object.asked else []
         subject, obj = self._relative(subject, predicate), self._relative(obj, predicate)
         # "Who works?": the question word asks for the subject; the object the parse leaves open
         # is not asked for.
         object_asked = t.object.asked and not t.subject.asked
-        found = self._person_claims(subject, predicate, obj, wh=analysis.wh, object_asked=object_asked,
-                                    kind=matching.asked_noun(analysis.utterance))
+        kind = matching.asked_noun(analysis.utterance)
+        found = [a for r in relatives for a in self._person_claims(r, predicate, obj, wh=analysis.wh, object_asked=object_asked,
+                                                                   kind=kind)] if len(relatives) > 1 else []
+        found = found or self._person_claims(subject, predicate, obj, wh=analysis.wh, object_asked=object_asked, kind=kind)
         if not found and predicate == "be" and subject and obj is None:
             relations = self._relations_of(subject, speaker)  # "Who is Takumi?": Kenji's brother
             if relations:
@@ -394,6 +402,17 @@ class Answerer:
         if not named and predicate != name:
             named = [a for a in about if a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)]
         return max(named, key=_newest).object if named else label
+
+    def _relatives(self, label: str | None, predicate: str | None) -> list[str]:
+        """ "my brothers" as the people who are so ("Your brothers are Tom and Max"), each one, when
+        nothing but their names is known of the description itself; else none."""
+        if not label or POSSESSIVE not in label or predicate in self.speech.grammar.words["name_predicate"] \
+                or self._about(label):
+            return []
+        owner, _, relation = label.rpartition(POSSESSIVE)
+        named = [a for a in self.brain.answer(owner.strip(), "-".join(morph.singular(w) for w in relation.split()), None)
+                 if a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)]
+        return list(dict.fromkeys(a.object for a in sorted(named, key=_newest)))
 
     @staticmethod
     def _named(label: str | None) -> str | None:

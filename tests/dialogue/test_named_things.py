@@ -115,3 +115,23 @@ def test_one_of_a_count_is_said_in_the_singular() -> None:
     controller = _talking("Kim")
     _said(controller, "I am from Seoul.")
     assert _said(controller, "How many people from Seoul do you know?") == ["I know of one person: Kim."]
+
+
+@pytest.mark.parametrize("text, triples", [
+    ("I have two sisters, Ana and Eva.", [("ilse", "have", "two sister"), ("ilse", "sister", "ana"), ("ilse", "sister", "eva")]),
+    ("I have a son, Pim.", [("ilse", "have", "son"), ("ilse", "son", "pim")]),
+    ("I have two goats, Bella and Nora.", [("ilse", "have", "two goat"), ("ilse", "have", "bella"), ("ilse", "have", "nora")]),
+])
+def test_the_names_after_relatives_someone_has_are_those_relatives(text: str, triples: list) -> None:
+    assert _triples(text) == triples
+
+
+def test_a_question_about_relatives_is_answered_about_each_of_them() -> None:
+    controller = _talking()
+    _said(controller, "I have two sisters, Ana and Eva.")
+    assert _said(controller, "Who are my sisters?") == ["Your sisters are Ana and Eva, you said."]
+    assert _said(controller, "How many sisters do I have?") == ["You have two sisters, you said."]
+    _said(controller, "Ana lives in Graz and Eva lives in Linz.")
+    assert sorted(_said(controller, "Where do my sisters live?")) == ["Ana lives in Graz, Ilse said.",
+                                                                        "Eva lives in Linz, Ilse said."]
+    assert _said(controller, "Is Ana my sister?") == ["Yes, Ana is your sister, you said."]
