@@ -125,7 +125,17 @@ class ClaimVoice:
             and all(t in function or morphology.is_known(t) for t in tokens)
 
     def is_person(self, entity: Entity) -> bool:
-        return "person" in entity.types or self.brain.is_friend(entity.label)
+        """A person: typed so, a friend, or someone's relative ("Sofia's boyfriend", whom "he"
+        then stands for)."""
+        return "person" in entity.types or self._relative(entity.label) or self.brain.is_friend(entity.label)
+
+    def _relative(self, label: str) -> bool:
+        from leolani_cli.lexicon.kinds import noun_is_a
+
+        owner, mark, noun = label.rpartition(POSSESSIVE + " ")
+        noun = "-".join(noun.split())
+        words = self.speech.grammar.words
+        return bool(mark and owner) and noun in words["relational_nouns"] and noun_is_a(noun.split("-")[-1], "person", first_sense=True)
 
     def clause(self, subject: str, predicate: str, obj: str, negative: bool = False,
                listener: str | None = None, said: str | None = None, past: bool = False,

@@ -5,6 +5,9 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from functools import lru_cache
 
+from leolani_cli.language.grammar import load_grammar
+from leolani_cli.language.tokens import POSSESSIVE
+
 _GENDERS = {"female": "female", "mostly_female": "female", "male": "male", "mostly_male": "male"}
 
 
@@ -23,6 +26,13 @@ def guess_gender(name: str) -> str | None:
     if detector is None or not name.split():
         return None
     return _GENDERS.get(detector.get_gender(name.split()[0]))
+
+
+def relative_gender(description: str) -> str | None:
+    """``female``, ``male`` or None for a relative described by the noun ("Sofia's boyfriend": male)."""
+    words = load_grammar().words
+    noun = "-".join(description.rpartition(POSSESSIVE)[2].split())
+    return "male" if noun in words["male_relatives"] else "female" if noun in words["female_relatives"] else None
 
 
 class People:
@@ -65,7 +75,7 @@ class People:
     def gender(self, name: str) -> str | None:
         key = name.casefold()
         if key not in self._genders:
-            self._genders[key] = guess_gender(name)
+            self._genders[key] = relative_gender(key) if POSSESSIVE in key else guess_gender(name)
         return self._genders[key]
 
     def genders(self, names: Iterable[str]) -> dict[str, str]:

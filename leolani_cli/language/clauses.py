@@ -468,13 +468,21 @@ class ClauseParser:
         for word in complement:
             self._feel(word)
         # "My sister is a nurse": an indefinite article says what the relative is, not who.
-        described = bool(complement) and complement[0] in self.w.get("indefinite_articles", ())
+        described = bool(complement) and (complement[0] in self.w.get("indefinite_articles", ())
+                                          or len(complement) == 1 and self._describes(complement[0]))
         objects = self._objects(complement) if complement else [NounPhrase([ASKED] if mode is not Mode.STATEMENT else [])]
         triples = []
         for subject in subjects:
             for obj in objects:
                 triples.append(self._copular_triple(subject, predicate, obj, mode, described))
         return triples
+
+    def _describes(self, word: str) -> bool:
+        """ "My boyfriend is German", "my sister is tall": an adjective, or a noun first meaning a
+        kind of person, says what the relative is, not who (as "my sister is Pua" says)."""
+        from leolani_cli.lexicon.kinds import noun_is_a
+
+        return morph.is_adjective(word) or noun_is_a(word, "person", first_sense=True)
 
     def _a_person(self, phrase: NounPhrase) -> bool:
         """Whether a relational noun names a person ("sister", "boss"; not "hobby", "name"):

@@ -135,3 +135,21 @@ def test_a_question_about_relatives_is_answered_about_each_of_them() -> None:
     assert sorted(_said(controller, "Where do my sisters live?")) == ["Ana lives in Graz, Ilse said.",
                                                                         "Eva lives in Linz, Ilse said."]
     assert _said(controller, "Is Ana my sister?") == ["Yes, Ana is your sister, you said."]
+
+
+@pytest.mark.parametrize("text, triples", [
+    ("My husband is Italian.", [("ilse's husband", "be", "italian")]),
+    ("My sister is tall.", [("ilse's sister", "be", "tall")]),
+    ("My sister is Pua.", [("ilse", "sister", "pua")]),
+])
+def test_a_relative_said_to_be_an_adjective_is_described_not_named(text: str, triples: list) -> None:
+    assert _triples(text) == triples
+
+
+def test_he_or_she_after_a_relative_is_that_relative() -> None:
+    controller = _talking()
+    _said(controller, "My husband is Italian.")
+    assert _said(controller, "He works at a bakery.") == ["You told me that your husband works at a bakery."]
+    assert _said(controller, "Where does my husband work?") == ["Your husband works at a bakery, you said."]
+    _said(controller, "My mother lives in Ghent.")
+    assert _said(controller, "She loves tulips.") == ["You told me that your mother loves tulips."]
