@@ -375,6 +375,7 @@ class Answerer:
         found = [a for r in relatives for a in self._person_claims(r, predicate, obj, wh=analysis.wh, object_asked=object_asked,
                                                                    kind=kind)] if len(relatives) > 1 else []
         found = found or self._person_claims(subject, predicate, obj, wh=analysis.wh, object_asked=object_asked, kind=kind)
+        found = self._in_tense(found, predicate, analysis.utterance)
         if not found and predicate == "be" and subject and obj is None:
             relations = self._relations_of(subject, speaker)  # "Who is Takumi?": Kenji's brother
             if relations:
@@ -402,6 +403,21 @@ class Answerer:
         if not named and predicate != name:
             named = [a for a in about if a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)]
         return max(named, key=_newest).object if named else label
+
+    @staticmethod
+    def _in_tense(found: list, predicate: str | None, question: str) -> list:
+        """ "Where do I live?": what is so now, when she was told of that too (not "You lived in
+        Rome"); "Where did I live?": what was so once, when she was told of that."""
+        if not predicate or len(found) < 2:
+            return found
+        past = matching.past_as_said(predicate, [question])
+
+        def said_past(answer) -> bool:
+            latest = max(answer.mentions, key=lambda m: m.time or datetime.min, default=None)
+            return bool(latest and latest.utterance) and matching.past_as_said(answer.predicate, [latest.utterance])
+
+        kept = [a for a in found if said_past(a) == past]
+        return kept or found
 
     def _relatives(self, label: str | None, predicate: str | None) -> list[str]:
         """ "my brothers" as the people who are so ("Your brothers are Tom and Max"), each one, when

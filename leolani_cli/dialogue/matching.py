@@ -251,15 +251,21 @@ def past_as_said(predicate: str, utterances: list[str]) -> bool:
     """Whether the source said the claim's verb in the past ("I grew up in Porto")."""
     from leolani_cli.language.tokens import tokenize
 
-    verb = predicate.partition("-")[0]
+    verb, _, particle = predicate.partition("-")
     grammar = load_grammar()
     for text in utterances:
         tokens, _ = tokenize(text, grammar)
         for i, token in enumerate(tokens):
-            if morph.verb_lemma(token) == verb and token != verb and morph.verb_form(token) == "past":
+            # (the claim's own verb: with its particle after it, "was from", not "was wrong")
+            if morph.verb_lemma(token) == verb and token != verb and morph.verb_form(token) == "past" \
+                    and (not particle or particle.split("-")[0] in tokens[i + 1:i + 4]):
                 return True
             # "did not eat", "was born": a past auxiliary before the verb
             if token in grammar.words["past_auxiliaries"] and verb in tokens[i + 1:i + 4] and verb != "be":
+                return True
+            # "used to live": what was so once
+            if any(tokens[i:i + len(h.split())] == h.split() and verb in tokens[i + len(h.split()):i + len(h.split()) + 2]
+                   for h in grammar.words["past_habituals"]):
                 return True
     return False
 

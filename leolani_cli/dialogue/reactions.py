@@ -16,6 +16,7 @@ from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.language import NO_OBJECT, join_names
 from leolani_cli.dialogue.mentions import latest_by_source
+from leolani_cli.language import morphology as morph
 
 
 class Reactions:
@@ -33,16 +34,18 @@ class Reactions:
         self.speech = voice.speech
         self.beliefs = beliefs
 
-    def other_values(self, subject: str, predicate: str, obj: str, speaker: str) -> list[tuple[str, list[str], datetime]]:
+    def other_values(self, subject: str, predicate: str, obj: str, speaker: str,
+                     past: bool = False) -> list[tuple[str, list[str], datetime]]:
         """Other values of the subject's predicate that another source asserts, each with its sources.
 
         For one-valued predicates these are the brain's cardinality conflicts; for others (the paper's
-        "Bram likes romantic movies, says Lenka") what another person said the subject has.
+        "Bram likes romantic movies, says Lenka") what another person said the subject has. Only
+        values said in the same tense (``past``): what was so once is no conflict with what is now.
         """
         values = []
         others = False
         for answer in self.brain.answer(subject, predicate, None):
-            latest = latest_by_source(answer.mentions)
+            latest = {k: m for k, m in latest_by_source(answer.mentions).items() if _in_tense(m, predicate, past)}
             sources = [m.source for m in latest.values() if m.perspective.polarity is Polarity.POSITIVE]
             if not sources or answer.object == NO_OBJECT:
                 continue
@@ -56,9 +59,10 @@ class Reactions:
         return values
 
     def own_earlier_values(self, subject: str, predicate: str, obj: str, holder: str,
-                           said: str | None = None) -> list[str]:
-        """Other values of a one-valued predicate that ``holder`` still holds (a change of mind);
-        not those said in the same words (``said``: "my children are called Lotte and Finn")."""
+                           said: str | None = None, past: bool = False) -> list[str]:
+        """Other values of a one-valued predicate that ``holder`` still holds (a change of mind),
+        said in the same tense ("I lived in Rome" changes nothing of "I live in Berlin"); not those
+        said in the same words (``said``: "my children are called Lotte and Finn")."""
         if not self.brain.ontology.is_functional(predicate):
             return []
         values = []
@@ -66,7 +70,8 @@ class Reactions:
             if answer.object.casefold() == obj.casefold() or answer.object == NO_OBJECT:
                 continue
             m = latest_by_source(answer.mentions).get(holder.casefold())
-            if m is not None and m.perspective.polarity is Polarity.POSITIVE and not (said and m.utterance == said):
+            if m is not None and m.perspective.polarity is Polarity.POSITIVE and not (said and m.utterance == said) \
+                    and _in_tense(m, predicate, past):
                 values.append(answer.object)
         return values
 
@@ -114,14 +119,21 @@ class Reactions:
 
         negative = statement.perspective.polarity is Polarity.NEGATIVE
         reporter, speaker = speaker, statement.holder  # hearsay: the claim is its source's
-        if not negative and statement.attributed_to is None:
-            earlier = self.own_earlier_values(s, p, o, speaker, statement.utterance)
+        # what was so once ("I lived in Rome", "I used to live in Paris") neither changes nor
+        # contradicts what is so now
+        past = matching.past_as_said(p, just_said)
+        verb = p.partition("-")[0]
+        # What was so once may have been so several times ("I lived in Rome", "I lived in
+        # Paris"): no change of mind, no conflict (unlike "born", only ever of the past).
+        once = past and morph.verb_lemma(verb) == verb
+        if not negative and not once and statement.attributed_to is None:
+            earlier = self.own_earlier_values(s, p, o, speaker, statement.utterance, past)
             if earlier:  # the same person, a second value: a change of mind, asked about
                 self.beliefs.pending_change = (speaker, earlier[-1], statement)
                 return [say("change_of_mind", old=clause(s, p, earlier[-1], listener=speaker),
                             new=clause(s, p, o, listener=speaker))]
-        if not negative:
-            conflict = self.other_values(s, p, o, speaker)
+        if not negative and not once:
+            conflict = self.other_values(s, p, o, speaker, past)
             if conflict:
                 said = [(value, source) for value, sources, _ in conflict for source in sources]
                 # her own fact is what she knows, not what someone "says"
@@ -182,3 +194,10 @@ def _at_most_a_few(lines: list[str], say) -> list[str]:
     if len(lines) <= CONFLICT_NAMED:
         return lines
     return [*lines[:CONFLICT_NAMED - 1], say("conflict_more", count=len(lines) - CONFLICT_NAMED), lines[-1]]
+
+
+def _in_tense(mention, predicate: str, past: bool) -> bool:
+    """Whether the mention said the claim in that tense ("I lived in Rome": the past); a mention
+    without its words (a sensor's, her own) is of the present."""
+    said_past = bool(mention.utterance) and matching.past_as_said(predicate, [mention.utterance])
+    return said_past == past
