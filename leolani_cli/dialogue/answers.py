@@ -734,9 +734,10 @@ class Answerer:
             owner, asked_name = subject, obj  # "what is my name", "are you called sophia"
         elif t.predicate == "be" and subject and subject.casefold().endswith(f"{POSSESSIVE} {names[0]}"):
             owner, asked_name = subject.rsplit(POSSESSIVE, 1)[0], obj  # "is my name priya"
-        elif _robot(subject) and t.predicate in matching.knowing_predicates() and obj \
+        elif _robot(subject) and (t.predicate in matching.knowing_predicates()
+                                  or t.predicate in matching.remembering_predicates()) and obj \
                 and obj.casefold().endswith(f"{POSSESSIVE} {names[0]}"):
-            owner = obj.rsplit(POSSESSIVE, 1)[0]  # "do you know my name"
+            owner = obj.rsplit(POSSESSIVE, 1)[0]  # "do you know my name", "do you remember my name"
         if owner is not None:
             name = self._name_of(owner, speaker)
             if name is None:

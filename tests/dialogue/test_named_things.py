@@ -153,3 +153,8 @@ def test_he_or_she_after_a_relative_is_that_relative() -> None:
     assert _said(controller, "Where does my husband work?") == ["Your husband works at a bakery, you said."]
     _said(controller, "My mother lives in Ghent.")
     assert _said(controller, "She loves tulips.") == ["You told me that your mother loves tulips."]
+
+
+def test_do_you_remember_my_name_is_answered_with_it() -> None:
+    controller = _talking("Greta")
+    assert _said(controller, "Do you remember my name?") == ["Your name is Greta."]
