@@ -58,6 +58,23 @@ class Reactions:
         values.sort(key=lambda v: v[2])
         return values
 
+    def _feeling_reply(self, statement: Statement, speaker: str) -> list[str]:
+        """ "I am sad today": sorry that they are; "I am so happy": glad (the grammar's
+        ``[feeling_replies]``), in the word they said it with. Only of the speaker's own feeling,
+        said as theirs and not denied."""
+        grammar = self.speech.grammar
+        t, emotion = statement.triple, statement.perspective.emotion
+        if emotion is None or t.predicate not in grammar.words["emotion_predicate"] \
+                or t.subject.label.casefold() != speaker.casefold() or statement.attributed_to is not None \
+                or statement.perspective.polarity is Polarity.NEGATIVE:
+            return []
+        template = grammar.dialogue_words.get("feeling_replies", {}).get(emotion.value)
+        words = [w.strip(".,!?").casefold() for w in (statement.utterance or "").split()]
+        said = next((w for w in words if grammar.emotions.get(w) == emotion.value), None)
+        if not template or said is None:
+            return []
+        return [self.speech.say(template, feeling=said)]
+
     def own_earlier_values(self, subject: str, predicate: str, obj: str, holder: str,
                            said: str | None = None, past: bool = False) -> list[str]:
         """Other values of a one-valued predicate that ``holder`` still holds (a change of mind),
@@ -118,6 +135,9 @@ class Reactions:
             return self.voice.clause(subject, predicate, obj, written=just_said, **kw)
 
         negative = statement.perspective.polarity is Polarity.NEGATIVE
+        feeling = self._feeling_reply(statement, speaker)
+        if feeling:
+            return feeling
         reporter, speaker = speaker, statement.holder  # hearsay: the claim is its source's
         # what was so once ("I lived in Rome", "I used to live in Paris") neither changes nor
         # contradicts what is so now

@@ -413,10 +413,10 @@ def _load_dialogue(path: Path, acts: tuple[ActPattern, ...]) -> tuple[dict[str, 
     words: dict[str, dict[str, str]] = {}
     for section in ("speech", "embedded", "wh_by_predicate", "dropped_particles", "intentions", "desires",
                     "asked_relations", "wh_particles", "identity", "calendar", "counting",
-                    "equivalent_predicates", "stronger_predicates", "opposite_predicates"):
+                    "equivalent_predicates", "stronger_predicates", "opposite_predicates", "feeling_replies"):
         table = data.get(section, {} if section in ("asked_relations", "wh_particles", "identity", "counting",
                                                     "equivalent_predicates", "stronger_predicates",
-                                                    "opposite_predicates") else None)
+                                                    "opposite_predicates", "feeling_replies") else None)
         if not isinstance(table, dict) or not all(isinstance(v, str) for v in table.values()):
             raise GrammarError(path, _line_of(text, f"[{section}]"), section, "must be a table of strings")
         words[section] = dict(table)
@@ -427,6 +427,10 @@ def _load_dialogue(path: Path, acts: tuple[ActPattern, ...]) -> tuple[dict[str, 
         for key in keys:
             if key not in words[section]:
                 raise GrammarError(path, _line_of(text, f"[{section}]"), f"{section}.{key}", "missing")
+    for emotion, template in words["feeling_replies"].items():
+        if template not in templates:
+            raise GrammarError(path, _line_of(text, "[feeling_replies]"), f"feeling_replies.{emotion}",
+                               f"no such template {template!r}")
     topics = {}
     for name, body in data.get("topics", {}).items():
         line = _line_of(text, f"[topics.{name}]")

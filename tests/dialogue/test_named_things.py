@@ -158,3 +158,20 @@ def test_he_or_she_after_a_relative_is_that_relative() -> None:
 def test_do_you_remember_my_name_is_answered_with_it() -> None:
     controller = _talking("Greta")
     assert _said(controller, "Do you remember my name?") == ["Your name is Greta."]
+
+
+@pytest.mark.parametrize("text, reply", [
+    ("I am sad today.", ["I am sorry that you are sad.", "I am sorry to hear that you are sad."]),
+    ("I am really happy!", ["I am glad that you are happy."]),
+    ("I am furious.", ["I am sorry that you are furious.", "I am sorry to hear that you are furious."]),
+])
+def test_she_is_sorry_or_glad_when_someone_says_how_they_feel(text: str, reply: list) -> None:
+    controller = _talking()
+    said = _said(controller, text)
+    assert len(said) == 1 and said[0] in reply
+
+
+def test_she_says_nothing_of_a_feeling_denied_or_someone_elses() -> None:
+    controller = _talking()
+    assert _said(controller, "I am not happy.") == []
+    assert "sorry" not in " ".join(_said(controller, "My sister is sad."))
