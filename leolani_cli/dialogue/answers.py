@@ -375,6 +375,11 @@ class Answerer:
         found = [a for r in relatives for a in self._person_claims(r, predicate, obj, wh=analysis.wh, object_asked=object_asked,
                                                                    kind=kind)] if len(relatives) > 1 else []
         found = found or self._person_claims(subject, predicate, obj, wh=analysis.wh, object_asked=object_asked, kind=kind)
+        for alias in (self._aliases(subject) if not found and obj is None else []):
+            # "How old is Amara?" when she was told "my daughter is five": the same person
+            found = self._person_claims(alias, predicate, obj, wh=analysis.wh, object_asked=object_asked, kind=kind)
+            if found:
+                break
         found = self._in_tense(found, predicate, analysis.utterance)
         if not found and predicate == "be" and subject and obj is None:
             relations = self._relations_of(subject, speaker)  # "Who is Takumi?": Kenji's brother
@@ -403,6 +408,23 @@ class Answerer:
         if not named and predicate != name:
             named = [a for a in about if a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)]
         return max(named, key=_newest).object if named else label
+
+    def _aliases(self, label: str | None) -> list[str]:
+        """The other ways she knows someone by, through their name: for "my daughter", the one so
+        called ("Amara"), for "Amara", whose she is ("Chidi's daughter"); each once, newest first."""
+        if not label:
+            return []
+        name = next(iter(self.speech.grammar.words["name_predicate"]))
+        held = lambda a: a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)  # noqa: E731
+        if POSSESSIVE in label:
+            owner, _, relation = label.rpartition(POSSESSIVE)
+            found = [a.object for a in sorted(self.brain.answer(label, name, None), key=_newest, reverse=True) if held(a)]
+            found += [a.object for a in sorted(self.brain.answer(owner.strip(), "-".join(relation.split()), None),
+                                               key=_newest, reverse=True) if held(a)]
+        else:
+            found = [a.subject for a in sorted(self.brain.answer(None, name, label), key=_newest, reverse=True)
+                     if held(a) and POSSESSIVE in a.subject]
+        return [a for a in dict.fromkeys(found) if a.casefold() != label.casefold()]
 
     @staticmethod
     def _in_tense(found: list, predicate: str | None, question: str) -> list:

@@ -392,6 +392,8 @@ class Speech:
             subject_text, is_plural = morphology.plural(display_label(subject, False)), True
         else:
             subject_text = self._noun(subject, listener, robot, proper)
+            # someone's relatives ("your parents live"): the verb agrees with them
+            is_plural = POSSESSIVE in subject and morphology.is_plural_noun(subject.split()[-1].casefold())
         verb, *particles = predicate.split("-") if predicate else [w["be"]]
         if perfect:
             verb_text = self._perfect(verb, person, is_plural, negative)

@@ -458,10 +458,11 @@ class ClauseParser:
             if embedded:
                 self._asked_holder(subjects, mode)
                 return embedded
-        if mode is Mode.STATEMENT and complement and complement[0].isdigit() and (
-                len(complement) == 1 or " ".join(complement[1:]) in self.w["age_units"]):
-            age = next(iter(self.w["age_predicate"]))  # "My grandmother is 90": her age
-            return [RawTriple(s, age, NounPhrase([complement[0]])) for s in subjects]
+        years = self._number(complement[0]) if complement else None
+        if mode is Mode.STATEMENT and years is not None and (
+                len(complement) == 1 and complement[0].isdigit() or " ".join(complement[1:]) in self.w["age_units"]):
+            age = next(iter(self.w["age_predicate"]))  # "My grandmother is 90", "she is five years old"
+            return [RawTriple(s, age, NounPhrase([years])) for s in subjects]
         predicate = "be"
         if complement and complement[0] in self.w["prepositions"]:
             predicate, complement = f"be-{complement[0]}", complement[1:]
@@ -476,6 +477,13 @@ class ClauseParser:
             for obj in objects:
                 triples.append(self._copular_triple(subject, predicate, obj, mode, described))
         return triples
+
+    def _number(self, word: str) -> str | None:
+        """A number as digits: "90", "five" (the dialogue's number words, in order); else None."""
+        if word.isdigit():
+            return word
+        spoken = self.g.dialogue_words.get("calendar", {}).get("numbers", "").split()
+        return str(spoken.index(word) + 1) if word in spoken else None
 
     def _describes(self, word: str) -> bool:
         """ "My boyfriend is German", "my sister is tall": an adjective, or a noun first meaning a

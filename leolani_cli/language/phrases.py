@@ -128,7 +128,10 @@ def entity_label(phrase: NounPhrase, grammar: Grammar) -> str:
     words = [w for w in phrase.words if w != POSSESSIVE]
     while len(words) > 1 and (words[0] in grammar.words["determiners"] or words[0].isdigit()):
         words = words[1:]
-    if words and not phrase.person:
+    # (someone's relatives keep their number: "my parents" are two, not "my parent")
+    relatives = phrase.owner and len(words) == 1 and morph.singular(words[0]) in grammar.words["relational_nouns"] \
+        and morph.singular(words[0]) != words[0]
+    if words and not phrase.person and not relatives:
         words = words[:-1] + [morph.singular(words[-1])]
     label = " ".join(w.replace("-", " ") for w in words)
     if phrase.owner:

@@ -175,3 +175,18 @@ def test_she_says_nothing_of_a_feeling_denied_or_someone_elses() -> None:
     controller = _talking()
     assert _said(controller, "I am not happy.") == []
     assert "sorry" not in " ".join(_said(controller, "My sister is sad."))
+
+
+def test_someone_known_by_name_and_by_description_is_one_person() -> None:
+    controller = _talking("Chidi")
+    _said(controller, "I have a daughter called Amara.")
+    _said(controller, "She is five years old.")
+    assert _said(controller, "How old is Amara?") == ["Your daughter's age is 5, you said."]
+    _said(controller, "Amara likes drawing.")
+    assert _said(controller, "What does my daughter like?") == ["Amara likes drawing, Chidi said."]
+
+
+def test_relatives_keep_their_number() -> None:
+    controller = _talking("Chidi")
+    assert _said(controller, "My parents live in Lagos.") == ["You told me that your parents live in Lagos."]
+    assert _said(controller, "Where do my parents live?") == ["Your parents live in Lagos, you said."]
