@@ -13,11 +13,10 @@ import pytest
 from brain_store import open_brain, queries, thoughts
 from brain_store.model import Entity, Perspective, Triple
 from brain_store.selfknowledge import SelfFact
-from brain_store.backends import sparql
 from leolani_cli.dialogue.clock import TranscriptClock
 from leolani_cli.dialogue.controller import Controller
 from leolani_cli.dialogue.port import FaceAppears, FaceLeaves, Utterance, said
-from tests.reliability import servers
+from tests.reliability import requests_made, servers
 
 # What tells each query apart in a request's text (bound values go inside their groups).
 ENTITY_FACTS = "{ ?e a ?t } UNION { ?e rdfs:label ?l }"
@@ -34,33 +33,8 @@ def server(tmp_path):
     started.stop()
 
 
-def _requests(monkeypatch) -> list[tuple[str, bool, str]]:
-    """Every request the real backend makes, as (field, waited, text)."""
-    made: list[tuple[str, bool, str]] = []
-    original = sparql.SparqlBackend._post
-
-    def counted(self, url, field, text, accept=None, wait=True):
-        made.append((field, wait, " ".join(text.split())))
-        return original(self, url, field, text, accept, wait)
-
-    monkeypatch.setattr(sparql.SparqlBackend, "_post", counted)
-    return made
-
-
 def _controller(brain) -> Controller:
     return Controller(brain, TranscriptClock(datetime(2018, 5, 12, 10)))
-
-
-def _before_writes(made: list[tuple[str, bool, str]]) -> list[list[str]]:
-    """The texts of the queries before each update, one list per update."""
-    runs, run = [], []
-    for field, _, text in made:
-        if field == "update":
-            runs.append(run)
-            run = []
-        else:
-            run.append(text)
-    return runs
 
 
 def _met(brain, name: str) -> None:
@@ -77,14 +51,14 @@ def test_a_greeting_asks_its_observations_tallies_reads_with_its_first_read(serv
         for brain in (remote, embedded):
             _met(brain, "Bram")
         controllers = {"remote": _controller(remote), "embedded": _controller(embedded)}
-        made = _requests(monkeypatch)
+        made = requests_made.record(monkeypatch)
         replies = {name: said(c.handle(FaceAppears("again", identity="Bram"))) for name, c in controllers.items()}
         assert replies["remote"] == replies["embedded"]
         # The chats counted, the chat started; the observation's facts read with the mentions
         # its tallies need, its write; what she knows of Bram; the turn's tidy-up, unwaited.
-        assert [(f, w) for f, w, _ in made] == [("query", True), ("update", True), ("query", True), ("update", True),
+        assert requests_made.kinds(made) == [("query", True), ("update", True), ("query", True), ("update", True),
                                                ("query", True), ("update", False)]
-        observation_read = _before_writes(made)[1]
+        observation_read = requests_made.reads_before_writes(made)[1]
         assert len(observation_read) == 1
         assert ENTITY_FACTS in observation_read[0] and DIGESTS in observation_read[0]
 
@@ -105,7 +79,7 @@ def test_a_one_valued_statement_reads_its_claim_group_ahead_and_tallies_stay_rig
             turns.append(lenka.handle(FaceAppears("l", identity="Lenka")))
             turns.append(lenka.handle(Utterance("Bram lives in Rome.", track="l")))
             if name == "remote":
-                made = _requests(monkeypatch)
+                made = requests_made.record(monkeypatch)
             turns.append(bram.handle(Utterance("I live in Amsterdam.", track="b")))
             if name == "remote":
                 monkeypatch.undo()
@@ -115,7 +89,7 @@ def test_a_one_valued_statement_reads_its_claim_group_ahead_and_tallies_stay_rig
         # The statement's facts and its claim group (Bram's homes: Paris, and Lenka's Rome) in
         # one request; after it, before the write, only the group's mentions (known once the
         # group is read).
-        statement_read = _before_writes(made)[0]
+        statement_read = requests_made.reads_before_writes(made)[0]
         facts = [i for i, t in enumerate(statement_read) if ENTITY_FACTS in t]
         assert len(facts) == 1 and CLAIM_GROUP in statement_read[facts[0]]
         after = statement_read[facts[0] + 1:]

@@ -7,8 +7,7 @@ from __future__ import annotations
 import pytest
 
 from brain_store import open_brain, thoughts
-from brain_store.backends import sparql
-from tests.reliability import servers
+from tests.reliability import requests_made, servers
 from tests.reliability.test_remote_read_ahead import _controller, _met
 
 # Bram says one-valued things of three people (and, in `_met`, where he is from), two of which
@@ -32,18 +31,11 @@ def test_a_sources_one_valued_groups_are_read_together_and_its_tally_is_the_embe
                 _met(brain, name)
                 for text in texts:
                     _controller(brain).told_before(name, text)
-        made: list[str] = []
-        original = sparql.SparqlBackend._post
-
-        def counted(self, url, field, text, accept=None, wait=True):
-            made.append(field)
-            return original(self, url, field, text, accept, wait)
-
-        monkeypatch.setattr(sparql.SparqlBackend, "_post", counted)
+        made = requests_made.record(monkeypatch)
         tally = thoughts.trust_tally_of(remote.backend, remote.ontology, "Bram")
         # The claims he told; the four groups (his, Selene's, Piek's and Lenka's homes) at once;
         # their mentions (digests, checked) at once. One request a group was six.
-        assert made == ["query", "query", "query"]
+        assert [r.field for r in made] == ["query", "query", "query"]
         monkeypatch.undo()
         assert tally == thoughts.trust_tally_of(embedded.backend, embedded.ontology, "Bram")
         # His five claims; two in conflict: Lenka gave Selene another home, and herself another origin.

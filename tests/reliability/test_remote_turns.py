@@ -10,9 +10,8 @@ import pytest
 from pyoxigraph import Literal, NamedNode, Quad
 
 from brain_store import grasp, open_brain
-from brain_store.backends import sparql
 from brain_store.namespaces import INSTANCES_GRAPH
-from tests.reliability import servers
+from tests.reliability import requests_made, servers
 
 WRITERS = 4
 ROUNDS = 12
@@ -34,35 +33,22 @@ def _label(entity: NamedNode, text: str) -> Quad:
     return Quad(entity, grasp.LABEL, Literal(text), INSTANCES_GRAPH)
 
 
-def _requests(monkeypatch) -> list[tuple[str, bool]]:
-    """Every request the backend makes, as (field, waited)."""
-    made: list[tuple[str, bool]] = []
-    original = sparql.SparqlBackend._post
-
-    def counted(self, url, field, text, accept=None, wait=True):
-        made.append((field, wait))
-        return original(self, url, field, text, accept, wait)
-
-    monkeypatch.setattr(sparql.SparqlBackend, "_post", counted)
-    return made
-
-
 def test_a_turns_tidy_up_goes_with_its_next_write_and_unwaited_at_its_end(server, monkeypatch):
     e1, e2 = NamedNode("http://cltl.nl/leolani/world/probe1"), NamedNode("http://cltl.nl/leolani/world/probe2")
     with open_brain(server.location) as brain:
         brain.reset()
-        made = _requests(monkeypatch)
+        made = requests_made.record(monkeypatch)
         with brain.turn():
             brain.backend.add([], first_values=[_label(e1, "One")])
             brain.backend.add([], first_values=[_label(e2, "Two")])
-            assert made == [("update", True), ("update", True)]  # the first tidy-up went with the second write
-        assert made[-1] == ("update", False)  # the second's, at the turn's end, unwaited
+            assert requests_made.kinds(made) == [("update", True), ("update", True)]  # the first tidy-up went with the second write
+        assert requests_made.kinds(made)[-1] == ("update", False)  # the second's, at the turn's end, unwaited
         assert _labels(brain, e1) == ["One"] and _labels(brain, e2) == ["Two"]  # its answer read first
-        assert made[-1] == ("query", True)
+        assert requests_made.kinds(made)[-1] == ("query", True)
         # Outside a turn, a write waits for its tidy-up, as before.
         del made[:]
         brain.backend.add([], first_values=[_label(NamedNode("http://cltl.nl/leolani/world/probe3"), "Three")])
-        assert made == [("update", True), ("update", True)]
+        assert requests_made.kinds(made) == [("update", True), ("update", True)]
 
 
 def test_racing_writers_in_turns_leave_a_new_entity_one_label(server):
