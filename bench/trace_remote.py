@@ -28,6 +28,7 @@ RECORDS: list[dict] = []
 DIGESTS: dict[str, int] = defaultdict(int)  # claims whose digests a remote read checked, and what it found
 MADE = [0]  # input lines answered so far
 TURN = [None]  # the number of the input line being answered (None: between turns)
+LINES: dict[int, str] = {}  # each input line's number: its text, as the transcript writes it
 
 
 def _caller() -> str:
@@ -85,6 +86,7 @@ def instrument() -> None:
             return feed(self, line)
         made[0] += 1
         TURN[0] = made[0]
+        LINES[made[0]] = getattr(line, "text", None) or f"[{type(line).__name__} {getattr(line, 'name', '')}]"
         try:
             return feed(self, line)
         finally:
@@ -115,6 +117,8 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=2, help="replays after one warm-up")
     parser.add_argument("--slowest", type=int, default=15)
     parser.add_argument("--dump", help="a file to write the slowest requests' whole texts to")
+    parser.add_argument("--by-line", type=int, default=0, metavar="N",
+                        help="also the N input lines that make the most requests a turn, with what asks them")
     args = parser.parse_args()
     from bench.bench_remote import replay
     from bench.snapshot import served_copy
@@ -149,6 +153,8 @@ def main() -> None:
             server.terminate()
             server.wait(timeout=30)
     report(turns, args.slowest)
+    if args.by_line:
+        by_line(args.by_line)
     if args.dump:
         worst = sorted(RECORDS, key=lambda r: -(r["total"] + r["parse"]))[:args.slowest]
         Path(args.dump).write_text("\n\n#####\n\n".join(r["text"] for r in worst))
@@ -192,6 +198,26 @@ def report(turns: list[tuple[int, float]], slowest: int) -> None:
         text = text[text.find("SELECT") if "SELECT" in text else 0:]
         print(f"  {r['total'] + r['parse']:6.1f} ms (server {r['server']:.1f}, parse {r['parse']:.1f}) {r['field']} "
               f"{r['caller']}: {text[:300]}")
+
+
+def by_line(few: int) -> None:
+    """The input lines whose turns make the most requests (mean over their replays), each with
+    the callers of one of its turns: where a turn asks more than it needs."""
+    turns: dict[int, list[dict]] = defaultdict(list)
+    for r in RECORDS:
+        if r["turn"] is not None:
+            turns[r["turn"]].append(r)
+    by_text: dict[str, list[int]] = defaultdict(list)
+    for number, text in LINES.items():
+        if number in turns or number > min(turns, default=0):
+            by_text[text].append(number)
+    counts = {text: statistics.mean(len(turns.get(n, [])) for n in numbers) for text, numbers in by_text.items()}
+    print(f"\nthe {few} input lines with the most requests a turn:")
+    for text, mean in sorted(counts.items(), key=lambda kv: -kv[1])[:few]:
+        last = turns.get(by_text[text][-1], [])
+        callers = ", ".join(r["caller"].split(" < ")[0] + ("" if r["field"] == "query" else f" ({r['field']})")
+                            for r in last)
+        print(f"  {mean:4.1f}  {text[:60]!r}: {callers}")
 
 
 if __name__ == "__main__":
