@@ -20,6 +20,7 @@ from pyoxigraph import NamedNode, Quad
 
 from brain_store import grasp, reading
 from brain_store.backends import Backend
+from brain_store.backends.base import select_all
 from brain_store.labels import add_keeping_first_labels
 from brain_store.mentions import Capture, capture_quads, entity_instance
 from brain_store.model import Perspective, Triple
@@ -34,12 +35,16 @@ SELF_MENTIONS = P + """SELECT ?m WHERE { GRAPH leolaniTalk:Perspectives { ?m gra
 # Her mentions, and her claims no one else mentioned: what the counts of what she was told leave out.
 SELF_MENTION_COUNT = P + """SELECT (COUNT(?m) AS ?n) WHERE {
     GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo leolaniWorld:leolani } }"""
-# Two steps, each from bound terms: a NOT EXISTS over every mention is a scan of the whole brain
-# in Oxigraph (7 s at a million claims), her claims and then their other mentions are lookups.
+# Her claims, and those of them others mention too, each read from her mentions: a NOT EXISTS
+# over every mention is a scan of the whole brain in Oxigraph (7 s at a million claims), a join
+# from her mentions to their claims' other mentions is lookups.
 SELF_CLAIMS = P + """SELECT DISTINCT ?c WHERE {
     GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo leolaniWorld:leolani ; gaf:denotes ?c } }"""
-HELD_BY_OTHERS = P + """SELECT DISTINCT ?c WHERE {
-    GRAPH leolaniTalk:Perspectives { ?m2 gaf:denotes ?c ; grasp:wasAttributedTo ?src2 }
+# (Asked with her claims, not bound to them afterwards: 0.3 ms for the three at a million claims,
+# as the two steps were.)
+SELF_CLAIMS_HELD_BY_OTHERS = P + """SELECT DISTINCT ?c WHERE {
+    GRAPH leolaniTalk:Perspectives { ?m grasp:wasAttributedTo leolaniWorld:leolani ; gaf:denotes ?c .
+        ?m2 gaf:denotes ?c ; grasp:wasAttributedTo ?src2 }
     FILTER(?src2 != leolaniWorld:leolani) }"""
 
 
@@ -99,14 +104,12 @@ def capture_self(backend: Backend, ontology: Ontology, facts: Sequence[SelfFact]
 
 
 def self_counts(backend: Backend) -> tuple[int, int]:
-    """How many of the brain's claims only she holds, and how many mentions are hers."""
-    def count(query: str) -> int:
-        rows = backend.select(query)
-        return int(rows[0]["n"].value) if rows else 0
-
-    hers = [r["c"] for r in backend.select(SELF_CLAIMS)]
-    shared = {r["c"].value for r in backend.select(HELD_BY_OTHERS, {"c": hers})} if hers else set()
-    return len({c.value for c in hers} - shared), count(SELF_MENTION_COUNT)
+    """How many of the brain's claims only she holds, and how many mentions are hers: three
+    reads, each from her mentions, in one request to a remote brain (`select_all`)."""
+    hers, shared, mentions = select_all(backend, [(SELF_CLAIMS, None), (SELF_CLAIMS_HELD_BY_OTHERS, None),
+                                                  (SELF_MENTION_COUNT, None)])
+    held = {r["c"].value for r in shared}
+    return len({r["c"].value for r in hers} - held), int(mentions[0]["n"].value) if mentions else 0
 
 
 def knows_self(backend: Backend) -> bool:
