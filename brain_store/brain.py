@@ -20,7 +20,7 @@ from pathlib import Path
 from pyoxigraph import NamedNode, Quad
 
 from brain_store import (
-    consistency, digests, grasp, ids, people, perception, queries, reading, repair, selfknowledge, situations, stored_tallies,
+    ahead, consistency, digests, grasp, ids, people, perception, queries, reading, repair, selfknowledge, situations, stored_tallies,
     tallies,
     thoughts, transfer,
 )
@@ -198,6 +198,12 @@ class Brain:
     def friend_name(self, label: str) -> str | None:
         """The name the friend ``label`` names is shown by ("selene": "Selene"), else None."""
         return people.friend_name(self.backend, label)
+
+    def read_greeting_ahead(self, name: str, asks_what_she_knows: bool) -> None:
+        """What a greeting of ``name`` reads after its writes (`chat_count`, and with
+        ``asks_what_she_knows``, `told_by_a_person` and `gaps`), asked together where a read is a
+        round trip (`brain_store.ahead`). Elsewhere nothing is asked."""
+        ahead.greeting(self.backend, self.ontology, name, asks_what_she_knows)
 
     def friend_count(self) -> int:
         """How many friends the robot has (a tally kept as friends are made, when it can be)."""

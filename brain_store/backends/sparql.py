@@ -41,6 +41,7 @@ TIMEOUT = _timeout()
 # Every graph the brain writes is named in the lab's namespace (see `SparqlBackend._all_quads`).
 BRAIN_GRAPHS = "http://cltl.nl/leolani/"
 _BRANCH = "leolaniBranch"  # the variable `select_many` numbers its subqueries' rows with
+_ASKED = "leolaniAsked"  # the variable bound where `read_ahead` finds an ASK's first solution
 # The tallies' graph is a cache on the server, not the brain: never exported, nor counted.
 _NOT_TALLIES = "FILTER (?g != <http://cltl.nl/leolani/tallies/Tallies>)"
 MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held in memory
@@ -287,6 +288,29 @@ class SparqlBackend:
         if memo is not None and writes == self._writes:
             memo.update({("select", t): rows for t, rows in found.items()})
         return [[dict(r) for r in (found[t] if t in found else known[t])] for t in texts]
+
+    def read_ahead(self, reads: Sequence[tuple[str, Mapping[str, Term] | None]]) -> None:
+        """Asks these reads (SELECTs and ASKs) in one request and keeps their answers for the
+        turn, as if each had been asked (`one_turn`): the reads a turn makes next, one after the
+        other with nothing written between (what a greeting reads once its writes are done),
+        each of which would be a round trip. Outside a turn that keeps its reads (`keeps_reads`)
+        nothing is asked: each read is asked when it is made."""
+        if not self.keeps_reads():
+            return
+        texts = [bind_values(query, bindings) for query, bindings in reads]
+        if not all(t.startswith(SPARQL_PREFIXES) for t in texts):
+            return
+        asks: dict[str, str] = {}  # an ASK's text: the SELECT that finds its first solution
+        for text in texts:
+            body = text[len(SPARQL_PREFIXES):].lstrip()
+            if body[:3].upper() == "ASK":
+                asks[text] = f"{SPARQL_PREFIXES}SELECT (1 AS ?{_ASKED}) WHERE {body[3:]} LIMIT 1"
+        writes = self._writes
+        found = self.select_many([(asks.get(t, t), None) for t in texts])
+        if writes == self._writes and self._memo is not None:
+            for text, rows in zip(texts, found):
+                if text in asks:
+                    self._memo[("ask", text)] = bool(rows)
 
     def ask(self, query: str, bindings: Mapping[str, Term] | None = None) -> bool:
         return self._remembered("ask", bind_values(query, bindings), self._ask)

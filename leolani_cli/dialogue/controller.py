@@ -132,9 +132,12 @@ class Controller:
         b = self.beliefs
         name = face.identity
         first_in_session = not b.greeted
+        self._open_chat(face)
+        # Read once the chat is started, with what the greeting reads next (one request to a
+        # remote brain): the count and the chats of this session both hold the new chat.
+        self.brain.read_greeting_ahead(name, first_in_session and not b.pending_sightings)
         this_session = len(b.session_chats.get(name.casefold(), []))
         talked_before = self.brain.chat_count(name) > this_session
-        self._open_chat(face)
         b.greeted.append(name)
         b.mention(name, person=True)
         key = ("greet_known_again" if talked_before else "greet_known_first") if first_in_session else (

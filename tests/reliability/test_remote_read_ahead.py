@@ -54,9 +54,10 @@ def test_a_greeting_asks_its_observations_tallies_reads_with_its_first_read(serv
         made = requests_made.record(monkeypatch)
         replies = {name: said(c.handle(FaceAppears("again", identity="Bram"))) for name, c in controllers.items()}
         assert replies["remote"] == replies["embedded"]
-        # The chats counted, the chat started; the observation's facts read with the mentions
-        # its tallies need, its write; what she knows of Bram; the turn's tidy-up, unwaited.
-        assert requests_made.kinds(made) == [("query", True), ("update", True), ("query", True), ("update", True),
+        # The chat started; the observation's facts read with the mentions its tallies need, its
+        # write; the chats counted with what she knows of Bram (`brain_store.ahead`); the turn's
+        # tidy-up, unwaited.
+        assert requests_made.kinds(made) == [("update", True), ("query", True), ("update", True),
                                                ("query", True), ("update", False)]
         observation_read = requests_made.reads_before_writes(made)[1]
         assert len(observation_read) == 1

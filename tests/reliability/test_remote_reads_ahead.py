@@ -1,21 +1,66 @@
-"""Reads a turn makes one after the other, asked together by a remote brain (issue 16 point 5),
-against a real `oxigraph serve`: the counts of her own facts; with the replies (and values) of
-the embedded brain."""
+"""Reads a turn makes one after the other, asked together by a remote brain (`brain_store.ahead`,
+`SparqlBackend.read_ahead`, issue 16 point 5), against a real `oxigraph serve`: a greeting's
+chat count with what it asks after its writes, and the counts of her own facts; each with the
+replies (and values) of the embedded brain."""
 
 from __future__ import annotations
 
 import pytest
 
-from brain_store import open_brain, selfknowledge
-from leolani_cli.dialogue.port import FaceAppears, Utterance, said
+from brain_store import open_brain, queries, selfknowledge
+from leolani_cli.dialogue.port import FaceAppears, FaceLeaves, Utterance, said
 from tests.reliability import requests_made, servers
 from tests.reliability.test_remote_read_ahead import _controller, _met
+
+# What tells each read apart in a request's text (bound values go inside their groups).
+CHAT_COUNT = "sem:hasActor ?f } }"
+TOLD = "grasp:wasAttributedTo ?src ; grasp:hasAttribution ?a"
+GAPS = "SELECT DISTINCT ?p WHERE {"
+assert all(m in " ".join(q.split()) for q, m in (
+    (queries.CHATS_WITH, CHAT_COUNT), (queries.TOLD_BY_A_PERSON, TOLD), (queries.SUBJECT_PREDICATES, GAPS)))
+# A greeting: the chat started; the face's observation read and written; then one read; the
+# turn's tidy-up, unwaited.
+GREETING = [("update", True), ("query", True), ("update", True), ("query", True), ("update", False)]
+
 
 @pytest.fixture()
 def server(tmp_path):
     started = servers.start_oxigraph(tmp_path / "oxigraph")
     yield started
     started.stop()
+
+
+def test_a_greeting_reads_its_chat_count_with_what_she_knows_of_them_after_its_writes(server, monkeypatch):
+    with open_brain(server.location) as remote, open_brain("memory:") as embedded:
+        remote.reset()
+        for brain in (remote, embedded):
+            _met(brain, "Bram")  # told where he is from, a chat before: "again", nothing to ask
+            _controller(brain).befriend("Ann")  # a friend she never talked to, of whom she knows nothing
+        controllers = {"remote": _controller(remote), "embedded": _controller(embedded)}
+        made = requests_made.record(monkeypatch)
+        replies: dict[str, list[list[str]]] = {}
+        for name, c in controllers.items():
+            replies[name] = [said(c.handle(FaceAppears("a", identity="Ann")))]  # the first of the session
+            if name == "remote":
+                ann, made[:] = list(made), []
+            replies[name].append(said(c.handle(FaceAppears("b", identity="Bram"))))  # the next
+            if name == "remote":
+                bram, made[:] = list(made), []
+            c.handle(FaceLeaves("a"))
+            replies[name].append(said(c.handle(FaceAppears("a2", identity="Ann"))))  # again in this session
+            if name == "remote":
+                monkeypatch.undo()
+        assert replies["remote"] == replies["embedded"]
+        assert "?" in replies["remote"][0][-1]  # she asks Ann what she does not know (a gap)
+        assert replies["remote"][0] != replies["remote"][2]  # a chat of this session is not "before"
+        # Ann's greeting reads, after its writes, her chats, whether a person told anything of her,
+        # her types and what a person's gaps are, in one request (it was five, one before the writes).
+        assert requests_made.kinds(ann) == GREETING
+        read = ann[3].text
+        assert CHAT_COUNT in read and TOLD in read and GAPS in read
+        # Bram, not first in the session: his chats alone.
+        assert requests_made.kinds(bram) == GREETING
+        assert CHAT_COUNT in bram[3].text and TOLD not in bram[3].text
 
 
 def _only_hers(brain) -> tuple[int, int]:
