@@ -7,7 +7,9 @@ keep its reads (an embedded one, where a read costs no round trip) asks nothing 
 
 from __future__ import annotations
 
-from brain_store import grasp, queries, thoughts
+from collections.abc import Iterable
+
+from brain_store import grasp, people, queries, thoughts
 from brain_store.backends import Backend
 from brain_store.ontology import Ontology
 
@@ -33,3 +35,15 @@ def greeting(backend: Backend, ontology: Ontology, name: str, asks_what_she_know
         if candidates:
             reads.append(thoughts.gap_read(iri, candidates))
     _read_ahead(backend, reads)
+
+
+def friends(backend: Backend, labels: Iterable[str], persons: Iterable[str] = ()) -> None:
+    """Whether each of these labels names a friend, and the friend's labels (`people.friend_name`):
+    the lookups of one utterance's entities, together; with them, whether each of ``persons``
+    is a friend (`people.is_friend`: whether an entity is a person). A label that names no
+    friend is known for the turn only: she may make them a friend later in the chat."""
+    looked_up = {grasp.friend_iri(label).value: label for label in labels if label.strip()}
+    if looked_up:
+        asked = {grasp.friend_iri(label).value: label for label in persons if label.strip()}
+        _read_ahead(backend, [people.friend_read(label) for label in looked_up.values()]
+                    + [people.is_friend_read(label) for label in asked.values()])

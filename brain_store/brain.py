@@ -199,6 +199,13 @@ class Brain:
         """The name the friend ``label`` names is shown by ("selene": "Selene"), else None."""
         return people.friend_name(self.backend, label)
 
+    def read_friends_ahead(self, labels: Sequence[str], persons: Sequence[str] = ()) -> None:
+        """Which friend each of these labels names, and whether each of ``persons`` is a friend,
+        asked together where a read is a round trip (a remote brain in a turn): `friend_name`
+        and `is_friend` then answer them within the turn, until it writes
+        (`brain_store.ahead`). Elsewhere nothing is asked."""
+        ahead.friends(self.backend, labels, persons)
+
     def read_greeting_ahead(self, name: str, asks_what_she_knows: bool) -> None:
         """What a greeting of ``name`` reads after its writes (`chat_count`, and with
         ``asks_what_she_knows``, `told_by_a_person` and `gaps`), asked together where a read is a

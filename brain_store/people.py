@@ -57,10 +57,15 @@ def chat_count(backend: Backend, name: str) -> int:
     return int(rows[0]["n"].value) if rows else 0
 
 
+def is_friend_read(name: str) -> tuple[str, dict[str, NamedNode]]:
+    """The ASK `is_friend` makes of ``name`` (for `brain_store.ahead`)."""
+    # Friend IRIs are slugs of case-folded names: one lookup, however many friends there are.
+    return queries.IS_FRIEND, {"f": grasp.friend_iri(name)}
+
+
 def is_friend(backend: Backend, name: str) -> bool:
     """Whether the robot knows this person as a friend."""
-    # Friend IRIs are slugs of case-folded names: one lookup, however many friends there are.
-    return backend.ask(queries.IS_FRIEND, {"f": grasp.friend_iri(name)})
+    return backend.ask(*is_friend_read(name))
 
 
 def friends(backend: Backend) -> list[str]:
@@ -80,11 +85,16 @@ FRIEND_AND_LABELS = queries.P + """SELECT ?k ?l WHERE { GRAPH leolaniWorld:Insta
     { ?f a n2mu:friend BIND(1 AS ?k) } UNION { ?f rdfs:label ?l } } }"""
 
 
+def friend_read(label: str) -> tuple[str, dict[str, NamedNode]]:
+    """The read `friend_name` makes of ``label`` (for `brain_store.ahead`)."""
+    return FRIEND_AND_LABELS, {"f": grasp.friend_iri(label)}
+
+
 def friend_name(backend: Backend, label: str) -> str | None:
     """The name a friend is shown by (as `friends` names them) when ``label`` names a friend,
     else None: one bound lookup, however many friends there are."""
     iri = grasp.friend_iri(label)
-    rows = backend.select(FRIEND_AND_LABELS, {"f": iri})
+    rows = backend.select(*friend_read(label))
     if not any("k" in row for row in rows):
         return None
     labels = shown_labels((iri.value, row["l"]) for row in rows if "l" in row)

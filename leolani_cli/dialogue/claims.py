@@ -56,10 +56,15 @@ class ClaimVoice:
         self.speech = speech
         self.people = people
 
+    @staticmethod
+    def looks_up(element) -> bool:
+        """Whether `entity` looks the element's label up among the people known (it names something)."""
+        return element.label != "" and element.text != ""
+
     def entity(self, element) -> Entity:
         """The brain entity for a triple element: names and places keep their words and capitals."""
         types = tuple(t for t in element.types if t)
-        if element.label == "" or element.text == "":
+        if not self.looks_up(element):
             return Entity(language.NO_OBJECT)
         known = self.people.known_name(element.label)
         if known or "person" in types:

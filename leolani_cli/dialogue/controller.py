@@ -50,7 +50,8 @@ class Controller:
         self.speech = speech or language.Speech()
         self._understand = understand or language.understand
         self.beliefs = Beliefs()
-        self.people = People(friend=brain.friend_name, friends=brain.friends)  # looked up when named
+        self.people = People(friend=brain.friend_name, friends=brain.friends,  # looked up when named
+                             ahead=brain.read_friends_ahead)
         self.voice = ClaimVoice(brain, self.speech, self.people)
         self.answerer = Answerer(brain, self.voice, self.beliefs, clock)
         self.reactions = Reactions(brain, self.voice, self.beliefs)
@@ -403,10 +404,15 @@ class Controller:
 
     def _statements(self, analysis, speaker: str, chat: str, turn: int, text: str, confidence: float) -> list[Statement]:
         entity = self.voice.entity
+        said = [t for t in analysis.triples if not (t.subject.asked or t.object.asked)]
+        named = [e for t in said for e in (t.subject, t.object) if self.voice.looks_up(e)]
+        # Every label the entities below look up as a friend's, in one request to a remote brain,
+        # and whether those `_statement` asks of are people (friends).
+        self.people.look_up_ahead([e.label for e in named] + [s for t in said if (s := t.source or analysis.source)],
+                                  [e.label for e in named if "person" not in e.types
+                                   and e.label.casefold() not in (speaker.casefold(), ROBOT)])
         statements = []
-        for t in analysis.triples:
-            if t.subject.asked or t.object.asked:
-                continue
+        for t in said:
             perspective = (t.perspective or analysis.perspective).to_model()
             source = t.source or analysis.source
             reported = self._source_name(source) if source else None
@@ -527,11 +533,15 @@ class Controller:
             self.brain.capture_statements(retractions)
             turn = face.turns = face.turns + 1  # the new claims are mentions of their own
             statements = [replace(s, turn=turn) for s in statements]
+        # Who of them is a person, asked before the write (a statement makes no one a friend):
+        # a remote brain read it with the friend lookups, and a write drops what a turn read.
+        mentioned = [[(ent.label, self.voice.is_person(ent)) for ent in (st.triple.subject, st.triple.object)
+                      if ent.label != language.NO_OBJECT and ent.label.casefold() not in (speaker.casefold(), ROBOT)]
+                     for st in statements]
         thoughts = self.brain.capture_statements(statements)
-        for st in statements:
-            for ent in (st.triple.subject, st.triple.object):
-                if ent.label != language.NO_OBJECT and ent.label.casefold() not in (speaker.casefold(), ROBOT):
-                    self.beliefs.mention(ent.label, person=self.voice.is_person(ent))
+        for st, entities in zip(statements, mentioned):
+            for label, person in entities:
+                self.beliefs.mention(label, person=person)
             self._mention_possession(st)
         self.beliefs.last_statement = (statements[0], speaker)
         t = statements[0].triple

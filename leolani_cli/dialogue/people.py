@@ -34,14 +34,18 @@ class People:
             friends are looked up as they are named, not read all when a chat starts (20,000
             friends took 0.5 s to read).
         friends: every friend's name (`Brain.friends`), read only when all are wanted.
+        ahead: asks ``friend`` of several labels at once, and whether others are friends
+            (`Brain.read_friends_ahead`), for the lookups `known_name` makes next.
     """
 
     def __init__(self, names: Iterable[str] = (), friend: Callable[[str], str | None] | None = None,
-                 friends: Callable[[], list[str]] | None = None) -> None:
+                 friends: Callable[[], list[str]] | None = None,
+                 ahead: Callable[[list[str], list[str]], None] | None = None) -> None:
         self._names = {n.casefold(): n for n in names}
         self._genders: dict[str, str | None] = {}
         self._friend = friend
         self._friends = friends
+        self._ahead = ahead
 
     def add(self, name: str) -> None:
         self._names[name.casefold()] = name
@@ -55,6 +59,14 @@ class People:
                 return None  # not kept: she may make them a friend later in the chat
             self._names[key] = name
         return self._names.get(key)
+
+    def look_up_ahead(self, labels: Iterable[str], persons: Iterable[str] = ()) -> None:
+        """The labels `known_name` is about to look up (those that name no one known yet), asked
+        together (`ahead`), and with them whether each of ``persons`` is a friend: when any is
+        to be looked up (a lookup's request is made anyway)."""
+        wanted = list(dict.fromkeys(label for label in labels if label.casefold() not in self._names and label.strip()))
+        if self._ahead is not None and wanted:
+            self._ahead(wanted, list(dict.fromkeys(persons)))
 
     def names(self) -> list[str]:
         """Everyone known: the brain's friends (read now) and those met since."""

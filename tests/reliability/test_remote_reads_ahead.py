@@ -1,13 +1,13 @@
 """Reads a turn makes one after the other, asked together by a remote brain (`brain_store.ahead`,
 `SparqlBackend.read_ahead`, issue 16 point 5), against a real `oxigraph serve`: a greeting's
-chat count with what it asks after its writes, and the counts of her own facts; each with the
-replies (and values) of the embedded brain."""
+chat count with what it asks after its writes, a statement's friend lookups, and the counts of
+her own facts; each with the replies (and values) of the embedded brain."""
 
 from __future__ import annotations
 
 import pytest
 
-from brain_store import open_brain, queries, selfknowledge
+from brain_store import open_brain, people, queries, selfknowledge
 from leolani_cli.dialogue.port import FaceAppears, FaceLeaves, Utterance, said
 from tests.reliability import requests_made, servers
 from tests.reliability.test_remote_read_ahead import _controller, _met
@@ -16,8 +16,12 @@ from tests.reliability.test_remote_read_ahead import _controller, _met
 CHAT_COUNT = "sem:hasActor ?f } }"
 TOLD = "grasp:wasAttributedTo ?src ; grasp:hasAttribution ?a"
 GAPS = "SELECT DISTINCT ?p WHERE {"
+FRIEND_LOOKUP = "{ ?f a n2mu:friend BIND(1 AS ?k) } UNION { ?f rdfs:label ?l }"
+IS_FRIEND = "leolaniWorld:Instances { ?f a n2mu:friend } }"
+ENTITY_FACTS = "{ ?e a ?t } UNION { ?e rdfs:label ?l }"
 assert all(m in " ".join(q.split()) for q, m in (
-    (queries.CHATS_WITH, CHAT_COUNT), (queries.TOLD_BY_A_PERSON, TOLD), (queries.SUBJECT_PREDICATES, GAPS)))
+    (queries.CHATS_WITH, CHAT_COUNT), (queries.TOLD_BY_A_PERSON, TOLD), (queries.SUBJECT_PREDICATES, GAPS),
+    (people.FRIEND_AND_LABELS, FRIEND_LOOKUP), (queries.IS_FRIEND, IS_FRIEND), (queries.ENTITY_FACTS, ENTITY_FACTS)))
 # A greeting: the chat started; the face's observation read and written; then one read; the
 # turn's tidy-up, unwaited.
 GREETING = [("update", True), ("query", True), ("update", True), ("query", True), ("update", False)]
@@ -61,6 +65,34 @@ def test_a_greeting_reads_its_chat_count_with_what_she_knows_of_them_after_its_w
         # Bram, not first in the session: his chats alone.
         assert requests_made.kinds(bram) == GREETING
         assert CHAT_COUNT in bram[3].text and TOLD not in bram[3].text
+
+
+def test_a_statements_friend_lookups_are_one_request_with_whether_its_entities_are_people(server, monkeypatch):
+    with open_brain(server.location) as remote, open_brain("memory:") as embedded:
+        remote.reset()
+        for brain in (remote, embedded):
+            for name in ("Bram", "Lenka", "Selene"):
+                _met(brain, name)
+        controllers = {"remote": _controller(remote), "embedded": _controller(embedded)}
+        replies: dict[str, list[list[str]]] = {}
+        made: list[requests_made.Request] = []
+        for name, c in controllers.items():
+            replies[name] = [said(c.handle(FaceAppears("s", identity="Selene")))]
+            if name == "remote":
+                made = requests_made.record(monkeypatch)
+            # Bram and Lenka are friends of the brain this chat has not named yet; cats are no one.
+            replies[name].append(said(c.handle(Utterance("Bram and Lenka like cats.", track="s"))))
+            if name == "remote":
+                monkeypatch.undo()
+            replies[name].append(said(c.handle(Utterance("Do they like cats?", track="s"))))
+        assert replies["remote"] == replies["embedded"]
+        # Before the capture's write: the lookups of Bram, Lenka and cats with whether cats are a
+        # friend (a person), then the capture's own read. (It was three lookups, and an ASK after.)
+        before = requests_made.reads_before_writes(made)[0]
+        assert len(before) == 2 and ENTITY_FACTS in before[1]
+        assert before[0].count(FRIEND_LOOKUP) == 3 and IS_FRIEND in before[0]
+        for label in ("bram", "lenka", "cat"):
+            assert f"friends/{label}>" in before[0], label
 
 
 def _only_hers(brain) -> tuple[int, int]:
