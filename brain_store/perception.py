@@ -12,7 +12,7 @@ from collections import defaultdict
 from collections.abc import Iterable
 from datetime import datetime
 
-from pyoxigraph import NamedNode
+from pyoxigraph import Literal, NamedNode
 
 from brain_store import grasp, ids, queries, reading, tallies
 from brain_store.backends import Backend
@@ -220,12 +220,15 @@ OBJECT_CLAIMS = queries.P + "SELECT ?x ?claim ?l WHERE { GRAPH ?claim { ?x n2mu:
 def objects_of(backend: Backend, iris: list[str]) -> list[ObservedObject]:
     """These objects, each with its winning label, in the order given: their label claims, then
     those claims' mentions as every answer reads them (`reading.mentions`: the digests), which
-    costs what they are (a read of the GRaSP attributions took 2 ms an object at 1M claims)."""
+    costs what they are (a read of the GRaSP attributions took 2 ms an object at 1M claims), with
+    the labels' labels."""
     if not iris:
         return []
     rows = backend.select(_values_first(OBJECT_CLAIMS, "x", iris))
-    mentions = reading.mentions(backend, list({r["claim"].value: r["claim"] for r in rows}.values()))
-    labels = reading.labels_of(backend, {r["l"].value: r["l"] for r in rows}.values())
+    # The labels' own labels with the mentions (one request to a remote brain, `reading.mentions`).
+    labels: dict[str, Literal] = {}
+    mentions = reading.mentions(backend, list({r["claim"].value: r["claim"] for r in rows}.values()), labels,
+                                {r["l"].value: r["l"] for r in rows}.values())
     per_object: dict[str, list[tuple[str, str, MentionInfo]]] = defaultdict(list)
     for r in rows:
         label = label_text(r["l"], labels.get(r["l"].value))

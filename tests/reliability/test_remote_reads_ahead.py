@@ -1,13 +1,14 @@
 """Reads a turn makes one after the other, asked together by a remote brain (`brain_store.ahead`,
 `SparqlBackend.read_ahead`, issue 16 point 5), against a real `oxigraph serve`: a greeting's
-chat count with what it asks after its writes, a statement's friend lookups, and the counts of
-her own facts; each with the replies (and values) of the embedded brain."""
+chat count with what it asks after its writes, a statement's friend lookups, the counts of her
+own facts, and the objects she saw with their labels; each with the replies (and values) of the
+embedded brain."""
 
 from __future__ import annotations
 
 import pytest
 
-from brain_store import open_brain, people, queries, selfknowledge
+from brain_store import grasp, open_brain, people, queries, selfknowledge
 from leolani_cli.dialogue.port import FaceAppears, FaceLeaves, Utterance, said
 from tests.reliability import requests_made, servers
 from tests.reliability.test_remote_read_ahead import _controller, _met
@@ -121,3 +122,28 @@ def test_her_own_facts_are_counted_in_one_request_as_embedded(server, monkeypatc
         assert replies["remote"] == replies["embedded"]
         assert counts == selfknowledge.self_counts(embedded.backend) == _only_hers(remote) == _only_hers(embedded)
         assert counts[1] > counts[0] > 0  # one of her facts is Bram's too
+
+
+def test_the_objects_she_saw_are_read_with_their_labels_labels_in_one_request_as_embedded(server, monkeypatch):
+    with open_brain(server.location) as remote, open_brain("memory:") as embedded:
+        remote.reset()
+        replies = {}
+        for name, brain in (("remote", remote), ("embedded", embedded)):
+            _met(brain, "Bram")
+            c = _controller(brain)
+            for label, confidence, object_id in (("cat", 0.9, "1"), ("dog", 0.8, "2"), ("cat", 0.7, "3"),
+                                                 ("rabbit", 0.6, "4")):
+                c.seen_before(label, confidence, object_id)
+            c.handle(FaceAppears("b", identity="Bram"))
+            replies[name] = [said(c.handle(Utterance(q, track="b"))) for q in
+                             ("Have you ever seen a cat?", "Have you ever seen a rabbit?", "What animals did you see?")]
+        assert replies["remote"] == replies["embedded"]
+        wanted = [grasp.entity_iri(label).value for label in ("cat", "rabbit")]
+        made = requests_made.record(monkeypatch)
+        seen = remote.seen_as(wanted)
+        # The objects said to be one of them; their label claims; those claims' mentions with the
+        # labels' labels (they were two requests).
+        assert [r.field for r in made] == ["query"] * 3
+        monkeypatch.undo()
+        assert seen == embedded.seen_as(wanted)
+        assert sorted(o.label for o in seen) == ["cat", "cat", "rabbit"]  # the dog is not asked for
