@@ -12,7 +12,7 @@ from collections import defaultdict
 from collections.abc import Iterable
 from datetime import datetime
 
-from pyoxigraph import NamedNode
+from pyoxigraph import Literal, NamedNode
 
 from brain_store import grasp, ids, queries, reading, seen_labels, tallies
 from brain_store.backends import Backend
@@ -221,7 +221,8 @@ OBJECT_CLAIMS = queries.P + "SELECT ?x ?claim ?l WHERE { GRAPH ?claim { ?x n2mu:
 def objects_of(backend: Backend, iris: list[str]) -> list[ObservedObject]:
     """These objects, each with its winning label, in the order given: their label claims, then
     those claims' mentions as every answer reads them (`reading.mentions`: the digests), which
-    costs what they are (a read of the GRaSP attributions took 2 ms an object at 1M claims)."""
+    costs what they are (a read of the GRaSP attributions took 2 ms an object at 1M claims), with
+    the labels' labels."""
     if not iris:
         return []
     per_object = seen_labels.label_mentions(backend, backend.select(_values_first(OBJECT_CLAIMS, "x", iris)), texts=True)

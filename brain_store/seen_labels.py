@@ -26,7 +26,7 @@ from collections.abc import Iterable, Sequence
 from datetime import datetime
 from typing import NamedTuple
 
-from pyoxigraph import NamedNode
+from pyoxigraph import Literal, NamedNode
 
 from brain_store import queries, reading
 from brain_store.backends import Backend
@@ -89,8 +89,10 @@ Item = tuple[str, str, MentionInfo]  # (label IRI, its text, a mention of the cl
 def label_mentions(backend: Backend, rows: list[Row], texts: bool = False) -> dict[str, list[Item]]:
     """The mentions of objects' label claims (rows ``?x ?claim ?l``), by object; each label
     with its text when ``texts``, else with its IRI (all the winner needs: `winning_label`)."""
-    mentions = reading.mentions(backend, list({r["claim"].value: r["claim"] for r in rows}.values()))
-    labels = reading.labels_of(backend, {r["l"].value: r["l"] for r in rows}.values()) if texts else {}
+    # The labels' own labels with the mentions (one request to a remote brain, `reading.mentions`).
+    labels: dict[str, Literal] = {}
+    mentions = reading.mentions(backend, list({r["claim"].value: r["claim"] for r in rows}.values()),
+                                labels if texts else None, {r["l"].value: r["l"] for r in rows}.values() if texts else ())
     per_object: dict[str, list[Item]] = defaultdict(list)
     for r in rows:
         label = label_text(r["l"], labels.get(r["l"].value)) if texts else r["l"].value
