@@ -12,7 +12,7 @@ from collections import defaultdict
 from collections.abc import Iterable
 from datetime import datetime
 
-from pyoxigraph import Literal, NamedNode
+from pyoxigraph import NamedNode
 
 from brain_store import grasp, ids, queries, reading, seen_labels, tallies
 from brain_store.backends import Backend
