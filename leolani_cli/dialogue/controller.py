@@ -27,7 +27,7 @@ from leolani_cli.dialogue.reactions import Reactions
 from leolani_cli.dialogue.theory_of_mind import TheoryOfMind, hear
 from leolani_cli.language.analysis import Act
 from leolani_cli.language.grammar import check_words
-from leolani_cli.language.understanding import bare_name
+from leolani_cli.language.understanding import bare_name, introduction_within
 
 # Below this speech-recogniser confidence a heard name is confirmed before it is stored.
 NAME_CONFIDENCE = 0.6
@@ -281,6 +281,19 @@ class Controller:
                 return actions + self._introduced(face, analysis.name, name_confidence(event, analysis.name))
             if actions and act == "greeting":
                 return actions  # she has just said hello and asked the name
+            within = introduction_within(event.text, self.context(None)) if act != "introduction" else None
+            if within:
+                # "Hello, my name is Tariq and I am from Amman": met, then told the rest
+                name, rest = within
+                met = self._introduced(face, name, name_confidence(event, name))
+                if face.identity is None or not rest:
+                    return actions + met
+                asked = bool(met) and isinstance(met[-1], Say) and met[-1].text.endswith("?")
+                told = self._known_speaker(face, self.analyse(rest, face.identity), replace(event, text=rest))
+                # what she would ask a new friend, once she has heard the rest ("Where are you
+                # from?" is not asked of one who just said it)
+                question = self._gap_question(face.identity) if asked else None
+                return actions + (met[:-1] if asked else met) + told + ([Say(question)] if question else [])
             name = bare_name(event.text, self.context(None)) if analysis.act is Act.OTHER else None
             if name:
                 # She asked for the name, and the reply is one ("Jonas."): written lower-case, it

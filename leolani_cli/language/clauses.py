@@ -598,8 +598,10 @@ class ClauseParser:
         elif complement and complement[0] in self.w["prepositions"] and not (len(complement) > 1 and morph.is_gerund(complement[0])):
             predicate, complement = f"{lemma}-{complement[0]}", complement[1:]
         company: list[NounPhrase] = []
+        place: tuple[str, list[NounPhrase]] | None = None
         if mode is Mode.STATEMENT:
             complement, company = self._company(complement)
+            complement, place = self._role_place(predicate, lemma, complement)
         elif len(complement) > 2 and complement[-1] == ASKED and complement[-2] in self.w["company_prepositions"]:
             predicate, complement = f"{lemma}-{complement[-2]}", [ASKED]  # "Who do I play tennis with?"
         if not complement:
@@ -619,8 +621,21 @@ class ClauseParser:
                 if word in self.w["attribute_adjectives"]:  # "my favorite food": the speaker likes it
                     self._feel(word)
         together = f"{lemma}-{next(iter(self.w['company_prepositions']))}"
+        where, places = place or ("", [])
         return [RawTriple(s, predicate, o) for s in subjects for o in objects] + \
-            [RawTriple(s, together, o) for s in subjects for o in company]
+            [RawTriple(s, together, o) for s in subjects for o in company] + \
+            [RawTriple(s, where, o) for s in subjects for o in places]
+
+    def _role_place(self, predicate: str, lemma: str, complement: list[str]) -> tuple[list[str], tuple[str, list[NounPhrase]] | None]:
+        """ "I work as an engineer at a company called Orbit": the role, and where (work-at) as a
+        claim of its own, which "Where do I work?" asks for. The complement without the place,
+        and the place's predicate with its objects."""
+        if predicate.rpartition("-")[2] not in self.w["role_particles"]:
+            return complement, None
+        for j in range(1, len(complement) - 1):
+            if complement[j] in self.w["role_place_prepositions"]:
+                return complement[:j], (f"{lemma}-{complement[j]}", self._objects(complement[j + 1:]))
+        return complement, None
 
     def _company(self, complement: list[str]) -> tuple[list[str], list[NounPhrase]]:
         """ "I live in Utrecht with my wife and two kids": the people someone does it with are a

@@ -103,6 +103,25 @@ def bare_name(text: str, context: Context) -> str | None:
     return _display_name(" ".join(tokens))
 
 
+def introduction_within(text: str, context: Context) -> tuple[str, str] | None:
+    """ "Hello, my name is Tariq and I am from Amman": the name someone gives in a turn that says
+    more, and the rest of the turn ("I am from Amman"); None when no part of it is an
+    introduction, or the whole of it is one. The parts are its sentences, and their clauses at a
+    comma or a clause conjunction ("and", "but")."""
+    grammar = load_grammar()
+    joins = "|".join(re.escape(c) for c in sorted(grammar.words["clause_conjunctions"], key=len, reverse=True))
+    parts = [p.strip() for p in re.split(rf"(?<=[.!?;,])\s+|\s+(?:{joins})\s+", text.strip()) if p and p.strip()]
+    if len(parts) < 2:
+        return None
+    for i, part in enumerate(parts):
+        analysis = _analyse_sentence(part.rstrip(",;"), context)
+        if analysis.act is Act.INTRODUCTION and analysis.name:
+            rest = [p.rstrip(",;") for j, p in enumerate(parts) if j != i
+                    and _analyse_sentence(p.rstrip(",;"), context).act not in (Act.GREETING, Act.OTHER)]
+            return analysis.name, ". ".join(r.rstrip(".") for r in rest) + ("." if rest else "")
+    return None
+
+
 def _appositions(raw: list[RawTriple], capitalised: set[str], grammar: Grammar, context: Context) -> list[RawTriple]:
     """ "My girlfriend Eva lives in Berlin": a relative named after the relational noun is that
     person, and is the owner's relative, two claims (Eva lives in Berlin; Eva is my girlfriend)."""
