@@ -390,6 +390,9 @@ class Answerer:
         if analysis.wh == "whose" and t.predicate == "own":
             return [self._whose_line(a, speaker) for a in found if a.polarity is Polarity.POSITIVE] \
                 or self._all_claim_lines(found, speaker)
+        if predicate == "be" and subject and obj is None and analysis.wh in self._person_wh():
+            # "Who is Lina?": who she is to someone she knows, then what she is
+            return self._relations_of(subject, speaker) + self._all_claim_lines(found, speaker)
         return self._all_claim_lines(found, speaker)
 
     def _relative(self, label: str | None, predicate: str | None = None) -> str | None:

@@ -43,3 +43,11 @@ def test_where_one_works_in_a_role_is_a_claim_of_its_own() -> None:
     analysis = analyse("I work as a nurse at the city hospital.", Context(speaker="tariq"))
     assert [(t.subject.text, t.predicate, t.object.text) for t in analysis.triples] == [
         ("tariq", "work-as", "nurse"), ("tariq", "work-at", "the-city-hospital")]
+
+
+def test_who_someone_is_says_whose_relative_they_are_and_what_they_are() -> None:
+    controller = Controller(open_brain("memory:"), WallClock())
+    controller.handle(FaceAppears("t1", None, time=datetime(2018, 6, 4, 9)))
+    _said(controller, "My name is Tariq.")
+    _said(controller, "My wife Lina is a pharmacist.")
+    assert _said(controller, "Who is Lina?") == ["Lina is your wife, you said.", "Lina is a pharmacist, Tariq said."]
