@@ -19,7 +19,7 @@ the repair: an index of another provider, or of a brain from before the index, i
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Collection, Iterable, Sequence
 from functools import lru_cache
 from typing import NamedTuple
 
@@ -69,9 +69,10 @@ def marker_quad(name: str) -> Quad:
     return Quad(KINDS_GRAPH, MADE_BY, Literal(name), KINDS_GRAPH)
 
 
-def kind_quads(quads: Sequence[Quad]) -> list[Quad]:
+def kind_quads(quads: Sequence[Quad], labelled: Collection[str] = ()) -> list[Quad]:
     """The index quads of the entities these quads label (an entity of the world, not a source,
-    and not a person the same quads type so), by the installed provider; none without one."""
+    and not a person the same quads type so), by the installed provider; none without one, and
+    none for the ``labelled`` (IRIs of entities the brain holds already, indexed then)."""
     found = provider()
     if found is None:
         return []
@@ -79,7 +80,7 @@ def kind_quads(quads: Sequence[Quad]) -> list[Quad]:
     out: dict[Quad, None] = {}
     for q in quads:
         if (q.predicate == LABEL and q.graph_name == INSTANCES_GRAPH and isinstance(q.object, Literal)
-                and q.subject.value.startswith(LW) and q.subject not in named):
+                and q.subject.value.startswith(LW) and q.subject not in named and q.subject.value not in labelled):
             for key in found.kinds(q.object.value):
                 out[Quad(kind_iri(key), INCLUDES, q.subject, KINDS_GRAPH)] = None
     return list(out)

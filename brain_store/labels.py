@@ -11,7 +11,7 @@ is that rule; every reading of labels goes through it.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Collection, Iterable, Sequence
 
 from pyoxigraph import Literal, NamedNode, Quad
 
@@ -27,15 +27,19 @@ def is_entity_label(quad: Quad) -> bool:
     return quad.predicate == LABEL and quad.graph_name == INSTANCES_GRAPH
 
 
-def add_keeping_first_labels(backend: Backend, quads: Sequence[Quad]) -> None:
+def add_keeping_first_labels(backend: Backend, quads: Sequence[Quad], labelled: Collection[str] = ()) -> None:
     """Writes the quads in one atomic write, each entity label only if the entity has none yet.
+
+    Args:
+        labelled: the IRIs of entities the brain holds with a label already (a capture read them
+            before its write): their kinds were written with it.
 
     Raises:
         BrainError: the brain could not be written.
     """
     labels = [q for q in quads if is_entity_label(q)]
     # the entities' kinds (`kind_index`), with the labels they are read from
-    backend.add([q for q in quads if not is_entity_label(q)] + kind_quads(quads), first_values=labels)
+    backend.add([q for q in quads if not is_entity_label(q)] + kind_quads(quads, labelled), first_values=labels)
 
 
 def shown_labels(pairs: Iterable[tuple[str, Literal]]) -> dict[str, Literal]:

@@ -91,9 +91,10 @@ def capture_statements(backend: Backend, ontology: Ontology, statements: Sequenc
         thinking.entity_novelty(types, grasp.entity_iri(st.triple.subject.label), grasp.entity_iri(st.triple.object.label))
         for st in statements
     ]
+    labelled = set(labels)  # (before the turn's quads add theirs: the labelled are indexed, `kind_index`)
     made = turn_quads(ontology, statements, labels)
     quads = [q for _, _, batch in made for q in batch]
-    add_keeping_first_labels(backend, quads)
+    add_keeping_first_labels(backend, quads, labelled)
     for q in quads:
         if q.predicate == grasp.A and q.subject in types and q.graph_name == INSTANCES_GRAPH:
             types[q.subject].add(q.object.value)

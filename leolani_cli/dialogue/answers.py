@@ -380,7 +380,8 @@ class Answerer:
             found = self._person_claims(alias, predicate, obj, wh=analysis.wh, object_asked=object_asked, kind=kind)
             if found:
                 break
-        found = self._in_tense(found, predicate, analysis.utterance)
+        if subject is not None:  # (what someone does now or did once: "Where did I live?")
+            found = self._in_tense(found, predicate, analysis.utterance)
         if not found and predicate == "be" and subject and obj is None:
             relations = self._relations_of(subject, speaker)  # "Who is Takumi?": Kenji's brother
             if relations:

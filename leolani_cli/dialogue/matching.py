@@ -65,6 +65,7 @@ def object_matches(asked: str | None, stored: str) -> bool:
     return len(want) <= 2 and knows_kind_of(stored) and is_a(stored, " ".join(want))
 
 
+@lru_cache(maxsize=65536)
 def label_kinds(label: str) -> frozenset[str]:
     """The kinds an entity so labelled is of, as the brain's kind index keeps them
     (`brain_store.kind_index`): WordNet noun synsets ("n" and the offset) by `is_a`'s rule, the
@@ -249,24 +250,29 @@ def perfect_as_said(predicate: str, utterances: list[str]) -> bool:
 
 def past_as_said(predicate: str, utterances: list[str]) -> bool:
     """Whether the source said the claim's verb in the past ("I grew up in Porto")."""
+    return any(_said_past(predicate, text) for text in utterances)
+
+
+@lru_cache(maxsize=65536)
+def _said_past(predicate: str, text: str) -> bool:
+    # (asked of every mention an answer or a reaction weighs: the same words each time)
     from leolani_cli.language.tokens import tokenize
 
     verb, _, particle = predicate.partition("-")
     grammar = load_grammar()
-    for text in utterances:
-        tokens, _ = tokenize(text, grammar)
-        for i, token in enumerate(tokens):
-            # (the claim's own verb: with its particle after it, "was from", not "was wrong")
-            if morph.verb_lemma(token) == verb and token != verb and morph.verb_form(token) == "past" \
-                    and (not particle or particle.split("-")[0] in tokens[i + 1:i + 4]):
-                return True
-            # "did not eat", "was born": a past auxiliary before the verb
-            if token in grammar.words["past_auxiliaries"] and verb in tokens[i + 1:i + 4] and verb != "be":
-                return True
-            # "used to live": what was so once
-            if any(tokens[i:i + len(h.split())] == h.split() and verb in tokens[i + len(h.split()):i + len(h.split()) + 2]
-                   for h in grammar.words["past_habituals"]):
-                return True
+    tokens, _ = tokenize(text, grammar)
+    for i, token in enumerate(tokens):
+        # (the claim's own verb: with its particle after it, "was from", not "was wrong")
+        if morph.verb_lemma(token) == verb and token != verb and morph.verb_form(token) == "past" \
+                and (not particle or particle.split("-")[0] in tokens[i + 1:i + 4]):
+            return True
+        # "did not eat", "was born": a past auxiliary before the verb
+        if token in grammar.words["past_auxiliaries"] and verb in tokens[i + 1:i + 4] and verb != "be":
+            return True
+        # "used to live": what was so once
+        if any(tokens[i:i + len(h.split())] == h.split() and verb in tokens[i + len(h.split()):i + len(h.split()) + 2]
+               for h in grammar.words["past_habituals"]):
+            return True
     return False
 
 

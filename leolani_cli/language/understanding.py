@@ -399,9 +399,11 @@ def analyse(text: str, context: Context) -> Analysis:
     one by one: their claims are one statement, a question among them is the act."""
     if not isinstance(text, str):
         return Analysis("", Act.OTHER, rule="not-text")
-    sentences = [p for s in _SENTENCE_END.split(text.strip()) if s.strip() for p in _clause_pieces(s, context)]
+    read: dict[str, Analysis] = {}  # sentences the clause pieces read whole already
+    sentences = [p for s in _SENTENCE_END.split(text.strip()) if s.strip() for p in _clause_pieces(s, context, read)]
     if len(sentences) < 2:
-        return _analyse_sentence(text, context)
+        whole = read.get(text.strip())
+        return replace(whole, utterance=text) if whole is not None else _analyse_sentence(text, context)
     parts = []
     for sentence in sentences:
         parts.append(_analyse_sentence(sentence, context))
@@ -431,7 +433,7 @@ def analyse(text: str, context: Context) -> Analysis:
                    groups=tuple(g for a in parts for g in a.groups))
 
 
-def _clause_pieces(sentence: str, context: Context) -> list[str]:
+def _clause_pieces(sentence: str, context: Context, read: dict[str, Analysis] | None = None) -> list[str]:
     """The clauses of a sentence that joins them by commas alone ("I work as a nurse, my husband
     is a teacher"; "I don't live in Tokyo anymore, I live in Osaka"), each to be read as a sentence
     of its own; else the sentence.
@@ -475,8 +477,10 @@ def _clause_pieces(sentence: str, context: Context) -> list[str]:
     if len(pieces) < 2:
         return [sentence]
     whole = _analyse_sentence(sentence, context)
-    read = {w for t in whole.triples for e in (t.subject, t.object) for w in e.text.replace("-", " ").lower().split()}
-    if whole.act is not Act.STATEMENT or not any(verb in read for verb in seams):
+    if read is not None:
+        read[sentence] = whole  # (kept: a sentence left whole is not read twice)
+    words = {w for t in whole.triples for e in (t.subject, t.object) for w in e.text.replace("-", " ").lower().split()}
+    if whole.act is not Act.STATEMENT or not any(verb in words for verb in seams):
         return [sentence]
     if all(a.act is Act.STATEMENT and a.triples for a in (_analyse_sentence(p, context) for p in pieces)):
         return [p.strip() for p in pieces]
