@@ -180,6 +180,9 @@ def main() -> None:
             print(f"  turns over {args.over:.0f} ms in all rounds: {len(over)}", flush=True)
             for seconds, transcript, event in sorted(over, key=lambda t: -t[0])[:10]:
                 print(f"    {seconds*1000:8.1f} ms  {transcript}: {event}")
+            # The floor holds the store too: released with the brain, so that nothing writes into
+            # the directory while it is removed (RocksDB's threads run until the store is freed).
+            del floor
             brain.close()
             if size == 100_000:
                 starts = cold_start(location, args.runs)

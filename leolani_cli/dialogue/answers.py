@@ -43,6 +43,10 @@ def _newest(answer) -> datetime:
 # Claims read for a question that names neither subject nor object: five pages of them (at 1M
 # claims, 100 cost 20–26 ms; a person rarely asks for five pages more).
 OPEN_READ = 5 * pages.PAGE
+# Claims read of a kind's members ("Who likes animals?"): three pages. Each has its own object,
+# with its label and its digests to read (0.15 ms a claim at 1M claims, against 0.1 for the
+# claims of one predicate an open question reads), so fewer are read to stay within 20 ms.
+KIND_READ = 3 * pages.PAGE
 
 
 class Answerer:
@@ -183,7 +187,7 @@ class Answerer:
         kind index files, from a bounded read (an animal has thousands; whether there may be
         more is kept for the reply); without an index, by the words of every member of the kind."""
         keys = matching.kind_keys(wanted)
-        of_kind = self.brain.answer_of_kinds(candidates, keys, OPEN_READ, keep) if keys else None
+        of_kind = self.brain.answer_of_kinds(candidates, keys, KIND_READ, keep) if keys else None
         if of_kind is None:
             return self.brain.answer_naming(candidates, matching.object_word_specs(wanted), keep=keep)
         members, self._read_cut = of_kind

@@ -63,6 +63,11 @@ class ClaimVoice:
         wanted = [label for label in dict.fromkeys(labels) if label and label not in self._classes]
         if wanted:
             self._classes.update(self.brain.entity_classes_of(wanted))
+            # whether those `is_proper` will ask of are friends, together (one request of a
+            # remote brain in a turn, not one each; nothing is asked of an embedded one)
+            asked = [label for label in wanted if not (self._classes[label] & PROPER_TYPES and not self._common_phrase(label))]
+            if len(asked) > 1:
+                self.brain.read_friends_ahead(asked, asked)
 
     def forget(self) -> None:
         """Drops what `read_classes` read (a new event may change what the brain holds)."""

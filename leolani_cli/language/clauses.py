@@ -470,7 +470,8 @@ class ClauseParser:
             self._feel(word)
         # "My sister is a nurse": an indefinite article says what the relative is, not who.
         described = bool(complement) and (complement[0] in self.w.get("indefinite_articles", ())
-                                          or len(complement) == 1 and self._describes(complement[0]))
+                                          or mode is Mode.STATEMENT and len(complement) == 1 and complement[0].isalpha()
+                                          and self._describes(complement[0]))
         objects = self._objects(complement) if complement else [NounPhrase([ASKED] if mode is not Mode.STATEMENT else [])]
         triples = []
         for subject in subjects:
