@@ -16,7 +16,7 @@ from typing import Any
 
 from leolani_cli.language import morphology
 from leolani_cli.language import understand as grammar_understand
-from leolani_cli.language.analysis import Analysis, Context
+from leolani_cli.language.analysis import ASKED, Analysis, Context
 from leolani_cli.language.grammar import Grammar, Template, load_grammar
 from leolani_cli.language.tokens import POSSESSIVE
 
@@ -332,6 +332,9 @@ class Speech:
         words = self.grammar.dialogue_words
         relative = dict(listener=listener, robot=robot, kind=kind, proper=proper)
         tense = dict(past=past, said=said)
+        if obj and ASKED in obj.split():
+            # "What do I cook dinner for?": the asked element inside the object is the wh-word's
+            obj = " ".join(w for w in obj.split() if w != ASKED)
         if subject is not None and obj is None and self.is_attribute(predicate):
             # "what my favourite colour is", "who your sister is": an attribute is said as a noun
             wh = wh or words["embedded"]["asked_object"]

@@ -47,3 +47,12 @@ def test_what_someone_thinks_is_answered_from_their_own_mention(controller) -> N
     assert _said(controller, "Who does Femke think works in Gouda?") == femke
     assert _said(controller, "Where do I think Karel works?") == ["Karel works in Delft, you said."]
     assert _said(controller, "Where does Ans think Karel works?") == ["Ans did not tell me where Karel works."]
+
+
+def test_a_passive_relation_is_said_with_its_be_and_an_asked_element_inside_an_object_is_not_said() -> None:
+    controller = Controller(open_brain("memory:"), WallClock())
+    controller.handle(FaceAppears("t1", None, time=datetime(2018, 6, 4, 9)))
+    _said(controller, "My name is Joris.")
+    _said(controller, "Femke is married to Karel.")
+    assert _said(controller, "Who is Femke married to?") == ["Femke is married to Karel, Joris said."]
+    assert _said(controller, "What do I cook dinner for?") == ["I don't know what you cook dinner for."]
