@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from datetime import datetime
 
-import pytest
 
 from brain_store import open_brain, queries, thoughts
 from brain_store.model import Entity, Perspective, Triple
@@ -16,7 +15,7 @@ from brain_store.selfknowledge import SelfFact
 from leolani_cli.dialogue.clock import TranscriptClock
 from leolani_cli.dialogue.controller import Controller
 from leolani_cli.dialogue.port import FaceAppears, FaceLeaves, Utterance, said
-from tests.reliability import requests_made, servers
+from tests.reliability import requests_made
 
 # What tells each query apart in a request's text (bound values go inside their groups).
 ENTITY_FACTS = "{ ?e a ?t } UNION { ?e rdfs:label ?l }"
@@ -24,13 +23,6 @@ DIGESTS = "GRAPH leolaniTalk:MentionDigests { ?s ?claim ?d }"
 CLAIM_GROUP = "SELECT ?claim ?s ?p ?o WHERE {"
 assert all(" ".join(q.split()).find(m) >= 0 for q, m in (
     (queries.ENTITY_FACTS, ENTITY_FACTS), (queries.DIGESTS_OF_CLAIM, DIGESTS), (queries.MATCHING_CLAIMS, CLAIM_GROUP)))
-
-
-@pytest.fixture()
-def server(tmp_path):
-    started = servers.start_oxigraph(tmp_path / "oxigraph")
-    yield started
-    started.stop()
 
 
 def _controller(brain) -> Controller:

@@ -6,11 +6,10 @@ embedded brain."""
 
 from __future__ import annotations
 
-import pytest
 
 from brain_store import grasp, open_brain, people, queries, selfknowledge
 from leolani_cli.dialogue.port import FaceAppears, FaceLeaves, Utterance, said
-from tests.reliability import requests_made, servers
+from tests.reliability import requests_made
 from tests.reliability.test_remote_read_ahead import _controller, _met
 
 # What tells each read apart in a request's text (bound values go inside their groups).
@@ -26,13 +25,6 @@ assert all(m in " ".join(q.split()) for q, m in (
 # A greeting: the chat started; the face's observation read and written; then one read; the
 # turn's tidy-up, unwaited.
 GREETING = [("update", True), ("query", True), ("update", True), ("query", True), ("update", False)]
-
-
-@pytest.fixture()
-def server(tmp_path):
-    started = servers.start_oxigraph(tmp_path / "oxigraph")
-    yield started
-    started.stop()
 
 
 def test_a_greeting_reads_its_chat_count_with_what_she_knows_of_them_after_its_writes(server, monkeypatch):

@@ -17,13 +17,6 @@ WRITERS = 6
 SHARED = ("cats", "tea", "snow")  # said of Bram by every writer: one claim each, counted once
 
 
-@pytest.fixture()
-def server(tmp_path):
-    started = servers.start_oxigraph(tmp_path / "oxigraph")
-    yield started
-    started.stop()
-
-
 def kept(brain, name: str) -> list[str]:
     """The values the server holds for one tally (more than one: broken)."""
     rows = brain.backend.select(queries.P + f"SELECT ?v WHERE {{ GRAPH {stored_tallies.G} {{ "

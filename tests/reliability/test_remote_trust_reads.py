@@ -4,23 +4,15 @@ the groups of its one-valued claims are asked together, not one request each, ag
 
 from __future__ import annotations
 
-import pytest
 
 from brain_store import open_brain, thoughts
-from tests.reliability import requests_made, servers
+from tests.reliability import requests_made
 from tests.reliability.test_remote_read_ahead import _controller, _met
 
 # Bram says one-valued things of three people (and, in `_met`, where he is from), two of which
 # Lenka contradicts.
 TOLD = {"Bram": ["Selene lives in Paris.", "Piek lives in Rome.", "Lenka is from Mexico.", "Selene likes tea."],
         "Lenka": ["Selene lives in Oslo.", "I am from Peru."]}
-
-
-@pytest.fixture()
-def server(tmp_path):
-    started = servers.start_oxigraph(tmp_path / "oxigraph")
-    yield started
-    started.stop()
 
 
 def test_a_sources_one_valued_groups_are_read_together_and_its_tally_is_the_embedded_one(server, monkeypatch):

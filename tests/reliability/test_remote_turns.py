@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import threading
 
-import pytest
 from pyoxigraph import Literal, NamedNode, Quad
 
 from brain_store import grasp, open_brain
@@ -15,13 +14,6 @@ from tests.reliability import requests_made, servers
 
 WRITERS = 4
 ROUNDS = 12
-
-
-@pytest.fixture()
-def server(tmp_path):
-    started = servers.start_oxigraph(tmp_path / "oxigraph")
-    yield started
-    started.stop()
 
 
 def _labels(brain, iri: NamedNode) -> list[str]:

@@ -10,10 +10,9 @@ import json
 import subprocess
 from pathlib import Path
 
-import pytest
 
 from brain_store import open_brain, people, perception, queries, stored_tallies, thoughts
-from tests.reliability import load, servers
+from tests.reliability import load
 
 ROOT = Path(__file__).resolve().parents[2]
 TRANSCRIPTS = sorted(str(p) for p in (ROOT / "transcripts").glob("*.txt"))
@@ -21,13 +20,6 @@ TRANSCRIPTS = sorted(str(p) for p in (ROOT / "transcripts").glob("*.txt"))
 # remote brain then forgets its trust tallies (each counted again when asked): replayed last.
 STORIES = [t for t in TRANSCRIPTS if Path(t).name in ("sally-anne.txt", "second-order-belief.txt")]
 TALKS = [t for t in TRANSCRIPTS if t not in STORIES]
-
-
-@pytest.fixture()
-def server(tmp_path):
-    started = servers.start_oxigraph(tmp_path / "oxigraph")
-    yield started
-    started.stop()
 
 
 def replay_into(location: str, transcripts: list[str], fresh: bool) -> None:
