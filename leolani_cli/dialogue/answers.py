@@ -36,6 +36,17 @@ def _own(answer) -> bool:
     return any(m.source_kind == "self" for m in answer.mentions)
 
 
+def _holds(answer) -> bool:
+    """Someone holds the claim, positively (not taken back, not denied)."""
+    return answer.polarity is Polarity.POSITIVE and bool(latest_by_source(answer.mentions))
+
+
+def _owner_and_relation(label: str) -> tuple[str, str]:
+    """ "Ilse's younger sister": the owner ("Ilse") and the relation as a predicate ("younger-sister")."""
+    owner, _, relation = label.rpartition(POSSESSIVE)
+    return owner.strip(), "-".join(relation.split())
+
+
 def _newest(answer) -> datetime:
     return max((m.time or datetime.min) for m in answer.mentions) if answer.mentions else datetime.min
 
@@ -410,12 +421,15 @@ class Answerer:
         about = self._about(label)
         if any(a.predicate != name for a in about) or (about and predicate == name):
             return label
-        owner, _, relation = label.rpartition(POSSESSIVE)
-        named = [a for a in self.brain.answer(owner.strip(), "-".join(relation.split()), None)
-                 if a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)]
+        owner, relation = _owner_and_relation(label)
+        named = self._held(owner, relation)
         if not named and predicate != name:
-            named = [a for a in about if a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)]
-        return max(named, key=_newest).object if named else label
+            named = sorted((a for a in about if _holds(a)), key=_newest, reverse=True)
+        return named[0].object if named else label
+
+    def _held(self, subject: str | None, predicate: str | None, obj: str | None = None) -> list:
+        """The claims someone holds (not taken back) that match, newest first."""
+        return sorted((a for a in self.brain.answer(subject, predicate, obj) if _holds(a)), key=_newest, reverse=True)
 
     def _aliases(self, label: str | None) -> list[str]:
         """The other ways she knows someone by, through their name: for "my daughter", the one so
@@ -423,15 +437,10 @@ class Answerer:
         if not label:
             return []
         name = next(iter(self.speech.grammar.words["name_predicate"]))
-        held = lambda a: a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)  # noqa: E731
         if POSSESSIVE in label:
-            owner, _, relation = label.rpartition(POSSESSIVE)
-            found = [a.object for a in sorted(self.brain.answer(label, name, None), key=_newest, reverse=True) if held(a)]
-            found += [a.object for a in sorted(self.brain.answer(owner.strip(), "-".join(relation.split()), None),
-                                               key=_newest, reverse=True) if held(a)]
+            found = [a.object for a in self._held(label, name) + self._held(*_owner_and_relation(label))]
         else:
-            found = [a.subject for a in sorted(self.brain.answer(None, name, label), key=_newest, reverse=True)
-                     if held(a) and POSSESSIVE in a.subject]
+            found = [a.subject for a in self._held(None, name, label) if POSSESSIVE in a.subject]
         return [a for a in dict.fromkeys(found) if a.casefold() != label.casefold()]
 
     @staticmethod
@@ -455,9 +464,8 @@ class Answerer:
         if not label or POSSESSIVE not in label or predicate in self.speech.grammar.words["name_predicate"] \
                 or self._about(label):
             return []
-        owner, _, relation = label.rpartition(POSSESSIVE)
-        named = [a for a in self.brain.answer(owner.strip(), "-".join(morph.singular(w) for w in relation.split()), None)
-                 if a.polarity is Polarity.POSITIVE and latest_by_source(a.mentions)]
+        owner, relation = _owner_and_relation(label)
+        named = self._held(owner, "-".join(morph.singular(w) for w in relation.split("-")))
         return list(dict.fromkeys(a.object for a in sorted(named, key=_newest)))
 
     @staticmethod
