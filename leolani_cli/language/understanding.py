@@ -113,11 +113,11 @@ def introduction_within(text: str, context: Context) -> tuple[str, str] | None:
     parts = [p.strip() for p in re.split(rf"(?<=[.!?;,])\s+|\s+(?:{joins})\s+", text.strip()) if p and p.strip()]
     if len(parts) < 2:
         return None
-    for i, part in enumerate(parts):
-        analysis = _analyse_sentence(part.rstrip(",;"), context)
+    read = [_analyse_sentence(part.rstrip(",;"), context) for part in parts]
+    for i, analysis in enumerate(read):
         if analysis.act is Act.INTRODUCTION and analysis.name:
-            rest = [p.rstrip(",;") for j, p in enumerate(parts) if j != i
-                    and _analyse_sentence(p.rstrip(",;"), context).act not in (Act.GREETING, Act.OTHER)]
+            rest = [p.rstrip(",;") for j, p in enumerate(parts)
+                    if j != i and read[j].act not in (Act.GREETING, Act.OTHER)]
             return analysis.name, ". ".join(r.rstrip(".") for r in rest) + ("." if rest else "")
     return None
 
