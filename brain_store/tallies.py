@@ -54,12 +54,25 @@ class Fresh:
     def __init__(self) -> None:
         self.claims: dict[tuple[str, str], list] = {}
         self.mentions: dict[str, list] = {}
+        # Each group of claims the trust changes were read from (`Tallies._trust_changes`), with
+        # how many mentions its claims had before the write: what a remote brain's write checks
+        # the server still holds (`stored_tallies`), since another client may have written since.
+        self.groups: list[GroupRead] = []
 
     def mentions_of(self, claims: Sequence[NamedNode]) -> dict[str, list] | None:
         """Every mention of each of these claims (as `reading.mentions`), or None when not read."""
         if not all(c.value in self.mentions for c in claims):
             return None
         return {c.value: self.mentions[c.value] for c in claims if self.mentions[c.value]}
+
+
+class GroupRead(NamedTuple):
+    """A group of claims as read before a write: its claims, or, for a one-valued predicate, its
+    subject and predicate (every claim of them is in it), and how many mentions it had."""
+
+    claims: tuple[str, ...]
+    functional: tuple[str, str] | None  # (subject, predicate) of a one-valued predicate's group
+    mentions: int
 
 
 class Write(NamedTuple):
@@ -440,9 +453,10 @@ class Tallies:
         wanted = list({c.value: c for claims, _ in groups.values() for c in claims if c.value not in unheld}.values())
         before = reading.mentions(self.backend, wanted) if wanted else {}
         changes: dict[str, TrustTally] = {}
-        for claims, functional in groups.values():
+        for group, (claims, functional) in groups.items():
             old = {c.value: before.get(c.value, []) for c in claims}
             known = {m.mention for ms in old.values() for m in ms}
+            self.fresh.groups.append(GroupRead(tuple(old), group if functional else None, len(known)))
             added = {c: reading.oldest_first(ms + [m for m in new.get(c, []) if m.mention not in known]) for c, ms in old.items()}
             self.fresh.mentions.update(added)
             for sign, group in ((1, added), (-1, old)):

@@ -150,6 +150,20 @@ class SparqlBackend:
                 with contextlib.suppress(EndpointError):
                     self._send_tidy(wait=False)
 
+    @contextlib.contextmanager
+    def fresh_reads(self) -> Iterator[None]:
+        """Within it, every read goes to the server, even in a turn: a count that is kept only if
+        nothing changed since a token was read (`stored_tallies`) must read the store as it is
+        now, not as the turn first read it."""
+        memo, writes = self._memo, self._writes
+        self._memo = None
+        try:
+            yield
+        finally:
+            self._memo = memo
+            if memo is not None and writes != self._writes:
+                memo.clear()
+
     def remember(self, query: str, bindings: Mapping[str, Term] | None, rows: list[Row]) -> None:
         """Within a turn, answers a later ``select(query, bindings)`` with ``rows``: what another
         read of the turn found of it (an entity's types, read with its labels)."""

@@ -41,16 +41,19 @@ def test_tallies_are_right_after_concurrent_writers_saying_the_same_claims(serve
     with open_brain(server.location, create=False) as brain:
         claims = counted(brain, queries.CLAIM_COUNT)
         assert int(claims) >= WRITERS + len(SHARED) + 2  # each own like, the shared ones, two homes
+        # What she answers is what the claims say (a tally two writers changed at once is counted
+        # again when read), and then the server keeps that, once.
+        assert brain.claim_count() == int(claims) - selfknowledge.self_counts(brain.backend)[0]
+        assert brain.partner_count() == WRITERS
         assert kept(brain, "claims") == [claims]
         assert kept(brain, "partners") == [counted(brain, people.PARTNER_COUNT)] == [str(WRITERS)]
         # The last partners are the writers, each once; trust as counted from the claims.
         recent = brain._recent_partners(16)
         assert sorted(recent) == sorted(t.name for t in talks)
         for talk in talks:
-            tally = brain.tallies.trust_tally(talk.name, lambda: None)
-            assert tally == thoughts.trust_tally_of(brain.backend, brain.ontology, talk.name), talk.name
-            assert tally.corroborated >= len(SHARED)  # every other writer said the same of Bram
-        assert brain.claim_count() == int(claims) - selfknowledge.self_counts(brain.backend)[0]
+            recount = thoughts.trust_tally_of(brain.backend, brain.ontology, talk.name)
+            assert brain.tallies.trust_tally(talk.name, lambda: recount) == recount, talk.name
+            assert recount.corroborated >= len(SHARED)  # every other writer said the same of Bram
 
 
 def test_a_wrong_or_missing_tally_is_repaired_by_brain_check(server):
