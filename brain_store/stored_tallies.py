@@ -107,26 +107,36 @@ def single(subject: str, predicate: str) -> str:
     return f"FILTER NOT EXISTS {{ GRAPH {G} {{ {subject} {predicate} {a}, {b} FILTER ({a} != {b}) }} }}"
 
 
-def turning(subject: str, old: str = "", new: str = "", change: str = "", count: str = "") -> str:
+def turning(subject: str, old: str = "", new: str = "", change: str = "", count: str = "", compact: bool = True,
+            also: tuple[str, str] = ("", "")) -> str:
     """The operations that change ``subject``'s tally and turn its token: ``old`` and ``new``
     are the templates of its value(s) before and after (``?old``, ``?new``), ``change`` the WHERE
     part that binds ``?new`` from ``?old``; without them, only the token turns (a tally not known
     has only a token: a count of it stored meanwhile, from an older read, shows). With ``count``
-    (a SELECT of one ?n), a tally not known is counted and stored.
+    (a SELECT of one ?n), a tally not known is counted and stored. ``also``: a template and the
+    WHERE part after the token's that binds it (compact only), written in the same operation.
 
     The new token is a hash of this write's nonce and the old one: two writers that turned the
     same token leave two, and no two tokens ever become one. A tally with two tokens or values is
     broken, and no operation here changes it (it is counted again when read).
 
-    One operation for each case, in an order where none makes a later one apply (value and
-    token; value; token; neither), because Virtuoso 7 drops every solution of a WHERE that binds
-    a variable after an OPTIONAL that matched nothing."""
+    ``compact``: one operation, the value and token each OPTIONAL (an Oxigraph server). Else
+    one operation for each case, in an order where none makes a later one apply (value and token;
+    value; token; neither), because Virtuoso 7 drops every solution of a WHERE that binds a
+    variable after an OPTIONAL that matched nothing."""
     n = nonce()
     hashed = f'BIND(SUBSTR(SHA1(CONCAT("{n}", STR(?t))), 1, 24) AS ?nt)'
     token, no_token = f"GRAPH {G} {{ {subject} {TOKEN} ?t }} {single(subject, TOKEN)}", \
         f"FILTER NOT EXISTS {{ GRAPH {G} {{ {subject} {TOKEN} ?t }} }}"
     no_value = f"FILTER NOT EXISTS {{ GRAPH {G} {{ {subject} {VALUE} ?v }} }}"
     turn, made, first = f"{subject} {TOKEN} ?t .", f"{subject} {TOKEN} ?nt .", f'{subject} {TOKEN} "{n}" .'
+    stored, counted = (f"{subject} {VALUE} ?n .", f"{{ {count} }}") if count else ("", "")
+    if compact:
+        value = (f"OPTIONAL {{ GRAPH {G} {{ {subject} {VALUE} ?old }} }} {single(subject, VALUE)} {change}" if old else
+                 f"FILTER NOT EXISTS {{ GRAPH {G} {{ {subject} {VALUE} ?v }} }} {counted}" if count else "")
+        return (f"DELETE {{ GRAPH {G} {{ {old} {turn} }} }} INSERT {{ GRAPH {G} {{ {new} {stored} {made} {also[0]} }} }} WHERE {{ "
+                f"{value} OPTIONAL {{ GRAPH {G} {{ {subject} {TOKEN} ?t }} }} {single(subject, TOKEN)} "
+                f'BIND(IF(BOUND(?t), SUBSTR(SHA1(CONCAT("{n}", STR(?t))), 1, 24), "{n}") AS ?nt) {also[1]} }} ;')
     ops = []
     if old:
         value = f"GRAPH {G} {{ {subject} {VALUE} ?old }} {single(subject, VALUE)} {change}"
@@ -134,7 +144,6 @@ def turning(subject: str, old: str = "", new: str = "", change: str = "", count:
                    f"WHERE {{ {value} {token} {hashed} }} ;")
         ops.append(f"DELETE {{ GRAPH {G} {{ {old} }} }} INSERT {{ GRAPH {G} {{ {new} {first} }} }} "
                    f"WHERE {{ {value} {no_token} }} ;")
-    stored, counted = (f"{subject} {VALUE} ?n .", f"{{ {count} }}") if count else ("", "")
     ops.append(f"DELETE {{ GRAPH {G} {{ {turn} }} }} INSERT {{ GRAPH {G} {{ {stored} {made} }} }} "
                f"WHERE {{ {token} {no_value} {counted} {hashed} }} ;")
     ops.append(f"INSERT {{ GRAPH {G} {{ {stored} {first} }} }} WHERE {{ {no_token} {no_value} {counted} }} ;")
@@ -183,6 +192,12 @@ class StoredTallies(Tallies):
         if fresh:
             self.reset()
 
+    @property
+    def compact(self) -> bool:
+        """Whether the server takes each change in one operation (see `turning`): an Oxigraph
+        server, known from its answers."""
+        return bool(getattr(self.backend, "is_oxigraph", lambda: False)())
+
     # --- reading, and counting what is not known -------------------------------------------------
 
     def _kept(self, name: str) -> Kept:
@@ -208,7 +223,7 @@ class StoredTallies(Tallies):
         else:
             # Counted and stored in one request, only if no other client stored it meanwhile; the
             # token turned, so that a writer changing it meanwhile (from its own snapshot) shows.
-            self.backend.update(P + turning(subject, count=COUNTS[name]).rstrip(" ;"))
+            self.backend.update(P + turning(subject, count=COUNTS[name], compact=self.compact).rstrip(" ;"))
         kept = self._kept(name)
         return int(kept.values[0]) if kept.values and not kept.broken else count()
 
@@ -364,31 +379,29 @@ class StoredTallies(Tallies):
         objects = list({q.subject for q in quads if q.predicate == grasp.A and q.object == PHYSICAL_OBJECT})
         for name, new in ((CLAIMS, list(claims)), (PARTNERS, list(dict.fromkeys(started))), (FRIENDS, friends), (SEEN, objects)):
             if new:
-                ops.append(_increment(name, new))
+                ops.append(_increment(name, new, self.compact))
         for partner in started:  # newest last
-            ops.append(_ranked(partner))
+            ops.append(_ranked(partner, self.compact))
         if started:
             ops.append(_trimmed())
-        if mentions:
-            ops.append(turning(TRUST_TOKEN))  # trust may change: a racing writer shows
         if len(mentions) > FOLLOWED_MENTIONS or undigested_claims(quads, mentions, digests):
             # Mentions without digests (a story's events, beliefs) are read by the client only
             # once written, too late for this request: the trust tallies are counted again.
+            ops.append(turning(TRUST_TOKEN, compact=self.compact))
             ops.append(_forget_trust())
         elif digests and mentions:
             # A claim the store does not hold has no mentions to read: reading them anyway finds
             # none, and costs less than a request asking which claims it holds.
             changes = self._trust_changes(digests, graphs, set())
             ordered = sorted(mentions, key=str)
-            if changes or self.fresh.groups:
-                ops.append(_forget_trust(_stale_groups(self.fresh.groups, ordered[0])))
+            ops.append(_trust_turned(self.fresh.groups, ordered[0], self.compact))
             for key, change in changes.items():
-                ops.append(_trust_change(key, change, ordered))
+                ops.append(_trust_change(key, change, ordered, self.compact))
         # The prefixes once, first: Oxigraph takes no prologue after the first operation.
         return P + "".join(op + "\n" for op in ops) if ops else ""
 
 
-def _increment(name: str, new: list) -> str:
+def _increment(name: str, new: list, compact: bool) -> str:
     """Adds to tally ``name`` how many of ``new`` (claims or partners) the store does not hold,
     and turns its token (also when it is not known: a count of it stored meanwhile shows)."""
     if name == PARTNERS and len(new) <= FEW_PARTNERS:
@@ -396,7 +409,7 @@ def _increment(name: str, new: list) -> str:
     else:
         gained = f"{{ SELECT (COUNT(DISTINCT ?x) AS ?k) WHERE {{ VALUES ?x {{ {values(new)} }} {HELD[name]} FILTER (!BOUND(?held)) }} }}"
     return turning(node(name), f"{node(name)} {VALUE} ?old .", f"{node(name)} {VALUE} ?new .",
-                   f"{gained} BIND(?old + ?k AS ?new)")
+                   f"{gained} BIND(?old + ?k AS ?new)", compact=compact)
 
 
 def _new_partners(partners: list) -> str:
@@ -410,12 +423,13 @@ def _new_partners(partners: list) -> str:
     return f"{counts} BIND({len(partners)} - {had} AS ?k)"
 
 
-def _ranked(partner: NamedNode) -> str:
+def _ranked(partner: NamedNode, compact: bool) -> str:
     """The partner of a chat just started ranked first of the recent partners (its old rank, if
     any, gone first); the token turned even when the ranks are not known: ranks stored meanwhile
     from an older read show."""
     return f"DELETE WHERE {{ GRAPH {G} {{ {partner} {RANK} ?r }} }} ;\n" + turning(
-        STARTED, f"{STARTED} {VALUE} ?old .", f"{STARTED} {VALUE} ?new . {partner} {RANK} ?new .", "BIND(?old + 1 AS ?new)")
+        STARTED, f"{STARTED} {VALUE} ?old .", f"{STARTED} {VALUE} ?new . {partner} {RANK} ?new .", "BIND(?old + 1 AS ?new)",
+        compact=compact)
 
 
 def _trimmed() -> str:
@@ -439,12 +453,10 @@ def _forget_trust(condition: str = "") -> str:
             f"FILTER (?f IN ({', '.join(FIELDS)}) || (?t = {TRUST_COMPLETE} && ?f = {VALUE})) }} ;")
 
 
-def _stale_groups(groups: Sequence[GroupRead], first_mention: object) -> str:
+def _stale(groups: Sequence[GroupRead], first_mention: object) -> str:
     """A WHERE part true when the store holds more mentions of one of these groups than the
     client read (another client wrote since), unless this write's first mention is stored
     already (the request was applied before: a retry)."""
-    if not groups:
-        return "FILTER (false)"
     branches = []
     for i, group in enumerate(groups):
         if group.functional is not None:
@@ -458,7 +470,24 @@ def _stale_groups(groups: Sequence[GroupRead], first_mention: object) -> str:
             f"FILTER NOT EXISTS {{ GRAPH leolaniTalk:Perspectives {{ {first_mention} gaf:denotes ?held }} }}")
 
 
-def _trust_change(key: str, change: TrustTally, mentions: list) -> str:
+def _trust_turned(groups: Sequence[GroupRead], first_mention: object, compact: bool) -> str:
+    """The trust tallies' token turned (they may change); and, when a group the client read its
+    trust changes from has changed since (`_stale`), a second token: broken, every trust tally is
+    forgotten when next read."""
+    stale = f'"stale {nonce()}"'
+    if not compact:
+        turned = turning(TRUST_TOKEN, compact=False)
+        if not groups:
+            return turned
+        return turned + f"\nINSERT {{ GRAPH {G} {{ {TRUST_TOKEN} {TOKEN} {stale} }} }} WHERE {{ {_stale(groups, first_mention)} }} ;"
+    if not groups:
+        return turning(TRUST_TOKEN)
+    # One operation: the second token bound when the OPTIONAL finds a group stale.
+    return turning(TRUST_TOKEN, also=(f"{TRUST_TOKEN} {TOKEN} ?second .",
+                                      f"OPTIONAL {{ {_stale(groups, first_mention)} BIND({stale} AS ?second) }}"))
+
+
+def _trust_change(key: str, change: TrustTally, mentions: list, compact: bool) -> str:
     """Adds ``change`` to the source's tally when it is known, or sets it when every source's is
     known and this one's is not (a source who said nothing yet), unless the write's mentions are
     stored already (the request was applied before: its mentions, minted together, are new
@@ -469,6 +498,13 @@ def _trust_change(key: str, change: TrustTally, mentions: list) -> str:
     sums = " ".join(f"BIND(?o{i} + {d} AS ?n{i})" for i, d in enumerate(change))
     applied = f"FILTER NOT EXISTS {{ GRAPH leolaniTalk:Perspectives {{ {mentions[0]} gaf:denotes ?held }} }}"
     first = " ; ".join(f"{f} {d}" for f, d in zip(FIELDS, change))
+    if compact:
+        kept = " ".join(f"OPTIONAL {{ {t} {f} ?o{i} }}" for i, f in enumerate(FIELDS))
+        sums = " ".join(f"BIND(COALESCE(?o{i}, 0) + {d} AS ?n{i})" for i, d in enumerate(change))
+        return f"""DELETE {{ GRAPH {G} {{ {t} {old} }} }} INSERT {{ GRAPH {G} {{ {t} {new} }} }} WHERE {{
+        OPTIONAL {{ GRAPH {G} {{ {kept} }} }}
+        FILTER(BOUND(?o0) || EXISTS {{ GRAPH {G} {{ {TRUST_COMPLETE} {VALUE} true }} }})
+        {applied} {sums} }} ;"""
     return f"""DELETE {{ GRAPH {G} {{ {t} {old} }} }} INSERT {{ GRAPH {G} {{ {t} {new} }} }} WHERE {{
         GRAPH {G} {{ {t} {old} }} {applied} {sums} }} ;
     INSERT {{ GRAPH {G} {{ {t} {first} }} }} WHERE {{ GRAPH {G} {{ {TRUST_COMPLETE} {VALUE} true }}

@@ -230,6 +230,10 @@ class SparqlBackend:
     def _in_turn(self) -> bool:
         return self._memo is not None and self._memo_thread == threading.get_ident()
 
+    def is_oxigraph(self) -> bool:
+        """Whether the server said it is Oxigraph (the ``Server`` header of an answer so far)."""
+        return self._connections.is_oxigraph(self.query_url)
+
     def keeps_reads(self) -> bool:
         """Whether this thread is in a turn (`one_turn`), which keeps what it reads until it
         writes: then reads asked ahead, in one request with a read needed now, answer the reads
