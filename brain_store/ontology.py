@@ -117,6 +117,22 @@ class Ontology:
     def predicate(self, name: str) -> PredicateInfo | None:
         return self.predicates.get(name)
 
+    def subproperties(self, name: str) -> frozenset[str]:
+        """The predicate and every predicate below it (``child``: son, daughter), by
+        rdfs:subPropertyOf; empty when the ontology has no such predicate."""
+        if name not in self.predicates:
+            return frozenset()
+        return frozenset(p for p in self.predicates if name in self._super_properties(p))
+
+    def _super_properties(self, name: str) -> list[str]:
+        chain, seen = [], set()
+        while name and name not in seen:
+            seen.add(name)
+            chain.append(name)
+            info = self.predicates.get(name)
+            name = info.parent if info else None
+        return chain
+
     def is_functional(self, name: str) -> bool:
         info = self.predicates.get(name)
         return bool(info and info.functional)

@@ -176,11 +176,21 @@ class Answerer:
             found = [a for a in pool if matching.predicate_matches(predicate, wh, a.predicate, a.object, object_asked)]
             if not found and matching.ANY in matching.asked_relations().get(predicate or "", []):
                 found = pool
+        kin = self._kin(predicate, obj or kind) if subject is not None else frozenset()
+        if kin:
+            # "Do I have a son?", "How many children do I have?" after "We have a son named Sami":
+            # having a relative is holding the relation, or one of the relations below it (a son
+            # is a child: the ontology's sub-properties), of whoever it is.
+            held = [a for a in self._about(subject) if a.predicate in kin or morph.singular(a.predicate) in kin]
+            found = found + [a for a in held if a not in found]
+        else:
+            held = []
         if kind and predicate not in matching.asked_relations():
             # The kind narrows the asked element ("which animal does Sven have", "which people are
             # from Jordan"); when nothing known is of that kind, what is known is the answer.
             side = (lambda a: a.subject) if subject is None and obj is not None else (lambda a: a.object)
-            narrowed = [a for a in found if not matching.knows_kind_of(side(a)) or matching.is_a(side(a), kind)]
+            # A relative held by the relation is of the kind whatever their name says ("Sami").
+            narrowed = [a for a in found if a in held or not matching.knows_kind_of(side(a)) or matching.is_a(side(a), kind)]
             found = narrowed or found
         found = [a for a in found if latest_by_source(a.mentions)]  # a person holds it (not taken back)
         told = [a for a in found if not all(m.source_kind == "self" for m in a.mentions)]
@@ -191,6 +201,16 @@ class Answerer:
         if found:
             self.beliefs.last_claim = (found[0].subject, found[0].predicate, found[0].object)
         return found
+
+    def _kin(self, predicate: str | None, relative: str | None) -> frozenset[str]:
+        """The relations that answer "have a RELATIVE": the relation a relational noun names and
+        those below it in the ontology (child: son, daughter); none for other verbs or nouns."""
+        if predicate not in self.speech.grammar.words["possession_verbs"] or not relative:
+            return frozenset()
+        noun = morph.singular(relative.casefold())
+        if noun not in self.speech.grammar.words["relational_nouns"]:
+            return frozenset()
+        return self.brain.ontology.subproperties(noun)
 
     def _naming(self, candidates: list[str], wanted: str, keep) -> list:
         """The claims whose object the question names: by the words of its label ("stamps":

@@ -130,6 +130,8 @@ def plural(noun: str, count: int = 2) -> str:
     if not head:
         return noun
     irregular = load_grammar().plurals
+    if is_plural_noun(head.lower()):
+        return noun  # already plural ("two children", not "childrens")
     if head.lower() in irregular:
         form = irregular[head.lower()]
         words[-1] = form.capitalize() if head[:1].isupper() else form

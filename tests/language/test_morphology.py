@@ -88,3 +88,13 @@ def test_counts_agree_with_their_number(noun, n):
 def test_plural_nouns_are_recognised_for_agreement():
     assert all(morphology.is_plural_noun(w) for w in ("cats", "people", "children", "men", "mice"))
     assert not any(morphology.is_plural_noun(w) for w in ("cat", "person", "fish", "bus", "news"))
+
+
+@pytest.mark.parametrize("noun", ["children", "geese", "cats", "women"])
+def test_a_noun_already_plural_stays_as_it_is_in_the_plural(noun):
+    assert morphology.plural(noun, 2) == noun
+
+
+def test_a_noun_the_same_in_both_numbers_is_kept():
+    assert morphology.plural("sheep", 3) == "sheep"
+    assert morphology.plural("child", 2) == "children"

@@ -1,0 +1,49 @@
+"""Conversations as new users have them (session 9): relatives counted through the ontology's
+relations, feelings towards things, people by what they do, her own facts as written."""
+
+from __future__ import annotations
+
+from datetime import datetime
+
+import pytest
+
+from brain_store import open_brain
+from leolani_cli.dialogue.clock import TranscriptClock
+from leolani_cli.dialogue.controller import Controller
+from leolani_cli.dialogue.port import FaceAppears, Utterance, said
+
+
+@pytest.fixture
+def talk():
+    brain = open_brain("memory:")
+    controller = Controller(brain, TranscriptClock(datetime(2019, 3, 4, 10)))
+    controller.handle(FaceAppears("t1", "Noa"))
+
+    def say(*lines: str) -> list[list[str]]:
+        return [said(controller.handle(Utterance(line, track="t1"))) for line in lines]
+
+    yield say
+    brain.close()
+
+
+# --- relatives: a son is a child (the ontology's sub-properties) -------------------------------
+
+def test_a_son_named_in_passing_is_counted_as_a_child(talk):
+    [_, count] = talk("We have a son named Ilias.", "How many children do I have?")
+    assert count == ["You have one child: Ilias."]
+
+
+def test_a_son_and_a_daughter_are_two_children(talk):
+    [_, _, count] = talk("I have a daughter called Wren.", "I have a son called Ilias.", "How many children do I have?")
+    assert count == ["You have two children: Ilias and Wren."] or count == ["You have two children: Wren and Ilias."]
+
+
+def test_having_a_son_answers_whether_one_has_a_son(talk):
+    [_, yes] = talk("I have a son called Ilias.", "Do I have a son?")
+    assert yes[0].startswith("Yes")
+
+
+def test_a_son_is_not_a_daughter_nor_a_pet(talk):
+    [_, daughters, dogs] = talk("I have a son called Ilias.", "How many daughters do I have?", "How many dogs do I have?")
+    assert daughters == ["As far as I know, you do not have daughters."]
+    assert dogs == ["As far as I know, you do not have dogs."]
