@@ -216,6 +216,19 @@ def _feelings() -> dict[str, tuple[str, str]]:
     return out
 
 
+def feeling_strength(predicate: str) -> float | None:
+    """How strong a feeling a predicate is, by the lexicon's ``[sentiment]``: a verb of feeling
+    (``love`` 1, ``hate`` -1) or a feeling adjective with its preposition (``be-afraid-of`` -1);
+    None for any other predicate ("work-at", "be")."""
+    sentiment = load_grammar().sentiment
+    if predicate in sentiment:
+        return sentiment[predicate]
+    feeling = predicate.removeprefix("be-")
+    if feeling != predicate and "-" in feeling and feeling in sentiment:
+        return sentiment[feeling]
+    return None
+
+
 def same_feelings(asked: str) -> list[str]:
     """ "Is Lina afraid of dogs?" after "Lina is scared of dogs": feeling predicates of one
     emotion (lexicon ``[emotions]``) and one preposition answer each other."""

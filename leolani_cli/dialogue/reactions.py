@@ -75,6 +75,23 @@ class Reactions:
             return []
         return [self.speech.say(template, feeling=said)]
 
+    def _feeling_towards(self, statement: Statement, speaker: str, clause) -> list[str]:
+        """ "I love my cat": glad; "I am scared of spiders", "I hate the rain": sorry (the grammar's
+        ``[feeling_towards]``). A predicate that is itself a strong feeling in the lexicon
+        (``love``, ``be-scared-of``), of the speaker's own, said as theirs, sure and not denied."""
+        table = self.speech.grammar.dialogue_words.get("feeling_towards", {})
+        t = statement.triple
+        if not table or not t.object.label or statement.attributed_to is not None \
+                or statement.perspective.polarity is Polarity.NEGATIVE \
+                or statement.perspective.certainty is not Certainty.CERTAIN \
+                or t.subject.label.casefold() != speaker.casefold():
+            return []
+        strength = matching.feeling_strength(t.predicate)
+        if strength is None or abs(strength) < float(table.get("strength", "1")):
+            return []
+        template = table["positive"] if strength > 0 else table["negative"]
+        return [self.speech.say(template, claim=clause(t.subject.label, t.predicate, t.object.label, listener=speaker))]
+
     def own_earlier_values(self, subject: str, predicate: str, obj: str, holder: str,
                            said: str | None = None, past: bool = False) -> list[str]:
         """Other values of a one-valued predicate that ``holder`` still holds (a change of mind),
@@ -185,6 +202,9 @@ class Reactions:
             if others and len(others) == len({m.source.casefold() for m in same}):
                 return [say("heard_before_from", sources=join_names(others))]
             return [say("heard_before_self")]
+        towards = self._feeling_towards(statement, reporter, clause) if speaker == reporter else []
+        if towards:
+            return towards
         relative = self._relative_without_name(s, p, o, reporter, negative)
         if relative:
             return [relative]

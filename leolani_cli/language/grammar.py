@@ -413,10 +413,11 @@ def _load_dialogue(path: Path, acts: tuple[ActPattern, ...]) -> tuple[dict[str, 
     words: dict[str, dict[str, str]] = {}
     for section in ("speech", "embedded", "wh_by_predicate", "dropped_particles", "intentions", "desires",
                     "asked_relations", "wh_particles", "identity", "calendar", "counting",
-                    "equivalent_predicates", "stronger_predicates", "opposite_predicates", "feeling_replies"):
+                    "equivalent_predicates", "stronger_predicates", "opposite_predicates", "feeling_replies",
+                    "feeling_towards"):
         table = data.get(section, {} if section in ("asked_relations", "wh_particles", "identity", "counting",
                                                     "equivalent_predicates", "stronger_predicates",
-                                                    "opposite_predicates", "feeling_replies") else None)
+                                                    "opposite_predicates", "feeling_replies", "feeling_towards") else None)
         if not isinstance(table, dict) or not all(isinstance(v, str) for v in table.values()):
             raise GrammarError(path, _line_of(text, f"[{section}]"), section, "must be a table of strings")
         words[section] = dict(table)
@@ -431,6 +432,16 @@ def _load_dialogue(path: Path, acts: tuple[ActPattern, ...]) -> tuple[dict[str, 
         if template not in templates:
             raise GrammarError(path, _line_of(text, "[feeling_replies]"), f"feeling_replies.{emotion}",
                                f"no such template {template!r}")
+    towards = words.get("feeling_towards", {})
+    for key in ("positive", "negative"):
+        if towards and towards.get(key) not in templates:
+            raise GrammarError(path, _line_of(text, "[feeling_towards]"), f"feeling_towards.{key}",
+                               f"no such template {towards.get(key)!r}")
+    try:
+        float(towards.get("strength", "1"))
+    except ValueError:
+        raise GrammarError(path, _line_of(text, "[feeling_towards]"), "feeling_towards.strength",
+                           "must be a number") from None
     topics = {}
     for name, body in data.get("topics", {}).items():
         line = _line_of(text, f"[topics.{name}]")

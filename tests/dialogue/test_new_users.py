@@ -47,3 +47,42 @@ def test_a_son_is_not_a_daughter_nor_a_pet(talk):
     [_, daughters, dogs] = talk("I have a son called Ilias.", "How many daughters do I have?", "How many dogs do I have?")
     assert daughters == ["As far as I know, you do not have daughters."]
     assert dogs == ["As far as I know, you do not have dogs."]
+
+
+# --- a feeling towards a thing ----------------------------------------------------------------
+
+@pytest.mark.parametrize("line, reply", [
+    ("I am scared of wasps.", "that you are scared of wasps."),
+    ("I am terrified of the dark.", "that you are terrified of the dark."),
+    ("I hate traffic jams.", "that you hate traffic jams."),
+    ("I am angry with my neighbour.", "that you are angry with your neighbour."),
+])
+def test_a_strong_bad_feeling_towards_a_thing_is_met_with_sympathy(talk, line, reply):
+    [[said]] = talk(line)
+    assert said.startswith("I am sorry") and said.endswith(reply)
+
+
+@pytest.mark.parametrize("line, reply", [
+    ("I love my parrot.", "that you love your parrot."),
+    ("I adore my grandmother.", "that you adore your grandmother."),
+    ("I am crazy about chess.", "that you are crazy about chess."),
+])
+def test_a_strong_good_feeling_towards_a_thing_is_met_gladly(talk, line, reply):
+    [[said]] = talk(line)
+    assert said.endswith(reply) and not said.startswith("I am sorry")
+
+
+@pytest.mark.parametrize("line", ["I like chess.", "I am fond of chess.", "I do not love my job.",
+                                  "I think I love chess.", "I work at the harbour."])
+def test_a_mild_denied_or_unsure_feeling_and_any_other_claim_she_only_listens_to(talk, line):
+    assert talk(line) == [[]]
+
+
+def test_anothers_feeling_is_no_feeling_of_the_speaker(talk):
+    [said] = talk("My brother Tim hates snow.")
+    assert not any("sorry" in line for line in said)
+
+
+def test_a_worry_about_a_thing_is_stored_as_a_feeling_and_found(talk):
+    [_, found] = talk("I am worried about my exam.", "What am I worried about?")
+    assert found == ["You are worried about your exam, you said."]

@@ -116,3 +116,12 @@ def test_pattern_syntax_captures_optional_and_alternative_words():
     with pytest.raises(ValueError):
         compile_pattern("(unclosed")
 
+
+
+def test_a_feeling_towards_reply_naming_no_template_is_a_load_error(tmp_path):
+    folder = copy_grammar(tmp_path)
+    replies = folder / "dialogue.toml"
+    replies.write_text(replies.read_text().replace('positive = "feeling_towards_glad"', 'positive = "feeling_towards_gald"', 1))
+    with pytest.raises(GrammarError) as error:
+        load_grammar(folder)
+    assert error.value.rule == "feeling_towards.positive" and error.value.line
