@@ -133,6 +133,16 @@ class Ontology:
             name = info.parent if info else None
         return chain
 
+    def slot_class(self, name: str, role: str = "subject") -> str | None:
+        """The class of a predicate's subject (rdfs:domain) or object (rdfs:range), its own or
+        the nearest broader predicate's (a wife is a family relation: of a person, a person)."""
+        for predicate in self._super_properties(name):
+            info = self.predicates.get(predicate)
+            found = info and (info.domain if role == "subject" else info.range)
+            if found:
+                return found
+        return None
+
     def is_functional(self, name: str) -> bool:
         info = self.predicates.get(name)
         return bool(info and info.functional)

@@ -9,6 +9,7 @@ label names (a kind is said in the plural, a name capitalised).
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 
 from brain_store.model import Entity
 
@@ -93,6 +94,30 @@ class ClaimVoice:
         if set(types) & PROPER_TYPES:
             return Entity(language.display_label(element.text, True), types)
         return Entity(element.label, types)
+
+    def typed(self, triple):
+        """The triple with its people typed as people by what it says of them: the subject of a
+        predicate whose ontology domain is a person (work-as, a family relation by its broader
+        relation), its object by the range ("Tomas works as a baker": Tomas is someone "his" may
+        stand for), and the subject of "is a" a kind of person ("Eva is a painter")."""
+        ontology = self.brain.ontology
+        subject, obj = triple.subject, triple.object
+        if "person" not in subject.types and subject.label and not subject.types and (
+                ontology.slot_class(triple.predicate, "subject") == "person"
+                or triple.predicate == "be" and self._names_a_person_kind(obj.label)):
+            subject = replace(subject, types=(*subject.types, "person"))
+        if "person" not in obj.types and obj.label and not obj.types \
+                and ontology.slot_class(triple.predicate, "object") == "person":
+            obj = replace(obj, types=(*obj.types, "person"))
+        return triple if (subject, obj) == (triple.subject, triple.object) else replace(triple, subject=subject, object=obj)
+
+    @staticmethod
+    def _names_a_person_kind(label: str) -> bool:
+        from leolani_cli.lexicon.kinds import noun_is_a
+
+        words = label.split()
+        return len(words) >= 1 and POSSESSIVE not in label and words[-1].isalpha() \
+            and noun_is_a(words[-1].casefold(), "person", first_sense=True)
 
     def label(self, element) -> str | None:
         """The entity label of a triple element, None for the asked one."""

@@ -426,7 +426,7 @@ class Controller:
                                   [e.label for e in named if "person" not in e.types
                                    and e.label.casefold() not in (speaker.casefold(), ROBOT)])
         statements = []
-        for t in said:
+        for t in map(self.voice.typed, said):
             perspective = (t.perspective or analysis.perspective).to_model()
             source = t.source or analysis.source
             reported = self._source_name(source) if source else None

@@ -101,7 +101,7 @@ class ClauseParser:
                 continue
             subject = [t for t in tokens[:k] if t not in self.w["fillers"] and t not in self.w["negations"]
                        and t not in self.w["either"] and t not in self.g.certainty_adverbs]
-            if not subject or not self._noun_like(subject[-1]):
+            if not subject or not (self._noun_like(subject[-1]) or self._named_before_verb(tokens, k)):
                 continue
             candidates.append(k)
         if not candidates:
@@ -110,6 +110,16 @@ class ClauseParser:
             if self._agrees(tokens, k):
                 return k
         return candidates[0]
+
+    def _named_before_verb(self, tokens: list[str], k: int) -> bool:
+        """ "Peter works as a baker": a first word that is no noun to the lexicon (a verb, "peter")
+        before a verb agreeing with one person ("works", "lived") is a name, for no verb is
+        followed by a finite verb of its own."""
+        first = tokens[0]
+        return k == 1 and first.isalpha() and morph.verb_form(tokens[1]) in ("third", "past") \
+            and not (self.is_aux(first) or self.is_determiner(first) or first in self.w["prepositions"]
+                     or first in self.w["conjunctions"] or first in self.w["wh_words"] or first in self.w["negations"]
+                     or first in self.w["fillers"] or self.g.pronoun_kind(first) is not None)
 
     def _agrees(self, tokens: list[str], k: int) -> bool:
         subject = [t for t in tokens[:k] if t not in self.w["fillers"] and t not in self.w["negations"]]

@@ -86,3 +86,30 @@ def test_anothers_feeling_is_no_feeling_of_the_speaker(talk):
 def test_a_worry_about_a_thing_is_stored_as_a_feeling_and_found(talk):
     [_, found] = talk("I am worried about my exam.", "What am I worried about?")
     assert found == ["You are worried about your exam, you said."]
+
+
+# --- people by what is said of them -------------------------------------------------------------
+
+@pytest.mark.parametrize("first", ["Brannock works as a welder.", "Brannock works for a shipyard.",
+                                   "Brannock is a welder.", "Brannock studies at the academy."])
+def test_someone_said_to_work_or_be_a_kind_of_person_is_whom_his_stands_for(talk, first):
+    [_, told, asked] = talk(first, "His wife is Saoirse.", "Who is Brannock's wife?")
+    assert told == ["You told me that Saoirse is Brannock's wife."]
+    assert asked == ["Saoirse is Brannock's wife, Noa said."]
+
+
+def test_a_relative_is_a_person_she_may_then_stand_for(talk):
+    [_, _, told] = talk("Brannock's wife is Saoirse.", "Saoirse is a painter.", "She paints harbours.")
+    assert told == ["You told me that Saoirse paints harbours."]
+
+
+def test_a_thing_said_to_be_something_is_no_person(talk):
+    [_, _, told] = talk("My brother Cian lives in Cork.", "The boat is a wreck.", "He sails.")
+    assert told == ["You told me that Cian sails."]
+
+
+@pytest.mark.parametrize("name", ["Peter", "Grace"])
+def test_a_name_that_is_also_an_english_word_opens_a_statement(talk, name):
+    [told, asked] = talk(f"{name} works as a baker.", f"What does {name} do?")
+    assert told == [f"You told me that {name} works as a baker."]
+    assert asked == [f"{name} works as a baker, Noa said."]

@@ -107,3 +107,17 @@ def test_perspective_converts_to_the_brains_model():
 
     p = understand("I think Bram doesn't like cats").perspective.to_model()
     assert p.certainty is Certainty.PROBABLE and p.polarity is Polarity.NEGATIVE
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("Peter works as a baker", ("peter", "work-as", "baker")),
+    ("Peter lived in Lyon", ("peter", "live-in", "lyon")),
+    ("Grace works at a school", ("grace", "work-at", "school")),
+])
+def test_a_first_word_that_is_no_noun_before_an_agreeing_verb_is_a_name(text, triple):
+    assert lab(text) == [triple]
+
+
+@pytest.mark.parametrize("text", ["Please sing a song", "Will you marry me"])
+def test_a_first_word_before_a_base_verb_or_an_auxiliary_is_no_name(text):
+    assert not any(t[0] in ("please", "will") for t in lab(text))
