@@ -8,6 +8,7 @@ label names (a kind is said in the plural, a name capitalised).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import replace
 
@@ -41,6 +42,26 @@ def written_as_name(label: str, texts: Sequence[str]) -> bool:
                     and not raw[i - 1].endswith((".", "!", "?")):
                 return True
     return False
+
+
+_WORD = re.compile(r"[^\W\d_]+")
+
+
+def as_written(text: str, written: Sequence[str]) -> str:
+    """The text with each word its sources wrote with a capital past its first letter in that
+    case ("IBM", "VU", "McKenzie": the brain's labels keep no case); not from a text written all
+    in capitals (shouting keeps no name's case)."""
+    forms: dict[str, str] = {}
+    for said in written:
+        words = _WORD.findall(said)
+        if not words or sum(w.isupper() and len(w) > 1 for w in words) * 2 > len(words):
+            continue
+        for w in words:
+            if len(w) > 1 and any(c.isupper() for c in w[1:]):
+                forms.setdefault(w.casefold(), w)
+    if not forms:
+        return text
+    return _WORD.sub(lambda m: forms.get(m.group().casefold(), m.group()), text)
 
 
 class ClaimVoice:
@@ -185,9 +206,25 @@ class ClaimVoice:
             subject, predicate, obj = obj, "", f"{subject}{POSSESSIVE} {predicate}"
             said, past, perfect = None, False, False
         proper = self._proper(written)
-        return self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
-                                  kind=self.is_kind, proper=proper, said=said, past=past,
-                                  mass=self.is_mass, perfect=perfect)
+        return as_written(self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
+                                             kind=self.is_kind, proper=proper, said=said, past=past, mass=self.is_mass,
+                                             perfect=perfect, said_subject=self._written_subject(subject, written)),
+                          written)
+
+    @staticmethod
+    def _written_subject(subject: str, written: Sequence[str]) -> str | None:
+        """The subject as its source wrote it when the writing keeps a case the label lost ("The
+        CLTL lab made me": "the CLTL lab", not "cltl lab"); None when it keeps none."""
+        from leolani_cli.dialogue.matching import object_as_said
+
+        if not written or not subject or POSSESSIVE in subject:
+            return None
+        as_written = object_as_said(subject, list(written))
+        if not as_written or as_written.split()[-1].casefold() != subject.split()[-1].casefold():
+            return None  # another number of it ("cats" for "cat"): the label's own form
+        words = as_written.split()
+        # a capital past the first letter of a word (an acronym): what the label's display loses
+        return as_written if any(any(c.isupper() for c in w[1:]) for w in words) else None
 
     def attribute_values(self, subject: str, predicate: str, values: Sequence[str], listener: str | None = None,
                          written: Sequence[str] = ()) -> str:

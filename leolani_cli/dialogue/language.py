@@ -270,17 +270,20 @@ class Speech:
         past: bool = False,
         mass: Test = _never,
         perfect: bool = False,
+        said_subject: str | None = None,
     ) -> str:
         """`claim` as a clause inside a sentence: only names are capitalised ("rabbits bite").
 
         Arguments as for `claim`; ``said`` is the object as its source said it ("a taxi", "the
         cello"), used for a common noun instead of the label's default form; ``past`` says the
         verb in the past, as its source did ("Mateus grew up in Porto"); ``mass`` tells a noun
-        said bare in the singular that stays so ("eats meat", not "meats").
+        said bare in the singular that stays so ("eats meat", not "meats"); ``said_subject`` the
+        subject as written, for one that is neither a kind nor the listener nor the robot ("the
+        CLTL lab").
         """
         subject_text, verb, particles, object_text = self._parts(
             subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper,
-            said=said, past=past, mass=mass, perfect=perfect)
+            said=said, past=past, mass=mass, perfect=perfect, said_subject=said_subject)
         return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
 
     def attribute_values(self, subject: str, predicate: str, values: Sequence[str], *, listener: str | None = None,
@@ -375,7 +378,8 @@ class Speech:
     def _parts(self, subject: str, predicate: str, obj: str, *, negative: bool = False,
                listener: str | None = None, robot: str = "leolani", kind: Test = _never,
                proper: Test = _never, said: str | None = None, past: bool = False,
-               mass: Test = _never, perfect: bool = False) -> tuple[str, str, list[str], str]:
+               mass: Test = _never, perfect: bool = False,
+               said_subject: str | None = None) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
         if obj and obj != NO_OBJECT and predicate and self.is_attribute(predicate):
@@ -393,6 +397,8 @@ class Speech:
             subject_text, person = w["robot_subject"], 1
         elif subject and kind(subject):
             subject_text, is_plural = morphology.plural(display_label(subject, False)), True
+        elif said_subject and POSSESSIVE not in subject:
+            subject_text = said_subject  # "the CLTL lab", as written
         else:
             subject_text = self._noun(subject, listener, robot, proper)
             # someone's relatives ("your parents live"): the verb agrees with them

@@ -113,3 +113,21 @@ def test_a_name_that_is_also_an_english_word_opens_a_statement(talk, name):
     [told, asked] = talk(f"{name} works as a baker.", f"What does {name} do?")
     assert told == [f"You told me that {name} works as a baker."]
     assert asked == [f"{name} works as a baker, Noa said."]
+
+
+# --- names said in the case they were written --------------------------------------------------
+
+def test_her_own_maker_is_said_as_her_facts_write_it(talk):
+    [made] = talk("Who made you?")
+    assert made == ["The CLTL lab made me."]
+
+
+def test_an_acronym_keeps_its_capitals_where_she_says_it_back(talk):
+    [told, asked] = talk("My cousin works at KPMG.", "Where does my cousin work?")
+    assert told == ["You told me that your cousin works at KPMG."]
+    assert asked == ["Your cousin works at KPMG, you said."]
+
+
+def test_words_shouted_in_capitals_are_said_in_her_own_case(talk):
+    [_, asked] = talk("MY COUSIN WORKS AT THE HARBOUR.", "Where does my cousin work?")
+    assert asked[0].casefold() == "your cousin works at the harbour, you said." and "HARBOUR" not in asked[0]
