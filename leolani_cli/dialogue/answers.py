@@ -24,6 +24,15 @@ from leolani_cli.language.grammar import check_topics
 
 
 
+def _how_many(label: str) -> int:
+    """The number a counted object says ("two sisters": 2); 0 when it says none."""
+    first = (label.split() or [""])[0].casefold()
+    if first.isdigit():
+        return int(first)
+    words = [when.number_word(n) for n in range(1, 13)]
+    return words.index(first) + 1 if first in words else 0
+
+
 def _robot(label: str | None) -> bool:
     """Whether a label is hers (the grammar's "you" for the robot; a name keeps its capital)."""
     return (label or "").casefold() == ROBOT
@@ -966,8 +975,10 @@ class Answerer:
             found = [a for a in self._person_claims(subject, t.predicate, None, object_asked=True,
                                                     kind=None if matching.content_words(noun)[0] in matching.part_words() else noun)
                      if a.polarity is Polarity.POSITIVE]
-            if len(found) == 1 and matching.counted(found[0].object):
-                return self.claim_lines(found[0], speaker)  # "I have three sisters"
+            counted = [a for a in found if matching.counted(a.object)]
+            if len(counted) == 1 and _how_many(counted[0].object) >= len(found) - 1:
+                # "I have three sisters" (and those of them named: "..., Ana and Eva")
+                return self.claim_lines(counted[0], speaker)
             if not found:
                 return [self.say("count_none", claim=self.voice.clause(subject, t.predicate, morph.plural(noun),
                                                                          negative=True, listener=speaker))]

@@ -358,10 +358,19 @@ class ClauseParser:
             tokens = tokens[:-1]
         # from 0 only when the object is asked: "which city did you visit last summer" has
         # nothing else after its verb, but "I was born in 1987" says the time as the object
-        for i in range(0 if object_asked else 1, len(tokens)):
+        # said so: a duration ("I have been married for ten years") is never the object
+        for i in range(0, len(tokens)):
+            if i == 0 and not object_asked and not self._duration(tokens, 0):
+                continue
             if tokens[i] not in self.w["time_adverbs"] and self.time_phrase(tokens, i) == len(tokens) - i:
                 return tokens[:i]
         return tokens
+
+    def _duration(self, tokens: list[str], i: int) -> bool:
+        """ "for ten years", "for a week": how long, from ``i``."""
+        return i + 2 < len(tokens) and tokens[i] in self.w.get("duration_prepositions", ()) \
+            and (tokens[i + 1] in self.w["time_counts"] or tokens[i + 1] in self.w["cardinals"] or tokens[i + 1].isdigit()) \
+            and self._time_noun(tokens[i + 2])
 
     def _time_noun(self, word: str) -> bool:
         # "on Mondays": a plural the morphology does not know (names of days) is still one
@@ -371,7 +380,7 @@ class ClauseParser:
     def time_phrase(self, tokens: list[str], i: int) -> int:
         """How many tokens from ``i`` make a time phrase, or 0: a time adverb ("yesterday"), a time
         determiner and noun ("last summer", "every Sunday"), a time preposition and noun ("on
-        Monday", "in the morning", "in 2019"), a count, noun and postposition ("two years ago")."""
+        Monday", "in the morning", "in 2019"), a count, noun and postposition ("two years ago"), a duration ("for ten years")."""
         w, n = self.w, len(tokens)
         word = tokens[i] if i < n else ""
         if word in w["time_adverbs"]:
@@ -385,6 +394,8 @@ class ClauseParser:
         if (word in w["time_counts"] or word.isdigit()) and i + 2 < n and self._time_noun(tokens[i + 1]) \
                 and tokens[i + 2] in w["time_postpositions"]:
             return 3
+        if self._duration(tokens, i):
+            return 3  # "for ten years": how long
         return 0
 
     def _without_fronted_time(self, tokens: list[str]) -> list[str]:
@@ -443,6 +454,8 @@ class ClauseParser:
 
     def _copular(self, subjects: list[NounPhrase], complement: list[str], mode: Mode) -> list[RawTriple] | None:
         complement = [t for t in complement if t not in self.w["fillers"]]
+        if len(complement) > 3 and self._duration(complement, len(complement) - 3):
+            complement = complement[:-3]  # "a nurse for two years": how long she has been one
         feeling = self._feeling(subjects, complement, mode)
         if feeling is not None:
             return feeling

@@ -131,3 +131,26 @@ def test_an_acronym_keeps_its_capitals_where_she_says_it_back(talk):
 def test_words_shouted_in_capitals_are_said_in_her_own_case(talk):
     [_, asked] = talk("MY COUSIN WORKS AT THE HARBOUR.", "Where does my cousin work?")
     assert asked[0].casefold() == "your cousin works at the harbour, you said." and "HARBOUR" not in asked[0]
+
+
+# --- how long is no object --------------------------------------------------------------------
+
+def test_how_long_one_has_been_married_leaves_one_married(talk):
+    [told, asked] = talk("I have been married for twelve years.", "Am I married?")
+    assert told == []
+    assert "married" in asked[0] and "year" not in asked[0] and "know" not in asked[0]
+
+
+def test_how_long_one_has_lived_somewhere_leaves_where(talk):
+    [_, asked] = talk("I have lived in Tromsø for three years.", "Where do I live?")
+    assert asked == ["You have lived in Tromsø, you said."]
+
+
+def test_how_long_one_has_been_something_leaves_what(talk):
+    [told, _] = talk("My uncle has been a ferryman for 20 years.", "What does my uncle do?")
+    assert told == ["You told me that your uncle is a ferryman."]
+
+
+def test_named_sisters_counted_with_their_number_are_that_many(talk):
+    [_, count] = talk("I have two sisters, Lea and Mia.", "How many sisters do I have?")
+    assert count == ["You have two sisters, you said."]

@@ -121,3 +121,20 @@ def test_a_first_word_that_is_no_noun_before_an_agreeing_verb_is_a_name(text, tr
 @pytest.mark.parametrize("text", ["Please sing a song", "Will you marry me"])
 def test_a_first_word_before_a_base_verb_or_an_auxiliary_is_no_name(text):
     assert not any(t[0] in ("please", "will") for t in lab(text))
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("I have been married for ten years", ("lenka", "married", "")),
+    ("I have lived in Oslo for 5 years", ("lenka", "live-in", "oslo")),
+    ("She has studied French for a year", ("she", "study", "french")),
+])
+def test_a_duration_is_not_the_object(text, triple):
+    assert lab(text) == [triple]
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("I work for a bank", ("lenka", "work-for", "bank")),
+    ("I was born in 1987", ("lenka", "born-in", "1987")),
+])
+def test_for_or_a_time_that_is_no_duration_stays_the_object(text, triple):
+    assert lab(text) == [triple]
