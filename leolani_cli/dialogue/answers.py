@@ -186,11 +186,13 @@ class Answerer:
             if not found and matching.ANY in matching.asked_relations().get(predicate or "", []):
                 found = pool
         kin = self._kin(predicate, obj or kind) if subject is not None else frozenset()
-        if kin:
-            # "Do I have a son?", "How many children do I have?" after "We have a son named Sami":
-            # having a relative is holding the relation, or one of the relations below it (a son
-            # is a child: the ontology's sub-properties), of whoever it is.
-            held = [a for a in self._about(subject) if a.predicate in kin or morph.singular(a.predicate) in kin]
+        named = self._kin(predicate, predicate) if subject is not None and not kin else frozenset()
+        if kin or named:
+            # "Do I have a son?", "How many children do I have?", "Who are my children?" after "We
+            # have a son named Sami": having a relative is holding the relation, or one of the
+            # relations below it (a son is a child: the ontology's sub-properties), of whoever it is.
+            held = [a for a in self._about(subject) if (a.predicate in (kin or named) or morph.singular(a.predicate) in (kin or named))
+                    and (kin or obj is None or matching.object_matches(obj, a.object))]
             found = found + [a for a in held if a not in found]
         else:
             held = []
@@ -212,9 +214,10 @@ class Answerer:
         return found
 
     def _kin(self, predicate: str | None, relative: str | None) -> frozenset[str]:
-        """The relations that answer "have a RELATIVE": the relation a relational noun names and
-        those below it in the ontology (child: son, daughter); none for other verbs or nouns."""
-        if predicate not in self.speech.grammar.words["possession_verbs"] or not relative:
+        """The relations that answer "have a RELATIVE" (or the relation itself: "who are my
+        children"): the relation a relational noun names and those below it in the ontology
+        (child: son, daughter); none for other verbs or nouns."""
+        if not relative or predicate not in self.speech.grammar.words["possession_verbs"] and predicate != relative:
             return frozenset()
         noun = morph.singular(relative.casefold())
         if noun not in self.speech.grammar.words["relational_nouns"]:

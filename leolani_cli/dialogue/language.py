@@ -341,7 +341,10 @@ class Speech:
         if subject is not None and obj is None and self.is_attribute(predicate):
             # "what my favourite colour is", "who your sister is": an attribute is said as a noun
             wh = wh or words["embedded"]["asked_object"]
-            return f"{wh} {self._owner(subject, listener, robot, proper)} {predicate.replace('-', ' ')} {self._words['be_third']}"
+            noun = predicate.replace('-', ' ')
+            # "who your children are", "who your sister is": the verb agrees with the noun
+            be = self._words["be_plural"] if morphology.is_plural_noun(noun.split()[-1]) else self._words["be_third"]
+            return f"{wh} {self._owner(subject, listener, robot, proper)} {noun} {be}"
         if subject is None:
             # The asked subject agrees as a third person singular ("who likes cats").
             _, verb, particles, object_text = self._parts("", predicate, obj or NO_OBJECT, **relative, **tense)

@@ -328,7 +328,18 @@ class ClauseParser:
     def _relative_named(self, subjects: list[NounPhrase], complement: list[str],
                         verb: str) -> list[RawTriple] | None:
         """ "I have a brother called Ren": Ren is my brother, and is called Ren. "I have a cat named
-        Luna": I have a cat, and my cat is called Luna (as "My cat is called Luna" says)."""
+        Luna": I have a cat, and my cat is called Luna (as "My cat is called Luna" says); "a son
+        named Kenji and a daughter named Yumi": each of them so."""
+        def naming(word: str) -> bool:
+            return morph.verb_lemma(word) in self.w["naming_verbs"] and morph.is_participle(word)
+
+        for j, word in enumerate(complement):
+            if word in self.w["conjunctions"] and any(map(naming, complement[:j])) and any(map(naming, complement[j + 1:])):
+                left = self._relative_named(subjects, complement[:j], verb)
+                right = self._relative_named(subjects, complement[j + 1:], verb)
+                if left and right:
+                    return left + right
+                break
         for i, word in enumerate(complement):
             if i and morph.verb_lemma(word) in self.w["naming_verbs"] and morph.is_participle(word) and i + 1 < len(complement):
                 noun = [t for t in complement[:i] if t not in self.w["determiners"]]

@@ -356,8 +356,15 @@ def _split_clauses(tokens: list[str], parser: ClauseParser, grammar: Grammar) ->
             continue
         if morph.is_gerund(right[0]) and any(morph.is_gerund(t) for t in left[verb + 1:]):
             continue  # "I love gardening and baking cakes": two things loved, not a clause "baking cakes"
+        if right[0] in grammar.words.get("indefinite_articles", ()) and _naming_participle(right[k], grammar) \
+                and any(_naming_participle(t, grammar) for t in left[verb + 1:]):
+            continue  # "a son named Kenji and a daughter named Yumi": two relatives had, each named
         return [left] + _split_clauses(right, parser, grammar)
     return [tokens]
+
+
+def _naming_participle(word: str, grammar: Grammar) -> bool:
+    return morph.verb_lemma(word) in grammar.words["naming_verbs"] and morph.is_participle(word)
 
 
 def _repair(tokens: list[str], grammar: Grammar) -> list[str]:

@@ -154,3 +154,17 @@ def test_how_long_one_has_been_something_leaves_what(talk):
 def test_named_sisters_counted_with_their_number_are_that_many(talk):
     [_, count] = talk("I have two sisters, Lea and Mia.", "How many sisters do I have?")
     assert count == ["You have two sisters, you said."]
+
+
+# --- relatives named together, asked for together -------------------------------------------
+
+def test_a_son_and_a_daughter_named_in_one_breath_are_both_the_speakers(talk):
+    [told, children] = talk("I have a son named Ilias and a daughter named Wren.", "Who are my children?")
+    assert told == ["You told me that your son's name is Ilias.", "You told me that your daughter's name is Wren."]
+    assert sorted(children) == ["Ilias is your son, you said.", "Wren is your daughter, you said."]
+
+
+def test_relatives_unknown_are_asked_about_in_the_plural(talk):
+    [parents, sister] = talk("Who are my parents?", "Who is my sister?")
+    assert parents == ["I don't know who your parents are."]
+    assert sister == ["I don't know who your sister is."]

@@ -138,3 +138,13 @@ def test_a_duration_is_not_the_object(text, triple):
 ])
 def test_for_or_a_time_that_is_no_duration_stays_the_object(text, triple):
     assert lab(text) == [triple]
+
+
+def test_relatives_had_and_named_in_one_breath_are_each_had_and_named():
+    assert lab("I have a son named Kenji and a daughter named Yumi") == [
+        ("lenka", "son", "kenji"), ("lenka-son", "name", "kenji"),
+        ("lenka", "daughter", "yumi"), ("lenka-daughter", "name", "yumi")]
+
+
+def test_a_relative_named_then_a_clause_of_its_own_are_two_clauses():
+    assert lab("I have a sister named Pua and my brother called me")[-1] == ("lenka-brother", "call", "lenka")
