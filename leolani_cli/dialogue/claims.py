@@ -119,8 +119,9 @@ class ClaimVoice:
     def typed(self, triple):
         """The triple with its people typed as people by what it says of them: the subject of a
         predicate whose ontology domain is a person (work-as, a family relation by its broader
-        relation), its object by the range ("Tomas works as a baker": Tomas is someone "his" may
-        stand for), and the subject of "is a" a kind of person ("Eva is a painter")."""
+        relation), its object by the range or a relational noun naming a person ("my best friend
+        is Leo") ("Tomas works as a baker": Tomas is someone "his" may stand for), and the subject
+        of "is a" a kind of person ("Eva is a painter")."""
         ontology = self.brain.ontology
         subject, obj = triple.subject, triple.object
         if "person" not in subject.types and subject.label and not subject.types and (
@@ -128,9 +129,16 @@ class ClaimVoice:
                 or triple.predicate == "be" and self._names_a_person_kind(obj.label)):
             subject = replace(subject, types=(*subject.types, "person"))
         if "person" not in obj.types and obj.label and not obj.types \
-                and ontology.slot_class(triple.predicate, "object") == "person":
+                and (ontology.slot_class(triple.predicate, "object") == "person" or self._person_relation(triple.predicate)):
             obj = replace(obj, types=(*obj.types, "person"))
         return triple if (subject, obj) == (triple.subject, triple.object) else replace(triple, subject=subject, object=obj)
+
+    def _person_relation(self, predicate: str) -> bool:
+        """A relational noun naming a person ("best-friend", "neighbour"): whom it relates is one."""
+        from leolani_cli.lexicon.kinds import noun_is_a
+
+        return predicate in self.speech.grammar.words["relational_nouns"] \
+            and noun_is_a(predicate.split("-")[-1], "person", first_sense=True)
 
     @staticmethod
     def _names_a_person_kind(label: str) -> bool:

@@ -385,6 +385,13 @@ class Speech:
                said_subject: str | None = None) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
+        g = self.grammar.words
+        if obj and obj.isdigit() and predicate in g["age_predicate"] and "age_units" in w:
+            # "you are 12 years old" (not "your age is 12"), as people say an age
+            units = w["age_unit_one"] if obj == "1" else w["age_units"]
+            subject_text, verb, _, _ = self._parts(subject, "", NO_OBJECT, negative=negative, listener=listener,
+                                                   robot=robot, proper=proper, past=past)
+            return subject_text, verb, [], f"{obj} {units}"
         if obj and obj != NO_OBJECT and predicate and self.is_attribute(predicate):
             # An attribute noun of its subject: "your favourite colour is green" (not "you
             # favourite colour green"), "your wife's name is Sara", its value as said ("pizza",

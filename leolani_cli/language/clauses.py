@@ -36,11 +36,13 @@ class _VerbGroup:
 class ClauseParser:
     """Parses one clause into raw triples, collecting perspective cues into a `Stance`."""
 
-    def __init__(self, grammar: Grammar, context: Context, stance: Stance) -> None:
+    def __init__(self, grammar: Grammar, context: Context, stance: Stance, written_names: frozenset[str] = frozenset()) -> None:
         self.g = grammar
         self.w = grammar.words
         self.context = context
         self.stance = stance
+        # words written with a capital where no sentence starts ("My best friend is Leo")
+        self.written_names = written_names
 
     # -- word classes -------------------------------------------------------------------------
     def is_aux(self, word: str) -> bool:
@@ -493,7 +495,7 @@ class ClauseParser:
                 self._asked_holder(subjects, mode)
                 return embedded
         years = self._number(complement[0]) if complement else None
-        if mode is Mode.STATEMENT and years is not None and (
+        if mode in (Mode.STATEMENT, Mode.YES_NO) and years is not None and (
                 len(complement) == 1 and complement[0].isdigit() or " ".join(complement[1:]) in self.w["age_units"]):
             age = next(iter(self.w["age_predicate"]))  # "My grandmother is 90", "she is five years old"
             return [RawTriple(s, age, NounPhrase([years])) for s in subjects]
@@ -525,6 +527,9 @@ class ClauseParser:
         kind of person, says what the relative is, not who (as "my sister is Pua" says)."""
         from leolani_cli.lexicon.kinds import noun_is_a
 
+        if word in self.written_names and not morph.is_adjective(word) \
+                and not any(noun_is_a(word, kind, first_sense=True) for kind in self.w.get("described_by_name", ())):
+            return False  # "my best friend is Leo": a name ("leo" is a kind of person, too), not "German"
         return morph.is_adjective(word) or noun_is_a(word, "person", first_sense=True)
 
     def _a_person(self, phrase: NounPhrase) -> bool:

@@ -529,7 +529,7 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
     tokens = _strip_openers(tokens, grammar, context, stance, text)
     tokens, retraction = _strip_stance(tokens, grammar, context, stance)
     tokens = _repair(tokens, grammar)
-    parser = ClauseParser(grammar, context, stance)
+    parser = ClauseParser(grammar, context, stance, frozenset(capitalised))
     first = tokens[0]
     wh = None
     feeling = _feeling_question(tokens, grammar)
@@ -561,7 +561,7 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
             return replace(analysis, utterance=text, corrections=fixed[1])
         raw, parsed_act = None, Act.STATEMENT
     elif not text.rstrip().endswith("?") and len(clauses := _split_clauses(tokens, parser, grammar)) > 1:
-        return _clauses(text, clauses, grammar, context, stance, retraction)
+        return _clauses(text, clauses, grammar, context, stance, retraction, frozenset(capitalised))
     else:
         raw = parser.parse(tokens, Mode.STATEMENT)
         parsed_act = Act.VERB_QUESTION if text.rstrip().endswith("?") else Act.STATEMENT
@@ -586,7 +586,7 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
 
 
 def _clauses(text: str, clauses: list[list[str]], grammar: Grammar, context: Context, first: Stance,
-             retraction: str | None) -> Analysis:
+             retraction: str | None, written_names: frozenset[str] = frozenset()) -> Analysis:
     """A statement of several clauses: each clause's triples with that clause's own stance."""
     triples: list[TripleAnalysis] = []
     stances: list[Stance] = []
@@ -594,7 +594,7 @@ def _clauses(text: str, clauses: list[list[str]], grammar: Grammar, context: Con
         stance = first if i == 0 else Stance()
         clause = _strip_openers(clause, grammar, context, stance, " ".join(clause))
         clause, _ = _strip_stance(clause, grammar, context, stance)
-        raw = ClauseParser(grammar, context, stance).parse(_repair(clause, grammar), Mode.STATEMENT)
+        raw = ClauseParser(grammar, context, stance, written_names).parse(_repair(clause, grammar), Mode.STATEMENT)
         for r in raw or ():
             if r.subject.text():
                 t = _elements(r, grammar, context)

@@ -181,7 +181,7 @@ def test_someone_known_by_name_and_by_description_is_one_person() -> None:
     controller = _talking("Chidi")
     _said(controller, "I have a daughter called Amara.")
     _said(controller, "She is five years old.")
-    assert _said(controller, "How old is Amara?") == ["Your daughter's age is 5, you said."]
+    assert _said(controller, "How old is Amara?") == ["Your daughter is 5 years old, you said."]  # an age as people say it (session 9)
     _said(controller, "Amara likes drawing.")
     assert _said(controller, "What does my daughter like?") == ["Amara likes drawing, Chidi said."]
 

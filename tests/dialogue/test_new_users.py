@@ -168,3 +168,27 @@ def test_relatives_unknown_are_asked_about_in_the_plural(talk):
     [parents, sister] = talk("Who are my parents?", "Who is my sister?")
     assert parents == ["I don't know who your parents are."]
     assert sister == ["I don't know who your sister is."]
+
+
+# --- people by name, ages as people say them ---------------------------------------------------
+
+def test_a_best_friend_named_with_a_word_wordnet_knows_is_a_name(talk):
+    [_, _, _, dog, friend] = talk("My best friend is Leo.", "Leo has a dog.", "His dog is called Bolt.",
+                                  "What is the name of Leo's dog?", "Who is my best friend?")
+    assert dog == ["Leo's dog's name is Bolt, Noa said."]
+    assert friend == ["Your best friend is Leo, you said."]
+
+
+def test_a_nationality_written_with_a_capital_still_describes(talk):
+    [_, asked] = talk("My boyfriend is German.", "Who is my boyfriend?")
+    assert asked == ["I don't know who your boyfriend is."]
+
+
+def test_an_age_is_said_in_years_and_asked_about_by_its_number(talk):
+    [_, how_old, yes, no, one] = talk("My grandmother is 90.", "How old is my grandmother?", "Is my grandmother 90?",
+                                      "Is my grandmother 85?", "How old am I?")
+    assert how_old == ["Your grandmother is 90 years old, you said."]
+    assert yes == ["Yes, your grandmother is 90 years old, you said."]
+    assert no[0].startswith("No, your grandmother is 90 years old")
+    [_, dog] = talk("My dog is one year old.", "How old is my dog?")
+    assert dog == ["Your dog is 1 year old, you said."]
