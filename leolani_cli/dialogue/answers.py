@@ -441,7 +441,10 @@ class Answerer:
         if predicate == "be" and subject and obj is None and analysis.wh in self._person_wh():
             # "Who is Lina?": who she is to someone she knows, then what she is
             return self._relations_of(subject, speaker) + self._all_claim_lines(found, speaker)
-        return self._all_claim_lines(found, speaker)
+        # "What do I like?" asks for what one likes, "What do I not like?" for what not: what was
+        # denied answers it only when nothing was said the way it asks
+        wanted = Polarity.NEGATIVE if analysis.perspective.polarity < 0 else Polarity.POSITIVE
+        return self._all_claim_lines([a for a in found if a.polarity is wanted] or found, speaker)
 
     def _relative(self, label: str | None, predicate: str | None = None) -> str | None:
         """ "my girlfriend" as the person named so ("My girlfriend Eva …": Eva), "my dog" as the

@@ -192,3 +192,16 @@ def test_an_age_is_said_in_years_and_asked_about_by_its_number(talk):
     assert no[0].startswith("No, your grandmother is 90 years old")
     [_, dog] = talk("My dog is one year old.", "How old is my dog?")
     assert dog == ["Your dog is 1 year old, you said."]
+
+
+# --- what one likes is not what one does not -----------------------------------------------------
+
+def test_what_one_likes_leaves_out_what_one_does_not(talk):
+    [_, _, liked, disliked] = talk("I like olives.", "I do not like celery.", "What do I like?", "What do I not like?")
+    assert liked == ["You like olives, you said."]
+    assert disliked == ["You do not like celery, you said."]
+
+
+def test_what_one_likes_with_only_a_dislike_known_says_the_dislike(talk):
+    [_, liked] = talk("I do not like celery.", "What do I like?")
+    assert liked == ["You do not like celery, you said."]
