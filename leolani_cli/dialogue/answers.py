@@ -278,7 +278,13 @@ class Answerer:
         perfect = matching.perfect_as_said(answer.predicate, utterances[:1])
         past = not perfect and matching.past_as_said(answer.predicate, utterances[:1])
 
+        modal = None if perfect or past or self.voice.is_relation(answer.predicate) \
+            or self.speech.is_attribute(answer.predicate) else matching.modal_as_said(answer.predicate, utterances[:1])
+
         def claim(negative: bool) -> str:
+            if modal:  # "Kiwi can talk", as said (not "Kiwi talks")
+                return self.voice.modal_clause(answer.subject, modal, answer.predicate, answer.object, negative=negative,
+                                               listener=speaker, said=said, written=utterances)
             return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
                                      listener=speaker, said=said, past=past, perfect=perfect, written=utterances)
 
@@ -580,9 +586,9 @@ class Answerer:
         if modal and analysis.wh is None and subject:
             # "Can you juggle?": I don't know whether I can juggle (the modal kept, its verb bare)
             obj = self.voice.label(t.object) or NO_OBJECT
-            clause = self.speech.modal_clause(subject, first, t.predicate, obj, listener=speaker, robot=ROBOT,
-                                              kind=self.voice.is_kind, proper=self.voice.is_proper,
-                                              said=matching.object_as_said(obj, [analysis.utterance]))
+            clause = self.voice.modal_clause(subject, first, t.predicate, obj, listener=speaker,
+                                             said=matching.object_as_said(obj, [analysis.utterance]),
+                                             written=[analysis.utterance])  # "whether Kiwi can swim"
             return [self.say("answer_unknown",
                              question=f"{self.speech.grammar.dialogue_words['embedded']['whether']} {clause}")]
         labels = [self.voice.label(e) for e in (t.subject, t.object) if not e.asked]
@@ -617,11 +623,12 @@ class Answerer:
             said=matching.object_as_said(obj, [analysis.utterance]) if obj and obj != NO_OBJECT else None)
 
     def _do_question(self, analysis) -> bool:
-        """A yes/no question with "do" and no wh-word in it ("does Priya sing", not "do you know
-        where I am from")."""
+        """A yes/no question with "do" or a modal and no wh-word in it ("does Priya sing", "can
+        Kiwi talk", not "do you know where I am from")."""
         words = [w.strip("?!.,").casefold() for w in analysis.utterance.split()]
         g = self.speech.grammar.words
-        return bool(words) and words[0] in g["do_support"] and not any(w in g["wh_words"] for w in words)
+        return bool(words) and (words[0] in g["do_support"] or words[0] in self.speech.grammar.modals) \
+            and not any(w in g["wh_words"] for w in words)
 
     def _yes_no(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple

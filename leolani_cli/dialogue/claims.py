@@ -28,19 +28,25 @@ PROPER_TYPES = frozenset({"person", "location", "country", "city", "organization
 
 
 def written_as_name(label: str, texts: Sequence[str]) -> bool:
-    """Whether some text writes the label's words capitalised, not where a sentence starts
-    ("Imani told me that Kofi plays chess": Kofi is a name, though the brain knows no more of it)."""
+    """Whether some text writes the label's words capitalised, not where a sentence starts unless
+    English knows no such words ("Imani told me that Kofi plays chess", "Bram can sing": Kofi and
+    Bram are names, though the brain knows no more of them)."""
     words = [w.casefold() for w in label.split()]
     if not words:
         return False
     for text in texts:
         raw = text.split()
         tokens = [t.strip(".,!?;:\"()") for t in raw]
-        for i in range(1, len(tokens) - len(words) + 1):
+        for i in range(0, len(tokens) - len(words) + 1):
             span = tokens[i:i + len(words)]
-            if [t.casefold() for t in span] == words and all(t[:1].isupper() for t in span) \
-                    and not raw[i - 1].endswith((".", "!", "?")):
-                return True
+            if [t.casefold() for t in span] != words or not all(t[:1].isupper() for t in span):
+                continue
+            # where a sentence starts, only words English does not know ("Bram can sing", not "Cats")
+            if i == 0 or raw[i - 1].endswith((".", "!", "?")):
+                if all(t.isalpha() and not morphology.is_known(t.casefold()) for t in span):
+                    return True
+                continue
+            return True
     return False
 
 
@@ -218,6 +224,13 @@ class ClaimVoice:
                                              kind=self.is_kind, proper=proper, said=said, past=past, mass=self.is_mass,
                                              perfect=perfect, said_subject=self._written_subject(subject, written)),
                           written)
+
+    def modal_clause(self, subject: str, modal: str, predicate: str, obj: str, negative: bool = False,
+                     listener: str | None = None, said: str | None = None, written: Sequence[str] = ()) -> str:
+        """A claim with its modal ("Kiwi can talk"), its names as written."""
+        return as_written(self.speech.modal_clause(subject, modal, predicate, obj, listener=listener, robot=ROBOT,
+                                                   kind=self.is_kind, proper=self._proper(written), said=said,
+                                                   negative=negative), written)
 
     @staticmethod
     def _written_subject(subject: str, written: Sequence[str]) -> str | None:

@@ -297,12 +297,14 @@ class Speech:
 
     def modal_clause(self, subject: str, modal: str, predicate: str, obj: str, *, listener: str | None = None,
                      robot: str = "leolani", kind: Test = _never, proper: Test = _never,
-                     said: str | None = None) -> str:
-        """A clause with a modal, its verb bare: "I can juggle", "Bram can sing songs"."""
+                     said: str | None = None, negative: bool = False) -> str:
+        """A clause with a modal, its verb bare: "I can juggle", "Bram can sing songs", "Kiwi can
+        not fly"."""
         subject_text, _, particles, object_text = self._parts(subject, predicate, obj, listener=listener, robot=robot,
-                                                              kind=kind, proper=proper, said=said)
+                                                              kind=kind, proper=proper, said=said, negative=negative)
         verb = predicate.split("-")[0] if predicate else self._words["be"]
-        return " ".join(w for w in (subject_text, modal, verb, *particles, object_text) if w)
+        negation = self._words["negation"] if negative else ""
+        return " ".join(w for w in (subject_text, modal, negation, verb, *particles, object_text) if w)
 
     def embedded_question(
         self,
@@ -420,8 +422,8 @@ class Speech:
             verb_text = self._past(verb, person, is_plural, negative)
         else:
             verb_text = self._verb(verb, person, is_plural, negative)
-        if obj == NO_OBJECT or not obj:
-            object_text = ""
+        if obj == NO_OBJECT or not obj or negative and obj in self.grammar.implicit_objects.values():
+            object_text = ""  # (what a verb does without an object is denied without one: "does not fly")
         elif listener and obj.casefold() == listener.casefold():
             object_text = w["listener_object"]
         elif obj.casefold() == robot.casefold():

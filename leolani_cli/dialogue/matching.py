@@ -261,6 +261,26 @@ def perfect_as_said(predicate: str, utterances: list[str]) -> bool:
     return False
 
 
+def modal_as_said(predicate: str, utterances: list[str]) -> str | None:
+    """The modal its source said the claim's verb with, when it is sure ("Kiwi can talk": can;
+    not "might", which is a doubt the perspective keeps); None when said without one."""
+    from leolani_cli.language.tokens import tokenize
+
+    verb = predicate.partition("-")[0]
+    grammar = load_grammar()
+    skip = set(grammar.words["negations"]) | set(grammar.words["fillers"])
+    for text in utterances:
+        tokens, _ = tokenize(text, grammar)
+        for i, token in enumerate(tokens):
+            modal = grammar.modals.get(token)
+            if modal is None or modal[1] < 1.0 or token in grammar.words["auxiliaries"]:
+                continue
+            rest = [t for t in tokens[i + 1:i + 4] if t not in skip]
+            if rest and rest[0] == verb:
+                return token
+    return None
+
+
 def past_as_said(predicate: str, utterances: list[str]) -> bool:
     """Whether the source said the claim's verb in the past ("I grew up in Porto")."""
     return any(_said_past(predicate, text) for text in utterances)

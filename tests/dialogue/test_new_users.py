@@ -205,3 +205,25 @@ def test_what_one_likes_leaves_out_what_one_does_not(talk):
 def test_what_one_likes_with_only_a_dislike_known_says_the_dislike(talk):
     [_, liked] = talk("I do not like celery.", "What do I like?")
     assert liked == ["You do not like celery, you said."]
+
+
+# --- what someone can do is said with "can" ---------------------------------------------------
+
+def test_what_someone_can_do_is_answered_yes_with_can(talk):
+    [_, yes] = talk("Pirkko can juggle.", "Can Pirkko juggle?")
+    assert yes == ["Yes, Pirkko can juggle, Noa said."]
+
+
+def test_what_someone_cannot_do_is_answered_no_without_an_understood_object(talk):
+    [_, no] = talk("Pirkko cannot drive.", "Can Pirkko drive?")
+    assert no == ["No, Pirkko can not drive, Noa said."]
+
+
+def test_what_someone_does_is_said_without_a_modal(talk):
+    [_, yes] = talk("Pirkko juggles.", "Does Pirkko juggle?")
+    assert yes == ["Yes, Pirkko juggles, Noa said."]
+
+
+def test_a_name_english_knows_keeps_its_capital_in_an_unknown(talk):
+    [unknown] = talk("Can Kiwi swim?")
+    assert unknown == ["I don't know whether Kiwi can swim."]

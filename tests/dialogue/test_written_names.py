@@ -9,7 +9,9 @@ from leolani_cli.dialogue.replay import replay_file
 def test_a_word_capitalised_inside_a_sentence_is_written_as_a_name():
     assert written_as_name("kofi", ["Imani told me that Kofi plays chess."])
     assert written_as_name("anna maria", ["I think that Anna Maria sings."])
-    assert not written_as_name("kofi", ["Kofi plays chess."])  # a sentence's first word says nothing
+    # a sentence's first word says nothing, unless English knows no such word (session 9)
+    assert not written_as_name("grace", ["Grace plays chess."])
+    assert written_as_name("kofi", ["Kofi plays chess."])
     assert not written_as_name("chess", ["Imani told me that Kofi plays chess."])
     assert not written_as_name("tea", ["I like coffee. Tea is nice."])
 
