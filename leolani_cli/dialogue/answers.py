@@ -420,6 +420,7 @@ class Answerer:
             else t.predicate
         subject, obj = self._named(self.voice.label(t.subject)), self._named(self.voice.label(t.object))
         relatives = self._relatives(subject, predicate) if t.object.asked else []
+        described = subject
         subject, obj = self._relative(subject, predicate), self._relative(obj, predicate)
         # "Who works?": the question word asks for the subject; the object the parse leaves open
         # is not asked for.
@@ -435,6 +436,12 @@ class Answerer:
                 break
         if subject is not None:  # (what someone does now or did once: "Where did I live?")
             found = self._in_tense(found, predicate, analysis.utterance)
+        if not found and described and POSSESSIVE in described and obj is None \
+                and predicate in self.speech.grammar.words["name_predicate"]:
+            # "What is my sister's name?" after "My sister Anna is a pilot": whom the relation holds
+            owner, relation = _owner_and_relation(described)
+            if self.voice.is_relation(relation.casefold()):
+                found = self._held(owner, relation.casefold())
         if not found and predicate == "be" and subject and obj is None:
             relations = self._relations_of(subject, speaker)  # "Who is Takumi?": Kenji's brother
             if relations:

@@ -346,7 +346,7 @@ class Speech:
             noun = predicate.replace('-', ' ')
             # "who your children are", "who your sister is": the verb agrees with the noun
             be = self._words["be_plural"] if morphology.is_plural_noun(noun.split()[-1]) else self._words["be_third"]
-            return f"{wh} {self._owner(subject, listener, robot, proper)} {noun} {be}"
+            return f"{wh} {self._attribute_owner(subject, listener, robot, proper)} {noun} {be}"  # "your brother's name"
         if subject is None:
             # The asked subject agrees as a third person singular ("who likes cats").
             _, verb, particles, object_text = self._parts("", predicate, obj or NO_OBJECT, **relative, **tense)

@@ -616,6 +616,9 @@ class ClauseParser:
                 return embedded
         if group.passive and lemma in self.w["naming_verbs"] and complement and mode is Mode.STATEMENT:
             return self._named(subjects, complement)  # "My sister is called Pua"
+        if group.passive and lemma in self.w["naming_verbs"] and mode is Mode.WH and complement in ([], [ASKED]):
+            name = next(iter(self.w["name_predicate"]))  # "What is my parrot called?": its name
+            return [RawTriple(s, name, NounPhrase([ASKED])) for s in subjects]
         if lemma in self.w["possession_verbs"] and mode is Mode.STATEMENT:
             named = self._relative_named(subjects, complement, lemma)  # "I have a brother called Ren"
             if named:

@@ -227,3 +227,20 @@ def test_what_someone_does_is_said_without_a_modal(talk):
 def test_a_name_english_knows_keeps_its_capital_in_an_unknown(talk):
     [unknown] = talk("Can Kiwi swim?")
     assert unknown == ["I don't know whether Kiwi can swim."]
+
+
+# --- names of relatives and pets ---------------------------------------------------------------
+
+def test_the_name_of_a_relative_named_in_passing_is_whom_the_relation_holds(talk):
+    [_, name, of] = talk("My sister Oona is a pilot.", "What is my sister's name?", "What is the name of my sister?")
+    assert name == of == ["Oona is your sister, you said."]
+
+
+def test_what_a_pet_is_called_asks_its_name(talk):
+    [_, called] = talk("I have a parrot called Pipo.", "What is my parrot called?")
+    assert called == ["Your parrot's name is Pipo, you said."]
+
+
+def test_the_name_of_a_relative_unknown_is_asked_about_as_the_listeners(talk):
+    [unknown] = talk("What is my brother's name?")
+    assert unknown == ["I don't know what your brother's name is."]

@@ -148,3 +148,11 @@ def test_relatives_had_and_named_in_one_breath_are_each_had_and_named():
 
 def test_a_relative_named_then_a_clause_of_its_own_are_two_clauses():
     assert lab("I have a sister named Pua and my brother called me")[-1] == ("lenka-brother", "call", "lenka")
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("What is my parrot called", ("lenka-parrot", "name", "?")),
+    ("What is Leo's dog called", ("leo-dog", "name", "?")),
+])
+def test_what_something_is_called_asks_its_name(text, triple):
+    assert lab(text) == [triple]
