@@ -162,6 +162,11 @@ class Answerer:
             found = [a for a in self.brain.answer(subject, predicate, obj)
                      if not (a.object == NO_OBJECT and obj is not None)] \
                 if predicate not in matching.asked_relations() else []
+        if found and (subject is not None or obj is not None) and predicate:
+            # "What am I afraid of?" after "I am scared of spiders" and "I am afraid of dogs": a
+            # feeling is one whichever of its words said it
+            for same in matching.same_feelings(predicate):
+                found += [a for a in self.brain.answer(subject, same, obj) if a not in found]
         if not found and (subject is not None or obj is not None):
             candidates = matching.candidate_predicates(predicate)
             if subject is not None:

@@ -244,3 +244,13 @@ def test_what_a_pet_is_called_asks_its_name(talk):
 def test_the_name_of_a_relative_unknown_is_asked_about_as_the_listeners(talk):
     [unknown] = talk("What is my brother's name?")
     assert unknown == ["I don't know what your brother's name is."]
+
+
+def test_a_fear_is_found_whichever_word_said_it(talk):
+    [_, _, fears] = talk("I am scared of wasps.", "I am afraid of the dark.", "What am I afraid of?")
+    assert sorted(fears) == ["You are afraid of the dark, you said.", "You are scared of wasps, you said."]
+
+
+def test_a_fear_is_not_a_fondness(talk):
+    [_, _, fond] = talk("I am scared of wasps.", "I am fond of jazz.", "What am I fond of?")
+    assert fond == ["You are fond of jazz, you said."]
