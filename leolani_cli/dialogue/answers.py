@@ -1123,7 +1123,12 @@ class Answerer:
                 continue
             latest = max(own, key=lambda m: m.time or datetime.min)
             negative = latest.perspective.polarity is Polarity.NEGATIVE
+            # as they said it: its object's article and number ("a cat"), its tense ("moved")
+            said = [latest.utterance] if latest.utterance else []
+            perfect = matching.perfect_as_said(answer.predicate, said)
             text = self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative, listener=speaker,
+                                     said=matching.object_as_said(answer.object, said), perfect=perfect,
+                                     past=not perfect and matching.past_as_said(answer.predicate, said),
                                      written=[m.utterance for m in own if m.utterance])
             lines.append(self.say("told_about_other", claim=text))
         return lines or [self.say("told_me_nothing")]

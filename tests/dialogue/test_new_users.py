@@ -254,3 +254,11 @@ def test_a_fear_is_found_whichever_word_said_it(talk):
 def test_a_fear_is_not_a_fondness(talk):
     [_, _, fond] = talk("I am scared of wasps.", "I am fond of jazz.", "What am I fond of?")
     assert fond == ["You are fond of jazz, you said."]
+
+
+def test_what_she_was_told_is_said_back_as_it_was_said(talk):
+    [_, _, _, told] = talk("I have a hamster.", "I moved to Tromsø in 2019.", "I live in Tromsø.",
+                           "What do you know about me?")
+    assert "You told me that you have a hamster." in told
+    assert "You told me that you moved to Tromsø." in told
+    assert "You told me that you live in Tromsø." in told
