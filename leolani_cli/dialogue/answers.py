@@ -614,6 +614,10 @@ class Answerer:
                         or POSSESSIVE in l and known(l.rpartition(POSSESSIVE)[0].strip()))
 
         about_known = all(known(l) for l in labels[:1])
+        if about_known and subject and t.predicate in g["age_predicate"] and t.object.asked:
+            # "How old is Lucia?": I don't know how old Lucia is
+            return [self.say("answer_unknown", question=self.speech.age_question(
+                subject, listener=speaker, robot=ROBOT, proper=self.voice._proper([analysis.utterance])))]
         if modal or analysis.wh in g["manner_wh"] or analysis.wh in matching.unanswerable_wh() or not about_known:
             return [self.say("cannot_answer", question=analysis.utterance.strip().rstrip("?!.").strip())]
         return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]

@@ -359,6 +359,13 @@ class Speech:
             return " ".join(w for w in (wh, subject_text, verb, *particles) if w)
         return f"{wh or words['embedded']['whether']} {self.clause(subject, predicate, obj, **relative, **tense)}"
 
+    def age_question(self, subject: str, *, listener: str | None = None, robot: str = "leolani",
+                     proper: Test = _never) -> str:
+        """An age asked as a clause: "how old Lucia is", "how old you are"."""
+        g = self.grammar.words
+        subject_text, verb, _, _ = self._parts(subject, "", NO_OBJECT, listener=listener, robot=robot, proper=proper)
+        return f"{next(iter(g['manner_wh']))} {next(iter(g['age_adjectives']))} {subject_text} {verb}"
+
     def is_attribute(self, predicate: str) -> bool:
         """A predicate that is a noun of its subject ("name", "favourite-colour", "sister")."""
         w = self.grammar.words

@@ -262,3 +262,11 @@ def test_what_she_was_told_is_said_back_as_it_was_said(talk):
     assert "You told me that you have a hamster." in told
     assert "You told me that you moved to Tromsø." in told
     assert "You told me that you live in Tromsø." in told
+
+
+def test_an_age_not_known_is_said_not_known_as_an_age(talk):
+    [_, daughter, me, moon] = talk("My daughter is called Ilse.", "How old is my daughter?", "How old am I?",
+                                   "How old is the moon?")
+    assert daughter == ["I don't know how old your daughter is."]
+    assert me == ["I don't know how old you are."]
+    assert moon[0].startswith("Sorry")  # of no one she knows of
