@@ -162,6 +162,11 @@ class Answerer:
             found = [a for a in self.brain.answer(subject, predicate, obj)
                      if not (a.object == NO_OBJECT and obj is not None)] \
                 if predicate not in matching.asked_relations() else []
+        if found and subject is not None and predicate and "-" not in predicate and wh in matching.wh_particles():
+            # "Where do I study?" after "I study law at Leiden University": where, not what
+            placed = [a for a in self._about(subject) if a.predicate != predicate
+                      and matching.predicate_matches(predicate, wh, a.predicate, a.object, object_asked)]
+            found = placed or found
         if found and (subject is not None or obj is not None) and predicate:
             # "What am I afraid of?" after "I am scared of spiders" and "I am afraid of dogs": a
             # feeling is one whichever of its words said it
@@ -1113,7 +1118,8 @@ class Answerer:
         if not found:
             # who they are to someone she knows ("Anna is your wife") is still something of them
             return self._relations_of(name, speaker) or [self.say("about_nothing", name=name)]
-        return self._all_claim_lines(found, speaker)
+        # who they are to someone she knows ("Greta is Karl's wife"), then what they are and do
+        return self._relations_of(name, speaker) + self._all_claim_lines(found, speaker)
 
     def _topic_told_me(self, analysis, speaker: str) -> list[str]:
         lines = []

@@ -670,13 +670,17 @@ class ClauseParser:
             [RawTriple(s, where, o) for s in subjects for o in places]
 
     def _role_place(self, predicate: str, lemma: str, complement: list[str]) -> tuple[list[str], tuple[str, list[NounPhrase]] | None]:
-        """ "I work as an engineer at a company called Orbit": the role, and where (work-at) as a
-        claim of its own, which "Where do I work?" asks for. The complement without the place,
+        """ "I work as an engineer at a company called Orbit", "I study law at Leiden University":
+        the role or subject, and where (work-at, study-at) as a claim of its own, which "Where do I
+        work?" asks for. The complement without the place,
         and the place's predicate with its objects."""
+        prepositions = self.w["role_place_prepositions"]
         if predicate.rpartition("-")[2] not in self.w["role_particles"]:
-            return complement, None
+            if not (predicate == lemma and lemma in self.w.get("place_of_activity_verbs", ())):
+                return complement, None
+            prepositions = self.w.get("activity_place_prepositions", prepositions)
         for j in range(1, len(complement) - 1):
-            if complement[j] in self.w["role_place_prepositions"]:
+            if complement[j] in prepositions:
                 return complement[:j], (f"{lemma}-{complement[j]}", self._objects(complement[j + 1:]))
         return complement, None
 

@@ -270,3 +270,21 @@ def test_an_age_not_known_is_said_not_known_as_an_age(talk):
     assert daughter == ["I don't know how old your daughter is."]
     assert me == ["I don't know how old you are."]
     assert moon[0].startswith("Sorry")  # of no one she knows of
+
+
+# --- where one studies, who someone is --------------------------------------------------------
+
+def test_what_and_where_one_studies_are_two_answers(talk):
+    [_, where, what] = talk("I study geology at Utrecht University.", "Where do I study?", "What do I study?")
+    assert where == ["You study at Utrecht University, you said."]
+    assert what == ["You study geology, you said."]
+
+
+def test_where_one_goes_without_a_place_particle_is_still_answered(talk):
+    [_, where] = talk("I go home.", "Where do I go?")
+    assert where == ["You go home, you said."]
+
+
+def test_what_she_knows_about_someone_starts_with_who_they_are_to_others(talk):
+    [_, _, about] = talk("Karl's wife is called Greta.", "Greta bakes bread.", "What do you know about Greta?")
+    assert len(about) == 2 and about[0].startswith("Greta is Karl's wife") and about[1] == "Greta bakes bread, Noa said."

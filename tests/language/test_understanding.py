@@ -156,3 +156,8 @@ def test_a_relative_named_then_a_clause_of_its_own_are_two_clauses():
 ])
 def test_what_something_is_called_asks_its_name(text, triple):
     assert lab(text) == [triple]
+
+
+def test_what_one_studies_and_where_are_two_claims_but_not_what_for():
+    assert lab("I study law at Leiden University") == [("lenka", "study", "law"), ("lenka", "study-at", "leiden-university")]
+    assert lab("I teach yoga for fun") == [("lenka", "teach", "yoga-for-fun")]
