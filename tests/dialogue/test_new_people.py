@@ -65,7 +65,9 @@ def test_a_place_said_in_common_words_is_no_name_and_a_place_name_stays_one() ->
     _said(controller, "I study chemistry at the college.", track="Nadia")
     _said(controller, "My uncle works at the library.", track="Nadia")
     _said(controller, "I am from Chile.", track="Nadia")
-    assert _said(controller, "What do I study?", track="Nadia") == ["You study chemistry at the college, you said."]
+    # what one studies and where are two claims (session 9): "the college" is still no name
+    assert _said(controller, "What do I study?", track="Nadia") == ["You study chemistry, you said."]
+    assert _said(controller, "Where do I study?", track="Nadia") == ["You study at the college, you said."]
     assert _said(controller, "Where does my uncle work?", track="Nadia") == ["Your uncle works at the library, you said."]
     assert _said(controller, "Where am I from?", track="Nadia") == ["You are from Chile, you said."]
 
