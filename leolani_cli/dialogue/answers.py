@@ -12,7 +12,7 @@ from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue import when
 from leolani_cli.dialogue import pages
-from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
+from leolani_cli.dialogue.claims import ROBOT, ClaimVoice, written_as_name
 from leolani_cli.dialogue.clock import Clock, WallClock
 from leolani_cli.dialogue.identity import load_self, self_facts
 from leolani_cli.language.tokens import POSSESSIVE
@@ -641,7 +641,8 @@ class Answerer:
         return self.voice.embedded_question(
             analysis.wh, subject, t.predicate, obj, listener=speaker,
             past=matching.past_as_said(t.predicate, [analysis.utterance]),
-            said=matching.object_as_said(obj, [analysis.utterance]) if obj and obj != NO_OBJECT else None)
+            said=matching.object_as_said(obj, [analysis.utterance]) if obj and obj != NO_OBJECT else None,
+            written=[analysis.utterance])
 
     def _do_question(self, analysis) -> bool:
         """A yes/no question with "do" or a modal and no wh-word in it ("does Priya sing", "can
@@ -798,8 +799,9 @@ class Answerer:
         t = analysis.triple
         subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
         if t.predicate != "be" or not subject or not obj or not matching.knows_kind_of(subject) \
-                or not matching.knows_kind_of(obj) or self.people.known_name(subject) or self.brain.is_friend(subject):
-            return []
+                or not matching.knows_kind_of(obj) or self.people.known_name(subject) or self.brain.is_friend(subject) \
+                or written_as_name(obj, [analysis.utterance]):
+            return []  # ("Is Bob my child?": Bob is a name, no kind of thing)
         yes = matching.is_a(subject, obj)
         said = matching.object_as_said(obj, [analysis.utterance])
         clause = self.voice.clause(subject, "be", obj.casefold(), negative=not yes, listener=speaker, said=said)

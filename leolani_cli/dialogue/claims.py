@@ -273,8 +273,11 @@ class ClaimVoice:
         return False
 
     def embedded_question(self, wh: str | None, subject: str | None, predicate: str, obj: str | None,
-                          listener: str | None = None, past: bool = False, said: str | None = None) -> str:
+                          listener: str | None = None, past: bool = False, said: str | None = None,
+                          written: Sequence[str] = ()) -> str:
         """A question as a clause ("where you work", "who likes cats", "whether cats bite"); None
-        for the asked subject or object."""
-        return self.speech.embedded_question(wh, subject, predicate, obj, listener=listener, robot=ROBOT,
-                                             kind=self.is_kind, proper=self.is_proper, past=past, said=said)
+        for the asked subject or object; ``written``: the question's words, whose names keep their
+        capitals ("whether your child is Bob")."""
+        return as_written(self.speech.embedded_question(wh, subject, predicate, obj, listener=listener, robot=ROBOT,
+                                                        kind=self.is_kind, proper=self._proper(written), past=past,
+                                                        said=said), written)

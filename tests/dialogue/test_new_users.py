@@ -288,3 +288,9 @@ def test_where_one_goes_without_a_place_particle_is_still_answered(talk):
 def test_what_she_knows_about_someone_starts_with_who_they_are_to_others(talk):
     [_, _, about] = talk("Karl's wife is called Greta.", "Greta bakes bread.", "What do you know about Greta?")
     assert len(about) == 2 and about[0].startswith("Greta is Karl's wife") and about[1] == "Greta bakes bread, Noa said."
+
+
+def test_a_name_that_is_also_a_word_is_no_kind_in_a_question(talk):
+    [_, asked, kind] = talk("I have a son named Ilias.", "Is Bob my child?", "Is my son a cat?")
+    assert asked == ["I don't know whether your child is Bob."]
+    assert kind == ["No, your son is not a cat."]
