@@ -418,6 +418,9 @@ class Answerer:
 
     def _who(self, source: str, speaker: str, subject: str | None = None) -> str:
         """The source as the listener hears it: "you" only when they spoke about themselves."""
+        heard = self.voice.source_as_heard(source, speaker)
+        if heard != source:
+            return heard  # "your brother said"
         own = source.casefold() == speaker.casefold()
         # ... and about themselves or what is theirs ("Your sister is a nurse, you said.")
         about_them = subject is None or subject.casefold() == speaker.casefold() \

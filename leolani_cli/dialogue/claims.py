@@ -225,6 +225,14 @@ class ClaimVoice:
                                              perfect=perfect, said_subject=self._written_subject(subject, written)),
                           written)
 
+    def source_as_heard(self, source: str, listener: str | None) -> str:
+        """A source as the listener hears it: their own relative as theirs ("your brother", not
+        "Yuki's brother"), anyone else as named."""
+        owner, mark, relation = source.rpartition(POSSESSIVE + " ")
+        if mark and listener and owner.casefold() == listener.casefold():
+            return f"{self.speech.grammar.dialogue_words['speech']['listener_possessive']} {relation.lower()}"
+        return source
+
     def modal_clause(self, subject: str, modal: str, predicate: str, obj: str, negative: bool = False,
                      listener: str | None = None, said: str | None = None, written: Sequence[str] = ()) -> str:
         """A claim with its modal ("Kiwi can talk"), its names as written."""

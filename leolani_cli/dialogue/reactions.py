@@ -218,7 +218,8 @@ class Reactions:
             template = "told_about_other" if statement.perspective.certainty is Certainty.CERTAIN else "thinks_about_other"
             if statement.attributed_to is not None:
                 reported = "told_by_other" if statement.perspective.certainty is Certainty.CERTAIN else "thought_by_other"
-                return [say(reported, claim=clause(s, p, o, negative=negative, listener=reporter), source=speaker)]
+                return [say(reported, claim=clause(s, p, o, negative=negative, listener=reporter),
+                            source=self.voice.source_as_heard(speaker, reporter))]  # "So your brother says"
             return [say(template, claim=clause(s, p, o, negative=negative, listener=speaker))]
         return []
 

@@ -294,3 +294,9 @@ def test_a_name_that_is_also_a_word_is_no_kind_in_a_question(talk):
     [_, asked, kind] = talk("I have a son named Ilias.", "Is Bob my child?", "Is my son a cat?")
     assert asked == ["I don't know whether your child is Bob."]
     assert kind == ["No, your son is not a cat."]
+
+
+def test_the_listeners_own_relative_as_a_source_is_theirs(talk):
+    [_, said, who] = talk("My brother Cian sails.", "My brother says that Cian is brave.", "Who told you that Cian is brave?")
+    assert said == ["So your brother says that Cian is brave."]
+    assert who == ["Your brother told me that Cian is brave."]
