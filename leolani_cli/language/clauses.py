@@ -550,8 +550,9 @@ class ClauseParser:
         if mode is Mode.WH_PLACE:
             return RawTriple(subject, "be", obj)
         # "my best friend is john": lenka best-friend john; "my sister is a nurse": the sister is
-        if subject.owner and self._is_attribute(subject) and described and self._a_person(subject):
-            return RawTriple(subject, "be", obj)
+        if subject.owner and self._is_attribute(subject) and described and self._a_person(subject) \
+                and self._relation(subject.words) not in self.w["name_predicate"]:
+            return RawTriple(subject, "be", obj)  # (a name, "Its name is Snowy", is no description)
         if subject.owner and self._is_attribute(subject):
             for word in subject.words:
                 self._feel(word)

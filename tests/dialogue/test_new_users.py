@@ -300,3 +300,8 @@ def test_the_listeners_own_relative_as_a_source_is_theirs(talk):
     [_, said, who] = talk("My brother Cian sails.", "My brother says that Cian is brave.", "Who told you that Cian is brave?")
     assert said == ["So your brother says that Cian is brave."]
     assert who == ["Your brother told me that Cian is brave."]
+
+
+def test_a_pets_name_that_is_also_an_adjective_is_its_name(talk):
+    [_, _, name] = talk("I have a rabbit.", "Its name is Fluffy.", "What is the name of my rabbit?")
+    assert name == ["Your rabbit's name is Fluffy, you said."]

@@ -161,3 +161,10 @@ def test_what_something_is_called_asks_its_name(text, triple):
 def test_what_one_studies_and_where_are_two_claims_but_not_what_for():
     assert lab("I study law at Leiden University") == [("lenka", "study", "law"), ("lenka", "study-at", "leiden-university")]
     assert lab("I teach yoga for fun") == [("lenka", "teach", "yoga-for-fun")]
+
+
+def test_a_name_that_is_also_an_adjective_is_a_name_and_a_relative_still_described():
+    assert lab("My dog's name is Lucky") == [("lenka-dog", "name", "lucky")]
+    assert lab("Its name is Sunny", Context(speaker="lenka", recent_entities=("lenka's cat",))) == [
+        ("lenka's cat", "name", "sunny")]
+    assert lab("My brother is tall") == [("lenka-brother", "be", "tall")]
