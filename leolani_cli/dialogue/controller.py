@@ -561,8 +561,17 @@ class Controller:
         t = statements[0].triple
         self.beliefs.last_claim = (t.subject.label, t.predicate, t.object.label)
         self._intend(Intention.LISTEN, Desire.LEARN_ABOUT_PEOPLE, "why_told", name=speaker)
-        return [Say(line) for st, th in zip(statements, thoughts)
-                for line in self.reactions.to_statement(st, th, speaker)]
+        lines: list[str] = []
+        voiced: list[Statement] = []  # the statements that said something
+        for st, th in zip(statements, thoughts):
+            if _restates_relative(st, voiced, self.speech.grammar.words["name_predicate"]) \
+                    and not (th.negation_conflicts or th.cardinality_conflicts):
+                continue
+            said = self.reactions.to_statement(st, th, speaker)
+            if said:
+                voiced.append(st)
+            lines += said
+        return [Say(line) for line in lines]
 
     def _agree(self, face: Face, turn: int, event: Utterance, agree: bool) -> list[Action]:
         """ "Yes, you are right" (or "no") to another's statement: the speaker takes that stance."""
@@ -601,6 +610,15 @@ class Controller:
             "intention": self.speech.plan("intentions", self.active.intention.value),
             "reason": self.active.reason,
         }
+
+
+def _restates_relative(st: Statement, earlier: list[Statement], names) -> bool:
+    """ "Karl's wife is called Greta" says Greta is Karl's wife and that Karl's wife's name is
+    Greta: the name of a relative the utterance already said back (``earlier``) is not said back twice."""
+    t = st.triple
+    return t.predicate in names and any(
+        f"{e.triple.subject.label}'s {e.triple.predicate}".casefold() == t.subject.label.casefold()
+        and e.triple.object.label.casefold() == t.object.label.casefold() for e in earlier)
 
 
 def _same_slot(a: Statement, b: Statement) -> bool:

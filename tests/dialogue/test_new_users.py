@@ -305,3 +305,13 @@ def test_the_listeners_own_relative_as_a_source_is_theirs(talk):
 def test_a_pets_name_that_is_also_an_adjective_is_its_name(talk):
     [_, _, name] = talk("I have a rabbit.", "Its name is Fluffy.", "What is the name of my rabbit?")
     assert name == ["Your rabbit's name is Fluffy, you said."]
+
+
+def test_a_relative_named_is_said_back_once(talk):
+    [told] = talk("Karl's wife is called Greta.")
+    assert told == ["You told me that Greta is Karl's wife."]
+
+
+def test_the_speakers_own_relative_named_is_still_said_back(talk):
+    [told] = talk("My husband is called Jorge.")
+    assert told == ["You told me that your husband's name is Jorge."]
