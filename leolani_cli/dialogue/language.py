@@ -455,12 +455,15 @@ class Speech:
             object_text = self._noun(obj, listener, robot, proper)
         return subject_text, verb_text, particles, object_text
 
-    @staticmethod
-    def _predicate_noun(label: str, kind: Test, proper: Test) -> bool:
-        """True for a common noun after "be", which takes an article or the plural."""
+    def _predicate_noun(self, label: str, kind: Test, proper: Test) -> bool:
+        """True for a common noun after "be", which takes an article or the plural; not for an
+        adjective with its preposition's object ("good at chess", "proud of her son")."""
         if proper(label) or POSSESSIVE in label:
             return False
-        head = label.replace("-", " ").split()[-1].lower() if label.split() else ""
+        words = label.replace("-", " ").lower().split()
+        if len(words) > 2 and morphology.is_adjective(words[0]) and words[1] in self.grammar.words["prepositions"]:
+            return False
+        head = words[-1] if words else ""
         return kind(label) or (morphology.is_known(head) and morphology.can_be_noun(head)
                                and not morphology.is_adjective(head))
 

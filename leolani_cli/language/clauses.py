@@ -495,8 +495,10 @@ class ClauseParser:
                 self._asked_holder(subjects, mode)
                 return embedded
         years = self._number(complement[0]) if complement else None
+        pointed = any(s.words and self.g.pronoun_kind(s.words[0]) in ("demonstrative", "thing") for s in subjects)
         if mode in (Mode.STATEMENT, Mode.YES_NO) and years is not None and (
-                len(complement) == 1 and complement[0].isdigit() or " ".join(complement[1:]) in self.w["age_units"]):
+                len(complement) == 1 and (complement[0].isdigit() or not pointed)  # ("Ivan is ten", not "this is one")
+                or " ".join(complement[1:]) in self.w["age_units"]):
             age = next(iter(self.w["age_predicate"]))  # "My grandmother is 90", "she is five years old"
             return [RawTriple(s, age, NounPhrase([years])) for s in subjects]
         predicate = "be"

@@ -315,3 +315,14 @@ def test_a_relative_named_is_said_back_once(talk):
 def test_the_speakers_own_relative_named_is_still_said_back(talk):
     [told] = talk("My husband is called Jorge.")
     assert told == ["You told me that your husband's name is Jorge."]
+
+
+def test_an_age_said_as_a_bare_number_word_is_an_age(talk):
+    [told, asked] = talk("My son Ilias is ten.", "How old is Ilias?")
+    assert told == ["You told me that Ilias is 10 years old."]
+    assert asked == ["Ilias is 10 years old, Noa said."]
+
+
+def test_an_adjective_with_its_object_takes_no_article(talk):
+    [_, told] = talk("My son Ilias sails.", "He is very good at chess.")
+    assert told == ["You told me that Ilias is good at chess."]

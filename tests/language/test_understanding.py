@@ -168,3 +168,11 @@ def test_a_name_that_is_also_an_adjective_is_a_name_and_a_relative_still_describ
     assert lab("Its name is Sunny", Context(speaker="lenka", recent_entities=("lenka's cat",))) == [
         ("lenka's cat", "name", "sunny")]
     assert lab("My brother is tall") == [("lenka-brother", "be", "tall")]
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("My son is ten", ("lenka-son", "age", "10")),
+    ("This is one", ("this", "be", "one")),
+])
+def test_a_bare_number_word_is_an_age_of_anyone_but_what_is_pointed_at(text, triple):
+    assert lab(text) == [triple]
