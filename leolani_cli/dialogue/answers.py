@@ -12,7 +12,7 @@ from leolani_cli.dialogue import matching
 from leolani_cli.dialogue.beliefs import Beliefs
 from leolani_cli.dialogue import when
 from leolani_cli.dialogue import pages
-from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
+from leolani_cli.dialogue.claims import ROBOT, ClaimVoice, written_as_name
 from leolani_cli.dialogue.clock import Clock, WallClock
 from leolani_cli.dialogue.identity import load_self, self_facts
 from leolani_cli.language.tokens import POSSESSIVE
@@ -22,6 +22,15 @@ from leolani_cli.language.analysis import ASKED
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.grammar import check_topics
 
+
+
+def _how_many(label: str) -> int:
+    """The number a counted object says ("two sisters": 2); 0 when it says none."""
+    first = (label.split() or [""])[0].casefold()
+    if first.isdigit():
+        return int(first)
+    words = [when.number_word(n) for n in range(1, 13)]
+    return words.index(first) + 1 if first in words else 0
 
 
 def _robot(label: str | None) -> bool:
@@ -153,6 +162,16 @@ class Answerer:
             found = [a for a in self.brain.answer(subject, predicate, obj)
                      if not (a.object == NO_OBJECT and obj is not None)] \
                 if predicate not in matching.asked_relations() else []
+        if found and subject is not None and predicate and "-" not in predicate and wh in matching.wh_particles():
+            # "Where do I study?" after "I study law at Leiden University": where, not what
+            placed = [a for a in self._about(subject) if a.predicate != predicate
+                      and matching.predicate_matches(predicate, wh, a.predicate, a.object, object_asked)]
+            found = placed or found
+        if found and (subject is not None or obj is not None) and predicate:
+            # "What am I afraid of?" after "I am scared of spiders" and "I am afraid of dogs": a
+            # feeling is one whichever of its words said it
+            for same in matching.same_feelings(predicate):
+                found += [a for a in self.brain.answer(subject, same, obj) if a not in found]
         if not found and (subject is not None or obj is not None):
             candidates = matching.candidate_predicates(predicate)
             if subject is not None:
@@ -176,11 +195,23 @@ class Answerer:
             found = [a for a in pool if matching.predicate_matches(predicate, wh, a.predicate, a.object, object_asked)]
             if not found and matching.ANY in matching.asked_relations().get(predicate or "", []):
                 found = pool
+        kin = self._kin(predicate, obj or kind) if subject is not None else frozenset()
+        named = self._kin(predicate, predicate) if subject is not None and not kin else frozenset()
+        if kin or named:
+            # "Do I have a son?", "How many children do I have?", "Who are my children?" after "We
+            # have a son named Sami": having a relative is holding the relation, or one of the
+            # relations below it (a son is a child: the ontology's sub-properties), of whoever it is.
+            held = [a for a in self._about(subject) if (a.predicate in (kin or named) or morph.singular(a.predicate) in (kin or named))
+                    and (kin or obj is None or matching.object_matches(obj, a.object))]
+            found = found + [a for a in held if a not in found]
+        else:
+            held = []
         if kind and predicate not in matching.asked_relations():
             # The kind narrows the asked element ("which animal does Sven have", "which people are
             # from Jordan"); when nothing known is of that kind, what is known is the answer.
             side = (lambda a: a.subject) if subject is None and obj is not None else (lambda a: a.object)
-            narrowed = [a for a in found if not matching.knows_kind_of(side(a)) or matching.is_a(side(a), kind)]
+            # A relative held by the relation is of the kind whatever their name says ("Sami").
+            narrowed = [a for a in found if a in held or not matching.knows_kind_of(side(a)) or matching.is_a(side(a), kind)]
             found = narrowed or found
         found = [a for a in found if latest_by_source(a.mentions)]  # a person holds it (not taken back)
         told = [a for a in found if not all(m.source_kind == "self" for m in a.mentions)]
@@ -191,6 +222,17 @@ class Answerer:
         if found:
             self.beliefs.last_claim = (found[0].subject, found[0].predicate, found[0].object)
         return found
+
+    def _kin(self, predicate: str | None, relative: str | None) -> frozenset[str]:
+        """The relations that answer "have a RELATIVE" (or the relation itself: "who are my
+        children"): the relation a relational noun names and those below it in the ontology
+        (child: son, daughter); none for other verbs or nouns."""
+        if not relative or predicate not in self.speech.grammar.words["possession_verbs"] and predicate != relative:
+            return frozenset()
+        noun = morph.singular(relative.casefold())
+        if noun not in self.speech.grammar.words["relational_nouns"]:
+            return frozenset()
+        return self.brain.ontology.subproperties(noun)
 
     def _naming(self, candidates: list[str], wanted: str, keep) -> list:
         """The claims whose object the question names: by the words of its label ("stamps":
@@ -246,7 +288,13 @@ class Answerer:
         perfect = matching.perfect_as_said(answer.predicate, utterances[:1])
         past = not perfect and matching.past_as_said(answer.predicate, utterances[:1])
 
+        modal = None if perfect or past or self.voice.is_relation(answer.predicate) \
+            or self.speech.is_attribute(answer.predicate) else matching.modal_as_said(answer.predicate, utterances[:1])
+
         def claim(negative: bool) -> str:
+            if modal:  # "Kiwi can talk", as said (not "Kiwi talks")
+                return self.voice.modal_clause(answer.subject, modal, answer.predicate, answer.object, negative=negative,
+                                               listener=speaker, said=said, written=utterances)
             return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
                                      listener=speaker, said=said, past=past, perfect=perfect, written=utterances)
 
@@ -370,6 +418,9 @@ class Answerer:
 
     def _who(self, source: str, speaker: str, subject: str | None = None) -> str:
         """The source as the listener hears it: "you" only when they spoke about themselves."""
+        heard = self.voice.source_as_heard(source, speaker)
+        if heard != source:
+            return heard  # "your brother said"
         own = source.casefold() == speaker.casefold()
         # ... and about themselves or what is theirs ("Your sister is a nurse, you said.")
         about_them = subject is None or subject.casefold() == speaker.casefold() \
@@ -382,6 +433,7 @@ class Answerer:
             else t.predicate
         subject, obj = self._named(self.voice.label(t.subject)), self._named(self.voice.label(t.object))
         relatives = self._relatives(subject, predicate) if t.object.asked else []
+        described = subject
         subject, obj = self._relative(subject, predicate), self._relative(obj, predicate)
         # "Who works?": the question word asks for the subject; the object the parse leaves open
         # is not asked for.
@@ -397,6 +449,12 @@ class Answerer:
                 break
         if subject is not None:  # (what someone does now or did once: "Where did I live?")
             found = self._in_tense(found, predicate, analysis.utterance)
+        if not found and described and POSSESSIVE in described and obj is None \
+                and predicate in self.speech.grammar.words["name_predicate"]:
+            # "What is my sister's name?" after "My sister Anna is a pilot": whom the relation holds
+            owner, relation = _owner_and_relation(described)
+            if self.voice.is_relation(relation.casefold()):
+                found = self._held(owner, relation.casefold())
         if not found and predicate == "be" and subject and obj is None:
             relations = self._relations_of(subject, speaker)  # "Who is Takumi?": Kenji's brother
             if relations:
@@ -409,7 +467,10 @@ class Answerer:
         if predicate == "be" and subject and obj is None and analysis.wh in self._person_wh():
             # "Who is Lina?": who she is to someone she knows, then what she is
             return self._relations_of(subject, speaker) + self._all_claim_lines(found, speaker)
-        return self._all_claim_lines(found, speaker)
+        # "What do I like?" asks for what one likes, "What do I not like?" for what not: what was
+        # denied answers it only when nothing was said the way it asks
+        wanted = Polarity.NEGATIVE if analysis.perspective.polarity < 0 else Polarity.POSITIVE
+        return self._all_claim_lines([a for a in found if a.polarity is wanted] or found, speaker)
 
     def _relative(self, label: str | None, predicate: str | None = None) -> str | None:
         """ "my girlfriend" as the person named so ("My girlfriend Eva …": Eva), "my dog" as the
@@ -545,9 +606,9 @@ class Answerer:
         if modal and analysis.wh is None and subject:
             # "Can you juggle?": I don't know whether I can juggle (the modal kept, its verb bare)
             obj = self.voice.label(t.object) or NO_OBJECT
-            clause = self.speech.modal_clause(subject, first, t.predicate, obj, listener=speaker, robot=ROBOT,
-                                              kind=self.voice.is_kind, proper=self.voice.is_proper,
-                                              said=matching.object_as_said(obj, [analysis.utterance]))
+            clause = self.voice.modal_clause(subject, first, t.predicate, obj, listener=speaker,
+                                             said=matching.object_as_said(obj, [analysis.utterance]),
+                                             written=[analysis.utterance])  # "whether Kiwi can swim"
             return [self.say("answer_unknown",
                              question=f"{self.speech.grammar.dialogue_words['embedded']['whether']} {clause}")]
         labels = [self.voice.label(e) for e in (t.subject, t.object) if not e.asked]
@@ -561,6 +622,10 @@ class Answerer:
                         or POSSESSIVE in l and known(l.rpartition(POSSESSIVE)[0].strip()))
 
         about_known = all(known(l) for l in labels[:1])
+        if about_known and subject and t.predicate in g["age_predicate"] and t.object.asked:
+            # "How old is Lucia?": I don't know how old Lucia is
+            return [self.say("answer_unknown", question=self.speech.age_question(
+                subject, listener=speaker, robot=ROBOT, proper=self.voice._proper([analysis.utterance])))]
         if modal or analysis.wh in g["manner_wh"] or analysis.wh in matching.unanswerable_wh() or not about_known:
             return [self.say("cannot_answer", question=analysis.utterance.strip().rstrip("?!.").strip())]
         return [self.say("answer_unknown", question=self._embedded(analysis, speaker))]
@@ -579,14 +644,16 @@ class Answerer:
         return self.voice.embedded_question(
             analysis.wh, subject, t.predicate, obj, listener=speaker,
             past=matching.past_as_said(t.predicate, [analysis.utterance]),
-            said=matching.object_as_said(obj, [analysis.utterance]) if obj and obj != NO_OBJECT else None)
+            said=matching.object_as_said(obj, [analysis.utterance]) if obj and obj != NO_OBJECT else None,
+            written=[analysis.utterance])
 
     def _do_question(self, analysis) -> bool:
-        """A yes/no question with "do" and no wh-word in it ("does Priya sing", not "do you know
-        where I am from")."""
+        """A yes/no question with "do" or a modal and no wh-word in it ("does Priya sing", "can
+        Kiwi talk", not "do you know where I am from")."""
         words = [w.strip("?!.,").casefold() for w in analysis.utterance.split()]
         g = self.speech.grammar.words
-        return bool(words) and words[0] in g["do_support"] and not any(w in g["wh_words"] for w in words)
+        return bool(words) and (words[0] in g["do_support"] or words[0] in self.speech.grammar.modals) \
+            and not any(w in g["wh_words"] for w in words)
 
     def _yes_no(self, analysis, speaker: str) -> list[str]:
         t = analysis.triple
@@ -735,8 +802,9 @@ class Answerer:
         t = analysis.triple
         subject, obj = self.voice.label(t.subject), self.voice.label(t.object)
         if t.predicate != "be" or not subject or not obj or not matching.knows_kind_of(subject) \
-                or not matching.knows_kind_of(obj) or self.people.known_name(subject) or self.brain.is_friend(subject):
-            return []
+                or not matching.knows_kind_of(obj) or self.people.known_name(subject) or self.brain.is_friend(subject) \
+                or written_as_name(obj, [analysis.utterance]):
+            return []  # ("Is Bob my child?": Bob is a name, no kind of thing)
         yes = matching.is_a(subject, obj)
         said = matching.object_as_said(obj, [analysis.utterance])
         clause = self.voice.clause(subject, "be", obj.casefold(), negative=not yes, listener=speaker, said=said)
@@ -946,8 +1014,10 @@ class Answerer:
             found = [a for a in self._person_claims(subject, t.predicate, None, object_asked=True,
                                                     kind=None if matching.content_words(noun)[0] in matching.part_words() else noun)
                      if a.polarity is Polarity.POSITIVE]
-            if len(found) == 1 and matching.counted(found[0].object):
-                return self.claim_lines(found[0], speaker)  # "I have three sisters"
+            counted = [a for a in found if matching.counted(a.object)]
+            if len(counted) == 1 and _how_many(counted[0].object) >= len(found) - 1:
+                # "I have three sisters" (and those of them named: "..., Ana and Eva")
+                return self.claim_lines(counted[0], speaker)
             if not found:
                 return [self.say("count_none", claim=self.voice.clause(subject, t.predicate, morph.plural(noun),
                                                                          negative=True, listener=speaker))]
@@ -1053,7 +1123,8 @@ class Answerer:
         if not found:
             # who they are to someone she knows ("Anna is your wife") is still something of them
             return self._relations_of(name, speaker) or [self.say("about_nothing", name=name)]
-        return self._all_claim_lines(found, speaker)
+        # who they are to someone she knows ("Greta is Karl's wife"), then what they are and do
+        return self._relations_of(name, speaker) + self._all_claim_lines(found, speaker)
 
     def _topic_told_me(self, analysis, speaker: str) -> list[str]:
         lines = []
@@ -1067,7 +1138,12 @@ class Answerer:
                 continue
             latest = max(own, key=lambda m: m.time or datetime.min)
             negative = latest.perspective.polarity is Polarity.NEGATIVE
+            # as they said it: its object's article and number ("a cat"), its tense ("moved")
+            said = [latest.utterance] if latest.utterance else []
+            perfect = matching.perfect_as_said(answer.predicate, said)
             text = self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative, listener=speaker,
+                                     said=matching.object_as_said(answer.object, said), perfect=perfect,
+                                     past=not perfect and matching.past_as_said(answer.predicate, said),
                                      written=[m.utterance for m in own if m.utterance])
             lines.append(self.say("told_about_other", claim=text))
         return lines or [self.say("told_me_nothing")]

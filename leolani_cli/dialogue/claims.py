@@ -8,7 +8,9 @@ label names (a kind is said in the plural, a name capitalised).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
+from dataclasses import replace
 
 from brain_store.model import Entity
 
@@ -26,20 +28,46 @@ PROPER_TYPES = frozenset({"person", "location", "country", "city", "organization
 
 
 def written_as_name(label: str, texts: Sequence[str]) -> bool:
-    """Whether some text writes the label's words capitalised, not where a sentence starts
-    ("Imani told me that Kofi plays chess": Kofi is a name, though the brain knows no more of it)."""
+    """Whether some text writes the label's words capitalised, not where a sentence starts unless
+    English knows no such words ("Imani told me that Kofi plays chess", "Bram can sing": Kofi and
+    Bram are names, though the brain knows no more of them)."""
     words = [w.casefold() for w in label.split()]
     if not words:
         return False
     for text in texts:
         raw = text.split()
         tokens = [t.strip(".,!?;:\"()") for t in raw]
-        for i in range(1, len(tokens) - len(words) + 1):
+        for i in range(0, len(tokens) - len(words) + 1):
             span = tokens[i:i + len(words)]
-            if [t.casefold() for t in span] == words and all(t[:1].isupper() for t in span) \
-                    and not raw[i - 1].endswith((".", "!", "?")):
-                return True
+            if [t.casefold() for t in span] != words or not all(t[:1].isupper() for t in span):
+                continue
+            # where a sentence starts, only words English does not know ("Bram can sing", not "Cats")
+            if i == 0 or raw[i - 1].endswith((".", "!", "?")):
+                if all(t.isalpha() and not morphology.is_known(t.casefold()) for t in span):
+                    return True
+                continue
+            return True
     return False
+
+
+_WORD = re.compile(r"[^\W\d_]+")
+
+
+def as_written(text: str, written: Sequence[str]) -> str:
+    """The text with each word its sources wrote with a capital past its first letter in that
+    case ("IBM", "VU", "McKenzie": the brain's labels keep no case); not from a text written all
+    in capitals (shouting keeps no name's case)."""
+    forms: dict[str, str] = {}
+    for said in written:
+        words = _WORD.findall(said)
+        if not words or sum(w.isupper() and len(w) > 1 for w in words) * 2 > len(words):
+            continue
+        for w in words:
+            if len(w) > 1 and any(c.isupper() for c in w[1:]):
+                forms.setdefault(w.casefold(), w)
+    if not forms:
+        return text
+    return _WORD.sub(lambda m: forms.get(m.group().casefold(), m.group()), text)
 
 
 class ClaimVoice:
@@ -93,6 +121,38 @@ class ClaimVoice:
         if set(types) & PROPER_TYPES:
             return Entity(language.display_label(element.text, True), types)
         return Entity(element.label, types)
+
+    def typed(self, triple):
+        """The triple with its people typed as people by what it says of them: the subject of a
+        predicate whose ontology domain is a person (work-as, a family relation by its broader
+        relation), its object by the range or a relational noun naming a person ("my best friend
+        is Leo") ("Tomas works as a baker": Tomas is someone "his" may stand for), and the subject
+        of "is a" a kind of person ("Eva is a painter")."""
+        ontology = self.brain.ontology
+        subject, obj = triple.subject, triple.object
+        if "person" not in subject.types and subject.label and not subject.types and (
+                ontology.slot_class(triple.predicate, "subject") == "person"
+                or triple.predicate == "be" and self._names_a_person_kind(obj.label)):
+            subject = replace(subject, types=(*subject.types, "person"))
+        if "person" not in obj.types and obj.label and not obj.types \
+                and (ontology.slot_class(triple.predicate, "object") == "person" or self._person_relation(triple.predicate)):
+            obj = replace(obj, types=(*obj.types, "person"))
+        return triple if (subject, obj) == (triple.subject, triple.object) else replace(triple, subject=subject, object=obj)
+
+    def _person_relation(self, predicate: str) -> bool:
+        """A relational noun naming a person ("best-friend", "neighbour"): whom it relates is one."""
+        from leolani_cli.lexicon.kinds import noun_is_a
+
+        return predicate in self.speech.grammar.words["relational_nouns"] \
+            and noun_is_a(predicate.split("-")[-1], "person", first_sense=True)
+
+    @staticmethod
+    def _names_a_person_kind(label: str) -> bool:
+        from leolani_cli.lexicon.kinds import noun_is_a
+
+        words = label.split()
+        return len(words) >= 1 and POSSESSIVE not in label and words[-1].isalpha() \
+            and noun_is_a(words[-1].casefold(), "person", first_sense=True)
 
     def label(self, element) -> str | None:
         """The entity label of a triple element, None for the asked one."""
@@ -160,9 +220,40 @@ class ClaimVoice:
             subject, predicate, obj = obj, "", f"{subject}{POSSESSIVE} {predicate}"
             said, past, perfect = None, False, False
         proper = self._proper(written)
-        return self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
-                                  kind=self.is_kind, proper=proper, said=said, past=past,
-                                  mass=self.is_mass, perfect=perfect)
+        return as_written(self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
+                                             kind=self.is_kind, proper=proper, said=said, past=past, mass=self.is_mass,
+                                             perfect=perfect, said_subject=self._written_subject(subject, written)),
+                          written)
+
+    def source_as_heard(self, source: str, listener: str | None) -> str:
+        """A source as the listener hears it: their own relative as theirs ("your brother", not
+        "Yuki's brother"), anyone else as named."""
+        owner, mark, relation = source.rpartition(POSSESSIVE + " ")
+        if mark and listener and owner.casefold() == listener.casefold():
+            return f"{self.speech.grammar.dialogue_words['speech']['listener_possessive']} {relation.lower()}"
+        return source
+
+    def modal_clause(self, subject: str, modal: str, predicate: str, obj: str, negative: bool = False,
+                     listener: str | None = None, said: str | None = None, written: Sequence[str] = ()) -> str:
+        """A claim with its modal ("Kiwi can talk"), its names as written."""
+        return as_written(self.speech.modal_clause(subject, modal, predicate, obj, listener=listener, robot=ROBOT,
+                                                   kind=self.is_kind, proper=self._proper(written), said=said,
+                                                   negative=negative), written)
+
+    @staticmethod
+    def _written_subject(subject: str, written: Sequence[str]) -> str | None:
+        """The subject as its source wrote it when the writing keeps a case the label lost ("The
+        CLTL lab made me": "the CLTL lab", not "cltl lab"); None when it keeps none."""
+        from leolani_cli.dialogue.matching import object_as_said
+
+        if not written or not subject or POSSESSIVE in subject:
+            return None
+        as_written = object_as_said(subject, list(written))
+        if not as_written or as_written.split()[-1].casefold() != subject.split()[-1].casefold():
+            return None  # another number of it ("cats" for "cat"): the label's own form
+        words = as_written.split()
+        # a capital past the first letter of a word (an acronym): what the label's display loses
+        return as_written if any(any(c.isupper() for c in w[1:]) for w in words) else None
 
     def attribute_values(self, subject: str, predicate: str, values: Sequence[str], listener: str | None = None,
                          written: Sequence[str] = ()) -> str:
@@ -190,8 +281,11 @@ class ClaimVoice:
         return False
 
     def embedded_question(self, wh: str | None, subject: str | None, predicate: str, obj: str | None,
-                          listener: str | None = None, past: bool = False, said: str | None = None) -> str:
+                          listener: str | None = None, past: bool = False, said: str | None = None,
+                          written: Sequence[str] = ()) -> str:
         """A question as a clause ("where you work", "who likes cats", "whether cats bite"); None
-        for the asked subject or object."""
-        return self.speech.embedded_question(wh, subject, predicate, obj, listener=listener, robot=ROBOT,
-                                             kind=self.is_kind, proper=self.is_proper, past=past, said=said)
+        for the asked subject or object; ``written``: the question's words, whose names keep their
+        capitals ("whether your child is Bob")."""
+        return as_written(self.speech.embedded_question(wh, subject, predicate, obj, listener=listener, robot=ROBOT,
+                                                        kind=self.is_kind, proper=self._proper(written), past=past,
+                                                        said=said), written)

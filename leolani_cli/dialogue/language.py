@@ -270,17 +270,20 @@ class Speech:
         past: bool = False,
         mass: Test = _never,
         perfect: bool = False,
+        said_subject: str | None = None,
     ) -> str:
         """`claim` as a clause inside a sentence: only names are capitalised ("rabbits bite").
 
         Arguments as for `claim`; ``said`` is the object as its source said it ("a taxi", "the
         cello"), used for a common noun instead of the label's default form; ``past`` says the
         verb in the past, as its source did ("Mateus grew up in Porto"); ``mass`` tells a noun
-        said bare in the singular that stays so ("eats meat", not "meats").
+        said bare in the singular that stays so ("eats meat", not "meats"); ``said_subject`` the
+        subject as written, for one that is neither a kind nor the listener nor the robot ("the
+        CLTL lab").
         """
         subject_text, verb, particles, object_text = self._parts(
             subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper,
-            said=said, past=past, mass=mass, perfect=perfect)
+            said=said, past=past, mass=mass, perfect=perfect, said_subject=said_subject)
         return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
 
     def attribute_values(self, subject: str, predicate: str, values: Sequence[str], *, listener: str | None = None,
@@ -294,12 +297,14 @@ class Speech:
 
     def modal_clause(self, subject: str, modal: str, predicate: str, obj: str, *, listener: str | None = None,
                      robot: str = "leolani", kind: Test = _never, proper: Test = _never,
-                     said: str | None = None) -> str:
-        """A clause with a modal, its verb bare: "I can juggle", "Bram can sing songs"."""
+                     said: str | None = None, negative: bool = False) -> str:
+        """A clause with a modal, its verb bare: "I can juggle", "Bram can sing songs", "Kiwi can
+        not fly"."""
         subject_text, _, particles, object_text = self._parts(subject, predicate, obj, listener=listener, robot=robot,
-                                                              kind=kind, proper=proper, said=said)
+                                                              kind=kind, proper=proper, said=said, negative=negative)
         verb = predicate.split("-")[0] if predicate else self._words["be"]
-        return " ".join(w for w in (subject_text, modal, verb, *particles, object_text) if w)
+        negation = self._words["negation"] if negative else ""
+        return " ".join(w for w in (subject_text, modal, negation, verb, *particles, object_text) if w)
 
     def embedded_question(
         self,
@@ -338,7 +343,10 @@ class Speech:
         if subject is not None and obj is None and self.is_attribute(predicate):
             # "what my favourite colour is", "who your sister is": an attribute is said as a noun
             wh = wh or words["embedded"]["asked_object"]
-            return f"{wh} {self._owner(subject, listener, robot, proper)} {predicate.replace('-', ' ')} {self._words['be_third']}"
+            noun = predicate.replace('-', ' ')
+            # "who your children are", "who your sister is": the verb agrees with the noun
+            be = self._words["be_plural"] if morphology.is_plural_noun(noun.split()[-1]) else self._words["be_third"]
+            return f"{wh} {self._attribute_owner(subject, listener, robot, proper)} {noun} {be}"  # "your brother's name"
         if subject is None:
             # The asked subject agrees as a third person singular ("who likes cats").
             _, verb, particles, object_text = self._parts("", predicate, obj or NO_OBJECT, **relative, **tense)
@@ -350,6 +358,13 @@ class Speech:
             particles = [p for p in particles if p not in dropped]
             return " ".join(w for w in (wh, subject_text, verb, *particles) if w)
         return f"{wh or words['embedded']['whether']} {self.clause(subject, predicate, obj, **relative, **tense)}"
+
+    def age_question(self, subject: str, *, listener: str | None = None, robot: str = "leolani",
+                     proper: Test = _never) -> str:
+        """An age asked as a clause: "how old Lucia is", "how old you are"."""
+        g = self.grammar.words
+        subject_text, verb, _, _ = self._parts(subject, "", NO_OBJECT, listener=listener, robot=robot, proper=proper)
+        return f"{next(iter(g['manner_wh']))} {next(iter(g['age_adjectives']))} {subject_text} {verb}"
 
     def is_attribute(self, predicate: str) -> bool:
         """A predicate that is a noun of its subject ("name", "favourite-colour", "sister")."""
@@ -375,9 +390,17 @@ class Speech:
     def _parts(self, subject: str, predicate: str, obj: str, *, negative: bool = False,
                listener: str | None = None, robot: str = "leolani", kind: Test = _never,
                proper: Test = _never, said: str | None = None, past: bool = False,
-               mass: Test = _never, perfect: bool = False) -> tuple[str, str, list[str], str]:
+               mass: Test = _never, perfect: bool = False,
+               said_subject: str | None = None) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
+        g = self.grammar.words
+        if obj and obj.isdigit() and predicate in g["age_predicate"] and "age_units" in w:
+            # "you are 12 years old" (not "your age is 12"), as people say an age
+            units = w["age_unit_one"] if obj == "1" else w["age_units"]
+            subject_text, verb, _, _ = self._parts(subject, "", NO_OBJECT, negative=negative, listener=listener,
+                                                   robot=robot, proper=proper, past=past)
+            return subject_text, verb, [], f"{obj} {units}"
         if obj and obj != NO_OBJECT and predicate and self.is_attribute(predicate):
             # An attribute noun of its subject: "your favourite colour is green" (not "you
             # favourite colour green"), "your wife's name is Sara", its value as said ("pizza",
@@ -393,6 +416,8 @@ class Speech:
             subject_text, person = w["robot_subject"], 1
         elif subject and kind(subject):
             subject_text, is_plural = morphology.plural(display_label(subject, False)), True
+        elif said_subject and POSSESSIVE not in subject:
+            subject_text = said_subject  # "the CLTL lab", as written
         else:
             subject_text = self._noun(subject, listener, robot, proper)
             # someone's relatives ("your parents live"): the verb agrees with them
@@ -404,8 +429,8 @@ class Speech:
             verb_text = self._past(verb, person, is_plural, negative)
         else:
             verb_text = self._verb(verb, person, is_plural, negative)
-        if obj == NO_OBJECT or not obj:
-            object_text = ""
+        if obj == NO_OBJECT or not obj or negative and obj in self.grammar.implicit_objects.values():
+            object_text = ""  # (what a verb does without an object is denied without one: "does not fly")
         elif listener and obj.casefold() == listener.casefold():
             object_text = w["listener_object"]
         elif obj.casefold() == robot.casefold():
@@ -430,12 +455,15 @@ class Speech:
             object_text = self._noun(obj, listener, robot, proper)
         return subject_text, verb_text, particles, object_text
 
-    @staticmethod
-    def _predicate_noun(label: str, kind: Test, proper: Test) -> bool:
-        """True for a common noun after "be", which takes an article or the plural."""
+    def _predicate_noun(self, label: str, kind: Test, proper: Test) -> bool:
+        """True for a common noun after "be", which takes an article or the plural; not for an
+        adjective with its preposition's object ("good at chess", "proud of her son")."""
         if proper(label) or POSSESSIVE in label:
             return False
-        head = label.replace("-", " ").split()[-1].lower() if label.split() else ""
+        words = label.replace("-", " ").lower().split()
+        if len(words) > 2 and morphology.is_adjective(words[0]) and words[1] in self.grammar.words["prepositions"]:
+            return False
+        head = words[-1] if words else ""
         return kind(label) or (morphology.is_known(head) and morphology.can_be_noun(head)
                                and not morphology.is_adjective(head))
 

@@ -216,6 +216,19 @@ def _feelings() -> dict[str, tuple[str, str]]:
     return out
 
 
+def feeling_strength(predicate: str) -> float | None:
+    """How strong a feeling a predicate is, by the lexicon's ``[sentiment]``: a verb of feeling
+    (``love`` 1, ``hate`` -1) or a feeling adjective with its preposition (``be-afraid-of`` -1);
+    None for any other predicate ("work-at", "be")."""
+    sentiment = load_grammar().sentiment
+    if predicate in sentiment:
+        return sentiment[predicate]
+    feeling = predicate.removeprefix("be-")
+    if feeling != predicate and "-" in feeling and feeling in sentiment:
+        return sentiment[feeling]
+    return None
+
+
 def same_feelings(asked: str) -> list[str]:
     """ "Is Lina afraid of dogs?" after "Lina is scared of dogs": feeling predicates of one
     emotion (lexicon ``[emotions]``) and one preposition answer each other."""
@@ -246,6 +259,26 @@ def perfect_as_said(predicate: str, utterances: list[str]) -> bool:
                     morph.verb_lemma(t) == verb and morph.is_participle(t) for t in tokens[i + 1:i + 4]):
                 return True
     return False
+
+
+def modal_as_said(predicate: str, utterances: list[str]) -> str | None:
+    """The modal its source said the claim's verb with, when it is sure ("Kiwi can talk": can;
+    not "might", which is a doubt the perspective keeps); None when said without one."""
+    from leolani_cli.language.tokens import tokenize
+
+    verb = predicate.partition("-")[0]
+    grammar = load_grammar()
+    skip = set(grammar.words["negations"]) | set(grammar.words["fillers"])
+    for text in utterances:
+        tokens, _ = tokenize(text, grammar)
+        for i, token in enumerate(tokens):
+            modal = grammar.modals.get(token)
+            if modal is None or modal[1] < 1.0 or token in grammar.words["auxiliaries"]:
+                continue
+            rest = [t for t in tokens[i + 1:i + 4] if t not in skip]
+            if rest and rest[0] == verb:
+                return token
+    return None
 
 
 def past_as_said(predicate: str, utterances: list[str]) -> bool:

@@ -36,11 +36,13 @@ class _VerbGroup:
 class ClauseParser:
     """Parses one clause into raw triples, collecting perspective cues into a `Stance`."""
 
-    def __init__(self, grammar: Grammar, context: Context, stance: Stance) -> None:
+    def __init__(self, grammar: Grammar, context: Context, stance: Stance, written_names: frozenset[str] = frozenset()) -> None:
         self.g = grammar
         self.w = grammar.words
         self.context = context
         self.stance = stance
+        # words written with a capital where no sentence starts ("My best friend is Leo")
+        self.written_names = written_names
 
     # -- word classes -------------------------------------------------------------------------
     def is_aux(self, word: str) -> bool:
@@ -101,7 +103,7 @@ class ClauseParser:
                 continue
             subject = [t for t in tokens[:k] if t not in self.w["fillers"] and t not in self.w["negations"]
                        and t not in self.w["either"] and t not in self.g.certainty_adverbs]
-            if not subject or not self._noun_like(subject[-1]):
+            if not subject or not (self._noun_like(subject[-1]) or self._named_before_verb(tokens, k)):
                 continue
             candidates.append(k)
         if not candidates:
@@ -110,6 +112,16 @@ class ClauseParser:
             if self._agrees(tokens, k):
                 return k
         return candidates[0]
+
+    def _named_before_verb(self, tokens: list[str], k: int) -> bool:
+        """ "Peter works as a baker": a first word that is no noun to the lexicon (a verb, "peter")
+        before a verb agreeing with one person ("works", "lived") is a name, for no verb is
+        followed by a finite verb of its own."""
+        first = tokens[0]
+        return k == 1 and first.isalpha() and morph.verb_form(tokens[1]) in ("third", "past") \
+            and not (self.is_aux(first) or self.is_determiner(first) or first in self.w["prepositions"]
+                     or first in self.w["conjunctions"] or first in self.w["wh_words"] or first in self.w["negations"]
+                     or first in self.w["fillers"] or self.g.pronoun_kind(first) is not None)
 
     def _agrees(self, tokens: list[str], k: int) -> bool:
         subject = [t for t in tokens[:k] if t not in self.w["fillers"] and t not in self.w["negations"]]
@@ -318,7 +330,18 @@ class ClauseParser:
     def _relative_named(self, subjects: list[NounPhrase], complement: list[str],
                         verb: str) -> list[RawTriple] | None:
         """ "I have a brother called Ren": Ren is my brother, and is called Ren. "I have a cat named
-        Luna": I have a cat, and my cat is called Luna (as "My cat is called Luna" says)."""
+        Luna": I have a cat, and my cat is called Luna (as "My cat is called Luna" says); "a son
+        named Kenji and a daughter named Yumi": each of them so."""
+        def naming(word: str) -> bool:
+            return morph.verb_lemma(word) in self.w["naming_verbs"] and morph.is_participle(word)
+
+        for j, word in enumerate(complement):
+            if word in self.w["conjunctions"] and any(map(naming, complement[:j])) and any(map(naming, complement[j + 1:])):
+                left = self._relative_named(subjects, complement[:j], verb)
+                right = self._relative_named(subjects, complement[j + 1:], verb)
+                if left and right:
+                    return left + right
+                break
         for i, word in enumerate(complement):
             if i and morph.verb_lemma(word) in self.w["naming_verbs"] and morph.is_participle(word) and i + 1 < len(complement):
                 noun = [t for t in complement[:i] if t not in self.w["determiners"]]
@@ -348,10 +371,19 @@ class ClauseParser:
             tokens = tokens[:-1]
         # from 0 only when the object is asked: "which city did you visit last summer" has
         # nothing else after its verb, but "I was born in 1987" says the time as the object
-        for i in range(0 if object_asked else 1, len(tokens)):
+        # said so: a duration ("I have been married for ten years") is never the object
+        for i in range(0, len(tokens)):
+            if i == 0 and not object_asked and not self._duration(tokens, 0):
+                continue
             if tokens[i] not in self.w["time_adverbs"] and self.time_phrase(tokens, i) == len(tokens) - i:
                 return tokens[:i]
         return tokens
+
+    def _duration(self, tokens: list[str], i: int) -> bool:
+        """ "for ten years", "for a week": how long, from ``i``."""
+        return i + 2 < len(tokens) and tokens[i] in self.w.get("duration_prepositions", ()) \
+            and (tokens[i + 1] in self.w["time_counts"] or tokens[i + 1] in self.w["cardinals"] or tokens[i + 1].isdigit()) \
+            and self._time_noun(tokens[i + 2])
 
     def _time_noun(self, word: str) -> bool:
         # "on Mondays": a plural the morphology does not know (names of days) is still one
@@ -361,7 +393,7 @@ class ClauseParser:
     def time_phrase(self, tokens: list[str], i: int) -> int:
         """How many tokens from ``i`` make a time phrase, or 0: a time adverb ("yesterday"), a time
         determiner and noun ("last summer", "every Sunday"), a time preposition and noun ("on
-        Monday", "in the morning", "in 2019"), a count, noun and postposition ("two years ago")."""
+        Monday", "in the morning", "in 2019"), a count, noun and postposition ("two years ago"), a duration ("for ten years")."""
         w, n = self.w, len(tokens)
         word = tokens[i] if i < n else ""
         if word in w["time_adverbs"]:
@@ -375,6 +407,8 @@ class ClauseParser:
         if (word in w["time_counts"] or word.isdigit()) and i + 2 < n and self._time_noun(tokens[i + 1]) \
                 and tokens[i + 2] in w["time_postpositions"]:
             return 3
+        if self._duration(tokens, i):
+            return 3  # "for ten years": how long
         return 0
 
     def _without_fronted_time(self, tokens: list[str]) -> list[str]:
@@ -433,6 +467,8 @@ class ClauseParser:
 
     def _copular(self, subjects: list[NounPhrase], complement: list[str], mode: Mode) -> list[RawTriple] | None:
         complement = [t for t in complement if t not in self.w["fillers"]]
+        if len(complement) > 3 and self._duration(complement, len(complement) - 3):
+            complement = complement[:-3]  # "a nurse for two years": how long she has been one
         feeling = self._feeling(subjects, complement, mode)
         if feeling is not None:
             return feeling
@@ -459,8 +495,10 @@ class ClauseParser:
                 self._asked_holder(subjects, mode)
                 return embedded
         years = self._number(complement[0]) if complement else None
-        if mode is Mode.STATEMENT and years is not None and (
-                len(complement) == 1 and complement[0].isdigit() or " ".join(complement[1:]) in self.w["age_units"]):
+        pointed = any(s.words and self.g.pronoun_kind(s.words[0]) in ("demonstrative", "thing") for s in subjects)
+        if mode in (Mode.STATEMENT, Mode.YES_NO) and years is not None and (
+                len(complement) == 1 and (complement[0].isdigit() or not pointed)  # ("Ivan is ten", not "this is one")
+                or " ".join(complement[1:]) in self.w["age_units"]):
             age = next(iter(self.w["age_predicate"]))  # "My grandmother is 90", "she is five years old"
             return [RawTriple(s, age, NounPhrase([years])) for s in subjects]
         predicate = "be"
@@ -491,6 +529,9 @@ class ClauseParser:
         kind of person, says what the relative is, not who (as "my sister is Pua" says)."""
         from leolani_cli.lexicon.kinds import noun_is_a
 
+        if word in self.written_names and not morph.is_adjective(word) \
+                and not any(noun_is_a(word, kind, first_sense=True) for kind in self.w.get("described_by_name", ())):
+            return False  # "my best friend is Leo": a name ("leo" is a kind of person, too), not "German"
         return morph.is_adjective(word) or noun_is_a(word, "person", first_sense=True)
 
     def _a_person(self, phrase: NounPhrase) -> bool:
@@ -511,8 +552,9 @@ class ClauseParser:
         if mode is Mode.WH_PLACE:
             return RawTriple(subject, "be", obj)
         # "my best friend is john": lenka best-friend john; "my sister is a nurse": the sister is
-        if subject.owner and self._is_attribute(subject) and described and self._a_person(subject):
-            return RawTriple(subject, "be", obj)
+        if subject.owner and self._is_attribute(subject) and described and self._a_person(subject) \
+                and self._relation(subject.words) not in self.w["name_predicate"]:
+            return RawTriple(subject, "be", obj)  # (a name, "Its name is Snowy", is no description)
         if subject.owner and self._is_attribute(subject):
             for word in subject.words:
                 self._feel(word)
@@ -577,6 +619,9 @@ class ClauseParser:
                 return embedded
         if group.passive and lemma in self.w["naming_verbs"] and complement and mode is Mode.STATEMENT:
             return self._named(subjects, complement)  # "My sister is called Pua"
+        if group.passive and lemma in self.w["naming_verbs"] and mode is Mode.WH and complement in ([], [ASKED]):
+            name = next(iter(self.w["name_predicate"]))  # "What is my parrot called?": its name
+            return [RawTriple(s, name, NounPhrase([ASKED])) for s in subjects]
         if lemma in self.w["possession_verbs"] and mode is Mode.STATEMENT:
             named = self._relative_named(subjects, complement, lemma)  # "I have a brother called Ren"
             if named:
@@ -628,13 +673,17 @@ class ClauseParser:
             [RawTriple(s, where, o) for s in subjects for o in places]
 
     def _role_place(self, predicate: str, lemma: str, complement: list[str]) -> tuple[list[str], tuple[str, list[NounPhrase]] | None]:
-        """ "I work as an engineer at a company called Orbit": the role, and where (work-at) as a
-        claim of its own, which "Where do I work?" asks for. The complement without the place,
+        """ "I work as an engineer at a company called Orbit", "I study law at Leiden University":
+        the role or subject, and where (work-at, study-at) as a claim of its own, which "Where do I
+        work?" asks for. The complement without the place,
         and the place's predicate with its objects."""
+        prepositions = self.w["role_place_prepositions"]
         if predicate.rpartition("-")[2] not in self.w["role_particles"]:
-            return complement, None
+            if not (predicate == lemma and lemma in self.w.get("place_of_activity_verbs", ())):
+                return complement, None
+            prepositions = self.w.get("activity_place_prepositions", prepositions)
         for j in range(1, len(complement) - 1):
-            if complement[j] in self.w["role_place_prepositions"]:
+            if complement[j] in prepositions:
                 return complement[:j], (f"{lemma}-{complement[j]}", self._objects(complement[j + 1:]))
         return complement, None
 

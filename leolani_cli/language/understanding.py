@@ -356,8 +356,15 @@ def _split_clauses(tokens: list[str], parser: ClauseParser, grammar: Grammar) ->
             continue
         if morph.is_gerund(right[0]) and any(morph.is_gerund(t) for t in left[verb + 1:]):
             continue  # "I love gardening and baking cakes": two things loved, not a clause "baking cakes"
+        if right[0] in grammar.words.get("indefinite_articles", ()) and _naming_participle(right[k], grammar) \
+                and any(_naming_participle(t, grammar) for t in left[verb + 1:]):
+            continue  # "a son named Kenji and a daughter named Yumi": two relatives had, each named
         return [left] + _split_clauses(right, parser, grammar)
     return [tokens]
+
+
+def _naming_participle(word: str, grammar: Grammar) -> bool:
+    return morph.verb_lemma(word) in grammar.words["naming_verbs"] and morph.is_participle(word)
 
 
 def _repair(tokens: list[str], grammar: Grammar) -> list[str]:
@@ -522,7 +529,7 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
     tokens = _strip_openers(tokens, grammar, context, stance, text)
     tokens, retraction = _strip_stance(tokens, grammar, context, stance)
     tokens = _repair(tokens, grammar)
-    parser = ClauseParser(grammar, context, stance)
+    parser = ClauseParser(grammar, context, stance, frozenset(capitalised))
     first = tokens[0]
     wh = None
     feeling = _feeling_question(tokens, grammar)
@@ -554,7 +561,7 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
             return replace(analysis, utterance=text, corrections=fixed[1])
         raw, parsed_act = None, Act.STATEMENT
     elif not text.rstrip().endswith("?") and len(clauses := _split_clauses(tokens, parser, grammar)) > 1:
-        return _clauses(text, clauses, grammar, context, stance, retraction)
+        return _clauses(text, clauses, grammar, context, stance, retraction, frozenset(capitalised))
     else:
         raw = parser.parse(tokens, Mode.STATEMENT)
         parsed_act = Act.VERB_QUESTION if text.rstrip().endswith("?") else Act.STATEMENT
@@ -579,7 +586,7 @@ def _analyse_sentence(text: str, context: Context) -> Analysis:
 
 
 def _clauses(text: str, clauses: list[list[str]], grammar: Grammar, context: Context, first: Stance,
-             retraction: str | None) -> Analysis:
+             retraction: str | None, written_names: frozenset[str] = frozenset()) -> Analysis:
     """A statement of several clauses: each clause's triples with that clause's own stance."""
     triples: list[TripleAnalysis] = []
     stances: list[Stance] = []
@@ -587,7 +594,7 @@ def _clauses(text: str, clauses: list[list[str]], grammar: Grammar, context: Con
         stance = first if i == 0 else Stance()
         clause = _strip_openers(clause, grammar, context, stance, " ".join(clause))
         clause, _ = _strip_stance(clause, grammar, context, stance)
-        raw = ClauseParser(grammar, context, stance).parse(_repair(clause, grammar), Mode.STATEMENT)
+        raw = ClauseParser(grammar, context, stance, written_names).parse(_repair(clause, grammar), Mode.STATEMENT)
         for r in raw or ():
             if r.subject.text():
                 t = _elements(r, grammar, context)

@@ -107,3 +107,72 @@ def test_perspective_converts_to_the_brains_model():
 
     p = understand("I think Bram doesn't like cats").perspective.to_model()
     assert p.certainty is Certainty.PROBABLE and p.polarity is Polarity.NEGATIVE
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("Peter works as a baker", ("peter", "work-as", "baker")),
+    ("Peter lived in Lyon", ("peter", "live-in", "lyon")),
+    ("Grace works at a school", ("grace", "work-at", "school")),
+])
+def test_a_first_word_that_is_no_noun_before_an_agreeing_verb_is_a_name(text, triple):
+    assert lab(text) == [triple]
+
+
+@pytest.mark.parametrize("text", ["Please sing a song", "Will you marry me"])
+def test_a_first_word_before_a_base_verb_or_an_auxiliary_is_no_name(text):
+    assert not any(t[0] in ("please", "will") for t in lab(text))
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("I have been married for ten years", ("lenka", "married", "")),
+    ("I have lived in Oslo for 5 years", ("lenka", "live-in", "oslo")),
+    ("She has studied French for a year", ("she", "study", "french")),
+])
+def test_a_duration_is_not_the_object(text, triple):
+    assert lab(text) == [triple]
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("I work for a bank", ("lenka", "work-for", "bank")),
+    ("I was born in 1987", ("lenka", "born-in", "1987")),
+])
+def test_for_or_a_time_that_is_no_duration_stays_the_object(text, triple):
+    assert lab(text) == [triple]
+
+
+def test_relatives_had_and_named_in_one_breath_are_each_had_and_named():
+    assert lab("I have a son named Kenji and a daughter named Yumi") == [
+        ("lenka", "son", "kenji"), ("lenka-son", "name", "kenji"),
+        ("lenka", "daughter", "yumi"), ("lenka-daughter", "name", "yumi")]
+
+
+def test_a_relative_named_then_a_clause_of_its_own_are_two_clauses():
+    assert lab("I have a sister named Pua and my brother called me")[-1] == ("lenka-brother", "call", "lenka")
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("What is my parrot called", ("lenka-parrot", "name", "?")),
+    ("What is Leo's dog called", ("leo-dog", "name", "?")),
+])
+def test_what_something_is_called_asks_its_name(text, triple):
+    assert lab(text) == [triple]
+
+
+def test_what_one_studies_and_where_are_two_claims_but_not_what_for():
+    assert lab("I study law at Leiden University") == [("lenka", "study", "law"), ("lenka", "study-at", "leiden-university")]
+    assert lab("I teach yoga for fun") == [("lenka", "teach", "yoga-for-fun")]
+
+
+def test_a_name_that_is_also_an_adjective_is_a_name_and_a_relative_still_described():
+    assert lab("My dog's name is Lucky") == [("lenka-dog", "name", "lucky")]
+    assert lab("Its name is Sunny", Context(speaker="lenka", recent_entities=("lenka's cat",))) == [
+        ("lenka's cat", "name", "sunny")]
+    assert lab("My brother is tall") == [("lenka-brother", "be", "tall")]
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("My son is ten", ("lenka-son", "age", "10")),
+    ("This is one", ("this", "be", "one")),
+])
+def test_a_bare_number_word_is_an_age_of_anyone_but_what_is_pointed_at(text, triple):
+    assert lab(text) == [triple]
