@@ -180,12 +180,20 @@ class SparqlBackend:
         self._watcher = watcher
 
     def _post(self, url: str, field: str, text: str, accept: str | None = None, wait: bool = True) -> bytes:
-        # The SPARQL 1.1 protocol's form-encoded POST (``query=`` or ``update=``): every server
-        # takes it (Virtuoso 7 ignores a bare ``application/sparql-query`` body).
-        headers = {"Content-Type": "application/x-www-form-urlencoded; charset=utf-8"}
+        if self._connections.is_oxigraph(url):
+            # The protocol's direct POST, the text itself as the body: form-encoding a capture's
+            # 5-10 KB update costs the client 0.15-0.4 ms (`urlencode` is per character, in
+            # Python), about a third of the whole write on loopback (`bench/write_cost.py`).
+            headers = {"Content-Type": f"application/sparql-{field}; charset=utf-8"}
+            body = text.encode("utf-8")
+        else:
+            # The form-encoded POST (``query=`` or ``update=``): every SPARQL 1.1 server takes it
+            # (Virtuoso 7 ignores a bare ``application/sparql-query`` body), and a server not yet
+            # known gets it (the first answer says whether it is Oxigraph).
+            headers = {"Content-Type": "application/x-www-form-urlencoded; charset=utf-8"}
+            body = urlencode({field: text}).encode("ascii")
         if accept:
             headers["Accept"] = accept
-        body = urlencode({field: text}).encode("ascii")
         deadline = time.monotonic() + TIMEOUT
         try:
             return self._connections.post(url, body, headers, deadline, wait)
