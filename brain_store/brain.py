@@ -20,7 +20,7 @@ from pathlib import Path
 from pyoxigraph import NamedNode, Quad
 
 from brain_store import (
-    ahead, consistency, digests, grasp, ids, kind_index, people, perception, queries, reading, repair, seen_labels,
+    ahead, consistency, digests, followed, grasp, ids, kind_index, people, perception, queries, reading, repair, seen_labels,
     selfknowledge, situations, stored_tallies,
     tallies,
     thoughts, transfer,
@@ -94,6 +94,7 @@ class Brain:
             self.tallies = stored_tallies.attach(backend, ontology, fresh)
         else:
             self.tallies = tallies.attach(backend, ontology, fresh)
+        followed.attach(backend)
         self._kinds_indexed: bool | None = None  # whether the kind index is read (`kinds_indexed`)
         if fresh:
             self._install_ontology()

@@ -228,6 +228,13 @@ def _take_facts(backend: Backend, entities: list[NamedNode], rows: list[Row]) ->
     """The labels of ENTITY_FACTS rows; their types kept for the turn, where the backend keeps a
     turn's reads (`SparqlBackend.remember`): the phrasing of the answer asks each entity's types
     (`types_of`), each a round trip."""
+    _remember_types(backend, entities, rows)
+    return shown_labels((r["e"].value, r["l"]) for r in rows if "l" in r)
+
+
+def _remember_types(backend: Backend, entities: list[NamedNode], rows: list[Row]) -> None:
+    """Each entity's types from ENTITY_FACTS rows, kept as its ENTITY_CLASSES (`types_of`) for the
+    turn where the backend keeps a turn's reads (`SparqlBackend.remember`)."""
     remember = getattr(backend, "remember", None)
     if remember is not None:
         types: dict[str, list[Row]] = {e.value: [] for e in entities}
@@ -236,7 +243,6 @@ def _take_facts(backend: Backend, entities: list[NamedNode], rows: list[Row]) ->
                 types[row["e"].value].append({"t": row["t"]})
         for e in entities:
             remember(queries.ENTITY_CLASSES, {"e": e}, types[e.value])
-    return shown_labels((r["e"].value, r["l"]) for r in rows if "l" in r)
 
 
 def answer(backend: Backend, subject: str | None, predicate: str | None, obj: str | None) -> list[ClaimAnswer]:
@@ -450,6 +456,9 @@ def entity_facts(backend: Backend, iris: Iterable[NamedNode],
         rows = select_all(backend, [read, *ahead])[0]
     else:
         rows = backend.select(*read)
+    # The phrasing asks the types of what the capture names once it is written (`types_of`):
+    # kept for the turn, they are brought up to date by the write (`brain_store.followed`).
+    _remember_types(backend, list(types), rows)
     label_rows = []
     for row in rows:
         if "t" in row:

@@ -15,7 +15,7 @@ import threading
 import time
 import urllib.error
 import urllib.request
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from urllib.parse import ParseResult, urlencode, urlparse
 
 from pyoxigraph import (
@@ -50,6 +50,11 @@ MAX_ANSWER = 512 * 1024 * 1024  # bytes of one answer: more is refused, not held
 # writes lands once however often it is sent. Sent again this many times, after a short pause.
 DEADLOCK_MARKS = ("40001",)
 DEADLOCK_RETRIES = 5
+
+
+# What a read's answer is once a write has landed, from the quads it wrote (None: not known, so
+# asked again): `brain_store.followed`. Called with the read's bindings, its answer, the quads.
+Follower = Callable[[Mapping[str, object], object, Sequence[Quad]], object]
 
 
 class Deadlocked(EndpointError):
@@ -125,6 +130,8 @@ class SparqlBackend:
         self._memo_thread = 0
         self._writes = 0  # updates sent, for `_remembered`
         self._tidy: list[Quad] = []  # first values written in this turn whose tidy-up is not sent yet
+        self._follows: Mapping[str, Follower] = {}  # by query: the reads kept through this client's writes
+        self._following: dict[tuple[str, str], tuple[Follower, Mapping]] = {}  # the turn's kept reads of them
 
     @contextlib.contextmanager
     def one_turn(self) -> Iterator[None]:
@@ -132,16 +139,19 @@ class SparqlBackend:
         same values) is answered as it was the first time, until this client writes. A turn's
         phrasing asks the types of the same few entities a dozen times, each a round trip to the
         server; so a turn reads one state of the brain for what it asks twice (another client's
-        write in between is seen by the next turn). Only the thread that opened the turn reads
-        from it."""
+        write in between is seen by the next turn). The reads `follow` names are kept through
+        this client's writes, brought up to date from what it wrote. Only the thread that opened
+        the turn reads from it."""
         if self._memo is not None:
             yield
             return
         self._memo, self._memo_thread = {}, threading.get_ident()
+        self._following = {}
         try:
             yield
         finally:
             self._memo = None
+            self._following = {}
             if self._tidy:
                 # The turn's last tidy-up is sent, its answer read before this connection's next
                 # request (or at close): nothing of the turn waits for it. A server gone by now
@@ -154,7 +164,31 @@ class SparqlBackend:
         """Within a turn, answers a later ``select(query, bindings)`` with ``rows``: what another
         read of the turn found of it (an entity's types, read with its labels)."""
         if self._memo is not None and self._memo_thread == threading.get_ident():
-            self._memo.setdefault(("select", bind_values(query, bindings)), rows)
+            text = bind_values(query, bindings)
+            self._memo.setdefault(("select", text), rows)
+            self._track("select", query, bindings, text)
+
+    def follow(self, follows: Mapping[str, Follower]) -> None:
+        """Keeps the turn's answers of these queries (any bindings) through this client's writes,
+        each brought up to date by its follower from the quads written, rather than asking them
+        again after the write (`brain_store.followed`)."""
+        self._follows = follows
+
+    def _track(self, kind: str, query: str, bindings: Mapping | None, text: str) -> None:
+        if query in self._follows and self._in_turn():
+            self._following[(kind, text)] = (self._follows[query], bindings or {})
+
+    def _followed(self, written: Sequence[Quad]) -> dict[tuple[str, str], object]:
+        """The turn's kept answers of followed reads as they are once ``written`` lands."""
+        kept: dict[tuple[str, str], object] = {}
+        if self._memo is None or not self._in_turn():
+            return kept
+        for key, (follower, bindings) in self._following.items():
+            if key in self._memo:
+                answer = follower(bindings, self._memo[key], written)
+                if answer is not None:
+                    kept[key] = answer
+        return kept
 
     def _remembered(self, kind: str, text: str, read):
         memo = self._memo
@@ -215,11 +249,15 @@ class SparqlBackend:
         except (SyntaxError, ValueError) as exc:
             raise EndpointError(f"{self.query_url} answered with unreadable results: {exc}") from exc
 
-    def update(self, update: str, wait: bool = True) -> None:
+    def update(self, update: str, wait: bool = True, kept: Mapping[tuple[str, str], object] | None = None) -> None:
+        """Sends an update; the turn's reads are dropped (what it read may have changed), but for
+        ``kept``: answers as they are once it lands (`_followed`), kept only if it did."""
         self._writes += 1
         if self._memo is not None:
             self._memo.clear()  # what this turn read before may have changed
         self._post(self.update_url, "update", update, wait=wait)
+        if kept and self._memo is not None:
+            self._memo.update(kept)
 
     def _in_turn(self) -> bool:
         return self._memo is not None and self._memo_thread == threading.get_ident()
@@ -251,10 +289,12 @@ class SparqlBackend:
         if not operations:
             return
         in_turn = self._in_turn()
+        # What the request may change of the followed reads: its quads, first values and tidy-up.
+        kept = self._followed([*quads, *first, *self._tidy]) if in_turn else None
         if in_turn and self._tidy:
             # An earlier write's tidy-up (below), its write landed: it goes with this one.
             operations.append(keep_least_values(first_per_key(self._tidy)))
-        self.update(" ;\n".join(operations))  # one request: all of it or nothing
+        self.update(" ;\n".join(operations), kept=kept)  # one request: all of it or nothing
         self._tidy = [] if in_turn else self._tidy
         if first:
             # A server whose updates see a snapshot (Oxigraph server does) lets two writers that
@@ -270,7 +310,9 @@ class SparqlBackend:
                 self.update(keep_least_values(first))
 
     def select(self, query: str, bindings: Mapping[str, Term] | None = None) -> list[Row]:
-        rows = self._remembered("select", bind_values(query, bindings), self._select)
+        text = bind_values(query, bindings)
+        rows = self._remembered("select", text, self._select)
+        self._track("select", query, bindings, text)
         return [dict(r) for r in rows]  # callers may change what they get
 
     def _select(self, text: str) -> list[Row]:
@@ -304,6 +346,8 @@ class SparqlBackend:
                 found[wanted[int(row.pop(_BRANCH).value)]].append(row)
         if memo is not None and writes == self._writes:
             memo.update({("select", t): rows for t, rows in found.items()})
+            for (query, bindings), text in zip(reads, texts):
+                self._track("select", query, bindings, text)
         return [[dict(r) for r in (found[t] if t in found else known[t])] for t in texts]
 
     def read_ahead(self, reads: Sequence[tuple[str, Mapping[str, Term] | None]]) -> None:
@@ -325,12 +369,16 @@ class SparqlBackend:
         writes = self._writes
         found = self.select_many([(asks.get(t, t), None) for t in texts])
         if writes == self._writes and self._memo is not None:
-            for text, rows in zip(texts, found):
+            for (query, bindings), text, rows in zip(reads, texts, found):
                 if text in asks:
                     self._memo[("ask", text)] = bool(rows)
+                self._track("ask" if text in asks else "select", query, bindings, text)
 
     def ask(self, query: str, bindings: Mapping[str, Term] | None = None) -> bool:
-        return self._remembered("ask", bind_values(query, bindings), self._ask)
+        text = bind_values(query, bindings)
+        answer = self._remembered("ask", text, self._ask)
+        self._track("ask", query, bindings, text)
+        return answer
 
     def _ask(self, text: str) -> bool:
         answer = self._query(text)
