@@ -124,6 +124,14 @@ SUBJECT_PREDICATES = P + "SELECT DISTINCT ?p WHERE { GRAPH ?claim { ?e ?p ?o } }
 OVERLAP_COUNT = P + "SELECT (COUNT(DISTINCT ?x) AS ?n) WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s && ?x != leolaniWorld:leolani) }"
 
 OVERLAPPING_CLAIMS = P + "SELECT ?claim ?x WHERE { GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s && ?x != leolaniWorld:leolani) } LIMIT 3"
+# OVERLAPPING_CLAIMS (bound, put in for %s), each claim and its subject with what a remote brain
+# reads to check the claim's digests (`reading.mentions`): its digests (?d), its mentions' IRIs
+# (?m), its subject's types and labels (?t, ?l). Three reads: one OPTIONAL of the three graphs'
+# UNION is evaluated over the whole graphs first (200 ms at 100k claims, against 0.1 ms each).
+OVERLAPPING_WITH = [P + "SELECT ?claim ?x ?d WHERE { { %s } OPTIONAL { GRAPH leolaniTalk:MentionDigests { ?x ?claim ?d } } }",
+                    P + "SELECT ?claim ?x ?m WHERE { { %s } OPTIONAL { GRAPH leolaniTalk:Perspectives { ?m gaf:denotes ?claim } } }",
+                    P + """SELECT ?claim ?x ?t ?l WHERE { { %s } OPTIONAL { GRAPH leolaniWorld:Instances {
+                        { ?x a ?t } UNION { ?x rdfs:label ?l } } } }"""]
 
 SOURCE_MENTIONS = (
     P

@@ -167,6 +167,32 @@ def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Litera
     elif getattr(backend, "select_many", None) is not None and claims and len(terms) <= BATCH:
         rest = _checked_digests(backend, claims, found, labels, terms)
         terms = []  # read with them
+    return _with_the_rest(backend, found, rest, labels, terms)
+
+
+def mentions_read_with(backend: Backend, claims: list[NamedNode], rows: list[list[Row]],
+                       labels: dict[str, Literal] | None = None) -> dict[str, list[MentionInfo]]:
+    """`mentions` of these claims on a remote brain, from the rows of `queries.OVERLAPPING_WITH`
+    read with them (each claim ``?claim`` and its subject ``?x``: with its digests ``?d``; its
+    mentions' IRIs ``?m``; its subject's types ``?t`` and labels ``?l``), checked as
+    `_checked_digests` checks them; a claim whose digests fall short is read from the GRaSP graphs.
+    Its subjects' labels go into ``labels``."""
+    found: dict[str, dict[str, MentionInfo]] = defaultdict(dict)
+    with_digests, with_mentions, with_facts = rows
+    digests = [{"claim": r["claim"], "d": r["d"]} for r in with_digests if "d" in r]
+    denoting = [{"claim": r["claim"], "m": r["m"]} for r in with_mentions if "m" in r]
+    facts = list({(r["x"], r.get("t"), r.get("l")): {k: v for k, v in (("e", r["x"]), ("t", r.get("t")), ("l", r.get("l")))
+                                                     if v is not None} for r in with_facts if "t" in r or "l" in r}.values())
+    subjects = list({r["x"].value: r["x"] for r in with_facts}.values())
+    if labels is not None:
+        labels.update({k: v for k, v in _take_facts(backend, subjects, facts).items() if k not in labels})
+    rest = _digests_checked(claims, digests, denoting, found)
+    return _with_the_rest(backend, found, rest, labels, [])
+
+
+def _with_the_rest(backend: Backend, found: dict[str, dict[str, MentionInfo]], rest: list[NamedNode],
+                   labels: dict[str, Literal] | None, terms: list) -> dict[str, list[MentionInfo]]:
+    """`mentions`' end: the claims not read from digests (``rest``) read from the GRaSP graphs."""
     if rest:
         by_claim: dict[str, list[Row]] = defaultdict(list)
         for row in mention_rows(backend, rest, labels, terms):

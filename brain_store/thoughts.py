@@ -91,7 +91,12 @@ def _read_apart(backend: Backend, claim: NamedNode, s: NamedNode, p: NamedNode, 
     # the subject's values of a one-valued predicate (or, when the tallies read those at the
     # write, their labels).
     bound = {"s": s, "p": p, "o": o}
-    reads = [(queries.OVERLAP_COUNT, bound), (queries.OVERLAPPING_CLAIMS, bound)]
+    # A few of the others with what checks their mentions' digests, where reads are asked
+    # together (a remote brain): read after them, it was a round trip of its own.
+    together = getattr(backend, "select_many", None) is not None
+    overlapping = bind_values(queries.OVERLAPPING_CLAIMS[len(queries.P):], bound)
+    reads = [(queries.OVERLAP_COUNT, bound)]
+    reads += [(q % overlapping, None) for q in queries.OVERLAPPING_WITH] if together else [(queries.OVERLAPPING_CLAIMS, bound)]
     reads += [gap_read(iri, candidates) for iri, candidates in sides if candidates]
     value_claims = fresh.claims.get((s.value, p.value)) if functional and fresh is not None else None
     if functional and value_claims is None:
@@ -99,7 +104,15 @@ def _read_apart(backend: Backend, claim: NamedNode, s: NamedNode, p: NamedNode, 
     elif value_claims:
         reads.append((queries.LABELS, {"e": list({r["o"].value: r["o"] for r in value_claims if isinstance(r["o"], NamedNode)}.values())}))
     answers = select_all(backend, reads)
-    overlap_rows, rest = answers[:2], iter(answers[2:])
+    read_with = answers[1:4] if together else None
+    overlap_rows, rest = [answers[0], answers[1]], iter(answers[4 if together else 2:])
+    if read_with is not None:
+        # The claims and their subjects, in the order read, each once. Each of the three reads
+        # picks its few of them: should they differ, the mentions are read anew (`overlaps_of`).
+        picked = [list({(r["claim"].value, r["x"].value): {"claim": r["claim"], "x": r["x"]} for r in rows}.values())
+                  for rows in read_with]
+        overlap_rows[1] = picked[0]
+        read_with = read_with if picked[0] == picked[1] == picked[2] else None
     known_predicates = [{local_name(r["p"].value) for r in next(rest)} if candidates else set() for _, candidates in sides]
     values: list[ValueSources] = []
     if functional and value_claims is None:
@@ -107,7 +120,7 @@ def _read_apart(backend: Backend, claim: NamedNode, s: NamedNode, p: NamedNode, 
     elif functional:
         labels = shown_labels((r["e"].value, r["l"]) for r in next(rest, [])) if value_claims else {}
         values = values_of(backend, s, p, fresh, claims=value_claims, labels=labels)
-    named, overlap_count = overlaps_of(backend, s, p, o, overlap_rows)
+    named, overlap_count = overlaps_of(backend, s, p, o, overlap_rows, read_with)
     return _Read(claim_mentions.get(claim.value, []), known_predicates, values, named, overlap_count)
 
 
@@ -227,9 +240,10 @@ def values_of(backend: Backend, s: NamedNode, p: NamedNode, fresh=None, claims: 
 
 
 def overlaps_of(backend: Backend, s: NamedNode, p: NamedNode, o: NamedNode,
-                rows: list[list] | None = None) -> tuple[list[Overlap], int]:
+                rows: list[list] | None = None, read_with: list | None = None) -> tuple[list[Overlap], int]:
     """A few others with the same predicate and object, with their sources, and how many in all
-    (``rows``: the answers to OVERLAP_COUNT and OVERLAPPING_CLAIMS, when read already)."""
+    (``rows``: the answers to OVERLAP_COUNT and OVERLAPPING_CLAIMS, when read already;
+    ``read_with``: the rows of OVERLAPPING_WITH_MENTIONS they came from, with their mentions)."""
     bound = {"s": s, "p": p, "o": o}
     counted, claims = rows if rows is not None else (backend.select(queries.OVERLAP_COUNT, bound), None)
     total = int(counted[0]["n"].value) if counted else 0
@@ -238,7 +252,10 @@ def overlaps_of(backend: Backend, s: NamedNode, p: NamedNode, o: NamedNode,
     if claims is None:
         claims = backend.select(queries.OVERLAPPING_CLAIMS, bound)
     labels: dict = {}
-    mentions = reading.mentions(backend, [r["claim"] for r in claims], labels, (r["x"] for r in claims))
+    if read_with is not None:
+        mentions = reading.mentions_read_with(backend, [r["claim"] for r in claims], read_with, labels)
+    else:
+        mentions = reading.mentions(backend, [r["claim"] for r in claims], labels, (r["x"] for r in claims))
     return thinking.overlaps(claims, mentions, labels), total
 
 

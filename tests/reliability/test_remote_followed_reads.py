@@ -63,3 +63,35 @@ def test_what_a_turns_write_gives_is_followed_and_a_label_is_asked_again(server,
         after = (remote.is_friend("Kofi"), remote.entity_classes("kofi"), remote.friend_name("kofi"))
         embedded.add_friend("Kofi")
         assert during == after == (embedded.is_friend("Kofi"), embedded.entity_classes("kofi"), embedded.friend_name("kofi"))
+
+
+# The digests of claims bound by IRI (`reading.mentions`), as asked once the claims are known.
+DIGESTS = "SELECT ?claim ?d WHERE { VALUES (?claim)"
+OVERLAPPING = "GRAPH ?claim { ?x ?p ?o } FILTER(?x != ?s && ?x != leolaniWorld:leolani) } LIMIT 3"
+
+
+def test_a_statements_thoughts_read_the_others_who_share_it_with_their_mentions_in_one_request(server, monkeypatch):
+    with open_brain(server.location) as remote, open_brain("memory:") as embedded:
+        remote.reset()
+        replies: dict[str, list[list[str]]] = {}
+        made: list[requests_made.Request] = []
+        for name, brain in (("remote", remote), ("embedded", embedded)):
+            for friend in ("Bram", "Lenka", "Selene"):
+                _met(brain, friend)
+            c = _controller(brain)
+            replies[name] = [said(c.handle(FaceAppears("l", identity="Lenka"))),
+                             said(c.handle(Utterance("I like cats.", track="l")))]
+            c = _controller(brain)
+            replies[name].append(said(c.handle(FaceAppears("s", identity="Selene"))))
+            if name == "remote":
+                made = requests_made.record(monkeypatch)
+            # Lenka likes cats too: the thoughts name her, her claim's mentions read to say who said it.
+            replies[name].append(said(c.handle(Utterance("Bram likes cats.", track="s"))))
+            if name == "remote":
+                monkeypatch.undo()
+        assert replies["remote"] == replies["embedded"]
+        after = made[requests_made.kinds(made).index(("update", True)) + 1:]
+        thoughts = [r for r in after if OVERLAPPING in r.text]
+        assert len(thoughts) == 1 and "leolaniTalk:Perspectives { ?m gaf:denotes ?claim }" in thoughts[0].text
+        # Before: the others' digests, their mentions' IRIs and Lenka's labels, a request after it.
+        assert not [r for r in after[after.index(thoughts[0]) + 1:] if DIGESTS in r.text]
