@@ -192,6 +192,9 @@ OBJECTS_SAID_TO_BE = queries.P + """SELECT DISTINCT ?x WHERE { VALUES ?l { %s } 
     GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object } }"""
 OBJECT_LABELS = queries.P + """SELECT ?l (COUNT(DISTINCT ?x) AS ?n) WHERE {
     GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object } GRAPH ?claim { ?x n2mu:be ?l } } GROUP BY ?l"""
+# OBJECT_LABELS with each label's own labels (?ll).
+OBJECT_LABELS_SHOWN = queries.P + """SELECT ?l ?n ?ll WHERE { { """ + OBJECT_LABELS[len(queries.P):] + """ }
+    OPTIONAL { GRAPH leolaniWorld:Instances { ?l rdfs:label ?ll } } }"""
 OBJECT_COUNT = queries.P + "SELECT (COUNT(?x) AS ?n) WHERE { GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object } }"
 RECENT_OBJECTS = queries.P + """SELECT ?x (MAX(?time) AS ?t) WHERE {
     GRAPH leolaniWorld:Instances { ?x a n2mu:physical-object } GRAPH ?claim { ?x n2mu:be ?l }
@@ -200,8 +203,24 @@ RECENT_OBJECTS = queries.P + """SELECT ?x (MAX(?time) AS ?t) WHERE {
 
 
 def object_labels(backend: Backend) -> dict[str, int]:
-    """Every label said of an object (by a sensor or a person), with how many objects: read whole."""
-    return {r["l"].value: int(r["n"].value) for r in backend.select(OBJECT_LABELS)}
+    """Every label said of an object (by a sensor or a person), with how many objects: read whole.
+
+    A backend that keeps a turn's reads (a remote one) reads the labels' own labels with them,
+    kept for the turn as `reading.labels_of` asks them next (`Brain.object_labels`): that was a
+    round trip of its own."""
+    remember = getattr(backend, "remember", None)
+    if remember is None:
+        return {r["l"].value: int(r["n"].value) for r in backend.select(OBJECT_LABELS)}
+    counts: dict[str, int] = {}
+    shown: dict[str, list[Row]] = {}
+    for r in backend.select(OBJECT_LABELS_SHOWN):
+        counts.setdefault(r["l"].value, int(r["n"].value))
+        shown.setdefault(r["l"].value, []).extend([{"e": r["l"], "l": r["ll"]}] if "ll" in r else [])
+    iris = [NamedNode(i) for i in counts]
+    for batch in range(0, len(iris), reading.BATCH):
+        wanted = iris[batch:batch + reading.BATCH]
+        remember(queries.LABELS, {"e": wanted}, [row for e in wanted for row in shown[e.value]])
+    return counts
 
 
 def object_count(backend: Backend) -> int:

@@ -139,3 +139,22 @@ def test_the_objects_she_saw_are_read_with_their_labels_labels_in_one_request_as
         monkeypatch.undo()
         assert seen == embedded.seen_as(wanted)
         assert sorted(o.label for o in seen) == ["cat", "cat", "rabbit"]  # the dog is not asked for
+
+
+def test_the_labels_said_of_objects_are_read_with_their_own_labels_in_one_request_within_a_turn(server, monkeypatch):
+    with open_brain(server.location) as remote, open_brain("memory:") as embedded:
+        remote.reset()
+        for brain in (remote, embedded):
+            c = _controller(brain)
+            for label, confidence, object_id in (("cat", 0.9, "1"), ("dog", 0.8, "2"), ("cat", 0.7, "3")):
+                c.seen_before(label, confidence, object_id)
+        made = requests_made.record(monkeypatch)
+        with remote.turn():
+            labels = remote.object_labels()
+            asked = len(made)
+            assert remote.object_labels() == labels and len(made) == asked  # kept for the turn
+        monkeypatch.undo()
+        # The labels with how many objects, and their own labels (they were two requests).
+        assert asked == 1
+        assert labels == embedded.object_labels() == remote.object_labels()  # outside a turn: as before
+        assert sorted(labels.values()) == ["cat", "dog"]
