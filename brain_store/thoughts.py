@@ -92,8 +92,11 @@ def _read_apart(backend: Backend, claim: NamedNode, s: NamedNode, p: NamedNode, 
     # write, their labels).
     bound = {"s": s, "p": p, "o": o}
     # A few of the others with what checks their mentions' digests, where reads are asked
-    # together (a remote brain): read after them, it was a round trip of its own.
-    together = getattr(backend, "select_many", None) is not None
+    # together (a remote brain): read after them, it was a round trip of its own. Only on an
+    # Oxigraph server (`keeps_reads`): Virtuoso answered the joined reads, under eight concurrent
+    # writers, with a datatype no parser takes ("No scheme found in an absolute IRI").
+    keeps = getattr(backend, "keeps_reads", None)
+    together = keeps is not None and keeps()
     overlapping = bind_values(queries.OVERLAPPING_CLAIMS[len(queries.P):], bound)
     reads = [(queries.OVERLAP_COUNT, bound)]
     reads += [(q % overlapping, None) for q in queries.OVERLAPPING_WITH] if together else [(queries.OVERLAPPING_CLAIMS, bound)]
