@@ -3,13 +3,18 @@ snapshot of a kept brain, sent again in the same order to fresh snapshots, each 
 left out, over one kept HTTP connection (no product code between them):
 
 - ``full``: each update as the brain sent it (the tallies' operations, the INSERT DATA, the
-  first-value write and the tidy-up);
+  first-value write and the tidy-up), form-encoded; ``full, direct POST``: the same text as the
+  request's body (the encoding is timed with the request);
 - ``no tallies``: without the tallies' operations;
 - ``tallies only``: the tallies' operations alone;
 - ``insert only``: the INSERT DATA alone;
 - ``empty``: an update that writes nothing (``INSERT DATA {}``): the protocol and the server's
   transaction, no parsing of quads;
 - ``ask``: ``ASK {}`` as a query: the HTTP round trip alone;
+- ``without KIND`` / ``only KIND``: without, or with only, the tallies' operations of one kind
+  (`stored_tallies._increment`, `_ranked`, `_trimmed`, `_forget_trust`, `_trust_change`);
+- ``with reads``, ``pause 2 ms``, ``pause 5 ms``: the writes among every request of the replay,
+  or alone with a pause before each (a turn's own work between its requests);
 - ``in process``: the full updates on the same store opened by pyoxigraph, no HTTP.
 
     python bench/write_cost.py --brain /work/bench-brains/s7/brain-100000 [--repeat 3]
