@@ -205,12 +205,13 @@ RECENT_OBJECTS = queries.P + """SELECT ?x (MAX(?time) AS ?t) WHERE {
 def object_labels(backend: Backend) -> dict[str, int]:
     """Every label said of an object (by a sensor or a person), with how many objects: read whole.
 
-    A backend that keeps a turn's reads (a remote one) reads the labels' own labels with them,
-    kept for the turn as `reading.labels_of` asks them next (`Brain.object_labels`): that was a
-    round trip of its own."""
-    remember = getattr(backend, "remember", None)
-    if remember is None:
+    A backend that keeps a turn's reads (a remote one, in a turn: `keeps_reads`) reads the
+    labels' own labels with them, kept for the turn as `reading.labels_of` asks them next
+    (`Brain.object_labels`): that was a round trip of its own."""
+    keeps = getattr(backend, "keeps_reads", None)
+    if keeps is None or not keeps():
         return {r["l"].value: int(r["n"].value) for r in backend.select(OBJECT_LABELS)}
+    remember = backend.remember  # type: ignore[attr-defined]
     counts: dict[str, int] = {}
     shown: dict[str, list[Row]] = {}
     for r in backend.select(OBJECT_LABELS_SHOWN):
