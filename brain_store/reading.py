@@ -167,6 +167,32 @@ def mentions(backend: Backend, claims: list[NamedNode], labels: dict[str, Litera
     elif getattr(backend, "select_many", None) is not None and claims and len(terms) <= BATCH:
         rest = _checked_digests(backend, claims, found, labels, terms)
         terms = []  # read with them
+    return _with_the_rest(backend, found, rest, labels, terms)
+
+
+def mentions_read_with(backend: Backend, claims: list[NamedNode], rows: list[list[Row]],
+                       labels: dict[str, Literal] | None = None) -> dict[str, list[MentionInfo]]:
+    """`mentions` of these claims on a remote brain, from the rows of `queries.OVERLAPPING_WITH`
+    read with them (each claim ``?claim`` and its subject ``?x``: with its digests ``?d``; its
+    mentions' IRIs ``?m``; its subject's types ``?t`` and labels ``?l``), checked as
+    `_checked_digests` checks them; a claim whose digests fall short is read from the GRaSP graphs.
+    Its subjects' labels go into ``labels``."""
+    found: dict[str, dict[str, MentionInfo]] = defaultdict(dict)
+    with_digests, with_mentions, with_facts = rows
+    digests = [{"claim": r["claim"], "d": r["d"]} for r in with_digests if "d" in r]
+    denoting = [{"claim": r["claim"], "m": r["m"]} for r in with_mentions if "m" in r]
+    facts = list({(r["x"], r.get("t"), r.get("l")): {k: v for k, v in (("e", r["x"]), ("t", r.get("t")), ("l", r.get("l")))
+                                                     if v is not None} for r in with_facts if "t" in r or "l" in r}.values())
+    subjects = list({r["x"].value: r["x"] for r in with_facts}.values())
+    if labels is not None:
+        labels.update({k: v for k, v in _take_facts(backend, subjects, facts).items() if k not in labels})
+    rest = _digests_checked(claims, digests, denoting, found)
+    return _with_the_rest(backend, found, rest, labels, [])
+
+
+def _with_the_rest(backend: Backend, found: dict[str, dict[str, MentionInfo]], rest: list[NamedNode],
+                   labels: dict[str, Literal] | None, terms: list) -> dict[str, list[MentionInfo]]:
+    """`mentions`' end: the claims not read from digests (``rest``) read from the GRaSP graphs."""
     if rest:
         by_claim: dict[str, list[Row]] = defaultdict(list)
         for row in mention_rows(backend, rest, labels, terms):
@@ -228,6 +254,13 @@ def _take_facts(backend: Backend, entities: list[NamedNode], rows: list[Row]) ->
     """The labels of ENTITY_FACTS rows; their types kept for the turn, where the backend keeps a
     turn's reads (`SparqlBackend.remember`): the phrasing of the answer asks each entity's types
     (`types_of`), each a round trip."""
+    _remember_types(backend, entities, rows)
+    return shown_labels((r["e"].value, r["l"]) for r in rows if "l" in r)
+
+
+def _remember_types(backend: Backend, entities: list[NamedNode], rows: list[Row]) -> None:
+    """Each entity's types from ENTITY_FACTS rows, kept as its ENTITY_CLASSES (`types_of`) for the
+    turn where the backend keeps a turn's reads (`SparqlBackend.remember`)."""
     remember = getattr(backend, "remember", None)
     if remember is not None:
         types: dict[str, list[Row]] = {e.value: [] for e in entities}
@@ -236,7 +269,6 @@ def _take_facts(backend: Backend, entities: list[NamedNode], rows: list[Row]) ->
                 types[row["e"].value].append({"t": row["t"]})
         for e in entities:
             remember(queries.ENTITY_CLASSES, {"e": e}, types[e.value])
-    return shown_labels((r["e"].value, r["l"]) for r in rows if "l" in r)
 
 
 def answer(backend: Backend, subject: str | None, predicate: str | None, obj: str | None) -> list[ClaimAnswer]:
@@ -450,6 +482,9 @@ def entity_facts(backend: Backend, iris: Iterable[NamedNode],
         rows = select_all(backend, [read, *ahead])[0]
     else:
         rows = backend.select(*read)
+    # The phrasing asks the types of what the capture names once it is written (`types_of`):
+    # kept for the turn, they are brought up to date by the write (`brain_store.followed`).
+    _remember_types(backend, list(types), rows)
     label_rows = []
     for row in rows:
         if "t" in row:
