@@ -499,8 +499,13 @@ def _trust_change(key: str, change: TrustTally, mentions: list, compact: bool) -
     applied = f"FILTER NOT EXISTS {{ GRAPH leolaniTalk:Perspectives {{ {mentions[0]} gaf:denotes ?held }} }}"
     first = " ; ".join(f"{f} {d}" for f, d in zip(FIELDS, change))
     if compact:
-        kept = " ".join(f"OPTIONAL {{ {t} {f} ?o{i} }}" for i, f in enumerate(FIELDS))
-        sums = " ".join(f"BIND(COALESCE(?o{i}, 0) + {d} AS ?n{i})" for i, d in enumerate(change))
+        # Only the fields it changes are rewritten (a statement changes one or two of five); the
+        # others are written, as 0, only when the tally is new.
+        changed = [i for i, d in enumerate(change) if d]
+        kept = " ".join(f"OPTIONAL {{ {t} {FIELDS[i]} ?o{i} }}" for i in sorted({0, *changed}))
+        old = " ; ".join(f"{FIELDS[i]} ?o{i}" for i in changed)
+        sums = " ".join(f"BIND(COALESCE(?o{i}, 0) + {d} AS ?n{i})" if d else f"BIND(IF(BOUND(?o0), ?kept, 0) AS ?n{i})"
+                        for i, d in enumerate(change))
         return f"""DELETE {{ GRAPH {G} {{ {t} {old} }} }} INSERT {{ GRAPH {G} {{ {t} {new} }} }} WHERE {{
         OPTIONAL {{ GRAPH {G} {{ {kept} }} }}
         FILTER(BOUND(?o0) || EXISTS {{ GRAPH {G} {{ {TRUST_COMPLETE} {VALUE} true }} }})
