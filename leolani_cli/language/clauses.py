@@ -11,6 +11,7 @@ from dataclasses import dataclass, replace
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.analysis import ASKED, Context
 from leolani_cli.language.grammar import Grammar
+from leolani_cli.language.numbers import spoken_number
 from leolani_cli.language.perspective import Stance
 from leolani_cli.language.phrases import NounPhrase, noun_phrase
 from leolani_cli.language.questions import embedded_wh
@@ -494,11 +495,12 @@ class ClauseParser:
             if embedded:
                 self._asked_holder(subjects, mode)
                 return embedded
-        years = self._number(complement[0]) if complement else None
+        number = spoken_number(complement, self.g.number_words)
+        years, said = (str(number[0]), number[1]) if number else (None, 0)
         pointed = any(s.words and self.g.pronoun_kind(s.words[0]) in ("demonstrative", "thing") for s in subjects)
         if mode in (Mode.STATEMENT, Mode.YES_NO) and years is not None and (
-                len(complement) == 1 and (complement[0].isdigit() or not pointed)  # ("Ivan is ten", not "this is one")
-                or " ".join(complement[1:]) in self.w["age_units"]):
+                len(complement) == said and (complement[0].isdigit() or not pointed)  # ("Ivan is ten", not "this is one")
+                or " ".join(complement[said:]) in self.w["age_units"]):
             age = next(iter(self.w["age_predicate"]))  # "My grandmother is 90", "she is five years old"
             return [RawTriple(s, age, NounPhrase([years])) for s in subjects]
         predicate = "be"
@@ -516,13 +518,6 @@ class ClauseParser:
             for obj in objects:
                 triples.append(self._copular_triple(subject, predicate, obj, mode, described))
         return triples
-
-    def _number(self, word: str) -> str | None:
-        """A number as digits: "90", "five" (the dialogue's number words, in order); else None."""
-        if word.isdigit():
-            return word
-        spoken = self.g.dialogue_words.get("calendar", {}).get("numbers", "").split()
-        return str(spoken.index(word) + 1) if word in spoken else None
 
     def _describes(self, word: str) -> bool:
         """ "My boyfriend is German", "my sister is tall": an adjective, or a noun first meaning a

@@ -11,7 +11,7 @@ import string
 import tomllib
 import zlib
 from collections.abc import Collection
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 from pathlib import Path
 
@@ -125,6 +125,7 @@ class Grammar:
     phrases: dict[str, list[str]]  # word sequences with a grammatical job ("no longer")
     implicit_objects: dict[str, str]  # the understood object of eat, go... ("something")
     noise_symbols: frozenset[str] = frozenset()
+    number_words: dict[str, int] = field(default_factory=dict)  # "sixty": 60 ([number_words])
     directory: Path | None = None  # the language folder the files were read from
 
     def pronoun_kind(self, word: str) -> str | None:
@@ -196,6 +197,12 @@ def _strings(path: Path, text: str, table: dict, key: str, where: str) -> frozen
     if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
         raise GrammarError(path, _line_of(text, key), f"{where}.{key}", "must be a list of strings")
     return frozenset(value)
+
+
+def _number_words(path: Path, text: str, table: dict) -> dict[str, int]:
+    if not isinstance(table, dict) or not all(isinstance(v, int) and v >= 0 for v in table.values()):
+        raise GrammarError(path, _line_of(text, "[number_words]"), "number_words", "must be a table of whole numbers")
+    return {str(k): int(v) for k, v in table.items()}
 
 
 def _numbers(path: Path, text: str, table: dict, where: str, low: float, high: float) -> dict[str, float]:
@@ -604,5 +611,6 @@ def load_grammar(directory: Path | None = None) -> Grammar:
                                                          ("negation", "negation_word", "future", "obligation")).items()},
         implicit_objects=_string_table(path, text, lex, "implicit_objects", ("thing", "place")),
         noise_symbols=_strings(path, text, lex.get("noise", {"symbols": []}), "symbols", "noise"),
+        number_words=_number_words(path, text, lex.get("number_words", {})),
         directory=directory,
     )
