@@ -350,6 +350,8 @@ class Speech:
         if subject is None:
             # The asked subject agrees as a third person singular ("who likes cats").
             _, verb, particles, object_text = self._parts("", predicate, obj or NO_OBJECT, **relative, **tense)
+            if predicate in self.grammar.words["name_predicate"] and obj and words["embedded"].get("asked_named"):
+                return f"{words['embedded']['asked_named']} {object_text}"  # "who is called Bob", not "who is Bob"
             return " ".join(w for w in (wh or words["embedded"]["asked_subject"], verb, *particles, object_text) if w)
         if obj is None:
             wh = wh or words["wh_by_predicate"].get(predicate) or words["embedded"]["asked_object"]

@@ -612,8 +612,9 @@ class ClauseParser:
                     if lemma in self.g.verb_classes["negative_cognition"]:
                         self.stance.negate()  # "I doubt that P": probably not P
                 return embedded
-        if group.passive and lemma in self.w["naming_verbs"] and complement and mode is Mode.STATEMENT:
-            return self._named(subjects, complement)  # "My sister is called Pua"
+        if group.passive and lemma in self.w["naming_verbs"] and complement and (
+                mode is Mode.STATEMENT or mode is Mode.WH and any(s.asked for s in subjects) and ASKED not in complement):
+            return self._named(subjects, complement)  # "My sister is called Pua", "Who is called Kiwi?"
         if group.passive and lemma in self.w["naming_verbs"] and mode is Mode.WH and complement in ([], [ASKED]):
             name = next(iter(self.w["name_predicate"]))  # "What is my parrot called?": its name
             return [RawTriple(s, name, NounPhrase([ASKED])) for s in subjects]

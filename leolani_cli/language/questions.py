@@ -99,6 +99,8 @@ def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | N
     if first in w["copulas"]:
         if not inverted or inverted[0] in w["prepositions"] or morph.is_gerund(inverted[0]):
             return parser.parse([ASKED] + rest, mode)  # "who is from mexico", "who is reading"
+        if len(inverted) > 1 and morph.verb_lemma(inverted[0]) in w["naming_verbs"] and morph.is_participle(inverted[0]):
+            return parser.parse([ASKED] + rest, mode)  # "who is called kiwi": the asked one bears the name
         if _predicative(parser, inverted):
             return parser.parse([ASKED] + rest, mode)  # "who was born in enugu", "who is afraid of wasps"
         if wh in w["wh_person"] and inverted[0] in w["indefinite_articles"]:

@@ -37,3 +37,21 @@ def test_an_age_in_words_above_twelve_is_an_age(talk, line, told, asked):
     [said_back, how_old] = talk(line, "How old is Brannock?")
     assert said_back == [f"You told me that {told}"]
     assert how_old == [asked]
+
+
+# --- who bears a name ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("question", ["Who is called Pipkin?", "Who is named Pipkin?"])
+def test_who_bears_a_name_is_asked_of_the_name(talk, question):
+    [_, asked] = talk("My parrot is called Pipkin.", question)
+    assert asked == ["Your parrot's name is Pipkin, you said."]
+
+
+def test_a_name_nobody_bears_is_said_unknown_as_a_name(talk):
+    [asked] = talk("Who is called Pipkin?")
+    assert asked == ["I don't know who is called Pipkin."]
+
+
+def test_what_a_relative_is_called_still_asks_its_name(talk):
+    [_, asked] = talk("My parrot is called Pipkin.", "What is my parrot called?")
+    assert asked == ["Your parrot's name is Pipkin, you said."]

@@ -176,3 +176,13 @@ def test_a_name_that_is_also_an_adjective_is_a_name_and_a_relative_still_describ
 ])
 def test_a_bare_number_word_is_an_age_of_anyone_but_what_is_pointed_at(text, triple):
     assert lab(text) == [triple]
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("Who is called Pipkin?", ("?", "name", "pipkin")),
+    ("Who is named Pipkin?", ("?", "name", "pipkin")),
+    ("What is my parrot called?", ("lenka-parrot", "name", "?")),
+    ("Who is married to Greta?", ("?", "married-to", "greta")),
+])
+def test_who_is_called_a_name_asks_who_bears_it(text, triple):
+    assert lab(text) == [triple]
