@@ -11,7 +11,8 @@ import string
 import tomllib
 import zlib
 from collections.abc import Collection
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from dataclasses import field as default_field
 from functools import cached_property, lru_cache
 from pathlib import Path
 
@@ -125,7 +126,7 @@ class Grammar:
     phrases: dict[str, list[str]]  # word sequences with a grammatical job ("no longer")
     implicit_objects: dict[str, str]  # the understood object of eat, go... ("something")
     noise_symbols: frozenset[str] = frozenset()
-    number_words: dict[str, int] = field(default_factory=dict)  # "sixty": 60 ([number_words])
+    number_words: dict[str, int] = default_field(default_factory=dict)  # "sixty": 60 ([number_words])
     directory: Path | None = None  # the language folder the files were read from
 
     def pronoun_kind(self, word: str) -> str | None:
