@@ -270,12 +270,14 @@ class Answerer:
             self._about_cache[key] = self.brain.answer(subject, None, None)
         return self._about_cache[key]
 
-    def claim_lines(self, answer, speaker: str, yes: bool | None = None) -> list[str]:
+    def claim_lines(self, answer, speaker: str, yes: bool | None = None, when: bool = False) -> list[str]:
         """One claim with all its sources: who said it, together when they agree; a hedged claim
         reported hedged ("Tunde thinks that Amara works at a bank, but he is not sure").
 
         Args:
             yes: answer a yes/no question first ("Yes, …" when True, "No, …" when False).
+            when: a "when" question: the claim with the time its source said it is done at
+                ("Greta bakes bread every Sunday").
         """
         latest = latest_by_source(answer.mentions)
         groups: dict[tuple[Polarity, bool], list] = {}
@@ -287,16 +289,25 @@ class Answerer:
         said = matching.object_as_said(answer.object, utterances)
         perfect = matching.perfect_as_said(answer.predicate, utterances[:1])
         past = not perfect and matching.past_as_said(answer.predicate, utterances[:1])
+        # going on as its sources agree it was said ("is visiting"); a claim they disagree on is
+        # said as the claim itself ("Bram laughs, says Lenka")
+        progressive = not (perfect or past) and len({m.perspective.polarity for m in answer.mentions}) == 1 \
+            and matching.progressive_as_said(answer.predicate, utterances[:1])
 
         modal = None if perfect or past or self.voice.is_relation(answer.predicate) \
             or self.speech.is_attribute(answer.predicate) else matching.modal_as_said(answer.predicate, utterances[:1])
 
+        time = matching.time_as_said(utterances, answer.object) if when else None
+
         def claim(negative: bool) -> str:
             if modal:  # "Kiwi can talk", as said (not "Kiwi talks")
-                return self.voice.modal_clause(answer.subject, modal, answer.predicate, answer.object, negative=negative,
+                text = self.voice.modal_clause(answer.subject, modal, answer.predicate, answer.object, negative=negative,
                                                listener=speaker, said=said, written=utterances)
-            return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
-                                     listener=speaker, said=said, past=past, perfect=perfect, written=utterances)
+            else:
+                text = self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
+                                         listener=speaker, said=said, past=past, perfect=perfect, written=utterances,
+                                         progressive=progressive)
+            return f"{text} {time}" if time else text
 
         lines = []
         for polarity in {p for p, _ in groups}:
@@ -365,11 +376,12 @@ class Answerer:
         return self.say("answer_said_and_hedged", claim=claim, source=join_names(sure),
                         hedged=join_names(unsure), think=think, pronoun=pronoun, be=be)
 
-    def _all_claim_lines(self, answers, speaker: str) -> list[str]:
+    def _all_claim_lines(self, answers, speaker: str, when: bool = False) -> list[str]:
         if len(answers) <= pages.PAGE:
             self.voice.read_classes(label for a in answers for label in (a.subject, a.object))
             return [line for group in self._attribute_groups(answers) for line in
-                    (self.claim_lines(group[0], speaker) if len(group) == 1 else [self._values_line(group, speaker)])]
+                    (self.claim_lines(group[0], speaker, when=when) if len(group) == 1
+                     else [self._values_line(group, speaker)])]
         # Many claims: a page of them, one a line, and the rest on request ("What else?").
         kept = list(answers)
         self.beliefs.paged = pages.Paged(
@@ -470,7 +482,13 @@ class Answerer:
         # "What do I like?" asks for what one likes, "What do I not like?" for what not: what was
         # denied answers it only when nothing was said the way it asks
         wanted = Polarity.NEGATIVE if analysis.perspective.polarity < 0 else Polarity.POSITIVE
-        return self._all_claim_lines([a for a in found if a.polarity is wanted] or found, speaker)
+        return self._all_claim_lines([a for a in found if a.polarity is wanted] or found, speaker,
+                                     when=self._when_asked(analysis))
+
+    def _when_asked(self, analysis) -> bool:
+        """A question asking for a time ("when", a place word that is no location's: not "where")."""
+        words = self.speech.grammar.words
+        return analysis.wh in words["wh_place"] and analysis.wh not in words["wh_location"]
 
     def _relative(self, label: str | None, predicate: str | None = None) -> str | None:
         """ "my girlfriend" as the person named so ("My girlfriend Eva …": Eva), "my dog" as the
@@ -676,7 +694,7 @@ class Answerer:
             if against:
                 # "Do I like skiing?", told so by one and "I hate skiing" by another: both, surprised
                 return [self.say("surprised"), *self.claim_lines(answer, speaker), *self.claim_lines(against[0], speaker)]
-            return self.claim_lines(answer, speaker, yes=yes)
+            return self.claim_lines(answer, speaker, yes=yes, when=self._when_asked(analysis))
         for predicates, yes in ((stronger, True), (opposite, False)):
             felt = self._felt(subject, predicates, obj)
             if felt:
@@ -1143,6 +1161,7 @@ class Answerer:
             perfect = matching.perfect_as_said(answer.predicate, said)
             text = self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative, listener=speaker,
                                      said=matching.object_as_said(answer.object, said), perfect=perfect,
+                                     progressive=matching.progressive_as_said(answer.predicate, said),
                                      past=not perfect and matching.past_as_said(answer.predicate, said),
                                      written=[m.utterance for m in own if m.utterance])
             lines.append(self.say("told_about_other", claim=text))

@@ -209,21 +209,45 @@ class ClaimVoice:
 
     def clause(self, subject: str, predicate: str, obj: str, negative: bool = False,
                listener: str | None = None, said: str | None = None, past: bool = False,
-               perfect: bool = False, written: Sequence[str] = ()) -> str:
+               perfect: bool = False, written: Sequence[str] = (), progressive: bool = False) -> str:
         """A claim as an English clause relative to the listener ("you") and the robot ("I"); only
         names are capitalised (a template says where it starts a sentence). ``said``: the object
         as its source said it ("a taxi"), see `matching.object_as_said`; ``written``: what its
-        sources said, where a name the brain knows nothing else of is written as one."""
+        sources said, where a name the brain knows nothing else of is written as one; ``progressive``:
+        said with "be" and its "-ing" ("your mother is visiting you"), see `matching.progressive_as_said`."""
         if self.is_relation(predicate) and obj and obj != language.NO_OBJECT:
             # A relation named by a noun (the ontology's family and work relations): "Radek is
             # Pavel's colleague", "Pua is your sister" (not "Pavel colleagues Radek").
             subject, predicate, obj = obj, "", f"{subject}{POSSESSIVE} {predicate}"
-            said, past, perfect = None, False, False
+            said, past, perfect, progressive = None, False, False, False
+        owner_is_subject = bool(subject) and obj.casefold().startswith(f"{subject}{POSSESSIVE} ".casefold()) \
+            and (not listener or subject.casefold() != listener.casefold()) and subject.casefold() != ROBOT
         proper = self._proper(written)
-        return as_written(self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
+        text = as_written(self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
                                              kind=self.is_kind, proper=proper, said=said, past=past, mass=self.is_mass,
-                                             perfect=perfect, said_subject=self._written_subject(subject, written)),
+                                             perfect=perfect, progressive=progressive and not (past or perfect),
+                                             said_subject=self._written_subject(subject, written)),
                           written)
+        return self._own_possessive(text, subject, obj, written) if owner_is_subject else text
+
+    def _own_possessive(self, text: str, subject: str, obj: str, written: Sequence[str]) -> str:
+        """ "Brannock walks his dog", not "Brannock walks Brannock's dog": what the subject owns
+        is said with the possessive of its gender, or the one its source said it with."""
+        grammar = self.speech.grammar
+        determiners = grammar.words["possessive_determiners"]
+        gender = self.people.gender(subject)
+        pronoun = next((p for p in sorted(grammar.possessives.get(gender or "", ())) if p in determiners), None)
+        if pronoun is None:
+            noun = obj.split()[-1].casefold()
+            said = [w.casefold() for text_ in written for w in _WORD.findall(text_)]
+            pronoun = next((said[i] for i in range(len(said) - 1) if said[i + 1] == noun and said[i] in determiners
+                            and grammar.possessive_kind(said[i]) in ("male", "female", "plural")
+                            and said[i] not in grammar.words["first_person_plural"]), None)
+        if pronoun is None:
+            return text
+        owned = f"{subject}{POSSESSIVE} ".casefold()
+        at = text.casefold().rfind(owned)
+        return text if at <= 0 else text[:at] + pronoun + " " + text[at + len(owned):]
 
     def source_as_heard(self, source: str, listener: str | None) -> str:
         """A source as the listener hears it: their own relative as theirs ("your brother", not

@@ -25,6 +25,7 @@ from leolani_cli.dialogue.port import (
 )
 from leolani_cli.dialogue.reactions import Reactions
 from leolani_cli.dialogue.theory_of_mind import TheoryOfMind, hear
+from leolani_cli.language import morphology
 from leolani_cli.language.analysis import Act
 from leolani_cli.language.grammar import check_words
 from leolani_cli.language.understanding import bare_name, introduction_within
@@ -453,10 +454,17 @@ class Controller:
         words = self.speech.grammar.words
         t = st.triple
         if t.predicate not in words["possession_verbs"] or t.object.label == language.NO_OBJECT \
-                or not self.voice.is_person(t.subject) or " " in t.object.label:
+                or not self.voice.is_person(t.subject):
             return
-        relative = t.object.label.casefold() in words["relational_nouns"]
-        self.beliefs.mention(f"{t.subject.label}'s {t.object.label}", person=relative)
+        label = t.object.label.split()
+        if len(label) == 2 and (label[0] in words["cardinals"] or label[0].isdigit()) and label[0] != "one":
+            # "two daughters": a group, that "they" and "their" stand for next
+            self.beliefs.mention_group((f"{t.subject.label}'s {morphology.plural(label[1])}",))
+            return
+        if len(label) != 1:
+            return
+        relative = label[0].casefold() in words["relational_nouns"]
+        self.beliefs.mention(f"{t.subject.label}'s {label[0]}", person=relative)
 
     def _own_last(self, speaker: str):
         """The speaker's own last statement, if the last statement was theirs."""

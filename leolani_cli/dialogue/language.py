@@ -271,6 +271,7 @@ class Speech:
         mass: Test = _never,
         perfect: bool = False,
         said_subject: str | None = None,
+        progressive: bool = False,
     ) -> str:
         """`claim` as a clause inside a sentence: only names are capitalised ("rabbits bite").
 
@@ -279,11 +280,11 @@ class Speech:
         verb in the past, as its source did ("Mateus grew up in Porto"); ``mass`` tells a noun
         said bare in the singular that stays so ("eats meat", not "meats"); ``said_subject`` the
         subject as written, for one that is neither a kind nor the listener nor the robot ("the
-        CLTL lab").
+        CLTL lab"); ``progressive`` says the verb with "be" and its "-ing" ("is visiting").
         """
         subject_text, verb, particles, object_text = self._parts(
             subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper,
-            said=said, past=past, mass=mass, perfect=perfect, said_subject=said_subject)
+            said=said, past=past, mass=mass, perfect=perfect, said_subject=said_subject, progressive=progressive)
         return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
 
     def attribute_values(self, subject: str, predicate: str, values: Sequence[str], *, listener: str | None = None,
@@ -393,7 +394,7 @@ class Speech:
                listener: str | None = None, robot: str = "leolani", kind: Test = _never,
                proper: Test = _never, said: str | None = None, past: bool = False,
                mass: Test = _never, perfect: bool = False,
-               said_subject: str | None = None) -> tuple[str, str, list[str], str]:
+               said_subject: str | None = None, progressive: bool = False) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
         g = self.grammar.words
@@ -427,6 +428,8 @@ class Speech:
         verb, *particles = predicate.split("-") if predicate else [w["be"]]
         if perfect:
             verb_text = self._perfect(verb, person, is_plural, negative)
+        elif progressive and verb != w["be"] and not self._passive(verb) and morphology.inflections(verb, "VBG"):
+            verb_text = f"{self._verb(w['be'], person, is_plural, negative)} {morphology.inflections(verb, 'VBG')[0]}"
         elif past:
             verb_text = self._past(verb, person, is_plural, negative)
         else:

@@ -174,9 +174,17 @@ def predicate_matches(asked: str | None, wh: str | None, stored: str, stored_obj
         if stored_particle not in wh_particles()[wh]:
             return False
         if wh in load_grammar().words["wh_place"] and wh not in load_grammar().words["wh_location"]:
-            return any(c.isdigit() for c in stored_object)
-        return not any(c.isdigit() for c in stored_object)
+            return _a_time(stored_object)
+        return not _a_time(stored_object)
     return not object_asked
+
+
+def _a_time(label: str) -> bool:
+    """A time an object says: a date (it has digits: "1987") or a time noun ("Mondays", "the morning")."""
+    words = load_grammar().words
+    return any(c.isdigit() for c in label) or any(
+        w in words["time_nouns"] or morph.singular(w) in words["time_nouns"] or w.endswith("s") and w[:-1] in words["time_nouns"]
+        for w in label.casefold().split())
 
 
 def candidate_predicates(asked: str | None) -> list[str] | None:
@@ -258,6 +266,31 @@ def perfect_as_said(predicate: str, utterances: list[str]) -> bool:
             if token in grammar.words["perfect"] and any(
                     morph.verb_lemma(t) == verb and morph.is_participle(t) for t in tokens[i + 1:i + 4]):
                 return True
+    return False
+
+
+def progressive_as_said(predicate: str, utterances: list[str]) -> bool:
+    """Whether the source said the claim's verb in the progressive, a form of "be" and its "-ing"
+    ("My mother is visiting us": she is visiting, not she visits)."""
+    return any(_said_progressive(predicate, text) for text in utterances)
+
+
+@lru_cache(maxsize=65536)
+def _said_progressive(predicate: str, text: str) -> bool:
+    from leolani_cli.language.tokens import tokenize
+
+    verb = predicate.partition("-")[0]
+    grammar = load_grammar()
+    if not verb or verb in grammar.words["copulas"]:
+        return False
+    tokens, _ = tokenize(text, grammar)
+    skip = set(grammar.words["negations"]) | set(grammar.words["fillers"])
+    for i, token in enumerate(tokens):
+        if token not in grammar.words["copulas"] or token in grammar.words["past_auxiliaries"]:
+            continue
+        rest = [t for t in tokens[i + 1:i + 4] if t not in skip]
+        if rest and morph.is_gerund(rest[0]) and morph.verb_lemma(rest[0]) == verb:
+            return True
     return False
 
 
@@ -427,3 +460,38 @@ def unanswerable_wh() -> list[str]:
 def last_words() -> list[str]:
     """``[identity] last``: "when did you last see Kwame" asks for the latest time, not the first."""
     return _words("last")
+
+
+def time_as_said(utterances: list[str], claimed: str = "") -> str | None:
+    """When the source said a thing is done, in words that hold whenever they are said again
+    ("every Sunday", "on Mondays", "in the morning"; not "yesterday" or "last week", which were
+    true of the day they were said): the first such time phrase ending or opening an utterance,
+    its names capitalised as written. None when none, or when it is the claim's own object
+    ("born in 1987": ``claimed`` "1987").
+    """
+    for text in utterances:
+        phrase = _said_time(text)
+        if phrase and not (claimed and set(claimed.casefold().split()) <= set(phrase.casefold().split())):
+            return phrase
+    return None
+
+
+@lru_cache(maxsize=4096)
+def _said_time(text: str) -> str | None:
+    from leolani_cli.language.analysis import Context
+    from leolani_cli.language.clauses import ClauseParser
+    from leolani_cli.language.perspective import Stance
+    from leolani_cli.language.tokens import tokenize
+
+    grammar = load_grammar()
+    w = grammar.words
+    tokens, capitalised = tokenize(text, grammar)
+    tokens = [t for t in tokens if t.isalnum() or "-" in t]
+    parser = ClauseParser(grammar, Context(), Stance())
+    lasting = w["time_quantifiers"] | w["time_prepositions"]
+    for i in range(len(tokens)):
+        size = parser.time_phrase(tokens, i)
+        if size and tokens[i] in lasting and (i + size == len(tokens) or i == 0 and size < len(tokens)) \
+                and tokens[i + size - 1] not in w["time_postpositions"]:
+            return " ".join(t.capitalize() if t in capitalised else t for t in tokens[i:i + size])
+    return None

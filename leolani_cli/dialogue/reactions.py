@@ -215,12 +215,13 @@ class Reactions:
                 return [say("first_from_place", place=place)]
             return [say("know_from_place", count=count, place=place)]
         if self.voice.is_person(triple.subject) and s.casefold() not in (speaker.casefold(), ROBOT):
+            progressive = matching.progressive_as_said(p, just_said)  # "your mother is visiting you", as said
             template = "told_about_other" if statement.perspective.certainty is Certainty.CERTAIN else "thinks_about_other"
             if statement.attributed_to is not None:
                 reported = "told_by_other" if statement.perspective.certainty is Certainty.CERTAIN else "thought_by_other"
-                return [say(reported, claim=clause(s, p, o, negative=negative, listener=reporter),
+                return [say(reported, claim=clause(s, p, o, negative=negative, listener=reporter, progressive=progressive),
                             source=self.voice.source_as_heard(speaker, reporter))]  # "So your brother says"
-            return [say(template, claim=clause(s, p, o, negative=negative, listener=speaker))]
+            return [say(template, claim=clause(s, p, o, negative=negative, listener=speaker, progressive=progressive))]
         return []
 
 

@@ -13,7 +13,7 @@ from leolani_cli.language.analysis import ASKED, Context
 from leolani_cli.language.grammar import Grammar
 from leolani_cli.language.numbers import spoken_number
 from leolani_cli.language.perspective import Stance
-from leolani_cli.language.phrases import NounPhrase, noun_phrase
+from leolani_cli.language.phrases import NounPhrase, noun_phrase, counted_group
 from leolani_cli.language.questions import embedded_wh
 from leolani_cli.language.syntax import Mode, RawTriple
 from leolani_cli.language.tokens import POSSESSIVE
@@ -223,6 +223,24 @@ class ClauseParser:
             return _VerbGroup("be", True, False, n, past)
         return None
 
+    def _binding_subject(self, subjects: list[NounPhrase]) -> str | None:
+        """The one person a clause is about, whom a "his" or "her" after its verb stands for first:
+        a name (a bare singular word: "Tom feeds his cat"), a pronoun resolved to one, or a
+        relative ("my brother washes his car"); None for anything else ("the company pays her")."""
+        if len(subjects) != 1:
+            return None
+        subject = subjects[0]
+        if subject.owner and subject.words and self.g.pronoun_kind(subject.owner) is None and self._a_person(subject):
+            return f"{subject.owner.replace('-', POSSESSIVE + ' ')}{POSSESSIVE} {' '.join(subject.words)}"
+        if subject.owner or len(subject.words) != 1:
+            return None
+        word = subject.words[0]
+        if subject.person or word in self.written_names or word in self.context.recent_people:
+            return word
+        bare = word.isalpha() and not self.is_pronoun(word) and not self.is_determiner(word) \
+            and word not in self.w["indefinite_pronouns"] and not morph.is_plural_noun(word)
+        return word if bare else None
+
     def _semi_modal(self, word: str) -> None:
         cue = self.g.modal_verbs.get(word)
         if cue:
@@ -267,7 +285,16 @@ class ClauseParser:
         subjects = self._coordinated(subject_tokens)
         if group.copular:
             return self._copular(subjects, complement, mode)
-        return self._verbal(subjects, group, complement, mode, place_wh)
+        named = self._binding_subject(subjects)
+        if named is None or named in (self.context.speaker, self.context.robot):
+            return self._verbal(subjects, group, complement, mode, place_wh)
+        # "Brannock walks his dog": a "his" or "her" after the verb stands first for its subject
+        saved = self.context
+        self.context = replace(saved, recent_people=tuple(p for p in saved.recent_people if p != named) + (named,))
+        try:
+            return self._verbal(subjects, group, complement, mode, place_wh)
+        finally:
+            self.context = saved
 
     def _group(self, word: str) -> list[NounPhrase] | None:
         """ "they", "them": the last group of people mentioned together; "we", "us": the last group
@@ -281,6 +308,9 @@ class ClauseParser:
                 return [NounPhrase([m], person=True, resolved=m) for m in group]
         if first_person and self.context.speaker:
             return [NounPhrase([self.context.speaker], person=True, resolved=self.context.speaker)]
+        counted = counted_group(self.context) if not first_person else None
+        if counted:  # "We have two daughters. They live in Rome.": the counted relatives
+            return [NounPhrase([counted], person=True, resolved=counted)]
         return None
 
     def _coordinated(self, tokens: list[str]) -> list[NounPhrase]:
@@ -473,6 +503,13 @@ class ClauseParser:
         feeling = self._feeling(subjects, complement, mode)
         if feeling is not None:
             return feeling
+        group = subjects[0].owner or "" if len(subjects) == 1 and subjects[0].words else ""
+        if mode is Mode.STATEMENT and complement and f"{POSSESSIVE} " in group \
+                and morph.singular(subjects[0].words[-1]) in self.w["name_predicate"]:
+            # "Their names are Lucia and Sofia" of "Noa's daughters": they are called so, as
+            # "My daughters are called Lucia and Sofia" says
+            owner, _, noun = group.rpartition(f"{POSSESSIVE} ")
+            return self._named([NounPhrase(noun.split(), owner=owner)], complement)
         rest = [t for t in complement[1:] if t not in self.w["time_adverbs"]]
         if mode is Mode.STATEMENT and complement and complement[0] in self.g.emotions and not rest:
             return self._emotion(subjects, complement[0])

@@ -40,6 +40,18 @@ class NounPhrase:
         return self.words[-1] if self.words else ""
 
 
+def counted_group(context: Context) -> str | None:
+    """The group last spoken of by a plural noun ("Noa's daughters", of "We have two daughters"),
+    that a third-person "they" or "their" stands for; None when none was."""
+    for group in reversed(context.recent_groups):
+        if context.speaker in group:
+            continue
+        if len(group) == 1 and group[0].split() and morph.is_plural_noun(group[0].split()[-1]):
+            return group[0]
+        return None  # the last group was of people named together ("Pavel and Radek")
+    return None
+
+
 def resolve_pronoun(kind: str, word: str, context: Context, grammar: Grammar) -> str | None:
     """The antecedent of a pronoun from the context, or None."""
     if kind == "speaker":
@@ -48,6 +60,8 @@ def resolve_pronoun(kind: str, word: str, context: Context, grammar: Grammar) ->
         return context.robot
     if kind == "plural" and word in grammar.words["first_person_plural"]:
         return context.speaker or None  # "our cat": the speaker's (a group she is part of)
+    if kind == "plural" and word in grammar.possessives.get("plural", ()):
+        return counted_group(context)  # "We have two daughters. Their names are …"
     if kind in ("male", "female"):
         people = [p for p in context.recent_people if p not in (context.speaker, context.robot)]
         matching = [p for p in people if context.genders.get(p) in (None, kind)]

@@ -114,7 +114,10 @@ def wh_question(parser: ClauseGrammar, tokens: list[str]) -> list[RawTriple] | N
             and not parser.is_determiner(inverted[0]) and morph.is_known(inverted[0]) \
             and morph.verb_form(inverted[0]) in ("base", "past") and first in parser.g.modals:
         return parser.parse([ASKED] + rest, mode)  # "who can sing"
-    end = parser.find_verb(inverted)
+    # after "do"/"does"/"did" the verb is in its base form ("when does Ana | fix nets", not "does
+    # Ana fix | nets", a noun and a verb), as in a yes/no question
+    end = _base_verb(parser, inverted) if first in w["do_support"] else None
+    end = end if end is not None else parser.find_verb(inverted)
     if end is None:
         if first in w["perfect"] or first in w["do_support"]:
             return parser.parse([ASKED] + rest, mode)  # "who has a cat": have is the main verb

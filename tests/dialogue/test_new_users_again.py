@@ -55,3 +55,86 @@ def test_a_name_nobody_bears_is_said_unknown_as_a_name(talk):
 def test_what_a_relative_is_called_still_asks_its_name(talk):
     [_, asked] = talk("My parrot is called Pipkin.", "What is my parrot called?")
     assert asked == ["Your parrot's name is Pipkin, you said."]
+
+
+# --- when a thing is done, and that it is going on ------------------------------------------------
+
+@pytest.mark.parametrize("told, asked, answer", [
+    ("Brannock fixes nets every Sunday.", "When does Brannock fix nets?", "Brannock fixes nets every Sunday, Noa said."),
+    ("Brannock sails on Mondays.", "When does Brannock sail?", "Brannock sails on Mondays, Noa said."),
+    ("In the morning Brannock walks his dog.", "When does Brannock walk his dog?",
+     "Brannock walks his dog in the morning, Noa said."),
+])
+def test_when_a_thing_is_done_is_said_with_the_time_its_source_gave(talk, told, asked, answer):
+    [_, said_back] = talk(told, asked)
+    assert said_back == [answer]
+
+
+def test_a_time_true_only_of_the_day_it_was_said_is_not_said_again(talk):
+    [_, asked] = talk("Brannock met Saoirse yesterday.", "When did Brannock meet Saoirse?")
+    assert asked == ["Brannock met Saoirse, Noa said."]
+
+
+def test_a_date_that_is_the_claims_object_is_said_once(talk):
+    [_, asked] = talk("I was born in 1987.", "When was I born?")
+    assert asked == ["You were born in 1987, you said."]
+
+
+def test_the_time_is_said_only_when_asked_for(talk):
+    [_, what] = talk("Brannock fixes nets every Sunday.", "What does Brannock fix?")
+    assert what == ["Brannock fixes nets, Noa said."]
+
+
+@pytest.mark.parametrize("line, told, question, answer", [
+    ("My mother is visiting us.", "your mother is visiting you", "Who is visiting me?",
+     "Your mother is visiting you, you said."),
+    ("Brannock is living in Cork.", "Brannock is living in Cork", "Where does Brannock live?",
+     "Brannock is living in Cork, Noa said."),
+])
+def test_what_is_going_on_keeps_its_progressive(talk, line, told, question, answer):
+    [said_back, asked] = talk(line, question)
+    assert said_back == [f"You told me that {told}."]
+    assert asked == [answer]
+
+
+def test_a_verb_said_simply_stays_simple_and_a_gerund_object_is_no_progressive(talk):
+    [lives, likes] = talk("Brannock lives in Cork.", "My sister likes dancing.")
+    assert lives == ["You told me that Brannock lives in Cork."]
+    assert likes == ["You told me that your sister likes dancing."]
+
+
+# --- "his" and "her" after the verb stand first for its subject ----------------------------------
+
+@pytest.mark.parametrize("line, question, answer", [
+    ("Brannock walks his dog.", "What does Brannock walk?", "Brannock walks his dog, Noa said."),
+    ("My brother washes his car.", "What does my brother wash?", "Your brother washes his car, you said."),
+])
+def test_a_possessive_after_the_verb_is_its_subjects_own(talk, line, question, answer):
+    [_, _, asked] = talk("Saoirse is a painter.", line, question)
+    assert asked == [answer]
+
+
+
+# --- "they" and "their": a counted group just mentioned ------------------------------------------
+
+def test_their_names_after_counted_relatives_name_them(talk):
+    [_, told, who, count] = talk("We have two daughters.", "Their names are Wren and Isla.", "Who are my daughters?",
+                                 "How many children do I have?")
+    assert not any("Their" in line for line in told)
+    assert who == ["Your daughters are Wren and Isla, you said."]
+    assert count == ["You have two children: Isla and Wren."]
+
+
+def test_they_after_counted_relatives_named_are_each_of_them(talk):
+    [_, _, told] = talk("I have two sons.", "Their names are Ilias and Tiago.", "They live in Porto.")
+    assert sorted(told) == ["You told me that Ilias lives in Porto.", "You told me that Tiago lives in Porto."]
+
+
+def test_their_after_people_named_together_is_no_counted_group(talk):
+    [_, _, told] = talk("I have two sons.", "Ilias and Tiago are my colleagues.", "Their office is in Porto.")
+    assert not any("sons" in line for line in told)
+
+
+def test_one_counted_relative_is_no_group(talk):
+    [_, told] = talk("I have one sister.", "Their names are Wren and Isla.")
+    assert not any("sister" in line for line in told)

@@ -186,3 +186,13 @@ def test_a_bare_number_word_is_an_age_of_anyone_but_what_is_pointed_at(text, tri
 ])
 def test_who_is_called_a_name_asks_who_bears_it(text, triple):
     assert lab(text) == [triple]
+
+
+@pytest.mark.parametrize("text, triple", [
+    ("Tom feeds his cat", ("tom", "feed", "tom-cat")),
+    ("My brother washes his car", ("lenka-brother", "wash", "lenka's brother-car")),
+    ("The gallery sells her paintings", ("the-gallery", "sell", "saoirse-paintings")),
+    ("He feeds his cat", ("saoirse", "feed", "saoirse-cat")),
+])
+def test_a_possessive_after_the_verb_stands_for_a_person_subject_first(text, triple):
+    assert lab(text, Context(speaker="lenka", recent_people=("saoirse",))) == [triple]
