@@ -25,12 +25,8 @@ from leolani_cli.language.grammar import check_topics
 
 
 def _how_many(label: str) -> int:
-    """The number a counted object says ("two sisters": 2); 0 when it says none."""
-    first = (label.split() or [""])[0].casefold()
-    if first.isdigit():
-        return int(first)
-    words = [when.number_word(n) for n in range(1, 13)]
-    return words.index(first) + 1 if first in words else 0
+    """The number a counted object says ("two sisters": 2, "fifteen cousins": 15); 0 when it says none."""
+    return matching.how_many(label)[0]
 
 
 def _robot(label: str | None) -> bool:
@@ -209,9 +205,15 @@ class Answerer:
         if kind and predicate not in matching.asked_relations():
             # The kind narrows the asked element ("which animal does Sven have", "which people are
             # from Jordan"); when nothing known is of that kind, what is known is the answer.
-            side = (lambda a: a.subject) if subject is None and obj is not None else (lambda a: a.object)
+            # ("two daughters" are of a kind as "daughter" is: a child, when the ontology's
+            # relations below child hold daughter)
+            def side(a) -> str:
+                label = a.subject if subject is None and obj is not None else a.object
+                return matching.how_many(label)[1] if matching.counted(label) else label
+
             # A relative held by the relation is of the kind whatever their name says ("Sami").
-            narrowed = [a for a in found if a in held or not matching.knows_kind_of(side(a)) or matching.is_a(side(a), kind)]
+            narrowed = [a for a in found if a in held or side(a) in kin or not matching.knows_kind_of(side(a))
+                        or matching.is_a(side(a), kind)]
             found = narrowed or found
         found = [a for a in found if latest_by_source(a.mentions)]  # a person holds it (not taken back)
         told = [a for a in found if not all(m.source_kind == "self" for m in a.mentions)]
@@ -459,6 +461,12 @@ class Answerer:
             found = self._person_claims(alias, predicate, obj, wh=analysis.wh, object_asked=object_asked, kind=kind)
             if found:
                 break
+        for alias in (self._aliases(obj) if not found and obj and predicate
+                      and predicate not in self.speech.grammar.words["name_predicate"] else []):
+            # "Who loves Rex?" after "I love my dog" and "My dog is called Rex": the same one
+            found = self._person_claims(subject, predicate, alias, wh=analysis.wh, object_asked=object_asked, kind=kind)
+            if found:
+                break
         if subject is not None:  # (what someone does now or did once: "Where did I live?")
             found = self._in_tense(found, predicate, analysis.utterance)
         if not found and described and POSSESSIVE in described and obj is None \
@@ -679,6 +687,12 @@ class Answerer:
         if t.predicate != "be":  # ("Is my sister Ana?" asks the relation itself)
             subject, obj = self._relative(subject, t.predicate), self._relative(obj, t.predicate)
         found = self._person_claims(subject, t.predicate, obj)
+        if not found and t.predicate not in ("be", *self.speech.grammar.words["name_predicate"]):
+            # "Do I love Rex?" after "I have a dog named Rex. I love my dog.": a relative or pet
+            # described and its name are one ("my dog" is Rex), whichever the claim was told of
+            found = next((f for f in (
+                *(self._person_claims(subject, t.predicate, alias) for alias in self._aliases(obj)),
+                *(self._person_claims(alias, t.predicate, obj) for alias in self._aliases(subject))) if f), [])
         if not found and t.predicate == "be" and subject and POSSESSIVE in subject and obj:
             # "is your best friend Selene", "is Priya Ravi's sister": the owner's attribute, as
             # "Priya is Ravi's sister" stored it (ravi sister priya)
@@ -1033,14 +1047,33 @@ class Answerer:
                                                     kind=None if matching.content_words(noun)[0] in matching.part_words() else noun)
                      if a.polarity is Polarity.POSITIVE]
             counted = [a for a in found if matching.counted(a.object)]
-            if len(counted) == 1 and _how_many(counted[0].object) >= len(found) - 1:
+            groups = {matching.how_many(a.object)[1]: a for a in counted}
+
+            def group_of(a) -> str | None:  # the counted group a named relative is one of
+                return next((g for g in groups if morph.singular(a.predicate) == g or matching.object_matches(g, a.object)),
+                            None)
+
+            named = [a for a in found if a not in counted]
+            if len(counted) == 1 and morph.singular(noun) in groups and all(group_of(a) for a in named) \
+                    and _how_many(counted[0].object) >= len(named):
                 # "I have three sisters" (and those of them named: "..., Ana and Eva")
                 return self.claim_lines(counted[0], speaker)
+            if counted:
+                # counted and named together: "three children: Tim and two daughters", or the
+                # names when they are all of a group ("two children: Isla and Wren")
+                items, total = [self._said_object(a) for a in named if group_of(a) is None], 0
+                total = len(items)
+                for g, claim_of in groups.items():
+                    inside = [a for a in named if group_of(a) == g]
+                    n = _how_many(claim_of.object)
+                    items += [self._said_object(a) for a in inside] if len(inside) >= n else [self._said_object(claim_of)]
+                    total += max(n, len(inside))
+                claim = self.voice.clause(subject, t.predicate, self._counted(total, noun), listener=speaker)
+                return [self.say("count_claims", claim=claim, items=join_names(items))]
             if not found:
                 return [self.say("count_none", claim=self.voice.clause(subject, t.predicate, morph.plural(noun),
                                                                          negative=True, listener=speaker))]
-            objects = join_names([matching.object_as_said(a.object, [m.utterance for m in a.mentions if m.utterance])
-                                  or a.object for a in found])
+            objects = join_names([self._said_object(a) for a in found])
             claim = self.voice.clause(subject, t.predicate, self._counted(len(found), noun), listener=speaker)
             return [self.say("count_claims", claim=claim, items=objects)]
         if _robot(subject) and people:
@@ -1051,6 +1084,11 @@ class Answerer:
                                  names=join_names(self.brain.friends_page(0, pages.PAGE)))]
             return [self._count_line(self.brain.friends(), noun)]
         return None
+
+    @staticmethod
+    def _said_object(answer) -> str:
+        """A claim's object as its sources said it ("two daughters"), else its label."""
+        return matching.object_as_said(answer.object, [m.utterance for m in answer.mentions if m.utterance]) or answer.object
 
     def _counted(self, n: int, noun: str) -> str:
         """ "two goats", "one language", "15 people": small numbers in words, the noun agreeing."""

@@ -135,7 +135,8 @@ def is_a(label: str, kind: str) -> bool:
         return False
     # The whole phrase when WordNet has it ("teddy bear" is a toy, not a bear), else its head.
     phrase = " ".join(words)
-    return noun_is_a(phrase, kind) if known_noun(phrase) else noun_is_a(words[-1], kind)
+    head = phrase if known_noun(phrase) else words[-1]
+    return noun_is_a(head, kind) or any(noun_is_a(head, k) for k in _table("kinds_as_said").get(kind, []))
 
 
 def _verb(predicate: str) -> tuple[str, str]:
@@ -434,10 +435,20 @@ def part_words() -> list[str]:
 
 
 def counted(label: str) -> bool:
-    """Whether an object says how many it is ("three sister", "2 cats")."""
+    """Whether an object says how many it is ("three sister", "2 cats", "fifteen cousins")."""
+    return how_many(label)[0] > 0
+
+
+def how_many(label: str) -> tuple[int, str]:
+    """The number a counted object says and what it counts ("two sisters": 2, "sister"); 0 and
+    the label when it says none."""
+    from leolani_cli.language.numbers import spoken_number
+
     words = content_words(label)
-    numbers = load_grammar().dialogue_words.get("calendar", {}).get("numbers", "").split()
-    return bool(words) and (words[0].isdigit() or words[0] in numbers)
+    number = spoken_number(words, load_grammar().number_words)
+    if not number or number[1] >= len(words):
+        return 0, label
+    return number[0], " ".join(words[number[1]:])
 
 
 def indefinite(label: str | None) -> bool:

@@ -422,8 +422,8 @@ def _load_dialogue(path: Path, acts: tuple[ActPattern, ...]) -> tuple[dict[str, 
     for section in ("speech", "embedded", "wh_by_predicate", "dropped_particles", "intentions", "desires",
                     "asked_relations", "wh_particles", "identity", "calendar", "counting",
                     "equivalent_predicates", "stronger_predicates", "opposite_predicates", "feeling_replies",
-                    "feeling_towards"):
-        table = data.get(section, {} if section in ("asked_relations", "wh_particles", "identity", "counting",
+                    "feeling_towards", "kinds_as_said"):
+        table = data.get(section, {} if section in ("asked_relations", "wh_particles", "identity", "counting", "kinds_as_said",
                                                     "equivalent_predicates", "stronger_predicates",
                                                     "opposite_predicates", "feeling_replies", "feeling_towards") else None)
         if not isinstance(table, dict) or not all(isinstance(v, str) for v in table.values()):

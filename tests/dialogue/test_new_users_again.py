@@ -138,3 +138,43 @@ def test_their_after_people_named_together_is_no_counted_group(talk):
 def test_one_counted_relative_is_no_group(talk):
     [_, told] = talk("I have one sister.", "Their names are Wren and Isla.")
     assert not any("sister" in line for line in told)
+
+
+# --- a relative or pet described and its name are one ----------------------------------------------
+
+def test_a_pet_described_is_the_one_its_name_names(talk):
+    [_, _, yes, who] = talk("I have a dog named Pipkin.", "I love my dog.", "Do I love Pipkin?", "Who loves Pipkin?")
+    assert yes == ["Yes, you love your dog, you said."]
+    assert who == ["You love your dog, you said."]
+
+
+def test_a_name_said_of_a_pet_answers_a_question_on_the_pet(talk):
+    [_, _, yes] = talk("I have a dog named Pipkin.", "My dog barks.", "Does Pipkin bark?")
+    assert yes == ["Yes, your dog barks, you said."]
+
+
+def test_another_name_is_no_alias_of_the_pet(talk):
+    [_, _, _, unknown] = talk("I have a dog named Pipkin.", "My cat is called Wisp.", "I love my dog.", "Do I love Wisp?")
+    assert unknown == ["I don't know whether you love Wisp."]
+
+
+# --- counted and named relatives together ---------------------------------------------------------
+
+def test_a_son_named_and_daughters_counted_are_all_children(talk):
+    [_, _, count] = talk("I have a son called Ilias.", "I have two daughters.", "How many children do I have?")
+    assert count == ["You have three children: Ilias and two daughters."]
+
+
+def test_counted_relatives_above_twelve_are_counted(talk):
+    [_, count] = talk("I have fifteen cousins.", "How many cousins do I have?")
+    assert count == ["You have fifteen cousins, you said."]
+
+
+def test_pets_are_the_animals_one_has_not_the_relatives(talk):
+    [_, _, count] = talk("I have fifteen cousins.", "I have two dogs and a cat.", "How many pets do I have?")
+    assert count == ["You have three pets: a cat and two dogs."]
+
+
+def test_named_relatives_within_their_count_are_not_counted_twice(talk):
+    [_, _, count] = talk("I have three sisters.", "My sister Ana is a pilot.", "How many sisters do I have?")
+    assert count == ["You have three sisters, you said."]
