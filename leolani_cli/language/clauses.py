@@ -504,7 +504,7 @@ class ClauseParser:
         if feeling is not None:
             return feeling
         group = subjects[0].owner or "" if len(subjects) == 1 and subjects[0].words else ""
-        if mode is Mode.STATEMENT and complement and f"{POSSESSIVE} " in group \
+        if mode is Mode.STATEMENT and complement and f"{POSSESSIVE} " in group and morph.is_plural_noun(group.split()[-1]) \
                 and morph.singular(subjects[0].words[-1]) in self.w["name_predicate"]:
             # "Their names are Lucia and Sofia" of "Noa's daughters": they are called so, as
             # "My daughters are called Lucia and Sofia" says
