@@ -185,8 +185,10 @@ class Answerer:
                 # one: reading every claim of a popular predicate is reading the brain.
                 pool = self.brain.answer_any(candidates, keep=keep) if wanted is None \
                     else self._naming(candidates, wanted, keep)
-            if predicate in matching.asked_relations():
-                obj = None  # "what do I do for a living": the object is part of the relation's words
+            if predicate in matching.asked_relations() and predicate not in self.speech.grammar.words["relational_nouns"]:
+                # "what do I do for a living": the object is part of the relation's words (not
+                # "Is Ana my wife?": whom a relation holds is asked about)
+                obj = None
             pool = [a for a in pool if obj is None or matching.object_matches(obj, a.object)]
             found = [a for a in pool if matching.predicate_matches(predicate, wh, a.predicate, a.object, object_asked)]
             if not found and matching.ANY in matching.asked_relations().get(predicate or "", []):
@@ -687,7 +689,7 @@ class Answerer:
         if t.predicate != "be":  # ("Is my sister Ana?" asks the relation itself)
             subject, obj = self._relative(subject, t.predicate), self._relative(obj, t.predicate)
         found = self._person_claims(subject, t.predicate, obj)
-        if not found and t.predicate not in ("be", *self.speech.grammar.words["name_predicate"]):
+        if not found and t.predicate not in self.speech.grammar.words["name_predicate"]:
             # "Do I love Rex?" after "I have a dog named Rex. I love my dog.": a relative or pet
             # described and its name are one ("my dog" is Rex), whichever the claim was told of
             found = next((f for f in (

@@ -178,3 +178,23 @@ def test_pets_are_the_animals_one_has_not_the_relatives(talk):
 def test_named_relatives_within_their_count_are_not_counted_twice(talk):
     [_, _, count] = talk("I have three sisters.", "My sister Ana is a pilot.", "How many sisters do I have?")
     assert count == ["You have three sisters, you said."]
+
+
+def test_what_a_relative_described_is_answers_for_their_name(talk):
+    [_, _, yes, unknown] = talk("My wife is called Saoirse.", "She is a doctor.", "Is Saoirse a doctor?",
+                                "Is Saoirse a nurse?")
+    assert yes == ["Yes, your wife is a doctor, you said."]
+    assert unknown == ["I don't know whether Saoirse is a nurse."]
+
+
+def test_another_name_is_not_whom_a_relation_holds(talk):
+    [_, other, same] = talk("My wife is called Saoirse.", "Is Ana my wife?", "Is Saoirse my wife?")
+    assert not other[0].startswith("Yes")
+    assert same == ["Yes, Saoirse is your wife, you said."]
+
+
+# --- a greeting is no one spoken of ----------------------------------------------------------------
+
+def test_a_greeting_before_a_comma_is_no_member_of_a_group(talk):
+    [_, told] = talk("Hi, I am Noa and I live in Ghent.", "My mother is visiting us.")
+    assert told == ["You told me that your mother is visiting you."]
