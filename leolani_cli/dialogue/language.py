@@ -54,8 +54,16 @@ def display_label(label: str, proper: bool) -> str:
     label = label.replace("-", " ").strip()
     if not proper:
         return label
-    particles = load_grammar().words["name_particles"]
+    words_table = load_grammar().words
+    particles = words_table["name_particles"]
     words = label.split()
+    # "the hospital in Utrecht": a place said as a common noun and where it is (a preposition no
+    # name takes inside it): only the name after the preposition is capitalised
+    at = next((i for i, w in enumerate(words) if 0 < i < len(words) - 1 and w in words_table["prepositions"]
+               and w not in particles), None)
+    if at is not None and all(w in particles or morphology.is_known(w) and morphology.can_be_noun(w) or morphology.is_adjective(w)
+                              for w in words[:at]) and any(w not in particles for w in words[:at]):
+        return " ".join(words[:at + 1]) + " " + display_label(" ".join(words[at + 1:]), True)
     return " ".join(w if (w in particles and i < len(words) - 1) else w[:1].upper() + w[1:]
                     for i, w in enumerate(words))
 

@@ -198,3 +198,15 @@ def test_another_name_is_not_whom_a_relation_holds(talk):
 def test_a_greeting_before_a_comma_is_no_member_of_a_group(talk):
     [_, told] = talk("Hi, I am Noa and I live in Ghent.", "My mother is visiting us.")
     assert told == ["You told me that your mother is visiting you."]
+
+
+# --- a place said as a common noun and where it is --------------------------------------------------
+
+def test_a_common_place_in_a_named_one_is_capitalised_only_in_its_name(talk):
+    [_, asked] = talk("I work at the hospital in Utrecht.", "Where do I work?")
+    assert asked == ["You work at the hospital in Utrecht, you said."]
+
+
+def test_a_name_with_of_inside_it_is_still_a_name(talk):
+    [_, asked] = talk("My cousin works at the Bank of England.", "Where does my cousin work?")
+    assert "Bank of England" in asked[0]
