@@ -17,6 +17,7 @@ from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
 from leolani_cli.dialogue.language import NO_OBJECT, join_names
 from leolani_cli.dialogue.mentions import latest_by_source
 from leolani_cli.language import morphology as morph
+from leolani_cli.language.tokens import POSSESSIVE
 
 
 class Reactions:
@@ -216,6 +217,11 @@ class Reactions:
             return [say("know_from_place", count=count, place=place)]
         if self.voice.is_person(triple.subject) and s.casefold() not in (speaker.casefold(), ROBOT):
             progressive = matching.progressive_as_said(p, just_said)  # "your mother is visiting you", as said
+            head = s.rsplit(" ", 1)[-1]
+            if p in self.speech.grammar.words["name_predicate"] and POSSESSIVE in s and morph.is_plural_noun(head.casefold()):
+                # "My sons are called Tim and Bo": each is one son's name ("your son's name is
+                # Tim"), not the sons' ("your sons' name is Tim")
+                s = f"{s[:len(s) - len(head)]}{morph.singular(head)}"
             template = "told_about_other" if statement.perspective.certainty is Certainty.CERTAIN else "thinks_about_other"
             if statement.attributed_to is not None:
                 reported = "told_by_other" if statement.perspective.certainty is Certainty.CERTAIN else "thought_by_other"
