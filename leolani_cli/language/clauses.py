@@ -351,12 +351,38 @@ class ClauseParser:
         name = next(iter(self.w["name_predicate"]))
         triples = []
         for subject in subjects:
+            member = self._member(subject)
             for obj in self._objects(complement):
+                if member is not None:
+                    # "One of them is called Lucia": one of the daughters is Lucia (her name is no
+                    # name of all of them, that a second one would contradict)
+                    triples.append(RawTriple(_owner(member.owner or ""), self._relation(member.words), obj))
+                    continue
                 if subject.owner and self._is_attribute(subject):
                     triples.append(RawTriple(_owner(subject.owner), self._relation(subject.words), obj))
                 named = _owner(subject.text()) if subject.owner and self._is_attribute(subject) else subject
                 triples.append(RawTriple(named, name, obj))
         return triples
+
+    def _member(self, subject: NounPhrase) -> NounPhrase | None:
+        """ "one of them" (a counted group of relatives), "one of my daughters": one relative of
+        the group, as "my daughter" says it; None for any other phrase."""
+        words = subject.words
+        if len(words) < 3 or words[0] != "one" or words[1] not in self.w["of_prepositions"]:
+            return None
+        rest = words[2:]
+        if len(rest) == 1 and self.g.pronoun_kind(rest[0]) == "plural" and rest[0] not in self.w["first_person_plural"]:
+            group = counted_group(self.context)
+            if not group or f"{POSSESSIVE} " not in group:
+                return None
+            owner, _, noun = group.rpartition(f"{POSSESSIVE} ")
+            phrase = NounPhrase(noun.split(), owner=owner)
+        else:
+            phrase = noun_phrase(rest, self.context, self.g)
+        if not phrase.owner or not phrase.words or not morph.is_plural_noun(phrase.words[-1]):
+            return None
+        member = NounPhrase(phrase.words[:-1] + [morph.singular(phrase.words[-1])], owner=phrase.owner)
+        return member if self._is_attribute(member) and self._a_person(member) else None
 
     def _relative_named(self, subjects: list[NounPhrase], complement: list[str],
                         verb: str) -> list[RawTriple] | None:

@@ -210,3 +210,22 @@ def test_a_common_place_in_a_named_one_is_capitalised_only_in_its_name(talk):
 def test_a_name_with_of_inside_it_is_still_a_name(talk):
     [_, asked] = talk("My cousin works at the Bank of England.", "Where does my cousin work?")
     assert "Bank of England" in asked[0]
+
+
+# --- relatives of a group named one at a time, or together -----------------------------------------
+
+def test_one_of_a_counted_group_named_is_one_of_them(talk):
+    [_, _, _, _, who, count] = talk("I have a son called Ilias.", "I have two daughters.", "One of them is called Wren.",
+                                    "One of them is called Isla.", "Who are my daughters?", "How many children do I have?")
+    assert sorted(who[0].removeprefix("Your daughters are ").removesuffix(", you said.").split(" and ")) == ["Isla", "Wren"]
+    assert count == ["You have three children: Ilias, Isla and Wren."] or count == ["You have three children: Ilias, Wren and Isla."]
+
+
+def test_one_of_ones_relatives_named_is_that_relative(talk):
+    [_, who] = talk("One of my brothers is called Tiago.", "Who is Tiago?")
+    assert who == ["Tiago is your brother, you said."]
+
+
+def test_relatives_named_together_are_said_back_one_name_each(talk):
+    [told] = talk("My sons are called Ilias and Tiago.")
+    assert told == ["You told me that your son's name is Ilias.", "You told me that your son's name is Tiago."]
