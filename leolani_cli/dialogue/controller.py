@@ -15,7 +15,7 @@ from brain_store.model import Certainty, Entity, Observation, Perspective, Relab
 from leolani_cli.dialogue import language
 from leolani_cli.dialogue.answers import Answerer
 from leolani_cli.dialogue.beliefs import ActiveIntention, Beliefs, Desire, Face, Intention, PendingName
-from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
+from leolani_cli.dialogue.claims import ROBOT, ClaimVoice, written_as_name
 from leolani_cli.dialogue.clock import Clock
 from leolani_cli.dialogue.heard import name_confidence
 from leolani_cli.dialogue.people import People
@@ -454,8 +454,8 @@ class Controller:
         words = self.speech.grammar.words
         t = st.triple
         if t.predicate not in words["possession_verbs"] or t.object.label == language.NO_OBJECT \
-                or not self.voice.is_person(t.subject):
-            return
+                or not (self.voice.is_person(t.subject) or written_as_name(t.subject.label, [st.utterance or ""])):
+            return  # (one written as a name has what they have: "Brannock has a parrot. Its name is ...")
         label = t.object.label.split()
         if len(label) == 2 and (label[0] in words["cardinals"] or label[0].isdigit()) and label[0] != "one":
             # "two daughters": a group, that "they" and "their" stand for next
