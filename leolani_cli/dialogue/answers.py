@@ -571,12 +571,14 @@ class Answerer:
         lines = []
         for answer in self.brain.answer(None, None, person):
             holder, relation = answer.subject, answer.predicate
-            if relation == name and POSSESSIVE in holder:
-                # "My wife's name is Anna": Anna is my wife
+            described = relation == name and POSSESSIVE in holder
+            if described:
+                # "My wife's name is Anna": Anna is my wife; "Its name is Kiko" of Marta's parrot:
+                # Kiko is Marta's parrot (a pet or thing described is whom its name names, too)
                 holder, _, relation = (part.strip() for part in holder.rpartition(POSSESSIVE))
                 relation = "-".join(relation.casefold().split())
             info = ontology.predicate(relation)
-            if info is None or info.parent is None:
+            if not described and (info is None or info.parent is None) and not self._person_relation(relation):
                 continue
             latest = latest_by_source(answer.mentions)
             if not latest:
@@ -589,6 +591,13 @@ class Answerer:
             if line not in lines:
                 lines.append(line)
         return lines
+
+    def _person_relation(self, relation: str) -> bool:
+        """A relational noun that names a person, the ontology's or not ("girlfriend", "boss")."""
+        from leolani_cli.lexicon.kinds import noun_is_a
+
+        return relation in self.speech.grammar.words["relational_nouns"] \
+            and noun_is_a(relation.split("-")[-1], "person", first_sense=True)
 
     def _topic_last_claim(self, analysis, speaker: str) -> list[str]:
         """ "Is that true?", "Do you believe that?": the last claim talked about, with its sources."""

@@ -229,3 +229,20 @@ def test_one_of_ones_relatives_named_is_that_relative(talk):
 def test_relatives_named_together_are_said_back_one_name_each(talk):
     [told] = talk("My sons are called Ilias and Tiago.")
     assert told == ["You told me that your son's name is Ilias.", "You told me that your son's name is Tiago."]
+
+
+# --- who a name is: whose pet, whose relative ------------------------------------------------------
+
+def test_a_pets_name_is_who_the_pet_is(talk):
+    [_, _, who] = talk("Brannock has a parrot.", "Its name is Pipkin.", "Who is Pipkin?")
+    assert who == ["Pipkin is Brannock's parrot, you said."]
+
+
+def test_a_relative_the_ontology_does_not_hold_is_still_who_one_is(talk):
+    [_, who] = talk("My girlfriend Saoirse is from Cork.", "Who is Saoirse?")
+    assert who == ["Saoirse is your girlfriend, you said."]
+
+
+def test_an_attribute_that_names_no_person_is_no_relation(talk):
+    [_, who] = talk("My favourite colour is teal.", "Who is teal?")
+    assert "favourite" not in who[0]
