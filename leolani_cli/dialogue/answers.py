@@ -295,7 +295,7 @@ class Answerer:
         past = not perfect and matching.past_as_said(answer.predicate, utterances[:1])
         # going on as its sources agree it was said ("is visiting"); a claim they disagree on is
         # said as the claim itself ("Bram laughs, says Lenka")
-        progressive = not (perfect or past) and len({m.perspective.polarity for m in answer.mentions}) == 1 \
+        progressive = not past and len({m.perspective.polarity for m in answer.mentions}) == 1 \
             and matching.progressive_as_said(answer.predicate, utterances[:1])
 
         modal = None if perfect or past or self.voice.is_relation(answer.predicate) \

@@ -225,7 +225,7 @@ class ClaimVoice:
         proper = self._proper(written)
         text = as_written(self.speech.clause(subject, predicate, obj, negative=negative, listener=listener, robot=ROBOT,
                                              kind=self.is_kind, proper=proper, said=said, past=past, mass=self.is_mass,
-                                             perfect=perfect, progressive=progressive and not (past or perfect),
+                                             perfect=perfect, progressive=progressive and not past,
                                              said_subject=self._written_subject(subject, written)),
                           written)
         return self._own_possessive(text, subject, obj, written) if owner_is_subject else text

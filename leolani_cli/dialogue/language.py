@@ -434,7 +434,10 @@ class Speech:
             # someone's relatives ("your parents live"): the verb agrees with them
             is_plural = POSSESSIVE in subject and morphology.is_plural_noun(subject.split()[-1].casefold())
         verb, *particles = predicate.split("-") if predicate else [w["be"]]
-        if perfect:
+        if perfect and progressive and verb != w["be"] and morphology.inflections(verb, "VBG"):
+            # "you have been living in Bergen": the perfect of the progressive its source said
+            verb_text = f"{self._perfect(w['be'], person, is_plural, negative)} {morphology.inflections(verb, 'VBG')[0]}"
+        elif perfect:
             verb_text = self._perfect(verb, person, is_plural, negative)
         elif progressive and verb != w["be"] and not self._passive(verb) and morphology.inflections(verb, "VBG"):
             verb_text = f"{self._verb(w['be'], person, is_plural, negative)} {morphology.inflections(verb, 'VBG')[0]}"

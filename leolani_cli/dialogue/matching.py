@@ -265,8 +265,8 @@ def perfect_as_said(predicate: str, utterances: list[str]) -> bool:
         tokens, _ = tokenize(text, grammar)
         for i, token in enumerate(tokens):
             if token in grammar.words["perfect"] and any(
-                    morph.verb_lemma(t) == verb and morph.is_participle(t) for t in tokens[i + 1:i + 4]):
-                return True
+                    morph.verb_lemma(t) == verb and (morph.is_participle(t) or morph.is_gerund(t)) for t in tokens[i + 1:i + 4]):
+                return True  # ("I have been living in Bergen": the perfect, of a progressive)
     return False
 
 

@@ -246,3 +246,8 @@ def test_a_relative_the_ontology_does_not_hold_is_still_who_one_is(talk):
 def test_an_attribute_that_names_no_person_is_no_relation(talk):
     [_, who] = talk("My favourite colour is teal.", "Who is teal?")
     assert "favourite" not in who[0]
+
+
+def test_the_perfect_of_a_progressive_is_said_as_told(talk):
+    [_, asked] = talk("I have been living in Tromsø for three years.", "Where do I live?")
+    assert asked == ["You have been living in Tromsø, you said."]
