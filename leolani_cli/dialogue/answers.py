@@ -25,12 +25,8 @@ from leolani_cli.language.grammar import check_topics
 
 
 def _how_many(label: str) -> int:
-    """The number a counted object says ("two sisters": 2); 0 when it says none."""
-    first = (label.split() or [""])[0].casefold()
-    if first.isdigit():
-        return int(first)
-    words = [when.number_word(n) for n in range(1, 13)]
-    return words.index(first) + 1 if first in words else 0
+    """The number a counted object says ("two sisters": 2, "fifteen cousins": 15); 0 when it says none."""
+    return matching.how_many(label)[0]
 
 
 def _robot(label: str | None) -> bool:
@@ -189,8 +185,10 @@ class Answerer:
                 # one: reading every claim of a popular predicate is reading the brain.
                 pool = self.brain.answer_any(candidates, keep=keep) if wanted is None \
                     else self._naming(candidates, wanted, keep)
-            if predicate in matching.asked_relations():
-                obj = None  # "what do I do for a living": the object is part of the relation's words
+            if predicate in matching.asked_relations() and predicate not in self.speech.grammar.words["relational_nouns"]:
+                # "what do I do for a living": the object is part of the relation's words (not
+                # "Is Ana my wife?": whom a relation holds is asked about)
+                obj = None
             pool = [a for a in pool if obj is None or matching.object_matches(obj, a.object)]
             found = [a for a in pool if matching.predicate_matches(predicate, wh, a.predicate, a.object, object_asked)]
             if not found and matching.ANY in matching.asked_relations().get(predicate or "", []):
@@ -209,9 +207,15 @@ class Answerer:
         if kind and predicate not in matching.asked_relations():
             # The kind narrows the asked element ("which animal does Sven have", "which people are
             # from Jordan"); when nothing known is of that kind, what is known is the answer.
-            side = (lambda a: a.subject) if subject is None and obj is not None else (lambda a: a.object)
+            # ("two daughters" are of a kind as "daughter" is: a child, when the ontology's
+            # relations below child hold daughter)
+            def side(a) -> str:
+                label = a.subject if subject is None and obj is not None else a.object
+                return matching.how_many(label)[1] if matching.counted(label) else label
+
             # A relative held by the relation is of the kind whatever their name says ("Sami").
-            narrowed = [a for a in found if a in held or not matching.knows_kind_of(side(a)) or matching.is_a(side(a), kind)]
+            narrowed = [a for a in found if a in held or side(a) in kin or not matching.knows_kind_of(side(a))
+                        or matching.is_a(side(a), kind)]
             found = narrowed or found
         found = [a for a in found if latest_by_source(a.mentions)]  # a person holds it (not taken back)
         told = [a for a in found if not all(m.source_kind == "self" for m in a.mentions)]
@@ -270,12 +274,14 @@ class Answerer:
             self._about_cache[key] = self.brain.answer(subject, None, None)
         return self._about_cache[key]
 
-    def claim_lines(self, answer, speaker: str, yes: bool | None = None) -> list[str]:
+    def claim_lines(self, answer, speaker: str, yes: bool | None = None, when: bool = False) -> list[str]:
         """One claim with all its sources: who said it, together when they agree; a hedged claim
         reported hedged ("Tunde thinks that Amara works at a bank, but he is not sure").
 
         Args:
             yes: answer a yes/no question first ("Yes, …" when True, "No, …" when False).
+            when: a "when" question: the claim with the time its source said it is done at
+                ("Greta bakes bread every Sunday").
         """
         latest = latest_by_source(answer.mentions)
         groups: dict[tuple[Polarity, bool], list] = {}
@@ -287,16 +293,25 @@ class Answerer:
         said = matching.object_as_said(answer.object, utterances)
         perfect = matching.perfect_as_said(answer.predicate, utterances[:1])
         past = not perfect and matching.past_as_said(answer.predicate, utterances[:1])
+        # going on as its sources agree it was said ("is visiting"); a claim they disagree on is
+        # said as the claim itself ("Bram laughs, says Lenka")
+        progressive = not past and len({m.perspective.polarity for m in answer.mentions}) == 1 \
+            and matching.progressive_as_said(answer.predicate, utterances[:1])
 
         modal = None if perfect or past or self.voice.is_relation(answer.predicate) \
             or self.speech.is_attribute(answer.predicate) else matching.modal_as_said(answer.predicate, utterances[:1])
 
+        time = matching.time_as_said(utterances, answer.object) if when else None
+
         def claim(negative: bool) -> str:
             if modal:  # "Kiwi can talk", as said (not "Kiwi talks")
-                return self.voice.modal_clause(answer.subject, modal, answer.predicate, answer.object, negative=negative,
+                text = self.voice.modal_clause(answer.subject, modal, answer.predicate, answer.object, negative=negative,
                                                listener=speaker, said=said, written=utterances)
-            return self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
-                                     listener=speaker, said=said, past=past, perfect=perfect, written=utterances)
+            else:
+                text = self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative,
+                                         listener=speaker, said=said, past=past, perfect=perfect, written=utterances,
+                                         progressive=progressive)
+            return f"{text} {time}" if time else text
 
         lines = []
         for polarity in {p for p, _ in groups}:
@@ -365,11 +380,12 @@ class Answerer:
         return self.say("answer_said_and_hedged", claim=claim, source=join_names(sure),
                         hedged=join_names(unsure), think=think, pronoun=pronoun, be=be)
 
-    def _all_claim_lines(self, answers, speaker: str) -> list[str]:
+    def _all_claim_lines(self, answers, speaker: str, when: bool = False) -> list[str]:
         if len(answers) <= pages.PAGE:
             self.voice.read_classes(label for a in answers for label in (a.subject, a.object))
             return [line for group in self._attribute_groups(answers) for line in
-                    (self.claim_lines(group[0], speaker) if len(group) == 1 else [self._values_line(group, speaker)])]
+                    (self.claim_lines(group[0], speaker, when=when) if len(group) == 1
+                     else [self._values_line(group, speaker)])]
         # Many claims: a page of them, one a line, and the rest on request ("What else?").
         kept = list(answers)
         self.beliefs.paged = pages.Paged(
@@ -447,6 +463,12 @@ class Answerer:
             found = self._person_claims(alias, predicate, obj, wh=analysis.wh, object_asked=object_asked, kind=kind)
             if found:
                 break
+        for alias in (self._aliases(obj) if not found and obj and predicate
+                      and predicate not in self.speech.grammar.words["name_predicate"] else []):
+            # "Who loves Rex?" after "I love my dog" and "My dog is called Rex": the same one
+            found = self._person_claims(subject, predicate, alias, wh=analysis.wh, object_asked=object_asked, kind=kind)
+            if found:
+                break
         if subject is not None:  # (what someone does now or did once: "Where did I live?")
             found = self._in_tense(found, predicate, analysis.utterance)
         if not found and described and POSSESSIVE in described and obj is None \
@@ -470,7 +492,13 @@ class Answerer:
         # "What do I like?" asks for what one likes, "What do I not like?" for what not: what was
         # denied answers it only when nothing was said the way it asks
         wanted = Polarity.NEGATIVE if analysis.perspective.polarity < 0 else Polarity.POSITIVE
-        return self._all_claim_lines([a for a in found if a.polarity is wanted] or found, speaker)
+        return self._all_claim_lines([a for a in found if a.polarity is wanted] or found, speaker,
+                                     when=self._when_asked(analysis))
+
+    def _when_asked(self, analysis) -> bool:
+        """A question asking for a time ("when", a place word that is no location's: not "where")."""
+        words = self.speech.grammar.words
+        return analysis.wh in words["wh_place"] and analysis.wh not in words["wh_location"]
 
     def _relative(self, label: str | None, predicate: str | None = None) -> str | None:
         """ "my girlfriend" as the person named so ("My girlfriend Eva …": Eva), "my dog" as the
@@ -543,12 +571,14 @@ class Answerer:
         lines = []
         for answer in self.brain.answer(None, None, person):
             holder, relation = answer.subject, answer.predicate
-            if relation == name and POSSESSIVE in holder:
-                # "My wife's name is Anna": Anna is my wife
+            described = relation == name and POSSESSIVE in holder
+            if described:
+                # "My wife's name is Anna": Anna is my wife; "Its name is Kiko" of Marta's parrot:
+                # Kiko is Marta's parrot (a pet or thing described is whom its name names, too)
                 holder, _, relation = (part.strip() for part in holder.rpartition(POSSESSIVE))
                 relation = "-".join(relation.casefold().split())
             info = ontology.predicate(relation)
-            if info is None or info.parent is None:
+            if not described and (info is None or info.parent is None) and not self._person_relation(relation):
                 continue
             latest = latest_by_source(answer.mentions)
             if not latest:
@@ -561,6 +591,13 @@ class Answerer:
             if line not in lines:
                 lines.append(line)
         return lines
+
+    def _person_relation(self, relation: str) -> bool:
+        """A relational noun that names a person, the ontology's or not ("girlfriend", "boss")."""
+        from leolani_cli.lexicon.kinds import noun_is_a
+
+        return relation in self.speech.grammar.words["relational_nouns"] \
+            and noun_is_a(relation.split("-")[-1], "person", first_sense=True)
 
     def _topic_last_claim(self, analysis, speaker: str) -> list[str]:
         """ "Is that true?", "Do you believe that?": the last claim talked about, with its sources."""
@@ -661,6 +698,12 @@ class Answerer:
         if t.predicate != "be":  # ("Is my sister Ana?" asks the relation itself)
             subject, obj = self._relative(subject, t.predicate), self._relative(obj, t.predicate)
         found = self._person_claims(subject, t.predicate, obj)
+        if not found and t.predicate not in self.speech.grammar.words["name_predicate"]:
+            # "Do I love Rex?" after "I have a dog named Rex. I love my dog.": a relative or pet
+            # described and its name are one ("my dog" is Rex), whichever the claim was told of
+            found = next((f for f in (
+                *(self._person_claims(subject, t.predicate, alias) for alias in self._aliases(obj)),
+                *(self._person_claims(alias, t.predicate, obj) for alias in self._aliases(subject))) if f), [])
         if not found and t.predicate == "be" and subject and POSSESSIVE in subject and obj:
             # "is your best friend Selene", "is Priya Ravi's sister": the owner's attribute, as
             # "Priya is Ravi's sister" stored it (ravi sister priya)
@@ -676,7 +719,7 @@ class Answerer:
             if against:
                 # "Do I like skiing?", told so by one and "I hate skiing" by another: both, surprised
                 return [self.say("surprised"), *self.claim_lines(answer, speaker), *self.claim_lines(against[0], speaker)]
-            return self.claim_lines(answer, speaker, yes=yes)
+            return self.claim_lines(answer, speaker, yes=yes, when=self._when_asked(analysis))
         for predicates, yes in ((stronger, True), (opposite, False)):
             felt = self._felt(subject, predicates, obj)
             if felt:
@@ -1015,14 +1058,33 @@ class Answerer:
                                                     kind=None if matching.content_words(noun)[0] in matching.part_words() else noun)
                      if a.polarity is Polarity.POSITIVE]
             counted = [a for a in found if matching.counted(a.object)]
-            if len(counted) == 1 and _how_many(counted[0].object) >= len(found) - 1:
+            groups = {matching.how_many(a.object)[1]: a for a in counted}
+
+            def group_of(a) -> str | None:  # the counted group a named relative is one of
+                return next((g for g in groups if morph.singular(a.predicate) == g or matching.object_matches(g, a.object)),
+                            None)
+
+            named = [a for a in found if a not in counted]
+            if len(counted) == 1 and morph.singular(noun) in groups and all(group_of(a) for a in named) \
+                    and _how_many(counted[0].object) >= len(named):
                 # "I have three sisters" (and those of them named: "..., Ana and Eva")
                 return self.claim_lines(counted[0], speaker)
+            if counted:
+                # counted and named together: "three children: Tim and two daughters", or the
+                # names when they are all of a group ("two children: Isla and Wren")
+                items, total = [self._said_object(a) for a in named if group_of(a) is None], 0
+                total = len(items)
+                for g, claim_of in groups.items():
+                    inside = [a for a in named if group_of(a) == g]
+                    n = _how_many(claim_of.object)
+                    items += [self._said_object(a) for a in inside] if len(inside) >= n else [self._said_object(claim_of)]
+                    total += max(n, len(inside))
+                claim = self.voice.clause(subject, t.predicate, self._counted(total, noun), listener=speaker)
+                return [self.say("count_claims", claim=claim, items=join_names(items))]
             if not found:
                 return [self.say("count_none", claim=self.voice.clause(subject, t.predicate, morph.plural(noun),
                                                                          negative=True, listener=speaker))]
-            objects = join_names([matching.object_as_said(a.object, [m.utterance for m in a.mentions if m.utterance])
-                                  or a.object for a in found])
+            objects = join_names([self._said_object(a) for a in found])
             claim = self.voice.clause(subject, t.predicate, self._counted(len(found), noun), listener=speaker)
             return [self.say("count_claims", claim=claim, items=objects)]
         if _robot(subject) and people:
@@ -1033,6 +1095,11 @@ class Answerer:
                                  names=join_names(self.brain.friends_page(0, pages.PAGE)))]
             return [self._count_line(self.brain.friends(), noun)]
         return None
+
+    @staticmethod
+    def _said_object(answer) -> str:
+        """A claim's object as its sources said it ("two daughters"), else its label."""
+        return matching.object_as_said(answer.object, [m.utterance for m in answer.mentions if m.utterance]) or answer.object
 
     def _counted(self, n: int, noun: str) -> str:
         """ "two goats", "one language", "15 people": small numbers in words, the noun agreeing."""
@@ -1143,6 +1210,7 @@ class Answerer:
             perfect = matching.perfect_as_said(answer.predicate, said)
             text = self.voice.clause(answer.subject, answer.predicate, answer.object, negative=negative, listener=speaker,
                                      said=matching.object_as_said(answer.object, said), perfect=perfect,
+                                     progressive=matching.progressive_as_said(answer.predicate, said),
                                      past=not perfect and matching.past_as_said(answer.predicate, said),
                                      written=[m.utterance for m in own if m.utterance])
             lines.append(self.say("told_about_other", claim=text))

@@ -15,7 +15,7 @@ from brain_store.model import Certainty, Entity, Observation, Perspective, Relab
 from leolani_cli.dialogue import language
 from leolani_cli.dialogue.answers import Answerer
 from leolani_cli.dialogue.beliefs import ActiveIntention, Beliefs, Desire, Face, Intention, PendingName
-from leolani_cli.dialogue.claims import ROBOT, ClaimVoice
+from leolani_cli.dialogue.claims import ROBOT, ClaimVoice, written_as_name
 from leolani_cli.dialogue.clock import Clock
 from leolani_cli.dialogue.heard import name_confidence
 from leolani_cli.dialogue.people import People
@@ -25,6 +25,7 @@ from leolani_cli.dialogue.port import (
 )
 from leolani_cli.dialogue.reactions import Reactions
 from leolani_cli.dialogue.theory_of_mind import TheoryOfMind, hear
+from leolani_cli.language import morphology
 from leolani_cli.language.analysis import Act
 from leolani_cli.language.grammar import check_words
 from leolani_cli.language.understanding import bare_name, introduction_within
@@ -453,10 +454,17 @@ class Controller:
         words = self.speech.grammar.words
         t = st.triple
         if t.predicate not in words["possession_verbs"] or t.object.label == language.NO_OBJECT \
-                or not self.voice.is_person(t.subject) or " " in t.object.label:
+                or not (self.voice.is_person(t.subject) or written_as_name(t.subject.label, [st.utterance or ""])):
+            return  # (one written as a name has what they have: "Brannock has a parrot. Its name is ...")
+        label = t.object.label.split()
+        if len(label) == 2 and (label[0] in words["cardinals"] or label[0].isdigit()) and label[0] != "one":
+            # "two daughters": a group, that "they" and "their" stand for next
+            self.beliefs.mention_group((f"{t.subject.label}'s {morphology.plural(label[1])}",))
             return
-        relative = t.object.label.casefold() in words["relational_nouns"]
-        self.beliefs.mention(f"{t.subject.label}'s {t.object.label}", person=relative)
+        if len(label) != 1:
+            return
+        relative = label[0].casefold() in words["relational_nouns"]
+        self.beliefs.mention(f"{t.subject.label}'s {label[0]}", person=relative)
 
     def _own_last(self, speaker: str):
         """The speaker's own last statement, if the last statement was theirs."""

@@ -54,8 +54,16 @@ def display_label(label: str, proper: bool) -> str:
     label = label.replace("-", " ").strip()
     if not proper:
         return label
-    particles = load_grammar().words["name_particles"]
+    words_table = load_grammar().words
+    particles = words_table["name_particles"]
     words = label.split()
+    # "the hospital in Utrecht": a place said as a common noun and where it is (a preposition no
+    # name takes inside it): only the name after the preposition is capitalised
+    at = next((i for i, w in enumerate(words) if 0 < i < len(words) - 1 and w in words_table["prepositions"]
+               and w not in particles), None)
+    if at is not None and all(w in particles or morphology.is_known(w) and morphology.can_be_noun(w) or morphology.is_adjective(w)
+                              for w in words[:at]) and any(w not in particles for w in words[:at]):
+        return " ".join(words[:at + 1]) + " " + display_label(" ".join(words[at + 1:]), True)
     return " ".join(w if (w in particles and i < len(words) - 1) else w[:1].upper() + w[1:]
                     for i, w in enumerate(words))
 
@@ -271,6 +279,7 @@ class Speech:
         mass: Test = _never,
         perfect: bool = False,
         said_subject: str | None = None,
+        progressive: bool = False,
     ) -> str:
         """`claim` as a clause inside a sentence: only names are capitalised ("rabbits bite").
 
@@ -279,11 +288,11 @@ class Speech:
         verb in the past, as its source did ("Mateus grew up in Porto"); ``mass`` tells a noun
         said bare in the singular that stays so ("eats meat", not "meats"); ``said_subject`` the
         subject as written, for one that is neither a kind nor the listener nor the robot ("the
-        CLTL lab").
+        CLTL lab"); ``progressive`` says the verb with "be" and its "-ing" ("is visiting").
         """
         subject_text, verb, particles, object_text = self._parts(
             subject, predicate, obj, negative=negative, listener=listener, robot=robot, kind=kind, proper=proper,
-            said=said, past=past, mass=mass, perfect=perfect, said_subject=said_subject)
+            said=said, past=past, mass=mass, perfect=perfect, said_subject=said_subject, progressive=progressive)
         return " ".join(w for w in (subject_text, verb, *particles, object_text) if w)
 
     def attribute_values(self, subject: str, predicate: str, values: Sequence[str], *, listener: str | None = None,
@@ -350,6 +359,8 @@ class Speech:
         if subject is None:
             # The asked subject agrees as a third person singular ("who likes cats").
             _, verb, particles, object_text = self._parts("", predicate, obj or NO_OBJECT, **relative, **tense)
+            if predicate in self.grammar.words["name_predicate"] and obj and words["embedded"].get("asked_named"):
+                return f"{words['embedded']['asked_named']} {object_text}"  # "who is called Bob", not "who is Bob"
             return " ".join(w for w in (wh or words["embedded"]["asked_subject"], verb, *particles, object_text) if w)
         if obj is None:
             wh = wh or words["wh_by_predicate"].get(predicate) or words["embedded"]["asked_object"]
@@ -391,7 +402,7 @@ class Speech:
                listener: str | None = None, robot: str = "leolani", kind: Test = _never,
                proper: Test = _never, said: str | None = None, past: bool = False,
                mass: Test = _never, perfect: bool = False,
-               said_subject: str | None = None) -> tuple[str, str, list[str], str]:
+               said_subject: str | None = None, progressive: bool = False) -> tuple[str, str, list[str], str]:
         """The subject, verb group, particles and object of a clause, each as English."""
         w = self._words
         g = self.grammar.words
@@ -423,8 +434,13 @@ class Speech:
             # someone's relatives ("your parents live"): the verb agrees with them
             is_plural = POSSESSIVE in subject and morphology.is_plural_noun(subject.split()[-1].casefold())
         verb, *particles = predicate.split("-") if predicate else [w["be"]]
-        if perfect:
+        if perfect and progressive and verb != w["be"] and morphology.inflections(verb, "VBG"):
+            # "you have been living in Bergen": the perfect of the progressive its source said
+            verb_text = f"{self._perfect(w['be'], person, is_plural, negative)} {morphology.inflections(verb, 'VBG')[0]}"
+        elif perfect:
             verb_text = self._perfect(verb, person, is_plural, negative)
+        elif progressive and verb != w["be"] and not self._passive(verb) and morphology.inflections(verb, "VBG"):
+            verb_text = f"{self._verb(w['be'], person, is_plural, negative)} {morphology.inflections(verb, 'VBG')[0]}"
         elif past:
             verb_text = self._past(verb, person, is_plural, negative)
         else:

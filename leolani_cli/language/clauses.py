@@ -11,8 +11,9 @@ from dataclasses import dataclass, replace
 from leolani_cli.language import morphology as morph
 from leolani_cli.language.analysis import ASKED, Context
 from leolani_cli.language.grammar import Grammar
+from leolani_cli.language.numbers import spoken_number
 from leolani_cli.language.perspective import Stance
-from leolani_cli.language.phrases import NounPhrase, noun_phrase
+from leolani_cli.language.phrases import NounPhrase, noun_phrase, counted_group
 from leolani_cli.language.questions import embedded_wh
 from leolani_cli.language.syntax import Mode, RawTriple
 from leolani_cli.language.tokens import POSSESSIVE
@@ -222,6 +223,24 @@ class ClauseParser:
             return _VerbGroup("be", True, False, n, past)
         return None
 
+    def _binding_subject(self, subjects: list[NounPhrase]) -> str | None:
+        """The one person a clause is about, whom a "his" or "her" after its verb stands for first:
+        a name (a bare singular word: "Tom feeds his cat"), a pronoun resolved to one, or a
+        relative ("my brother washes his car"); None for anything else ("the company pays her")."""
+        if len(subjects) != 1:
+            return None
+        subject = subjects[0]
+        if subject.owner and subject.words and self.g.pronoun_kind(subject.owner) is None and self._a_person(subject):
+            return f"{subject.owner.replace('-', POSSESSIVE + ' ')}{POSSESSIVE} {' '.join(subject.words)}"
+        if subject.owner or len(subject.words) != 1:
+            return None
+        word = subject.words[0]
+        if subject.person or word in self.written_names or word in self.context.recent_people:
+            return word
+        bare = word.isalpha() and not self.is_pronoun(word) and not self.is_determiner(word) \
+            and word not in self.w["indefinite_pronouns"] and not morph.is_plural_noun(word)
+        return word if bare else None
+
     def _semi_modal(self, word: str) -> None:
         cue = self.g.modal_verbs.get(word)
         if cue:
@@ -266,7 +285,16 @@ class ClauseParser:
         subjects = self._coordinated(subject_tokens)
         if group.copular:
             return self._copular(subjects, complement, mode)
-        return self._verbal(subjects, group, complement, mode, place_wh)
+        named = self._binding_subject(subjects)
+        if named is None or named in (self.context.speaker, self.context.robot):
+            return self._verbal(subjects, group, complement, mode, place_wh)
+        # "Brannock walks his dog": a "his" or "her" after the verb stands first for its subject
+        saved = self.context
+        self.context = replace(saved, recent_people=tuple(p for p in saved.recent_people if p != named) + (named,))
+        try:
+            return self._verbal(subjects, group, complement, mode, place_wh)
+        finally:
+            self.context = saved
 
     def _group(self, word: str) -> list[NounPhrase] | None:
         """ "they", "them": the last group of people mentioned together; "we", "us": the last group
@@ -280,6 +308,9 @@ class ClauseParser:
                 return [NounPhrase([m], person=True, resolved=m) for m in group]
         if first_person and self.context.speaker:
             return [NounPhrase([self.context.speaker], person=True, resolved=self.context.speaker)]
+        counted = counted_group(self.context) if not first_person else None
+        if counted:  # "We have two daughters. They live in Rome.": the counted relatives
+            return [NounPhrase([counted], person=True, resolved=counted)]
         return None
 
     def _coordinated(self, tokens: list[str]) -> list[NounPhrase]:
@@ -320,12 +351,38 @@ class ClauseParser:
         name = next(iter(self.w["name_predicate"]))
         triples = []
         for subject in subjects:
+            member = self._member(subject)
             for obj in self._objects(complement):
+                if member is not None:
+                    # "One of them is called Lucia": one of the daughters is Lucia (her name is no
+                    # name of all of them, that a second one would contradict)
+                    triples.append(RawTriple(_owner(member.owner or ""), self._relation(member.words), obj))
+                    continue
                 if subject.owner and self._is_attribute(subject):
                     triples.append(RawTriple(_owner(subject.owner), self._relation(subject.words), obj))
                 named = _owner(subject.text()) if subject.owner and self._is_attribute(subject) else subject
                 triples.append(RawTriple(named, name, obj))
         return triples
+
+    def _member(self, subject: NounPhrase) -> NounPhrase | None:
+        """ "one of them" (a counted group of relatives), "one of my daughters": one relative of
+        the group, as "my daughter" says it; None for any other phrase."""
+        words = subject.words
+        if len(words) < 3 or words[0] != "one" or words[1] not in self.w["of_prepositions"]:
+            return None
+        rest = words[2:]
+        if len(rest) == 1 and self.g.pronoun_kind(rest[0]) == "plural" and rest[0] not in self.w["first_person_plural"]:
+            group = counted_group(self.context)
+            if not group or f"{POSSESSIVE} " not in group:
+                return None
+            owner, _, noun = group.rpartition(f"{POSSESSIVE} ")
+            phrase = NounPhrase(noun.split(), owner=owner)
+        else:
+            phrase = noun_phrase(rest, self.context, self.g)
+        if not phrase.owner or not phrase.words or not morph.is_plural_noun(phrase.words[-1]):
+            return None
+        member = NounPhrase(phrase.words[:-1] + [morph.singular(phrase.words[-1])], owner=phrase.owner)
+        return member if self._is_attribute(member) and self._a_person(member) else None
 
     def _relative_named(self, subjects: list[NounPhrase], complement: list[str],
                         verb: str) -> list[RawTriple] | None:
@@ -472,6 +529,13 @@ class ClauseParser:
         feeling = self._feeling(subjects, complement, mode)
         if feeling is not None:
             return feeling
+        group = subjects[0].owner or "" if len(subjects) == 1 and subjects[0].words else ""
+        if mode is Mode.STATEMENT and complement and f"{POSSESSIVE} " in group and morph.is_plural_noun(group.split()[-1]) \
+                and morph.singular(subjects[0].words[-1]) in self.w["name_predicate"]:
+            # "Their names are Lucia and Sofia" of "Noa's daughters": they are called so, as
+            # "My daughters are called Lucia and Sofia" says
+            owner, _, noun = group.rpartition(f"{POSSESSIVE} ")
+            return self._named([NounPhrase(noun.split(), owner=owner)], complement)
         rest = [t for t in complement[1:] if t not in self.w["time_adverbs"]]
         if mode is Mode.STATEMENT and complement and complement[0] in self.g.emotions and not rest:
             return self._emotion(subjects, complement[0])
@@ -494,11 +558,12 @@ class ClauseParser:
             if embedded:
                 self._asked_holder(subjects, mode)
                 return embedded
-        years = self._number(complement[0]) if complement else None
+        number = spoken_number(complement, self.g.number_words)
+        years, said = (str(number[0]), number[1]) if number else (None, 0)
         pointed = any(s.words and self.g.pronoun_kind(s.words[0]) in ("demonstrative", "thing") for s in subjects)
         if mode in (Mode.STATEMENT, Mode.YES_NO) and years is not None and (
-                len(complement) == 1 and (complement[0].isdigit() or not pointed)  # ("Ivan is ten", not "this is one")
-                or " ".join(complement[1:]) in self.w["age_units"]):
+                len(complement) == said and (complement[0].isdigit() or not pointed)  # ("Ivan is ten", not "this is one")
+                or " ".join(complement[said:]) in self.w["age_units"]):
             age = next(iter(self.w["age_predicate"]))  # "My grandmother is 90", "she is five years old"
             return [RawTriple(s, age, NounPhrase([years])) for s in subjects]
         predicate = "be"
@@ -516,13 +581,6 @@ class ClauseParser:
             for obj in objects:
                 triples.append(self._copular_triple(subject, predicate, obj, mode, described))
         return triples
-
-    def _number(self, word: str) -> str | None:
-        """A number as digits: "90", "five" (the dialogue's number words, in order); else None."""
-        if word.isdigit():
-            return word
-        spoken = self.g.dialogue_words.get("calendar", {}).get("numbers", "").split()
-        return str(spoken.index(word) + 1) if word in spoken else None
 
     def _describes(self, word: str) -> bool:
         """ "My boyfriend is German", "my sister is tall": an adjective, or a noun first meaning a
@@ -617,8 +675,9 @@ class ClauseParser:
                     if lemma in self.g.verb_classes["negative_cognition"]:
                         self.stance.negate()  # "I doubt that P": probably not P
                 return embedded
-        if group.passive and lemma in self.w["naming_verbs"] and complement and mode is Mode.STATEMENT:
-            return self._named(subjects, complement)  # "My sister is called Pua"
+        if group.passive and lemma in self.w["naming_verbs"] and complement and (
+                mode is Mode.STATEMENT or mode is Mode.WH and any(s.asked for s in subjects) and ASKED not in complement):
+            return self._named(subjects, complement)  # "My sister is called Pua", "Who is called Kiwi?"
         if group.passive and lemma in self.w["naming_verbs"] and mode is Mode.WH and complement in ([], [ASKED]):
             name = next(iter(self.w["name_predicate"]))  # "What is my parrot called?": its name
             return [RawTriple(s, name, NounPhrase([ASKED])) for s in subjects]

@@ -12,6 +12,7 @@ import tomllib
 import zlib
 from collections.abc import Collection
 from dataclasses import dataclass
+from dataclasses import field as default_field
 from functools import cached_property, lru_cache
 from pathlib import Path
 
@@ -125,6 +126,7 @@ class Grammar:
     phrases: dict[str, list[str]]  # word sequences with a grammatical job ("no longer")
     implicit_objects: dict[str, str]  # the understood object of eat, go... ("something")
     noise_symbols: frozenset[str] = frozenset()
+    number_words: dict[str, int] = default_field(default_factory=dict)  # "sixty": 60 ([number_words])
     directory: Path | None = None  # the language folder the files were read from
 
     def pronoun_kind(self, word: str) -> str | None:
@@ -196,6 +198,12 @@ def _strings(path: Path, text: str, table: dict, key: str, where: str) -> frozen
     if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
         raise GrammarError(path, _line_of(text, key), f"{where}.{key}", "must be a list of strings")
     return frozenset(value)
+
+
+def _number_words(path: Path, text: str, table: dict) -> dict[str, int]:
+    if not isinstance(table, dict) or not all(isinstance(v, int) and v >= 0 for v in table.values()):
+        raise GrammarError(path, _line_of(text, "[number_words]"), "number_words", "must be a table of whole numbers")
+    return {str(k): int(v) for k, v in table.items()}
 
 
 def _numbers(path: Path, text: str, table: dict, where: str, low: float, high: float) -> dict[str, float]:
@@ -414,8 +422,8 @@ def _load_dialogue(path: Path, acts: tuple[ActPattern, ...]) -> tuple[dict[str, 
     for section in ("speech", "embedded", "wh_by_predicate", "dropped_particles", "intentions", "desires",
                     "asked_relations", "wh_particles", "identity", "calendar", "counting",
                     "equivalent_predicates", "stronger_predicates", "opposite_predicates", "feeling_replies",
-                    "feeling_towards"):
-        table = data.get(section, {} if section in ("asked_relations", "wh_particles", "identity", "counting",
+                    "feeling_towards", "kinds_as_said"):
+        table = data.get(section, {} if section in ("asked_relations", "wh_particles", "identity", "counting", "kinds_as_said",
                                                     "equivalent_predicates", "stronger_predicates",
                                                     "opposite_predicates", "feeling_replies", "feeling_towards") else None)
         if not isinstance(table, dict) or not all(isinstance(v, str) for v in table.values()):
@@ -604,5 +612,6 @@ def load_grammar(directory: Path | None = None) -> Grammar:
                                                          ("negation", "negation_word", "future", "obligation")).items()},
         implicit_objects=_string_table(path, text, lex, "implicit_objects", ("thing", "place")),
         noise_symbols=_strings(path, text, lex.get("noise", {"symbols": []}), "symbols", "noise"),
+        number_words=_number_words(path, text, lex.get("number_words", {})),
         directory=directory,
     )
