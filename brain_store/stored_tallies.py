@@ -217,9 +217,7 @@ class StoredTallies(Tallies):
         subject = node(name)
         if kept.broken:
             # Two writers changed it at once: counted again, with a token of its own.
-            self.backend.update(P + f"""DELETE {{ GRAPH {G} {{ {subject} ?f ?v }} }} WHERE {{ GRAPH {G} {{
-                {subject} ?f ?v FILTER (?f IN ({VALUE}, {TOKEN})) }} }} ;
-                INSERT {{ GRAPH {G} {{ {subject} {VALUE} ?n ; {TOKEN} "{nonce()}" }} }} WHERE {{ {{ {COUNTS[name]} }} }}""")
+            self.backend.update(P + _replaced(subject, "?n", f"{{ {COUNTS[name]} }}"))
         else:
             # Counted and stored in one request, only if no other client stored it meanwhile; the
             # token turned, so that a writer changing it meanwhile (from its own snapshot) shows.
@@ -235,10 +233,11 @@ class StoredTallies(Tallies):
             return [r["f"].value for r in rows if "f" in r][:RECENT_KEPT]
         if kept.broken:
             # Two writers started chats at once: the ranks read again from the chats.
+            token = nonce()
             self.backend.update(f"""DELETE WHERE {{ GRAPH {G} {{ ?x {RANK} ?r }} }} ;
                 DELETE {{ GRAPH {G} {{ {STARTED} ?f ?v }} }} WHERE {{ GRAPH {G} {{ {STARTED} ?f ?v }} }} ;
-                INSERT DATA {{ GRAPH {G} {{ {STARTED} {TOKEN} "{nonce()}" }} }}""")
-            kept = kept_of(self.backend.select(P + f"SELECT ?t WHERE {{ GRAPH {G} {{ {STARTED} {TOKEN} ?t }} }}"))
+                INSERT DATA {{ GRAPH {G} {{ {STARTED} {TOKEN} "{token}" }} }}""")
+            kept = Kept([], [token])
         with fresh_reads(self.backend):
             iris = read(RECENT_KEPT)[:RECENT_KEPT]
         ranked = " ".join(f"(<{f}> {len(iris) - i})" for i, f in enumerate(iris))
@@ -322,9 +321,7 @@ class StoredTallies(Tallies):
                 if len(kept.tokens) > 1:
                     shown += f" (changed by {len(kept.tokens)} writers at once)"
                 subject = node(name)
-                self.backend.update(P + f"""DELETE {{ GRAPH {G} {{ {subject} ?f ?v }} }} WHERE {{ GRAPH {G} {{
-                    {subject} ?f ?v FILTER (?f IN ({VALUE}, {TOKEN})) }} }} ;
-                    INSERT DATA {{ GRAPH {G} {{ {subject} {VALUE} {counted} ; {TOKEN} "{nonce()}" }} }}""")
+                self.backend.update(P + _replaced(subject, str(counted)))
                 repaired.append(f"tally of {name}: {shown} → {counted}")
         broken = self.backend.select(P + f"""SELECT ?x WHERE {{
             {{ GRAPH {G} {{ ?x {RANK} ?r }} FILTER NOT EXISTS {{ GRAPH leolaniTalk:Interactions {{ ?c sem:hasActor ?x }} }} }}
@@ -443,14 +440,18 @@ def _trimmed() -> str:
         GRAPH {G} {{ ?x {RANK} ?r }} FILTER (?r < ?least) }} ;"""
 
 
-def _forget_trust(condition: str = "") -> str:
-    """Every source's trust tally unknown (counted again when asked); with ``condition`` (a WHERE
-    part), only when it holds."""
-    if not condition:
-        fields = " ".join(f"DELETE WHERE {{ GRAPH {G} {{ ?t {f} ?v }} }} ;" for f in FIELDS)
-        return f"{fields} DELETE WHERE {{ GRAPH {G} {{ {TRUST_COMPLETE} {VALUE} ?v }} }} ;"
-    return (f"DELETE {{ GRAPH {G} {{ ?t ?f ?v }} }} WHERE {{ {condition} GRAPH {G} {{ ?t ?f ?v }} "
-            f"FILTER (?f IN ({', '.join(FIELDS)}) || (?t = {TRUST_COMPLETE} && ?f = {VALUE})) }} ;")
+def _replaced(subject: str, value: str, where: str = "") -> str:
+    """The update that leaves the counter ``subject`` one value, ``value`` (a number, or a
+    variable ``where`` binds), and one token of its own: a broken counter counted again."""
+    return (f"DELETE {{ GRAPH {G} {{ {subject} ?f ?v }} }} WHERE {{ GRAPH {G} {{ "
+            f"{subject} ?f ?v FILTER (?f IN ({VALUE}, {TOKEN})) }} }} ;\n"
+            f'INSERT {{ GRAPH {G} {{ {subject} {VALUE} {value} ; {TOKEN} "{nonce()}" }} }} WHERE {{ {where} }}')
+
+
+def _forget_trust() -> str:
+    """Every source's trust tally unknown (counted again when asked)."""
+    fields = " ".join(f"DELETE WHERE {{ GRAPH {G} {{ ?t {f} ?v }} }} ;" for f in FIELDS)
+    return f"{fields} DELETE WHERE {{ GRAPH {G} {{ {TRUST_COMPLETE} {VALUE} ?v }} }} ;"
 
 
 def _stale(groups: Sequence[GroupRead], first_mention: object) -> str:
