@@ -92,6 +92,9 @@ network.once("afterDrawing", function () {
   out.textContent = JSON.stringify({nodes: network.body.data.nodes.length, painted: painted});
   document.body.appendChild(out);
 });
+// The page's own script may have drawn its first frame before this one ran (the parser can
+// yield between two scripts): drawing again makes sure an afterDrawing comes after the listener.
+network.redraw();
 </script>
 </body>"""
 
